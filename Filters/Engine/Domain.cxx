@@ -1,0 +1,284 @@
+// Domain.cxx — faces of the PSLG, nesting depth, seeds, carving.
+#include "Domain.h"
+
+#include "Predicates.h"
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+
+namespace ruppert
+{
+
+namespace
+{
+
+constexpr std::uint32_t kUnvisited = 0xffffffffu;
+
+struct Faces
+{
+  std::vector<std::uint32_t> faceOfTriangle; // kUnvisited for dead slots
+  std::vector<std::uint32_t> depth;          // per face
+  std::uint32_t outside = kUnvisited;
+};
+
+Faces labelFaces(const Triangulation& mesh, std::uint32_t outsideVertex)
+{
+  Faces faces;
+  const std::uint32_t slots = mesh.triangleSlots();
+  faces.faceOfTriangle.assign(slots, kUnvisited);
+  std::vector<std::uint32_t> stack;
+  std::uint32_t faceCount = 0;
+  for (std::uint32_t seed = 0; seed < slots; ++seed)
+  {
+    if (!mesh.isAlive(seed) || faces.faceOfTriangle[seed] != kUnvisited)
+    {
+      continue;
+    }
+    const std::uint32_t face = faceCount++;
+    faces.faceOfTriangle[seed] = face;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const std::uint32_t t = stack.back();
+      stack.pop_back();
+      for (std::uint32_t i = 0; i < 3; ++i)
+      {
+        const std::uint32_t e = 3 * t + i;
+        if (mesh.corner[e] == outsideVertex)
+        {
+          faces.outside = face;
+        }
+        const std::uint32_t f = mesh.twin[e];
+        if (f == kNone || mesh.isConstrained(e))
+        {
+          continue;
+        }
+        const std::uint32_t n = triangleOf(f);
+        if (faces.faceOfTriangle[n] == kUnvisited)
+        {
+          faces.faceOfTriangle[n] = face;
+          stack.push_back(n);
+        }
+      }
+    }
+  }
+
+  // Breadth-first over faces: crossing a constrained edge into a different
+  // face is one loop deeper.
+  std::vector<std::vector<std::uint32_t>> neighbours(faceCount);
+  for (std::uint32_t t = 0; t < slots; ++t)
+  {
+    if (!mesh.isAlive(t))
+    {
+      continue;
+    }
+    for (std::uint32_t i = 0; i < 3; ++i)
+    {
+      const std::uint32_t e = 3 * t + i;
+      const std::uint32_t f = mesh.twin[e];
+      if (f == kNone || !mesh.isConstrained(e))
+      {
+        continue;
+      }
+      const std::uint32_t a = faces.faceOfTriangle[t], b = faces.faceOfTriangle[triangleOf(f)];
+      if (a != b)
+      {
+        neighbours[a].push_back(b);
+      }
+    }
+  }
+  faces.depth.assign(faceCount, kUnvisited);
+  if (faces.outside == kUnvisited)
+  {
+    return faces;
+  }
+  std::vector<std::uint32_t> queue{ faces.outside };
+  faces.depth[faces.outside] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head)
+  {
+    const std::uint32_t f = queue[head];
+    for (const std::uint32_t g : neighbours[f])
+    {
+      if (faces.depth[g] == kUnvisited)
+      {
+        faces.depth[g] = faces.depth[f] + 1;
+        queue.push_back(g);
+      }
+    }
+  }
+  return faces;
+}
+
+std::uint32_t locateFrom(const Triangulation& mesh, const double* p)
+{
+  for (std::uint32_t t = 0; t < mesh.triangleSlots(); ++t)
+  {
+    if (mesh.isAlive(t))
+    {
+      return mesh.locate(p, t);
+    }
+  }
+  return kNone;
+}
+
+} // namespace
+
+bool hasClosedLoop(const Triangulation& mesh, std::uint32_t outsideVertex)
+{
+  const Faces faces = labelFaces(mesh, outsideVertex);
+  return std::any_of(faces.depth.begin(), faces.depth.end(),
+    [](std::uint32_t d) { return d != kUnvisited && d % 2 == 1; });
+}
+
+DomainResult carveDomain(Triangulation& mesh, DomainMode mode, std::uint32_t outsideVertex,
+  const std::vector<double>& holes, const std::vector<RegionSeed>& regions)
+{
+  DomainResult result;
+  const Faces faces = labelFaces(mesh, outsideVertex);
+  const std::size_t faceCount = faces.depth.size();
+  std::vector<char> kept(faceCount, 0);
+  std::vector<std::uint32_t> regionOfFace(faceCount, 0);
+  result.regions.push_back(RegionInfo{});
+
+  for (std::size_t f = 0; f < faceCount; ++f)
+  {
+    const std::uint32_t d = faces.depth[f];
+    if (d == 0 || d == kUnvisited)
+    {
+      continue;
+    }
+    if (mode == DomainMode::Interior)
+    {
+      kept[f] = d % 2 == 1;
+      result.hasClosedLoop = result.hasClosedLoop || kept[f];
+    }
+    else
+    {
+      kept[f] = 1;
+      result.hasClosedLoop = true;
+    }
+  }
+  std::vector<char> nestingHole(faceCount, 0);
+  for (std::size_t f = 0; f < faceCount; ++f)
+  {
+    nestingHole[f] = !kept[f] && faces.depth[f] != 0 && faces.depth[f] != kUnvisited;
+  }
+
+  for (std::size_t i = 0; i < regions.size(); ++i)
+  {
+    const double p[2] = { regions[i].x, regions[i].y };
+    const std::uint32_t t = locateFrom(mesh, p);
+    if (t == kNone || faces.faceOfTriangle[t] == faces.outside)
+    {
+      std::ostringstream msg;
+      msg << "region seed " << i << " lies outside every closed boundary; ignored";
+      result.warnings.push_back(msg.str());
+      continue;
+    }
+    const std::uint32_t f = faces.faceOfTriangle[t];
+    kept[f] = 1;
+    nestingHole[f] = 0;
+    regionOfFace[f] = std::uint32_t(result.regions.size());
+    result.regions.push_back(RegionInfo{ regions[i].attribute, regions[i].maxArea });
+  }
+  for (std::size_t i = 0; i < holes.size() / 2; ++i)
+  {
+    const std::uint32_t t = locateFrom(mesh, &holes[2 * i]);
+    if (t == kNone || faces.faceOfTriangle[t] == faces.outside)
+    {
+      std::ostringstream msg;
+      msg << "hole point " << i << " lies outside the domain; ignored";
+      result.warnings.push_back(msg.str());
+      continue;
+    }
+    const std::uint32_t f = faces.faceOfTriangle[t];
+    if (kept[f])
+    {
+      kept[f] = 0;
+      ++result.holesFromSeeds;
+    }
+  }
+  for (std::size_t f = 0; f < faceCount; ++f)
+  {
+    result.keptFaces += kept[f] ? 1 : 0;
+    result.holesFromNesting += nestingHole[f] ? 1 : 0;
+  }
+
+  // Carve: delete the triangles of faces not kept, then point every vertex
+  // at a surviving half-edge (or none).
+  for (std::uint32_t t = 0; t < mesh.triangleSlots(); ++t)
+  {
+    if (!mesh.isAlive(t))
+    {
+      continue;
+    }
+    const std::uint32_t f = faces.faceOfTriangle[t];
+    if (kept[f])
+    {
+      mesh.region[t] = regionOfFace[f];
+    }
+    else
+    {
+      mesh.deleteTriangle(t);
+    }
+  }
+  std::fill(mesh.vertexEdge.begin(), mesh.vertexEdge.end(), kNone);
+  for (std::uint32_t t = 0; t < mesh.triangleSlots(); ++t)
+  {
+    if (mesh.isAlive(t))
+    {
+      for (std::uint32_t i = 0; i < 3; ++i)
+      {
+        // Prefer a half-edge whose clockwise neighbour is missing, so that a
+        // rotation from vertexEdge starts at the boundary; any will do.
+        const std::uint32_t e = 3 * t + i;
+        const std::uint32_t v = mesh.corner[e];
+        if (mesh.vertexEdge[v] == kNone || mesh.twin[e] == kNone)
+        {
+          mesh.vertexEdge[v] = e;
+        }
+      }
+    }
+  }
+  return result;
+}
+
+std::vector<std::uint32_t> convexHull(const Triangulation& mesh, std::uint32_t first, std::uint32_t last)
+{
+  std::vector<std::uint32_t> ids(last - first);
+  std::iota(ids.begin(), ids.end(), first);
+  std::sort(ids.begin(), ids.end(), [&mesh](std::uint32_t a, std::uint32_t b) {
+    const double* pa = mesh.point(a);
+    const double* pb = mesh.point(b);
+    return pa[0] != pb[0] ? pa[0] < pb[0] : pa[1] < pb[1];
+  });
+  if (ids.size() < 3)
+  {
+    return ids;
+  }
+  std::vector<std::uint32_t> hull(2 * ids.size());
+  std::size_t k = 0;
+  // Lower chain left to right, then upper chain right to left; pop while the
+  // last turn is not strictly counter-clockwise.
+  for (std::size_t i = 0; i < ids.size(); ++i)
+  {
+    while (k >= 2 && orientation(mesh.point(hull[k - 2]), mesh.point(hull[k - 1]), mesh.point(ids[i])) <= 0)
+    {
+      --k;
+    }
+    hull[k++] = ids[i];
+  }
+  for (std::size_t i = ids.size() - 1, lower = k + 1; i-- > 0;)
+  {
+    while (k >= lower && orientation(mesh.point(hull[k - 2]), mesh.point(hull[k - 1]), mesh.point(ids[i])) <= 0)
+    {
+      --k;
+    }
+    hull[k++] = ids[i];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+} // namespace ruppert

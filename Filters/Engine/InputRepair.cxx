@@ -1,0 +1,167 @@
+// InputRepair.cxx — validation, merging of coincident points, segment clean-up.
+#include "InputRepair.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace ruppert
+{
+
+namespace
+{
+[[noreturn]] void fail(const std::string& message)
+{
+  throw InputError(message);
+}
+} // namespace
+
+RepairedInput repairInput(const MeshInput& input)
+{
+  RepairedInput out;
+  if (input.points.size() % 2 != 0)
+  {
+    fail("the point array has an odd number of coordinates (" +
+      std::to_string(input.points.size()) + "); expected x, y pairs");
+  }
+  if (input.segments.size() % 2 != 0)
+  {
+    fail("the segment array has an odd number of indices (" +
+      std::to_string(input.segments.size()) + "); expected index pairs");
+  }
+  if (input.holes.size() % 2 != 0)
+  {
+    fail("the hole array has an odd number of coordinates; expected x, y pairs");
+  }
+  const std::size_t n = input.points.size() / 2;
+  if (n >= 0x7fffffffu)
+  {
+    fail("too many points (" + std::to_string(n) + "); the engine indexes points with 32 bits");
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double x = input.points[2 * i], y = input.points[2 * i + 1];
+    if (!std::isfinite(x) || !std::isfinite(y))
+    {
+      std::ostringstream msg;
+      msg << "point " << i << " has a non-finite coordinate (" << x << ", " << y << ")";
+      fail(msg.str());
+    }
+  }
+  for (std::size_t i = 0; i < input.holes.size() / 2; ++i)
+  {
+    if (!std::isfinite(input.holes[2 * i]) || !std::isfinite(input.holes[2 * i + 1]))
+    {
+      fail("hole point " + std::to_string(i) + " has a non-finite coordinate");
+    }
+  }
+  for (std::size_t i = 0; i < input.regions.size(); ++i)
+  {
+    const RegionSeed& r = input.regions[i];
+    if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.attribute) || std::isnan(r.maxArea))
+    {
+      fail("region seed " + std::to_string(i) + " has a non-finite value");
+    }
+  }
+  for (std::size_t s = 0; s < input.segments.size() / 2; ++s)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      const std::uint32_t v = input.segments[2 * s + k];
+      if (v >= n)
+      {
+        fail("segment " + std::to_string(s) + " refers to point " + std::to_string(v) +
+          ", but there are only " + std::to_string(n) + " points");
+      }
+    }
+  }
+
+  // Merge exactly coincident points: sort by (x, y), then give each group
+  // the index of its first appearance so the order of the input is kept.
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  const double* p = input.points.data();
+  std::sort(order.begin(), order.end(), [p](std::uint32_t a, std::uint32_t b) {
+    if (p[2 * a] != p[2 * b])
+    {
+      return p[2 * a] < p[2 * b];
+    }
+    if (p[2 * a + 1] != p[2 * b + 1])
+    {
+      return p[2 * a + 1] < p[2 * b + 1];
+    }
+    return a < b;
+  });
+  std::vector<std::uint32_t> representative(n);
+  for (std::size_t i = 0; i < n;)
+  {
+    std::size_t j = i;
+    while (j < n && p[2 * order[j]] == p[2 * order[i]] && p[2 * order[j] + 1] == p[2 * order[i] + 1])
+    {
+      representative[order[j]] = order[i]; // order[i] is the smallest index of the group
+      ++j;
+    }
+    out.mergedPoints += std::uint32_t(j - i - 1);
+    i = j;
+  }
+  out.inputToUnique.assign(n, kNoVertex);
+  out.points.reserve(2 * (n - out.mergedPoints));
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (representative[i] == i)
+    {
+      out.inputToUnique[i] = std::uint32_t(out.points.size() / 2);
+      out.points.push_back(p[2 * i]);
+      out.points.push_back(p[2 * i + 1]);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    out.inputToUnique[i] = out.inputToUnique[representative[i]];
+  }
+
+  // Segments: drop zero-length ones, keep the first of repeated ones.
+  struct Key
+  {
+    std::uint32_t lo, hi, id;
+  };
+  std::vector<Key> keys;
+  keys.reserve(input.segments.size() / 2);
+  for (std::size_t s = 0; s < input.segments.size() / 2; ++s)
+  {
+    const std::uint32_t a = out.inputToUnique[input.segments[2 * s]];
+    const std::uint32_t b = out.inputToUnique[input.segments[2 * s + 1]];
+    if (a == b)
+    {
+      ++out.zeroLengthSegments;
+      continue;
+    }
+    keys.push_back({ std::min(a, b), std::max(a, b), std::uint32_t(s) });
+  }
+  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+    return a.lo != b.lo ? a.lo < b.lo : (a.hi != b.hi ? a.hi < b.hi : a.id < b.id);
+  });
+  std::vector<Key> kept;
+  kept.reserve(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    if (i > 0 && keys[i].lo == keys[i - 1].lo && keys[i].hi == keys[i - 1].hi)
+    {
+      ++out.repeatedSegments;
+      continue;
+    }
+    kept.push_back(keys[i]);
+  }
+  // Back to input order, with each segment's original direction.
+  std::sort(kept.begin(), kept.end(), [](const Key& a, const Key& b) { return a.id < b.id; });
+  for (const Key& k : kept)
+  {
+    out.segments.push_back(out.inputToUnique[input.segments[2 * k.id]]);
+    out.segments.push_back(out.inputToUnique[input.segments[2 * k.id + 1]]);
+    out.segmentInputId.push_back(k.id);
+  }
+  return out;
+}
+
+} // namespace ruppert

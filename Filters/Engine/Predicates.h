@@ -1,0 +1,86 @@
+// Predicates.h — the two geometric questions that decide topology, answered exactly.
+//
+// orientation(a, b, c): sign of the signed area of triangle abc; > 0 when c is
+// to the left of the directed line a->b (abc counter-clockwise).
+// inCircle(a, b, c, d): for counter-clockwise abc, > 0 when d lies strictly
+// inside the circle through a, b, c, < 0 outside, 0 on it.
+//
+// Both are evaluated first in double precision with a forward error bound
+// (the bounds of Shewchuk's "Adaptive Precision Floating-Point Arithmetic and
+// Fast Robust Geometric Predicates", 1997: a determinant whose magnitude
+// exceeds the bound has the right sign). Only the rare near-degenerate cases
+// fall back to exact arithmetic (CGAL's exact kernel predicates). No epsilon
+// decides topology anywhere in the engine.
+//
+// The bounds assume no overflow or underflow in the products; the engine
+// scales its input by a power of two (exact) so coordinates are of order 1.
+#pragma once
+
+#include <cmath>
+
+namespace ruppert
+{
+namespace detail
+{
+int orientationExact(const double* a, const double* b, const double* c);
+int inCircleExact(const double* a, const double* b, const double* c, const double* d);
+
+constexpr double kEpsilon = 1.1102230246251565e-16; // 2^-53, half an ulp of 1
+constexpr double kOrientationBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
+constexpr double kInCircleBound = (10.0 + 96.0 * kEpsilon) * kEpsilon;
+} // namespace detail
+
+// Twice the signed area of abc in floating point (not exact; for constructions).
+inline double signedArea2(const double* a, const double* b, const double* c)
+{
+  return (a[0] - c[0]) * (b[1] - c[1]) - (a[1] - c[1]) * (b[0] - c[0]);
+}
+
+inline int orientation(const double* a, const double* b, const double* c)
+{
+  const double left = (a[0] - c[0]) * (b[1] - c[1]);
+  const double right = (a[1] - c[1]) * (b[0] - c[0]);
+  const double det = left - right;
+  const double bound = detail::kOrientationBound * (std::fabs(left) + std::fabs(right));
+  if (det > bound)
+  {
+    return 1;
+  }
+  if (-det > bound)
+  {
+    return -1;
+  }
+  return detail::orientationExact(a, b, c);
+}
+
+inline int inCircle(const double* a, const double* b, const double* c, const double* d)
+{
+  // Translate so d is the origin: the circle test becomes the sign of a 3x3
+  // determinant of the lifted points (x, y, x^2 + y^2).
+  const double adx = a[0] - d[0], ady = a[1] - d[1];
+  const double bdx = b[0] - d[0], bdy = b[1] - d[1];
+  const double cdx = c[0] - d[0], cdy = c[1] - d[1];
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double alift = adx * adx + ady * ady;
+  const double blift = bdx * bdx + bdy * bdy;
+  const double clift = cdx * cdx + cdy * cdy;
+  const double det =
+    alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
+    (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
+    (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
+  const double bound = detail::kInCircleBound * permanent;
+  if (det > bound)
+  {
+    return 1;
+  }
+  if (-det > bound)
+  {
+    return -1;
+  }
+  return detail::inCircleExact(a, b, c, d);
+}
+
+} // namespace ruppert

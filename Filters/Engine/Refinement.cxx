@@ -1,0 +1,438 @@
+// Refinement.cxx — the Delaunay refinement loop.
+#include "Refinement.h"
+
+#include "Predicates.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ruppert
+{
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+double squaredDistance(const double* a, const double* b)
+{
+  const double dx = a[0] - b[0], dy = a[1] - b[1];
+  return dx * dx + dy * dy;
+}
+
+// Circumcenter of abc, computed from offsets relative to a (a corner of the
+// shortest edge is passed as a): the offsets are small and exact-ish, so the
+// cancellation stays in the small terms.
+void circumcenter(const double* a, const double* b, const double* c, double* out)
+{
+  const double bx = b[0] - a[0], by = b[1] - a[1];
+  const double cx = c[0] - a[0], cy = c[1] - a[1];
+  const double b2 = bx * bx + by * by;
+  const double c2 = cx * cx + cy * cy;
+  const double d = 2.0 * (bx * cy - by * cx);
+  out[0] = a[0] + (cy * b2 - by * c2) / d;
+  out[1] = a[1] + (bx * c2 - cx * b2) / d;
+}
+} // namespace
+
+Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const RefinementSettings& settings)
+  : mesh_(mesh)
+  , kinds_(kinds)
+  , settings_(settings)
+{
+  // min angle < alpha  <=>  shortest / circumradius < 2 sin(alpha).
+  if (settings_.minAngleDegrees > 0.0)
+  {
+    const double s = std::sin(settings_.minAngleDegrees * kPi / 180.0);
+    skinnyRatio_ = 1.0 / (4.0 * s * s);
+  }
+  pieceEnds_.assign(2 * std::size_t(mesh_.vertexCount()), kNone);
+}
+
+bool Refiner::budgetReached() const
+{
+  return settings_.maxSteinerPoints >= 0 &&
+    segmentSplits + triangleSplits >= std::uint64_t(settings_.maxSteinerPoints);
+}
+
+void Refiner::run()
+{
+  for (std::uint32_t t = 0; t < mesh_.triangleSlots(); ++t)
+  {
+    if (mesh_.isAlive(t))
+    {
+      checkSubsegmentsOf(t);
+      if (settings_.splitTriangles)
+      {
+        assessTriangle(t);
+      }
+    }
+  }
+
+  for (;;)
+  {
+    if (encroached_.empty() && bad_.empty())
+    {
+      break;
+    }
+    if (budgetReached())
+    {
+      converged = false;
+      break;
+    }
+    reportProgress();
+    if (!encroached_.empty())
+    {
+      const EncroachedSegment s = encroached_.back();
+      encroached_.pop_back();
+      const std::uint32_t e = mesh_.findEdge(s.u, s.v);
+      if (e == kNone || !mesh_.isConstrained(e))
+      {
+        continue; // already split
+      }
+      if (s.forced || encroachedByApex(e) || (mesh_.twin[e] != kNone && encroachedByApex(mesh_.twin[e])))
+      {
+        splitSegment(e);
+      }
+      continue;
+    }
+    const BadTriangle top = bad_.top();
+    bad_.pop();
+    const std::uint32_t* c = &mesh_.corner[3 * std::size_t(top.triangle)];
+    if (c[0] != top.a || c[1] != top.b || c[2] != top.c)
+    {
+      continue; // the triangle is gone; its slot holds another one now
+    }
+    if (splitTriangle(top.triangle) == TriangleOutcome::Deferred)
+    {
+      bad_.push(top);
+    }
+  }
+}
+
+void Refiner::reportProgress()
+{
+  if (++insertionsSinceProgress_ < 4096 || settings_.progress == nullptr || !*settings_.progress)
+  {
+    return;
+  }
+  insertionsSinceProgress_ = 0;
+  const double done = double(segmentSplits + triangleSplits);
+  double fraction = done / (done + double(bad_.size() + encroached_.size()) + 1.0);
+  if (settings_.maxSteinerPoints > 0)
+  {
+    fraction = std::max(fraction, done / double(settings_.maxSteinerPoints));
+  }
+  if (!(*settings_.progress)(std::min(fraction, 1.0), "refining"))
+  {
+    throw Aborted("meshing aborted during refinement");
+  }
+}
+
+bool Refiner::encroachedByApex(std::uint32_t e) const
+{
+  // The apex c encroaches subsegment ab when it lies strictly inside the
+  // circle with diameter ab: the angle acb is obtuse, (a - c).(b - c) < 0.
+  // In a constrained Delaunay triangulation a subsegment is encroached by
+  // some visible vertex exactly when one of its two apexes encroaches it.
+  const double* a = mesh_.point(mesh_.origin(e));
+  const double* b = mesh_.point(mesh_.destination(e));
+  const double* c = mesh_.point(mesh_.apex(e));
+  return (a[0] - c[0]) * (b[0] - c[0]) + (a[1] - c[1]) * (b[1] - c[1]) < 0.0;
+}
+
+void Refiner::checkSubsegmentsOf(std::uint32_t t)
+{
+  for (std::uint32_t i = 0; i < 3; ++i)
+  {
+    const std::uint32_t e = 3 * t + i;
+    if (mesh_.isConstrained(e) && encroachedByApex(e))
+    {
+      encroached_.push_back({ mesh_.origin(e), mesh_.destination(e), false });
+    }
+  }
+}
+
+bool Refiner::isExemptSkinny(std::uint32_t t, std::uint32_t shortest) const
+{
+  // Rule 1: the smallest angle sits at the corner opposite the shortest
+  // edge. If both edges at that corner are subsegments, the angle is the
+  // angle between two input segments and no Steiner point can change it.
+  const std::uint32_t left = nextEdge(shortest), right = prevEdge(shortest);
+  if (mesh_.isConstrained(left) && mesh_.isConstrained(right))
+  {
+    return true;
+  }
+  // Rule 2: the shortest edge joins two segment-split vertices on different
+  // segments that meet at an input vertex v at a small angle (< 60 degrees),
+  // at the same distance from v (the same concentric shell). Splitting such
+  // a triangle encroaches the segments and repeats the configuration one
+  // shell further in, forever.
+  const std::uint32_t u = mesh_.origin(shortest), w = mesh_.destination(shortest);
+  if (isInputLike(u) || isInputLike(w))
+  {
+    return false;
+  }
+  const std::uint32_t* eu = &pieceEnds_[2 * std::size_t(u)];
+  const std::uint32_t* ew = &pieceEnds_[2 * std::size_t(w)];
+  if ((eu[0] == ew[0] && eu[1] == ew[1]) || (eu[0] == ew[1] && eu[1] == ew[0]))
+  {
+    return false; // same piece of segment
+  }
+  for (int i = 0; i < 2; ++i)
+  {
+    for (int j = 0; j < 2; ++j)
+    {
+      if (eu[i] != ew[j] || eu[i] == kNone)
+      {
+        continue;
+      }
+      const double* v = mesh_.point(eu[i]);
+      const double* pu = mesh_.point(u);
+      const double* pw = mesh_.point(w);
+      const double du = squaredDistance(pu, v), dw = squaredDistance(pw, v);
+      if (std::fabs(du - dw) > 1e-6 * std::max(du, dw))
+      {
+        continue;
+      }
+      const double dot = (pu[0] - v[0]) * (pw[0] - v[0]) + (pu[1] - v[1]) * (pw[1] - v[1]);
+      if (dot > 0.5 * std::sqrt(du * dw))
+      {
+        return true; // cos(angle) > cos(60 degrees)
+      }
+    }
+  }
+  (void)t;
+  return false;
+}
+
+void Refiner::assessTriangle(std::uint32_t t)
+{
+  const std::uint32_t* c = &mesh_.corner[3 * std::size_t(t)];
+  const double* p0 = mesh_.point(c[0]);
+  const double* p1 = mesh_.point(c[1]);
+  const double* p2 = mesh_.point(c[2]);
+  // Edge i runs from corner i to corner i+1.
+  const double l[3] = { squaredDistance(p0, p1), squaredDistance(p1, p2), squaredDistance(p2, p0) };
+  std::uint32_t shortest = 0;
+  if (l[1] < l[shortest])
+  {
+    shortest = 1;
+  }
+  if (l[2] < l[shortest])
+  {
+    shortest = 2;
+  }
+  const double longest = std::max(l[0], std::max(l[1], l[2]));
+  const double cross = signedArea2(p0, p1, p2);
+  const double area = 0.5 * std::fabs(cross);
+
+  double key = -1.0;
+  if (skinnyRatio_ > 0.0)
+  {
+    // (circumradius / shortest)^2 = l0 l1 l2 / (4 cross^2 lmin)
+    const double ratio = l[0] * l[1] * l[2] / (4.0 * cross * cross * l[shortest]);
+    if (ratio > skinnyRatio_ && !isExemptSkinny(t, 3 * t + shortest))
+    {
+      key = 2.0 + ratio; // skinny: above every size key
+    }
+  }
+  if (key < 0.0)
+  {
+    double sizeExcess = 0.0;
+    double maxArea = settings_.maxArea;
+    if (settings_.regions != nullptr)
+    {
+      const double regionArea = (*settings_.regions)[mesh_.region[t]].maxArea;
+      if (regionArea > 0.0 && (maxArea <= 0.0 || regionArea < maxArea))
+      {
+        maxArea = regionArea;
+      }
+    }
+    if (maxArea > 0.0 && area > maxArea)
+    {
+      sizeExcess = std::max(sizeExcess, area / maxArea);
+    }
+    if (settings_.maxEdgeLength > 0.0 && longest > settings_.maxEdgeLength * settings_.maxEdgeLength)
+    {
+      sizeExcess = std::max(sizeExcess, std::sqrt(longest) / settings_.maxEdgeLength);
+    }
+    if (sizeExcess > 0.0)
+    {
+      // Oversized: keys in (0, 2), larger excess first.
+      key = 2.0 - 1.0 / (1.0 + sizeExcess);
+    }
+  }
+  if (key >= 0.0)
+  {
+    bad_.push({ key, t, c[0], c[1], c[2] });
+  }
+}
+
+bool Refiner::splitPoint(std::uint32_t e, double* out) const
+{
+  std::uint32_t a = mesh_.origin(e), b = mesh_.destination(e);
+  const double* pa = mesh_.point(a);
+  const double* pb = mesh_.point(b);
+  const double length = std::sqrt(squaredDistance(pa, pb));
+  if (!(length > settings_.resolutionLimit))
+  {
+    return false;
+  }
+  double t = 0.5;
+  // Concentric shells: when exactly one end is an input vertex, put the
+  // split point at the power-of-two distance from it nearest to half the
+  // length (between 1/(2 sqrt 2) and sqrt(2)/2 of the way along).
+  const bool aInput = isInputLike(a), bInput = isInputLike(b);
+  if (aInput != bInput)
+  {
+    const double shell = std::ldexp(1.0, int(std::lround(std::log2(0.5 * length))));
+    t = shell / length;
+    if (bInput)
+    {
+      t = 1.0 - t;
+    }
+  }
+  out[0] = pa[0] + t * (pb[0] - pa[0]);
+  out[1] = pa[1] + t * (pb[1] - pa[1]);
+  if ((out[0] == pa[0] && out[1] == pa[1]) || (out[0] == pb[0] && out[1] == pb[1]))
+  {
+    return false;
+  }
+  return true;
+}
+
+bool Refiner::splitSegment(std::uint32_t e)
+{
+  double p[2];
+  if (!splitPoint(e, p))
+  {
+    ++unsplittable;
+    return false;
+  }
+  mesh_.findCavity(p, triangleOf(e), e);
+  if (!mesh_.cavityFanIsValid(p))
+  {
+    ++unsplittable;
+    return false;
+  }
+  const std::uint32_t a = mesh_.origin(e), b = mesh_.destination(e);
+  const std::uint32_t v = mesh_.addVertex(p[0], p[1]);
+  kinds_.push_back(VertexKind::SegmentSplit);
+  // The new vertex lies on the same piece of segment as a and b: between the
+  // nearest input-like vertices along the segment.
+  std::uint32_t ends[2] = { a, b };
+  if (!isInputLike(a))
+  {
+    ends[0] = pieceEnds_[2 * std::size_t(a)];
+    ends[1] = pieceEnds_[2 * std::size_t(a) + 1];
+  }
+  else if (!isInputLike(b))
+  {
+    ends[0] = pieceEnds_[2 * std::size_t(b)];
+    ends[1] = pieceEnds_[2 * std::size_t(b) + 1];
+  }
+  pieceEnds_.push_back(ends[0]);
+  pieceEnds_.push_back(ends[1]);
+  mesh_.commitCavity(v);
+  ++segmentSplits;
+  afterInsertion();
+  return true;
+}
+
+Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t)
+{
+  const std::uint32_t* c = &mesh_.corner[3 * std::size_t(t)];
+  const double* p0 = mesh_.point(c[0]);
+  const double* p1 = mesh_.point(c[1]);
+  const double* p2 = mesh_.point(c[2]);
+  double center[2];
+  circumcenter(p0, p1, p2, center);
+  if (!std::isfinite(center[0]) || !std::isfinite(center[1]) ||
+    std::sqrt(squaredDistance(center, p0)) <= settings_.resolutionLimit)
+  {
+    ++unsplittable;
+    return TriangleOutcome::Dropped;
+  }
+
+  // Subsegments to split instead of inserting the circumcenter: the one that
+  // hides it from the triangle, or those it would encroach.
+  auto deferTo = [this](std::uint32_t e) {
+    double unused[2];
+    if (!splitPoint(e, unused))
+    {
+      return false;
+    }
+    encroached_.push_back({ mesh_.origin(e), mesh_.destination(e), true });
+    return true;
+  };
+
+  const Triangulation::WalkResult walk = mesh_.walkToward(center, t);
+  if (walk.blockingEdge != kNone)
+  {
+    if (deferTo(walk.blockingEdge))
+    {
+      return TriangleOutcome::Deferred;
+    }
+    ++unsplittable;
+    return TriangleOutcome::Dropped;
+  }
+  if (walk.triangle == kNone)
+  {
+    ++unsplittable;
+    return TriangleOutcome::Dropped;
+  }
+  mesh_.findCavity(center, walk.triangle);
+  bool encroaches = false, deferred = false;
+  for (const std::uint32_t e : mesh_.cavityBoundary)
+  {
+    if (!mesh_.isConstrained(e))
+    {
+      continue;
+    }
+    const double* a = mesh_.point(mesh_.origin(e));
+    const double* b = mesh_.point(mesh_.destination(e));
+    if ((a[0] - center[0]) * (b[0] - center[0]) + (a[1] - center[1]) * (b[1] - center[1]) < 0.0)
+    {
+      encroaches = true;
+      deferred = deferTo(e) || deferred;
+    }
+  }
+  if (encroaches)
+  {
+    if (deferred)
+    {
+      return TriangleOutcome::Deferred;
+    }
+    ++unsplittable;
+    return TriangleOutcome::Dropped;
+  }
+  if (!mesh_.cavityFanIsValid(center))
+  {
+    ++unsplittable;
+    return TriangleOutcome::Dropped;
+  }
+  const std::uint32_t v = mesh_.addVertex(center[0], center[1]);
+  kinds_.push_back(VertexKind::TriangleSplit);
+  pieceEnds_.push_back(kNone);
+  pieceEnds_.push_back(kNone);
+  mesh_.commitCavity(v);
+  ++triangleSplits;
+  afterInsertion();
+  return TriangleOutcome::Split;
+}
+
+void Refiner::afterInsertion()
+{
+  // The new triangles are the only ones whose quality changed, and their
+  // constrained edges the only subsegments that can have become encroached.
+  for (const std::uint32_t t : mesh_.newTriangles)
+  {
+    checkSubsegmentsOf(t);
+    if (settings_.splitTriangles)
+    {
+      assessTriangle(t);
+    }
+  }
+}
+
+} // namespace ruppert

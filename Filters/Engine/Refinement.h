@@ -1,0 +1,108 @@
+// Refinement.h — Ruppert's Delaunay refinement on a carved triangulation.
+//
+// Two queues drive the work:
+//   * encroached subsegments: a vertex strictly inside a subsegment's
+//     diametral circle (seen from the subsegment) encroaches it; these are
+//     split first, at the midpoint, or — once an endpoint is an input vertex —
+//     on the concentric shell of radius 2^k around it nearest the midpoint
+//     (the paper's Section 5 remedy for small input angles);
+//   * bad triangles, worst first: skinny ones (circumradius / shortest edge
+//     above 1 / (2 sin alpha), i.e. minimum angle below alpha) before
+//     oversized ones (area or longest edge above the bound). A bad triangle
+//     is split at its circumcenter, unless the circumcenter is hidden behind
+//     a subsegment or would encroach subsegments: then those are split
+//     instead and the triangle waits for its turn again.
+// Skinny triangles whose small angle is made by the input are left alone:
+// the angle between two segments meeting at an input vertex cannot grow, and
+// a short edge joining two segments on the same shell around a small input
+// angle would only send splits bouncing toward the apex.
+#pragma once
+
+#include "Domain.h"
+#include "RuppertMesher.h"
+#include "Triangulation.h"
+
+#include <cstdint>
+#include <queue>
+#include <string>
+#include <vector>
+
+namespace ruppert
+{
+
+struct RefinementSettings
+{
+  double minAngleDegrees = 20.0;
+  double maxArea = 0.0;       // in the triangulation's (scaled) units; <= 0 off
+  double maxEdgeLength = 0.0; // idem
+  std::int64_t maxSteinerPoints = -1;
+  bool splitTriangles = true;  // false: only split encroached subsegments (conforming recovery)
+  double resolutionLimit = 0.0; // subsegments and circumradii below this are not split
+  const std::vector<RegionInfo>* regions = nullptr;
+  const ProgressCallback* progress = nullptr;
+};
+
+class Refiner
+{
+public:
+  Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const RefinementSettings& settings);
+
+  // Throws Aborted when the progress callback says stop.
+  void run();
+
+  std::uint64_t segmentSplits = 0;
+  std::uint64_t triangleSplits = 0;
+  std::uint64_t unsplittable = 0; // refusals at the resolution limit or for thin fans
+  bool converged = true;
+
+private:
+  struct BadTriangle
+  {
+    double key;         // larger is worse
+    std::uint32_t triangle;
+    std::uint32_t a, b, c; // corners when queued, to recognise a reused slot
+    bool operator<(const BadTriangle& o) const
+    {
+      // Ties broken by slot and corners so the order is fully deterministic.
+      if (key != o.key)
+      {
+        return key < o.key;
+      }
+      return triangle > o.triangle;
+    }
+  };
+  struct EncroachedSegment
+  {
+    std::uint32_t u, v;
+    bool forced; // queued because a candidate circumcenter would encroach it
+  };
+
+  bool isInputLike(std::uint32_t v) const { return kinds_[v] != VertexKind::SegmentSplit; }
+  void assessTriangle(std::uint32_t t);
+  bool isExemptSkinny(std::uint32_t t, std::uint32_t shortestEdge) const;
+  void checkSubsegmentsOf(std::uint32_t t);
+  bool encroachedByApex(std::uint32_t e) const;
+  bool splitPoint(std::uint32_t e, double* out) const;
+  bool splitSegment(std::uint32_t e);
+  enum class TriangleOutcome
+  {
+    Split,
+    Deferred, // subsegments queued instead
+    Dropped,
+  };
+  TriangleOutcome splitTriangle(std::uint32_t t);
+  void afterInsertion();
+  bool budgetReached() const;
+  void reportProgress();
+
+  Triangulation& mesh_;
+  std::vector<VertexKind>& kinds_;
+  RefinementSettings settings_;
+  double skinnyRatio_ = 0.0; // (circumradius / shortest edge)^2 above which a triangle is skinny
+  std::priority_queue<BadTriangle> bad_;
+  std::vector<EncroachedSegment> encroached_;
+  std::vector<std::uint32_t> pieceEnds_; // per vertex: the input-like vertices ending its segment piece
+  std::uint64_t insertionsSinceProgress_ = 0;
+};
+
+} // namespace ruppert

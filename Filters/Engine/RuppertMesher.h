@@ -1,0 +1,174 @@
+// RuppertMesher.h — the public surface of the RuppertMesh engine.
+//
+// The engine turns a planar straight-line graph (PSLG: points, segments, hole
+// and region seeds) into a quality triangle mesh with Ruppert's Delaunay
+// refinement algorithm (J. Ruppert, J. Algorithms 18:548-585, 1995):
+//
+//   1. validate and repair the input (merge coincident points, drop degenerate
+//      and repeated segments, split segments at crossings and at points lying
+//      on them);
+//   2. build the Delaunay triangulation of the points, then insert the segments
+//      as constraints (constrained Delaunay triangulation, CDT) or recover them
+//      by splitting (the paper's conforming variant);
+//   3. choose the domain (the interior of closed loops minus holes, the convex
+//      hull, or the paper's bounding square) and delete everything else;
+//   4. refine: split encroached subsegments, then split the worst skinny or
+//      oversized triangle at its circumcenter unless that point would encroach
+//      a subsegment, in which case split the subsegment instead.
+//
+// The library has no VTK dependency. Everything lives in flat arrays indexed
+// by 32-bit integers. Errors in the input are reported by throwing
+// ruppert::InputError with a one-line message naming the point or segment.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ruppert
+{
+
+// Which part of the plane is meshed.
+enum class DomainMode : std::uint8_t
+{
+  // Triangles enclosed by closed loops of segments, with holes found from the
+  // nesting of loops (even depth = hole) and from hole points. Faces holding a
+  // region seed are kept even at even depth. An input without any closed loop
+  // meshes its convex hull, with a warning.
+  Interior = 0,
+  // The convex hull of all input points.
+  ConvexHull = 1,
+  // The paper's basic algorithm: a bounding square of side 3x the input's
+  // span, centred on the input, everything inside kept.
+  BoundingBox = 2,
+};
+
+// How input segments enter the triangulation.
+enum class SegmentMode : std::uint8_t
+{
+  // Inserted as constraints of a constrained Delaunay triangulation.
+  Constrained = 0,
+  // Recovered by splitting segments that are missing or encroached until every
+  // subsegment is a Delaunay edge (the paper's conforming variant).
+  Conforming = 1,
+};
+
+// Where an output vertex came from.
+enum class VertexKind : std::uint8_t
+{
+  Input = 0,               // an input point (after merging duplicates)
+  SegmentSplit = 1,        // a Steiner point inserted on a subsegment
+  TriangleSplit = 2,       // a Steiner point at a triangle's circumcenter
+  SegmentIntersection = 3, // where two input segments cross
+  BoundingBoxCorner = 4,   // a corner of the bounding square (DomainMode::BoundingBox)
+};
+
+// A seed point marking the face of the PSLG it lies in as a region with an
+// attribute and, optionally, its own maximum triangle area.
+struct RegionSeed
+{
+  double x = 0.0;
+  double y = 0.0;
+  double attribute = 0.0;
+  double maxArea = 0.0; // <= 0: no region-specific area bound
+};
+
+struct MeshInput
+{
+  std::vector<double> points;          // x0, y0, x1, y1, ...
+  std::vector<std::uint32_t> segments; // a0, b0, a1, b1, ... (indices into points)
+  std::vector<double> holes;           // x0, y0, ... : hole seeds
+  std::vector<RegionSeed> regions;
+};
+
+// Called now and then during long runs with a fraction in [0, 1] (a best
+// estimate during refinement) and a phase name. Return false to abort: the
+// engine then throws ruppert::Aborted and returns no partial output.
+using ProgressCallback = std::function<bool(double fraction, const char* phase)>;
+
+struct MeshOptions
+{
+  double minAngleDegrees = 20.0;   // 0 disables the angle criterion
+  double maxArea = 0.0;            // <= 0: off
+  double maxEdgeLength = 0.0;      // longest edge bound (CGAL's size bound); <= 0: off
+  std::int64_t maxSteinerPoints = -1; // < 0: unlimited
+  DomainMode domain = DomainMode::Interior;
+  SegmentMode segmentMode = SegmentMode::Constrained;
+  bool refine = true;              // false: stop after the (constrained) Delaunay triangulation
+  ProgressCallback progress;       // may be empty
+};
+
+struct MeshStats
+{
+  // Input as given and what the repair step did to it.
+  std::uint32_t inputVertices = 0;
+  std::uint32_t inputSegments = 0;
+  std::uint32_t mergedDuplicatePoints = 0;
+  std::uint32_t droppedZeroLengthSegments = 0;
+  std::uint32_t droppedRepeatedSegments = 0;
+  std::uint32_t segmentIntersections = 0;  // crossing points inserted
+  std::uint32_t pointsSplittingSegments = 0; // input points found inside segments
+  std::uint32_t closedLoopFaces = 0;       // faces of the PSLG kept in Interior mode
+  std::uint32_t holesFromNesting = 0;      // faces removed because of loop nesting
+  std::uint32_t holesFromSeeds = 0;        // faces removed by hole points
+
+  // Output.
+  std::uint32_t outputVertices = 0;
+  std::uint32_t triangles = 0;
+  std::uint32_t segmentSplitVertices = 0;
+  std::uint32_t triangleSplitVertices = 0;
+  std::uint32_t intersectionVertices = 0;
+  std::uint64_t steinerPoints = 0; // segment splits + triangle splits
+  double minAngleDegrees = 0.0;    // over all output triangles
+  double maxAngleDegrees = 0.0;
+  // Triangles left below the angle bound because their small angle is fixed
+  // by the input (two segments meeting at a small input angle).
+  std::uint32_t trianglesBelowBoundAtSmallInputAngles = 0;
+  bool converged = true; // false: refinement stopped at the Steiner budget
+  double seconds = 0.0;
+};
+
+struct MeshOutput
+{
+  std::vector<double> points;             // x0, y0, ... (input points come through exactly)
+  std::vector<std::uint32_t> triangles;   // v0, v1, v2 per triangle, counter-clockwise
+  std::vector<VertexKind> vertexKinds;    // one per output point
+  std::vector<double> triangleRegion;     // region attribute per triangle (0 if none)
+  // Mesh edges lying on input segments: pairs of output vertex ids, and for
+  // each pair the index of the input segment (as given in MeshInput) it is on.
+  std::vector<std::uint32_t> segmentEdges;
+  std::vector<std::uint32_t> segmentEdgeInputSegment;
+  // For every input point, the output vertex it became (merged duplicates map
+  // to the same vertex); kNoVertex for points outside the meshed domain.
+  std::vector<std::uint32_t> inputPointToVertex;
+  std::vector<std::string> warnings;
+  MeshStats stats;
+};
+
+constexpr std::uint32_t kNoVertex = 0xffffffffu;
+
+// Bad input (NaN coordinates, indices out of range, degenerate input): the
+// message is one line naming the point or segment.
+class InputError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+// The progress callback asked to stop.
+class Aborted : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+// Mesh the PSLG. Deterministic: the same input and options give the same mesh
+// bit for bit. Throws InputError or Aborted.
+MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options);
+
+const char* toString(DomainMode mode);
+const char* toString(VertexKind kind);
+
+} // namespace ruppert

@@ -1,0 +1,439 @@
+// Triangulation.cxx — storage, point location, Bowyer-Watson insertion, flips.
+#include "Triangulation.h"
+
+#include "Predicates.h"
+
+#include <cassert>
+
+namespace ruppert
+{
+
+std::uint32_t Triangulation::addVertex(double x, double y)
+{
+  xy.push_back(x);
+  xy.push_back(y);
+  vertexEdge.push_back(kNone);
+  return std::uint32_t(xy.size() / 2 - 1);
+}
+
+void Triangulation::reserve(std::size_t vertices)
+{
+  // A triangulation of n vertices has fewer than 2n triangles.
+  xy.reserve(2 * vertices);
+  vertexEdge.reserve(vertices);
+  corner.reserve(6 * vertices);
+  twin.reserve(6 * vertices);
+  segment.reserve(6 * vertices);
+  region.reserve(2 * vertices);
+  visitStamp_.reserve(2 * vertices);
+}
+
+std::uint32_t Triangulation::allocateTriangle()
+{
+  if (!freeTriangles.empty())
+  {
+    const std::uint32_t t = freeTriangles.back();
+    freeTriangles.pop_back();
+    return t;
+  }
+  const std::uint32_t t = triangleSlots();
+  corner.insert(corner.end(), 3, kNone);
+  twin.insert(twin.end(), 3, kNone);
+  segment.insert(segment.end(), 3, kNone);
+  region.push_back(0);
+  visitStamp_.push_back(0);
+  return t;
+}
+
+void Triangulation::setTriangle(std::uint32_t t, std::uint32_t a, std::uint32_t b, std::uint32_t c)
+{
+  corner[3 * t] = a;
+  corner[3 * t + 1] = b;
+  corner[3 * t + 2] = c;
+  vertexEdge[a] = 3 * t;
+  vertexEdge[b] = 3 * t + 1;
+  vertexEdge[c] = 3 * t + 2;
+}
+
+void Triangulation::link(std::uint32_t e, std::uint32_t f)
+{
+  twin[e] = f;
+  if (f != kNone)
+  {
+    twin[f] = e;
+  }
+}
+
+void Triangulation::initialize(const double* a, const double* b, const double* c)
+{
+  const std::uint32_t va = addVertex(a[0], a[1]);
+  const std::uint32_t vb = addVertex(b[0], b[1]);
+  const std::uint32_t vc = addVertex(c[0], c[1]);
+  const std::uint32_t t = allocateTriangle();
+  setTriangle(t, va, vb, vc);
+  twin[3 * t] = twin[3 * t + 1] = twin[3 * t + 2] = kNone;
+  segment[3 * t] = segment[3 * t + 1] = segment[3 * t + 2] = kNone;
+}
+
+std::uint32_t Triangulation::locate(const double* p, std::uint32_t start) const
+{
+  std::uint32_t t = start;
+  std::uint32_t cameFrom = kNone;
+  // Each step crosses an edge with p strictly on its far side. Trying the
+  // edges in a rotating pseudo-random order makes this the "remembering
+  // stochastic walk", which terminates in any triangulation.
+  const std::size_t limit = 4 * std::size_t(triangleSlots()) + 64;
+  for (std::size_t step = 0; step < limit; ++step)
+  {
+    randomState_ ^= randomState_ << 13;
+    randomState_ ^= randomState_ >> 17;
+    randomState_ ^= randomState_ << 5;
+    const std::uint32_t offset = randomState_ % 3;
+    std::uint32_t crossed = kNone;
+    for (std::uint32_t i = 0; i < 3; ++i)
+    {
+      const std::uint32_t e = 3 * t + (offset + i) % 3;
+      if (e == cameFrom)
+      {
+        continue;
+      }
+      if (orientation(point(corner[e]), point(corner[nextEdge(e)]), p) < 0)
+      {
+        crossed = e;
+        break;
+      }
+    }
+    if (crossed == kNone)
+    {
+      return t;
+    }
+    if (twin[crossed] == kNone)
+    {
+      return kNone;
+    }
+    cameFrom = twin[crossed];
+    t = triangleOf(cameFrom);
+  }
+  return kNone; // not reached in a valid triangulation
+}
+
+Triangulation::WalkResult Triangulation::walkToward(const double* p, std::uint32_t start) const
+{
+  WalkResult result;
+  const std::uint32_t* c = &corner[3 * start];
+  const double q[2] = { (xy[2 * c[0]] + xy[2 * c[1]] + xy[2 * c[2]]) / 3.0,
+    (xy[2 * c[0] + 1] + xy[2 * c[1] + 1] + xy[2 * c[2] + 1]) / 3.0 };
+
+  // In the start triangle: p inside (or on it), or the line q->p leaves
+  // through the edge a->b with a on its right (or on it) and b on its left.
+  std::uint32_t exit = kNone;
+  bool inside = true;
+  for (std::uint32_t i = 0; i < 3; ++i)
+  {
+    const std::uint32_t e = 3 * start + i;
+    const double* a = point(corner[e]);
+    const double* b = point(corner[nextEdge(e)]);
+    if (orientation(a, b, p) < 0)
+    {
+      inside = false;
+      if (orientation(q, p, a) <= 0 && orientation(q, p, b) > 0)
+      {
+        exit = e;
+      }
+    }
+  }
+  if (inside)
+  {
+    result.triangle = start;
+    return result;
+  }
+  if (exit == kNone)
+  {
+    // The centroid rounded outside a sliver: fall back to a walk that does not
+    // follow the line; constraints are then checked by the caller's cavity.
+    result.triangle = locate(p, start);
+    return result;
+  }
+
+  const std::size_t limit = std::size_t(triangleSlots()) + 8;
+  for (std::size_t step = 0; step < limit; ++step)
+  {
+    if (segment[exit] != kNone || twin[exit] == kNone)
+    {
+      result.blockingEdge = exit;
+      return result;
+    }
+    // Enter the neighbour through b->a; its third vertex v decides where the
+    // line leaves next: v left of q->p means through a->v, else through v->b.
+    const std::uint32_t entry = twin[exit];
+    const std::uint32_t av = nextEdge(entry);
+    const std::uint32_t vb = prevEdge(entry);
+    const double* a = point(corner[av]);
+    const double* v = point(corner[vb]);
+    const double* b = point(corner[entry]);
+    const bool leftOfAV = orientation(a, v, p) >= 0;
+    const bool leftOfVB = orientation(v, b, p) >= 0;
+    if (leftOfAV && leftOfVB)
+    {
+      result.triangle = triangleOf(entry);
+      return result;
+    }
+    exit = orientation(q, p, v) > 0 ? av : vb;
+  }
+  result.triangle = locate(p, start); // not reached in a valid triangulation
+  return result;
+}
+
+void Triangulation::findCavity(const double* p, std::uint32_t start, std::uint32_t splitEdge)
+{
+  // Bowyer-Watson: the triangles whose circumcircles contain p form a region
+  // that is star-shaped from p. Grow it depth first from the triangle holding
+  // p; visiting each triangle's edges in counter-clockwise order emits the
+  // boundary edges in counter-clockwise order around p.
+  cavityTriangles.clear();
+  cavityBoundary.clear();
+  if (splitEdge != kNone && triangleOf(splitEdge) != start)
+  {
+    splitEdge = twin[splitEdge]; // the half-edge of the split edge that is in `start`
+  }
+  cavitySplitEdge = splitEdge;
+  if (++stamp_ == 0)
+  {
+    std::fill(visitStamp_.begin(), visitStamp_.end(), 0);
+    stamp_ = 1;
+  }
+  visitStamp_[start] = stamp_;
+  cavityTriangles.push_back(start);
+  // Visit the start triangle's edges beginning just after the split edge, so
+  // that when the split edge is on the boundary of the triangulation (no
+  // triangle beyond it) the cavity boundary is an open chain from the split
+  // edge's destination around to its origin.
+  const std::uint32_t firstEdge = splitEdge == kNone ? 3 * start : nextEdge(splitEdge);
+  edgeStack_.clear();
+  edgeStack_.push_back(prevEdge(firstEdge));
+  edgeStack_.push_back(nextEdge(firstEdge));
+  edgeStack_.push_back(firstEdge);
+  const std::uint32_t splitTwin = splitEdge == kNone ? kNone : twin[splitEdge];
+  while (!edgeStack_.empty())
+  {
+    const std::uint32_t e = edgeStack_.back();
+    edgeStack_.pop_back();
+    const std::uint32_t f = twin[e];
+    bool grow = false;
+    if (f != kNone)
+    {
+      const std::uint32_t t = triangleOf(f);
+      if (e == splitEdge || e == splitTwin)
+      {
+        grow = visitStamp_[t] != stamp_;
+      }
+      else if (segment[e] == kNone && visitStamp_[t] != stamp_)
+      {
+        const std::uint32_t* c = &corner[3 * t];
+        grow = inCircle(point(c[0]), point(c[1]), point(c[2]), p) > 0;
+      }
+    }
+    if (!grow)
+    {
+      if (e == splitEdge && f == kNone)
+      {
+        continue; // the split edge itself on the boundary: the fan stays open here
+      }
+      cavityBoundary.push_back(e);
+      continue;
+    }
+    const std::uint32_t t = triangleOf(f);
+    visitStamp_[t] = stamp_;
+    cavityTriangles.push_back(t);
+    edgeStack_.push_back(prevEdge(f));
+    edgeStack_.push_back(nextEdge(f));
+  }
+}
+
+bool Triangulation::cavityFanIsValid(const double* p) const
+{
+  for (const std::uint32_t e : cavityBoundary)
+  {
+    if (orientation(point(corner[e]), point(corner[nextEdge(e)]), p) <= 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+void Triangulation::commitCavity(std::uint32_t v)
+{
+  const std::size_t n = cavityBoundary.size();
+  std::uint32_t splitA = kNone, splitB = kNone, splitSegment = kNone;
+  if (cavitySplitEdge != kNone)
+  {
+    splitA = corner[cavitySplitEdge];
+    splitB = corner[nextEdge(cavitySplitEdge)];
+    splitSegment = segment[cavitySplitEdge];
+  }
+  // Record what each boundary edge carries before the cavity slots are reused.
+  struct BoundaryEdge
+  {
+    std::uint32_t from, to, outside, segment, region;
+  };
+  static thread_local std::vector<BoundaryEdge> edges;
+  edges.clear();
+  for (const std::uint32_t e : cavityBoundary)
+  {
+    edges.push_back({ corner[e], corner[nextEdge(e)], twin[e], segment[e], region[triangleOf(e)] });
+  }
+  for (const std::uint32_t t : cavityTriangles)
+  {
+    corner[3 * t] = kNone;
+    freeTriangles.push_back(t);
+  }
+  // The fan: triangle k is (from_k, to_k, v); its edge to_k->v is the twin of
+  // triangle k+1's edge v->from_{k+1} because to_k == from_{k+1}.
+  // Splitting an edge of the triangulation's boundary leaves an open fan: its
+  // first and last triangles get the two halves of the split edge as
+  // boundary edges.
+  const bool openFan = cavitySplitEdge != kNone && twin[cavitySplitEdge] == kNone;
+  newTriangles.clear();
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    newTriangles.push_back(allocateTriangle());
+  }
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const BoundaryEdge& b = edges[k];
+    const std::uint32_t t = newTriangles[k];
+    setTriangle(t, b.from, b.to, v);
+    region[t] = b.region;
+    link(3 * t, b.outside);
+    segment[3 * t] = b.segment;
+    if (openFan && k + 1 == n)
+    {
+      twin[3 * t + 1] = kNone;
+    }
+    else
+    {
+      link(3 * t + 1, 3 * newTriangles[(k + 1) % n] + 2);
+    }
+    if (openFan && k == 0)
+    {
+      twin[3 * t + 2] = kNone;
+    }
+    // The edge v->from carries the split segment when `from` is one of the
+    // split edge's endpoints.
+    const std::uint32_t s = (b.from == splitA || b.from == splitB) ? splitSegment : kNone;
+    segment[3 * t + 2] = s;
+  }
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const std::uint32_t t = newTriangles[k];
+    segment[3 * t + 1] = twin[3 * t + 1] == kNone ? splitSegment : segment[twin[3 * t + 1]];
+  }
+  cavitySplitEdge = kNone;
+}
+
+std::uint32_t Triangulation::insertPoint(double x, double y, std::uint32_t start)
+{
+  const double p[2] = { x, y };
+  const std::uint32_t t = locate(p, start);
+  if (t == kNone)
+  {
+    return kNone;
+  }
+  findCavity(p, t);
+  const std::uint32_t v = addVertex(x, y);
+  commitCavity(v);
+  return v;
+}
+
+std::uint32_t Triangulation::findEdge(std::uint32_t u, std::uint32_t v) const
+{
+  const std::uint32_t first = vertexEdge[u];
+  if (first == kNone)
+  {
+    return kNone;
+  }
+  // Rotate counter-clockwise around u (e -> twin of the edge entering u).
+  std::uint32_t e = first;
+  do
+  {
+    if (corner[nextEdge(e)] == v)
+    {
+      return e;
+    }
+    e = twin[prevEdge(e)];
+  } while (e != kNone && e != first);
+  if (e == first)
+  {
+    return kNone;
+  }
+  // Hit the boundary: rotate clockwise from the start (e -> next of twin).
+  e = first;
+  while (twin[e] != kNone)
+  {
+    e = nextEdge(twin[e]);
+    if (e == first)
+    {
+      break;
+    }
+    if (corner[nextEdge(e)] == v)
+    {
+      return e;
+    }
+  }
+  return kNone;
+}
+
+std::uint32_t Triangulation::flip(std::uint32_t e)
+{
+  // e = a->b in triangle (a, b, c); f = b->a in triangle (b, a, d). The quad
+  // a, d, b, c is convex; replace diagonal ab by cd: triangles (c, a, d) and
+  // (d, b, c).
+  const std::uint32_t f = twin[e];
+  const std::uint32_t t1 = triangleOf(e), t2 = triangleOf(f);
+  const std::uint32_t a = corner[e], b = corner[nextEdge(e)], c = corner[prevEdge(e)];
+  const std::uint32_t d = corner[prevEdge(f)];
+  const std::uint32_t bc = nextEdge(e), ca = prevEdge(e), ad = nextEdge(f), db = prevEdge(f);
+  const std::uint32_t bcTwin = twin[bc], caTwin = twin[ca], adTwin = twin[ad], dbTwin = twin[db];
+  const std::uint32_t bcSeg = segment[bc], caSeg = segment[ca], adSeg = segment[ad], dbSeg = segment[db];
+
+  setTriangle(t1, c, a, d);
+  setTriangle(t2, d, b, c);
+  link(3 * t1, caTwin);
+  segment[3 * t1] = caSeg;
+  link(3 * t1 + 1, adTwin);
+  segment[3 * t1 + 1] = adSeg;
+  link(3 * t2, dbTwin);
+  segment[3 * t2] = dbSeg;
+  link(3 * t2 + 1, bcTwin);
+  segment[3 * t2 + 1] = bcSeg;
+  link(3 * t1 + 2, 3 * t2 + 2); // d->c and c->d
+  segment[3 * t1 + 2] = segment[3 * t2 + 2] = kNone;
+  return 3 * t2 + 2; // c->d
+}
+
+void Triangulation::constrain(std::uint32_t e, std::uint32_t s)
+{
+  segment[e] = s;
+  if (twin[e] != kNone)
+  {
+    segment[twin[e]] = s;
+  }
+}
+
+void Triangulation::deleteTriangle(std::uint32_t t)
+{
+  for (std::uint32_t i = 0; i < 3; ++i)
+  {
+    const std::uint32_t e = 3 * t + i;
+    if (twin[e] != kNone)
+    {
+      twin[twin[e]] = kNone;
+      twin[e] = kNone;
+    }
+  }
+  corner[3 * t] = kNone;
+  freeTriangles.push_back(t);
+}
+
+} // namespace ruppert

@@ -1,0 +1,139 @@
+// Triangulation.h — a constrained Delaunay triangulation in flat arrays.
+//
+// Storage follows the half-edge layout of delaunator: triangle t owns the
+// half-edges 3t, 3t+1, 3t+2. Half-edge e starts at vertex corner[e] and ends
+// at corner[next(e)]; the triangle is counter-clockwise, so its interior is
+// to the left of each of its half-edges. twin[e] is the half-edge running the
+// other way in the neighbouring triangle, or kNone on the boundary.
+// segment[e] is the input segment a constrained edge lies on (stored on both
+// half-edges), or kNone for an unconstrained edge. No per-triangle objects,
+// all indices 32-bit; deleted triangles go to a free list and are reused.
+//
+// Invariant kept by every operation: the triangulation is constrained
+// Delaunay — every unconstrained edge is locally Delaunay (the apex of one
+// neighbour is not strictly inside the circumcircle of the other).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace ruppert
+{
+
+constexpr std::uint32_t kNone = 0xffffffffu;
+// Segment id for constrained edges that are not input segments: the convex
+// hull in hull mode and the bounding square in box mode.
+constexpr std::uint32_t kBoundarySegment = 0xfffffffeu;
+
+inline std::uint32_t triangleOf(std::uint32_t e)
+{
+  return e / 3;
+}
+inline std::uint32_t nextEdge(std::uint32_t e)
+{
+  return (e % 3 == 2) ? e - 2 : e + 1;
+}
+inline std::uint32_t prevEdge(std::uint32_t e)
+{
+  return (e % 3 == 0) ? e + 2 : e - 1;
+}
+
+class Triangulation
+{
+public:
+  // --- storage -------------------------------------------------------------
+  std::vector<double> xy;               // 2 per vertex
+  std::vector<std::uint32_t> corner;    // 3 per triangle; corner[3t] == kNone marks a free slot
+  std::vector<std::uint32_t> twin;      // 3 per triangle
+  std::vector<std::uint32_t> segment;   // 3 per triangle
+  std::vector<std::uint32_t> region;    // 1 per triangle: index into the caller's region table
+  std::vector<std::uint32_t> vertexEdge; // per vertex: a half-edge starting there (kNone if unused)
+  std::vector<std::uint32_t> freeTriangles;
+
+  const double* point(std::uint32_t v) const { return &xy[2 * std::size_t(v)]; }
+  std::uint32_t vertexCount() const { return std::uint32_t(xy.size() / 2); }
+  std::uint32_t triangleSlots() const { return std::uint32_t(corner.size() / 3); }
+  bool isAlive(std::uint32_t t) const { return corner[3 * std::size_t(t)] != kNone; }
+  std::uint32_t liveTriangleCount() const
+  {
+    return triangleSlots() - std::uint32_t(freeTriangles.size());
+  }
+  std::uint32_t origin(std::uint32_t e) const { return corner[e]; }
+  std::uint32_t destination(std::uint32_t e) const { return corner[nextEdge(e)]; }
+  std::uint32_t apex(std::uint32_t e) const { return corner[prevEdge(e)]; }
+  bool isConstrained(std::uint32_t e) const { return segment[e] != kNone; }
+
+  std::uint32_t addVertex(double x, double y);
+  void reserve(std::size_t vertices);
+
+  // --- construction --------------------------------------------------------
+  // Start with one counter-clockwise triangle of three fresh vertices.
+  void initialize(const double* a, const double* b, const double* c);
+
+  // --- point location ------------------------------------------------------
+  // A triangle containing p (inside or on its boundary), found by a walk from
+  // triangle `start` that crosses any edge with p strictly beyond it; the edge
+  // to try first rotates pseudo-randomly so the walk cannot cycle even in a
+  // non-Delaunay triangulation. Returns kNone if p is outside the triangulated
+  // region (the walk left through a boundary edge).
+  std::uint32_t locate(const double* p, std::uint32_t start) const;
+
+  struct WalkResult
+  {
+    std::uint32_t triangle = kNone;     // triangle containing p, if reached
+    std::uint32_t blockingEdge = kNone; // constrained or boundary half-edge crossed first
+  };
+  // Walk along the straight line from a point inside triangle `start` (its
+  // centroid) to p, stopping at the first constrained or boundary edge the
+  // line crosses. This is the visibility question of Delaunay refinement: a
+  // circumcenter hidden behind a subsegment is not inserted; the subsegment is
+  // split instead.
+  WalkResult walkToward(const double* p, std::uint32_t start) const;
+
+  // --- insertion (Bowyer-Watson) ------------------------------------------
+  // The cavity of p: the triangles whose circumcircle strictly contains p,
+  // grown from `start` (which must contain p) across unconstrained edges, and
+  // across `splitEdge` (a constrained half-edge p lies on) if given. Fills
+  // cavityTriangles and cavityBoundary (half-edges of cavity triangles on its
+  // boundary, in counter-clockwise order around p). Read-only.
+  void findCavity(const double* p, std::uint32_t start, std::uint32_t splitEdge = kNone);
+  // True when every triangle of the fan over the cavity boundary is strictly
+  // counter-clockwise (guards floating-point split points on thin triangles).
+  bool cavityFanIsValid(const double* p) const;
+  // Replace the cavity found last by the fan of triangles joining its boundary
+  // to the new vertex v. If the cavity was found with a split edge, the two
+  // halves of that edge keep its segment id. New triangles are listed in
+  // newTriangles.
+  void commitCavity(std::uint32_t v);
+  // Convenience: locate from `start`, find the cavity and commit it.
+  std::uint32_t insertPoint(double x, double y, std::uint32_t start);
+
+  std::vector<std::uint32_t> cavityTriangles;
+  std::vector<std::uint32_t> cavityBoundary;
+  std::vector<std::uint32_t> newTriangles;
+  std::uint32_t cavitySplitEdge = kNone;
+
+  // --- topology helpers ---------------------------------------------------
+  // The half-edge from u to v, or kNone if uv is not an edge.
+  std::uint32_t findEdge(std::uint32_t u, std::uint32_t v) const;
+  // Flip the diagonal of the quadrilateral formed by the triangles of e and
+  // twin[e] (which must be convex). Returns the new diagonal's half-edge
+  // (running from the old apex of e to the old apex of twin[e]).
+  std::uint32_t flip(std::uint32_t e);
+  // Mark the edge e (both half-edges) as lying on segment id s.
+  void constrain(std::uint32_t e, std::uint32_t s);
+  // Delete triangle t (neighbours' twins become kNone).
+  void deleteTriangle(std::uint32_t t);
+
+private:
+  std::uint32_t allocateTriangle();
+  void setTriangle(std::uint32_t t, std::uint32_t a, std::uint32_t b, std::uint32_t c);
+  void link(std::uint32_t e, std::uint32_t f); // make e and f twins (f may be kNone)
+
+  mutable std::uint32_t randomState_ = 0x9e3779b9u; // xorshift state for locate()
+  std::vector<std::uint32_t> visitStamp_;           // per triangle, for findCavity()
+  std::uint32_t stamp_ = 0;
+  std::vector<std::uint32_t> edgeStack_;
+};
+
+} // namespace ruppert

@@ -1,0 +1,224 @@
+// vtkTrianglePolyReader.cxx — ruppert::PolyFile -> vtkPolyData.
+#include "vtkTrianglePolyReader.h"
+
+#include "TrianglePolyFile.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkTrianglePolyReader);
+
+namespace
+{
+
+bool endsWithIgnoringCase(const std::string& text, const std::string& suffix)
+{
+  if (text.size() < suffix.size())
+  {
+    return false;
+  }
+  return std::equal(suffix.rbegin(), suffix.rend(), text.rbegin(), [](char a, char b) {
+    return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+  });
+}
+
+// Lays the parsed file out as documented in the header.
+void fillPolyData(const ruppert::PolyFile& file, vtkPolyData* output)
+{
+  const ruppert::MeshInput& mesh = file.mesh;
+  const vtkIdType pointCount = static_cast<vtkIdType>(mesh.points.size() / 2);
+  const vtkIdType segmentCount = static_cast<vtkIdType>(mesh.segments.size() / 2);
+
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(pointCount);
+  for (vtkIdType i = 0; i < pointCount; ++i)
+  {
+    points->SetPoint(i, mesh.points[2 * i], mesh.points[2 * i + 1], 0.0);
+  }
+  output->SetPoints(points);
+
+  // Isolated points are those no segment uses: they become vertex cells so
+  // that the mesher keeps them (it ignores points no cell refers to).
+  std::vector<bool> usedBySegment(static_cast<std::size_t>(pointCount), false);
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  lines->AllocateExact(segmentCount, 2 * segmentCount);
+  for (vtkIdType s = 0; s < segmentCount; ++s)
+  {
+    const vtkIdType ends[2] = { static_cast<vtkIdType>(mesh.segments[2 * s]),
+      static_cast<vtkIdType>(mesh.segments[2 * s + 1]) };
+    for (vtkIdType end : ends)
+    {
+      if (end >= 0 && end < pointCount)
+      {
+        usedBySegment[static_cast<std::size_t>(end)] = true;
+      }
+    }
+    lines->InsertNextCell(2, ends);
+  }
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  for (vtkIdType i = 0; i < pointCount; ++i)
+  {
+    if (!usedBySegment[static_cast<std::size_t>(i)])
+    {
+      verts->InsertNextCell(1, &i);
+    }
+  }
+  output->SetVerts(verts);
+  output->SetLines(lines);
+
+  vtkPointData* pointData = output->GetPointData();
+  if (file.vertexIds.size() == static_cast<std::size_t>(pointCount))
+  {
+    auto ids = vtkSmartPointer<vtkIdTypeArray>::New();
+    ids->SetName("VertexId");
+    ids->SetNumberOfValues(pointCount);
+    for (vtkIdType i = 0; i < pointCount; ++i)
+    {
+      ids->SetValue(i, static_cast<vtkIdType>(file.vertexIds[i]));
+    }
+    pointData->AddArray(ids);
+  }
+  if (file.hasVertexMarkers && file.vertexMarkers.size() == static_cast<std::size_t>(pointCount))
+  {
+    auto markers = vtkSmartPointer<vtkIntArray>::New();
+    markers->SetName("BoundaryMarker");
+    markers->SetNumberOfValues(pointCount);
+    for (vtkIdType i = 0; i < pointCount; ++i)
+    {
+      markers->SetValue(i, file.vertexMarkers[i]);
+    }
+    pointData->AddArray(markers);
+  }
+  const std::size_t attributeCount = file.vertexAttributeCount;
+  if (attributeCount > 0 &&
+    file.vertexAttributes.size() == attributeCount * static_cast<std::size_t>(pointCount))
+  {
+    for (std::size_t a = 0; a < attributeCount; ++a)
+    {
+      auto attribute = vtkSmartPointer<vtkDoubleArray>::New();
+      attribute->SetName(("Attribute" + std::to_string(a)).c_str());
+      attribute->SetNumberOfValues(pointCount);
+      for (vtkIdType i = 0; i < pointCount; ++i)
+      {
+        attribute->SetValue(i, file.vertexAttributes[attributeCount * i + a]);
+      }
+      pointData->AddArray(attribute);
+    }
+  }
+
+  // Cell order in a vtkPolyData is verts, then lines: vertex cells first.
+  if (file.hasSegmentMarkers && file.segmentMarkers.size() == static_cast<std::size_t>(segmentCount))
+  {
+    auto markers = vtkSmartPointer<vtkIntArray>::New();
+    markers->SetName("SegmentMarker");
+    const vtkIdType vertexCells = verts->GetNumberOfCells();
+    markers->SetNumberOfValues(vertexCells + segmentCount);
+    for (vtkIdType c = 0; c < vertexCells; ++c)
+    {
+      markers->SetValue(c, 0);
+    }
+    for (vtkIdType s = 0; s < segmentCount; ++s)
+    {
+      markers->SetValue(vertexCells + s, file.segmentMarkers[s]);
+    }
+    output->GetCellData()->AddArray(markers);
+  }
+
+  auto holes = vtkSmartPointer<vtkDoubleArray>::New();
+  holes->SetName("HolePoints");
+  holes->SetNumberOfComponents(2);
+  holes->SetNumberOfTuples(static_cast<vtkIdType>(mesh.holes.size() / 2));
+  for (std::size_t h = 0; h + 1 < mesh.holes.size(); h += 2)
+  {
+    holes->SetTypedComponent(static_cast<vtkIdType>(h / 2), 0, mesh.holes[h]);
+    holes->SetTypedComponent(static_cast<vtkIdType>(h / 2), 1, mesh.holes[h + 1]);
+  }
+  output->GetFieldData()->AddArray(holes);
+
+  auto regions = vtkSmartPointer<vtkDoubleArray>::New();
+  regions->SetName("RegionSeeds");
+  regions->SetNumberOfComponents(4);
+  regions->SetNumberOfTuples(static_cast<vtkIdType>(mesh.regions.size()));
+  for (std::size_t r = 0; r < mesh.regions.size(); ++r)
+  {
+    const ruppert::RegionSeed& seed = mesh.regions[r];
+    const double tuple[4] = { seed.x, seed.y, seed.attribute, seed.maxArea };
+    regions->SetTypedTuple(static_cast<vtkIdType>(r), tuple);
+  }
+  output->GetFieldData()->AddArray(regions);
+}
+
+} // namespace
+
+vtkTrianglePolyReader::vtkTrianglePolyReader()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkTrianglePolyReader::~vtkTrianglePolyReader()
+{
+  this->SetFileName(nullptr);
+}
+
+int vtkTrianglePolyReader::CanReadFile(const char* fileName)
+{
+  if (!fileName)
+  {
+    return 0;
+  }
+  const std::string name(fileName);
+  return (endsWithIgnoringCase(name, ".poly") || endsWithIgnoringCase(name, ".node")) ? 1 : 0;
+}
+
+int vtkTrianglePolyReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!output)
+  {
+    return 0;
+  }
+  output->Initialize();
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("no FileName set");
+    return 1;
+  }
+
+  ruppert::PolyFile file;
+  try
+  {
+    file = ruppert::readPolyFile(this->FileName);
+  }
+  catch (const std::exception& error)
+  {
+    // ruppert::InputError: "<file>:<line>: <reason>", or a file that cannot be opened.
+    vtkErrorMacro(<< error.what());
+    return 1;
+  }
+  fillPolyData(file, output);
+  return 1;
+}
+
+void vtkTrianglePolyReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}

@@ -1,0 +1,57 @@
+// vtkTrianglePolyReader — Triangle's .poly and .node files as vtkPolyData.
+//
+// The file is parsed by the engine (ruppert::readPolyFile, TrianglePolyFile.h);
+// this class only lays the result out the way vtkRuppertMeshFilter reads it:
+//   * points (double, z = 0), in file order;
+//   * cells: first a VTK_VERTEX for every isolated point (one no segment
+//     uses), then a VTK_LINE per segment, in file order;
+//   * point data `VertexId` (the id written in the file), `BoundaryMarker`
+//     (int, when the file has vertex markers) and `Attribute0`,
+//     `Attribute1`, ... (double, one per vertex attribute);
+//   * cell data `SegmentMarker` (int, when the file has segment markers;
+//     0 on the vertex cells, Triangle's "no marker");
+//   * field data `HolePoints` (2 components: x, y) and `RegionSeeds`
+//     (4 components: x, y, attribute, maximum area), possibly empty.
+// A .poly file with no vertices takes them from the .node file next to it.
+//
+// Errors (missing or malformed file) are reported with one vtkErrorMacro line
+// holding the parser's "file:line: reason" and give an empty output.
+#pragma once
+
+#include "RuppertMeshFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class RUPPERTMESHFILTERS_EXPORT vtkTrianglePolyReader : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTrianglePolyReader* New();
+  vtkTypeMacro(vtkTrianglePolyReader, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The .poly or .node file to read (the extension decides the format).
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /**
+   * 1 when the name ends in .poly or .node (any case), 0 otherwise: a cheap
+   * test for reader factories, the file is not opened.
+   */
+  static int CanReadFile(const char* fileName);
+
+protected:
+  vtkTrianglePolyReader();
+  ~vtkTrianglePolyReader() override;
+
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  char* FileName = nullptr;
+
+private:
+  vtkTrianglePolyReader(const vtkTrianglePolyReader&) = delete;
+  void operator=(const vtkTrianglePolyReader&) = delete;
+};

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Each folder is one concern; it is added when present.
+foreach(dir Verifier PolyFile Engine VTK)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    if(dir STREQUAL "VTK" AND NOT RUPPERT_BUILD_VTK)
+      continue()
+    endif()
+    add_subdirectory(${dir})
+  endif()
+endforeach()

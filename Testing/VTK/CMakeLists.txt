@@ -1,0 +1,59 @@
+# Tests of the VTK module (vtkRuppertMeshFilter, vtkTrianglePolyReader) and
+# of the ruppert-mesh command line tool.
+set(ruppert_vtk_test_definitions
+  RUPPERT_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+  RUPPERT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+add_executable(TestRuppertMeshFilter TestRuppertMeshFilter.cxx)
+target_link_libraries(TestRuppertMeshFilter PRIVATE
+  RuppertMesh::RuppertMeshFilters MeshVerifier
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  GTest::gtest_main)
+target_compile_definitions(TestRuppertMeshFilter PRIVATE ${ruppert_vtk_test_definitions})
+gtest_discover_tests(TestRuppertMeshFilter DISCOVERY_MODE PRE_TEST)
+
+# The reader test compares against the engine's own parser, so it links the
+# engine directly too.
+add_executable(TestTrianglePolyReader TestTrianglePolyReader.cxx)
+target_link_libraries(TestTrianglePolyReader PRIVATE
+  RuppertMesh::RuppertMeshFilters RuppertEngine
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  GTest::gtest_main)
+target_compile_definitions(TestTrianglePolyReader PRIVATE ${ruppert_vtk_test_definitions})
+gtest_discover_tests(TestTrianglePolyReader DISCOVERY_MODE PRE_TEST)
+
+# ruppert-mesh: each case runs the tool from CheckRuppertMesh.cmake, which
+# checks the exit status, stdout/stderr and the --stats JSON.
+set(ruppert_cli_cases
+  stats-poly            # Data/letter-a.poly -> .vtu with --stats, JSON checked
+  stats-lake            # Data/lake-like.poly -> .vtk, area bound
+  input-vtp             # a hand-written .vtp polyline square
+  input-legacy-vtk      # a hand-written legacy .vtk polygon
+  help                  # --help: usage on stdout, exit 0
+  quiet                 # --quiet: nothing on stdout
+  bad-option            # unknown option
+  missing-value         # -q without a value
+  bad-number            # -a abc
+  out-of-range          # -q 40
+  wrong-arguments       # one file name only
+  bad-extension         # OUTPUT.txt
+  missing-input         # INPUT does not exist
+  malformed-input       # a .poly with a bad line: file:line: reason
+  degenerate-input      # collinear points: the engine's InputError
+)
+foreach(case IN LISTS ruppert_cli_cases)
+  add_test(NAME ruppert-mesh.${case}
+    COMMAND ${CMAKE_COMMAND}
+      -DTOOL=$<TARGET_FILE:ruppert-mesh>
+      -DCASE=${case}
+      -DDATA_DIR=${PROJECT_SOURCE_DIR}/Data
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${case}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckRuppertMesh.cmake)
+endforeach()
+
+# The tool must find ParaView's VTK libraries and our module at run time
+# without LD_LIBRARY_PATH: its build-tree RUNPATH has to be enough.
+add_test(NAME ruppert-mesh.runs-without-library-path
+  COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH $<TARGET_FILE:ruppert-mesh> --help)
+set_tests_properties(ruppert-mesh.runs-without-library-path PROPERTIES
+  PASS_REGULAR_EXPRESSION "usage: ruppert-mesh")

@@ -1,0 +1,326 @@
+# CheckRuppertMesh.cmake — runs ruppert-mesh for one case and checks it.
+#
+#   cmake -DTOOL=<ruppert-mesh> -DCASE=<name> -DDATA_DIR=<Data> -DWORK_DIR=<dir>
+#         -P CheckRuppertMesh.cmake
+#
+# Success cases check the exit status, the one-line statistics paragraph, the
+# --stats JSON (fields present, typed, consistent with each other and with
+# the mesh file written) and the output file's format. Failure cases check
+# the contract for bad usage and bad input: non-zero status, nothing on
+# stdout, exactly one line on stderr that names the problem.
+cmake_minimum_required(VERSION 3.19) # string(JSON)
+
+foreach(var TOOL CASE DATA_DIR WORK_DIR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "CheckRuppertMesh.cmake needs -D${var}=...")
+  endif()
+endforeach()
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+function(fail)
+  string(JOIN "" text ${ARGN})
+  message(FATAL_ERROR "[${CASE}] ${text}\n  stdout: ${out}\n  stderr: ${err}")
+endfunction()
+
+# Runs the tool; sets rc, out, err in the caller.
+macro(run)
+  execute_process(COMMAND "${TOOL}" ${ARGN}
+    WORKING_DIRECTORY "${WORK_DIR}"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+endmacro()
+
+# A failure: non-zero exit, empty stdout, one stderr line matching `pattern`.
+function(expect_one_line_failure pattern)
+  if(rc EQUAL 0)
+    fail("expected a non-zero exit status, got 0")
+  endif()
+  if(NOT rc MATCHES "^[0-9]+$")
+    fail("the tool did not exit normally: ${rc}")
+  endif()
+  if(NOT out STREQUAL "")
+    fail("expected nothing on stdout")
+  endif()
+  string(REGEX REPLACE "\n$" "" line "${err}")
+  if(line STREQUAL "" OR line MATCHES "[\n\r]")
+    fail("expected exactly one line on stderr")
+  endif()
+  if(NOT line MATCHES "^ruppert-mesh: ")
+    fail("the stderr line should start with 'ruppert-mesh: '")
+  endif()
+  if(NOT line MATCHES "${pattern}")
+    fail("the stderr line should match '${pattern}'")
+  endif()
+endfunction()
+
+# Success: exit 0; stderr holds at most warning lines; stdout is empty
+# (quiet) or one paragraph on one line.
+function(expect_success quiet)
+  if(NOT rc EQUAL 0)
+    fail("expected exit status 0, got ${rc}")
+  endif()
+  string(REGEX REPLACE "ruppert-mesh: warning: [^\n]*\n" "" other_stderr "${err}")
+  if(NOT other_stderr STREQUAL "")
+    fail("unexpected stderr output")
+  endif()
+  if(quiet)
+    if(NOT out STREQUAL "" OR NOT err STREQUAL "")
+      fail("--quiet should print nothing")
+    endif()
+  else()
+    string(REGEX REPLACE "\n$" "" paragraph "${out}")
+    if(paragraph STREQUAL "" OR paragraph MATCHES "\n")
+      fail("expected a one-paragraph summary on stdout")
+    endif()
+    if(NOT paragraph MATCHES "triangles" OR NOT paragraph MATCHES "Steiner")
+      fail("the summary should give triangles and Steiner points")
+    endif()
+  endif()
+endfunction()
+
+# Reads the stats JSON into json_<key> variables (in the caller) and checks
+# the fields every run must have, and how they relate.
+macro(read_stats file)
+  if(NOT EXISTS "${file}")
+    fail("--stats did not write ${file}")
+  endif()
+  file(READ "${file}" stats_text)
+  foreach(key
+      input_vertices input_segments merged_duplicate_points dropped_zero_length_segments
+      dropped_repeated_segments segment_intersections points_splitting_segments
+      closed_loop_faces holes_from_nesting holes_from_seeds output_vertices triangles
+      segment_split_vertices triangle_split_vertices intersection_vertices steiner_points
+      min_angle max_angle triangles_below_bound_at_small_input_angles converged seconds)
+    string(JSON json_type ERROR_VARIABLE json_error TYPE "${stats_text}" ${key})
+    if(json_error)
+      fail("stats JSON: ${json_error}")
+    endif()
+    if(key STREQUAL "converged")
+      if(NOT json_type STREQUAL "BOOLEAN")
+        fail("stats JSON: converged should be a boolean, is ${json_type}")
+      endif()
+    elseif(NOT json_type STREQUAL "NUMBER")
+      fail("stats JSON: ${key} should be a number, is ${json_type}")
+    endif()
+    string(JSON json_${key} GET "${stats_text}" ${key})
+  endforeach()
+  if(NOT json_triangles GREATER 0)
+    fail("stats JSON: no triangles")
+  endif()
+  if(json_output_vertices LESS 3)
+    fail("stats JSON: fewer than 3 output vertices")
+  endif()
+  math(EXPR steiner_sum "${json_segment_split_vertices} + ${json_triangle_split_vertices}")
+  if(NOT json_steiner_points EQUAL steiner_sum)
+    fail("stats JSON: steiner_points ${json_steiner_points} is not segment + triangle splits ${steiner_sum}")
+  endif()
+  if(json_min_angle LESS 0 OR json_min_angle GREATER 60.000000001
+      OR json_max_angle LESS 59.999999999 OR json_max_angle GREATER 180
+      OR json_min_angle GREATER json_max_angle)
+    fail("stats JSON: impossible angles ${json_min_angle} .. ${json_max_angle}")
+  endif()
+  if(json_seconds LESS 0)
+    fail("stats JSON: negative seconds")
+  endif()
+endmacro()
+
+# min_angle >= bound (1e-9 slack) unless the engine reports triangles held
+# below it by small input angles.
+function(expect_min_angle bound)
+  if(json_triangles_below_bound_at_small_input_angles EQUAL 0)
+    if(json_min_angle LESS "${bound}")
+      fail("min_angle ${json_min_angle} below the bound ${bound}")
+    endif()
+  endif()
+endfunction()
+
+# The .vtu's piece header must agree with the statistics.
+function(expect_vtu file)
+  if(NOT EXISTS "${file}")
+    fail("no output file ${file}")
+  endif()
+  file(STRINGS "${file}" header LIMIT_COUNT 8 LIMIT_INPUT 4096)
+  string(JOIN "\n" header ${header})
+  if(NOT header MATCHES "<VTKFile type=\"UnstructuredGrid\"")
+    fail("${file} is not a VTK XML unstructured grid")
+  endif()
+  if(NOT header MATCHES "NumberOfPoints=\"${json_output_vertices}\" +NumberOfCells=\"${json_triangles}\"")
+    fail("${file}: the piece header does not match ${json_output_vertices} points, ${json_triangles} cells")
+  endif()
+endfunction()
+
+function(expect_legacy_vtk file)
+  if(NOT EXISTS "${file}")
+    fail("no output file ${file}")
+  endif()
+  file(STRINGS "${file}" header LIMIT_COUNT 5 LIMIT_INPUT 512)
+  string(JOIN "\n" header ${header})
+  if(NOT header MATCHES "^# vtk DataFile" OR NOT header MATCHES "DATASET UNSTRUCTURED_GRID")
+    fail("${file} is not a legacy VTK unstructured grid")
+  endif()
+endfunction()
+
+set(square_vtp [=[<?xml version="1.0"?>
+<VTKFile type="PolyData" version="0.1" byte_order="LittleEndian" header_type="UInt64">
+  <PolyData>
+    <Piece NumberOfPoints="4" NumberOfVerts="0" NumberOfLines="1" NumberOfStrips="0" NumberOfPolys="0">
+      <Points>
+        <DataArray type="Float64" NumberOfComponents="3" format="ascii">0 0 0 2 0 0 2 1 0 0 1 0</DataArray>
+      </Points>
+      <Lines>
+        <DataArray type="Int64" Name="connectivity" format="ascii">0 1 2 3 0</DataArray>
+        <DataArray type="Int64" Name="offsets" format="ascii">5</DataArray>
+      </Lines>
+    </Piece>
+  </PolyData>
+</VTKFile>
+]=])
+
+set(square_legacy_vtk [=[# vtk DataFile Version 3.0
+unit square as one polygon
+ASCII
+DATASET POLYDATA
+POINTS 4 double
+0 0 0
+1 0 0
+1 1 0
+0 1 0
+POLYGONS 1 5
+4 0 1 2 3
+]=])
+
+set(letter_a "${DATA_DIR}/letter-a.poly")
+
+if(CASE STREQUAL "stats-poly")
+  run("${letter_a}" mesh.vtu -q 25 --stats stats.json)
+  expect_success(FALSE)
+  read_stats("${WORK_DIR}/stats.json")
+  if(NOT json_input_vertices EQUAL 19 OR NOT json_input_segments EQUAL 19)
+    fail("letter-a.poly has 19 vertices and 19 segments, the stats say "
+      "${json_input_vertices} and ${json_input_segments}")
+  endif()
+  if(NOT json_converged)
+    fail("letter-a.poly at 25 degrees should converge")
+  endif()
+  expect_min_angle(24.999999999)
+  if(json_output_vertices LESS json_input_vertices)
+    fail("fewer output vertices than input vertices")
+  endif()
+  expect_vtu("${WORK_DIR}/mesh.vtu")
+  string(JSON options_min_angle GET "${stats_text}" options min_angle)
+  if(NOT options_min_angle EQUAL 25)
+    fail("stats JSON: options.min_angle should be 25, is ${options_min_angle}")
+  endif()
+
+elseif(CASE STREQUAL "stats-lake")
+  set(lake "${DATA_DIR}/lake-like.poly")
+  if(NOT EXISTS "${lake}")
+    set(lake "${letter_a}")
+  endif()
+  run("${lake}" mesh.vtk --max-edge 0.5 --stats stats.json)
+  expect_success(FALSE)
+  read_stats("${WORK_DIR}/stats.json")
+  expect_min_angle(19.999999999)
+  expect_legacy_vtk("${WORK_DIR}/mesh.vtk")
+
+elseif(CASE STREQUAL "input-vtp")
+  file(WRITE "${WORK_DIR}/square.vtp" "${square_vtp}")
+  run(square.vtp mesh.vtu --conforming -a 0.05 --stats stats.json)
+  expect_success(FALSE)
+  read_stats("${WORK_DIR}/stats.json")
+  if(NOT json_input_vertices EQUAL 4 OR NOT json_input_segments EQUAL 4)
+    fail("the closed polyline square has 4 vertices and 4 segments, the stats say "
+      "${json_input_vertices} and ${json_input_segments}")
+  endif()
+  # 2 x 1 rectangle, area bound 0.05: at least 2 / 0.05 = 40 triangles.
+  if(json_triangles LESS 40)
+    fail("an area bound of 0.05 on area 2 needs at least 40 triangles, got ${json_triangles}")
+  endif()
+  expect_vtu("${WORK_DIR}/mesh.vtu")
+
+elseif(CASE STREQUAL "input-legacy-vtk")
+  file(WRITE "${WORK_DIR}/square.vtk" "${square_legacy_vtk}")
+  run(square.vtk mesh.vtk --domain box --stats stats.json)
+  expect_success(FALSE)
+  read_stats("${WORK_DIR}/stats.json")
+  # The bounding square adds its 4 corners to the 4 input points.
+  if(json_output_vertices LESS 8)
+    fail("--domain box should add the 4 corners of the bounding square")
+  endif()
+  string(JSON domain GET "${stats_text}" options domain)
+  if(NOT domain STREQUAL "box")
+    fail("stats JSON: options.domain should be box, is ${domain}")
+  endif()
+  expect_legacy_vtk("${WORK_DIR}/mesh.vtk")
+
+elseif(CASE STREQUAL "help")
+  run(--help)
+  if(NOT rc EQUAL 0 OR NOT err STREQUAL "")
+    fail("--help should exit 0 and print nothing on stderr")
+  endif()
+  foreach(word "usage: ruppert-mesh INPUT OUTPUT" "-q" "-a" "--max-edge" "-S" "--domain"
+      "--conforming" "--stats" "--quiet")
+    string(FIND "${out}" "${word}" at)
+    if(at LESS 0)
+      fail("--help does not mention ${word}")
+    endif()
+  endforeach()
+
+elseif(CASE STREQUAL "quiet")
+  run("${letter_a}" mesh.vtu --quiet -a 0.001 -S 5 --stats stats.json)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/stats.json")
+  if(json_steiner_points GREATER 5)
+    fail("-S 5: ${json_steiner_points} Steiner points")
+  endif()
+  if(json_converged)
+    fail("-S 5 with -a 0.001 cannot converge")
+  endif()
+
+elseif(CASE STREQUAL "bad-option")
+  run("${letter_a}" mesh.vtu --bogus)
+  expect_one_line_failure("unknown option --bogus")
+
+elseif(CASE STREQUAL "missing-value")
+  run("${letter_a}" mesh.vtu -q)
+  expect_one_line_failure("-q needs a value")
+
+elseif(CASE STREQUAL "bad-number")
+  run("${letter_a}" mesh.vtu -a abc)
+  expect_one_line_failure("-a: 'abc' is not a number")
+
+elseif(CASE STREQUAL "out-of-range")
+  run("${letter_a}" mesh.vtu -q 40)
+  expect_one_line_failure("-q: 40 is out of range")
+
+elseif(CASE STREQUAL "wrong-arguments")
+  run("${letter_a}")
+  expect_one_line_failure("expected INPUT and OUTPUT")
+
+elseif(CASE STREQUAL "bad-extension")
+  run("${letter_a}" mesh.txt)
+  expect_one_line_failure("mesh.txt: unsupported extension")
+
+elseif(CASE STREQUAL "missing-input")
+  run(no-such-file.poly mesh.vtu)
+  expect_one_line_failure("no-such-file.poly")
+  if(EXISTS "${WORK_DIR}/mesh.vtu")
+    fail("no output should be written")
+  endif()
+
+elseif(CASE STREQUAL "malformed-input")
+  file(WRITE "${WORK_DIR}/broken.poly" "3 2 0 0\n0 0 0\n1 1 zero\n2 0 1\n0 0\n0\n")
+  run(broken.poly mesh.vtu)
+  expect_one_line_failure("broken.poly:3: ")
+  if(EXISTS "${WORK_DIR}/mesh.vtu")
+    fail("no output should be written")
+  endif()
+
+elseif(CASE STREQUAL "degenerate-input")
+  file(WRITE "${WORK_DIR}/collinear.poly" "3 2 0 0\n0 0 0\n1 1 1\n2 2 2\n2 0\n0 0 1\n1 1 2\n0\n")
+  run(collinear.poly mesh.vtu)
+  expect_one_line_failure(".")
+
+else()
+  message(FATAL_ERROR "unknown CASE ${CASE}")
+endif()

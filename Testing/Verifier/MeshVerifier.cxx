@@ -1,0 +1,1295 @@
+// MeshVerifier.cxx — see MeshVerifier.h for what is checked and why.
+//
+// The file reads top to bottom in the order of the checks: exact geometric
+// signs, the failure log, the uniform grid used for every proximity query,
+// then the mesh checks (topology, overlap), the input checks (points,
+// segments, holes, area, domain) and the quality checks (angles, sizes).
+#include "MeshVerifier.h"
+
+#include <algorithm>
+#include <array>
+#include <cfloat>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <tuple>
+#include <unordered_set>
+#include <utility>
+
+namespace meshcheck
+{
+namespace
+{
+
+constexpr std::uint32_t kNone = 0xffffffffu;
+constexpr double kPi = 3.14159265358979323846;
+
+struct Point
+{
+  double x = 0, y = 0;
+};
+
+// ---------------------------------------------------------------------------
+// Exact orientation sign.
+//
+// orientation(a, b, c) is the sign of the determinant
+//   | bx-ax  by-ay |
+//   | cx-ax  cy-ay |
+// i.e. +1 when a, b, c turn counter-clockwise, -1 clockwise, 0 collinear.
+// The determinant is first evaluated in doubles; its rounding error is below
+// 4 * DBL_EPSILON * (|left| + |right|) (each product and the subtraction of the
+// differences round once or twice, each by at most DBL_EPSILON / 2 relative),
+// so outside that band the sign is certain. Inside it, the determinant is
+// rewritten without differences,
+//   ax*by - ay*bx + bx*cy - by*cx + cx*ay - cy*ax,
+// each product is split exactly into a rounded value plus its error (by fma),
+// and the twelve doubles are summed into a floating-point expansion: a list of
+// non-overlapping doubles, smallest first, whose exact sum is the determinant.
+// The sign of such an expansion is the sign of its largest nonzero component.
+// ---------------------------------------------------------------------------
+
+// a + b = sum + error exactly, for any doubles (no branch on magnitudes).
+inline void twoSum(double a, double b, double& sum, double& error)
+{
+  sum = a + b;
+  const double bPart = sum - a;
+  const double aPart = sum - bPart;
+  error = (a - aPart) + (b - bPart);
+}
+
+struct Expansion
+{
+  std::array<double, 16> parts{};
+  int size = 0;
+
+  // Adds b, keeping the components non-overlapping and in increasing magnitude
+  // (zeros may appear anywhere): the running sum sweeps up from the smallest
+  // component, leaving each rounding error behind in its place.
+  void add(double b)
+  {
+    double carry = b;
+    for (int i = 0; i < size; ++i)
+    {
+      double sum, error;
+      twoSum(carry, parts[i], sum, error);
+      parts[i] = error;
+      carry = sum;
+    }
+    parts[size++] = carry;
+  }
+  void addProduct(double a, double b)
+  {
+    const double product = a * b;
+    add(product);
+    add(std::fma(a, b, -product)); // the exact rounding error of a * b
+  }
+  int sign() const
+  {
+    for (int i = size - 1; i >= 0; --i)
+      if (parts[i] != 0)
+        return parts[i] > 0 ? 1 : -1;
+    return 0;
+  }
+};
+
+int orientation(const Point& a, const Point& b, const Point& c)
+{
+  const double left = (b.x - a.x) * (c.y - a.y);
+  const double right = (b.y - a.y) * (c.x - a.x);
+  const double det = left - right;
+  const double errorBound = 4 * DBL_EPSILON * (std::fabs(left) + std::fabs(right));
+  if (det > errorBound)
+    return 1;
+  if (-det > errorBound)
+    return -1;
+  Expansion exact;
+  exact.addProduct(a.x, b.y);
+  exact.addProduct(-a.y, b.x);
+  exact.addProduct(b.x, c.y);
+  exact.addProduct(-b.y, c.x);
+  exact.addProduct(c.x, a.y);
+  exact.addProduct(-c.y, a.x);
+  return exact.sign();
+}
+
+// ---------------------------------------------------------------------------
+// Failure log: keeps the first lines of each kind and counts the rest.
+// ---------------------------------------------------------------------------
+class FailureLog
+{
+public:
+  static constexpr std::uint32_t kLinesPerKind = 20;
+
+  void add(const std::string& kind, const std::string& message)
+  {
+    ++total_;
+    std::uint32_t& count = counts_[kind];
+    ++count;
+    if (count <= kLinesPerKind)
+      lines_.push_back(kind + ": " + message);
+  }
+  std::uint32_t total() const { return total_; }
+  std::vector<std::string> lines() const
+  {
+    std::vector<std::string> all = lines_;
+    for (const auto& [kind, count] : counts_)
+      if (count > kLinesPerKind)
+        all.push_back(kind + ": ... and " + std::to_string(count - kLinesPerKind) + " more");
+    return all;
+  }
+
+private:
+  std::vector<std::string> lines_;
+  std::map<std::string, std::uint32_t> counts_;
+  std::uint32_t total_ = 0;
+};
+
+std::string describe(const Point& p)
+{
+  std::ostringstream out;
+  out << std::setprecision(15) << '(' << p.x << ", " << p.y << ')';
+  return out.str();
+}
+
+// ---------------------------------------------------------------------------
+// Uniform grid of square cells over a bounding box. Items (vertices, edges,
+// triangles) are listed in every cell their bounding box overlaps; the lists
+// are stored compressed (one offset array, one item array). Coordinates
+// outside the box are clamped to the border cells, so any query point finds
+// every item whose box contains it.
+// ---------------------------------------------------------------------------
+struct Box
+{
+  double minX = std::numeric_limits<double>::infinity();
+  double minY = std::numeric_limits<double>::infinity();
+  double maxX = -std::numeric_limits<double>::infinity();
+  double maxY = -std::numeric_limits<double>::infinity();
+
+  void include(const Point& p)
+  {
+    minX = std::min(minX, p.x);
+    minY = std::min(minY, p.y);
+    maxX = std::max(maxX, p.x);
+    maxY = std::max(maxY, p.y);
+  }
+  bool empty() const { return !(minX <= maxX && minY <= maxY); }
+  bool overlaps(const Box& other) const
+  {
+    return minX <= other.maxX && other.minX <= maxX && minY <= other.maxY && other.minY <= maxY;
+  }
+  bool contains(const Point& p) const
+  {
+    return minX <= p.x && p.x <= maxX && minY <= p.y && p.y <= maxY;
+  }
+};
+
+class UniformGrid
+{
+public:
+  // About targetCells cells over bounds, never more than 4 * targetCells + 16.
+  UniformGrid(const Box& bounds, std::size_t targetCells)
+  {
+    if (bounds.empty())
+      return; // a single cell at the origin
+    originX_ = bounds.minX;
+    originY_ = bounds.minY;
+    const double width = bounds.maxX - bounds.minX;
+    const double height = bounds.maxY - bounds.minY;
+    const double target = static_cast<double>(std::max<std::size_t>(targetCells, 1));
+    if (width > 0 && height > 0)
+      cellSize_ = std::sqrt(width * height / target);
+    else if (width > 0 || height > 0)
+      cellSize_ = std::max(width, height) / target;
+    if (!(cellSize_ > 0) || !std::isfinite(cellSize_))
+      cellSize_ = 1;
+    const double limit = 4 * target + 16;
+    columns_ = static_cast<std::uint32_t>(std::min(width / cellSize_, limit)) + 1;
+    rows_ = static_cast<std::uint32_t>(std::min(height / cellSize_, limit)) + 1;
+    while (static_cast<double>(columns_) * rows_ > limit)
+    {
+      cellSize_ *= 1.5;
+      columns_ = static_cast<std::uint32_t>(width / cellSize_) + 1;
+      rows_ = static_cast<std::uint32_t>(height / cellSize_) + 1;
+    }
+  }
+
+  std::uint32_t column(double x) const { return clampCell((x - originX_) / cellSize_, columns_); }
+  std::uint32_t row(double y) const { return clampCell((y - originY_) / cellSize_, rows_); }
+  std::uint32_t rows() const { return rows_; }
+  double rowBottom(std::uint32_t r) const { return originY_ + r * cellSize_; }
+  double cellSize() const { return cellSize_; }
+
+  // boxOf(i) gives item i's bounding box; items with an empty box are left out.
+  template <class BoxOf>
+  void fill(std::size_t itemCount, BoxOf boxOf)
+  {
+    start_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
+    forEachCellOfItems(itemCount, boxOf, [&](std::size_t cell, std::uint32_t) { ++start_[cell + 1]; });
+    std::partial_sum(start_.begin(), start_.end(), start_.begin());
+    items_.resize(start_.back());
+    std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
+    forEachCellOfItems(itemCount, boxOf,
+                       [&](std::size_t cell, std::uint32_t item) { items_[next[cell]++] = item; });
+  }
+
+  std::size_t cellIndex(std::uint32_t c, std::uint32_t r) const
+  {
+    return static_cast<std::size_t>(r) * columns_ + c;
+  }
+  std::size_t cellCount() const { return start_.empty() ? 0 : start_.size() - 1; }
+  const std::uint32_t* begin(std::size_t cell) const { return items_.data() + start_[cell]; }
+  const std::uint32_t* end(std::size_t cell) const { return items_.data() + start_[cell + 1]; }
+  std::size_t cellAt(const Point& p) const { return cellIndex(column(p.x), row(p.y)); }
+
+private:
+  static std::uint32_t clampCell(double position, std::uint32_t count)
+  {
+    if (!(position > 0)) // also NaN
+      return 0;
+    if (position >= count - 1)
+      return count - 1;
+    return static_cast<std::uint32_t>(position);
+  }
+
+  template <class BoxOf, class Visit>
+  void forEachCellOfItems(std::size_t itemCount, BoxOf& boxOf, Visit visit) const
+  {
+    for (std::size_t i = 0; i < itemCount; ++i)
+    {
+      const Box box = boxOf(i);
+      if (box.empty())
+        continue;
+      const std::uint32_t c0 = column(box.minX), c1 = column(box.maxX);
+      const std::uint32_t r0 = row(box.minY), r1 = row(box.maxY);
+      for (std::uint32_t r = r0; r <= r1; ++r)
+        for (std::uint32_t c = c0; c <= c1; ++c)
+          visit(cellIndex(c, r), static_cast<std::uint32_t>(i));
+    }
+  }
+
+  double originX_ = 0, originY_ = 0, cellSize_ = 1;
+  std::uint32_t columns_ = 1, rows_ = 1;
+  std::vector<std::uint32_t> start_;
+  std::vector<std::uint32_t> items_;
+};
+
+std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b)
+{
+  if (a > b)
+    std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+// ---------------------------------------------------------------------------
+// The mesh under test, with the lookup structures every check shares.
+// ---------------------------------------------------------------------------
+struct Mesh
+{
+  std::vector<Point> points;
+  std::vector<std::array<std::uint32_t, 3>> triangles; // as given (only complete triples)
+  std::vector<char> indexValid; // all three corners in range, distinct, finite
+  std::vector<char> positive;   // indexValid and counter-clockwise: used by geometric checks
+  std::vector<char> used;       // vertex referenced by an indexValid triangle
+  std::vector<std::uint64_t> edgeKeys; // distinct undirected edges (of indexValid triangles), sorted
+  Box bounds;                          // of the used vertices
+  std::vector<std::uint32_t> usedIds;
+
+  bool hasEdge(std::uint32_t a, std::uint32_t b) const
+  {
+    return std::binary_search(edgeKeys.begin(), edgeKeys.end(), edgeKey(a, b));
+  }
+  Point corner(std::uint32_t t, int i) const { return points[triangles[t][i]]; }
+  Box triangleBox(std::uint32_t t) const
+  {
+    Box box;
+    for (int i = 0; i < 3; ++i)
+      box.include(corner(t, i));
+    return box;
+  }
+  std::string describeTriangle(std::uint32_t t) const
+  {
+    std::ostringstream out;
+    out << "triangle " << t << " (" << triangles[t][0] << ", " << triangles[t][1] << ", "
+        << triangles[t][2] << ")";
+    if (indexValid.empty() || indexValid[t])
+      out << " at " << describe(corner(t, 0)) << ' ' << describe(corner(t, 1)) << ' '
+          << describe(corner(t, 2));
+    return out.str();
+  }
+  std::string describeVertex(std::uint32_t v) const
+  {
+    return "vertex " + std::to_string(v) + ' ' + describe(points[v]);
+  }
+};
+
+// Sign of p against the closed counter-clockwise triangle t: the three edge
+// orientations. Inside the closed triangle when all are >= 0.
+std::array<int, 3> sidesOf(const Mesh& mesh, std::uint32_t t, const Point& p)
+{
+  const Point a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
+  return {orientation(a, b, p), orientation(b, c, p), orientation(c, a, p)};
+}
+
+bool inClosedTriangle(const Mesh& mesh, std::uint32_t t, const Point& p)
+{
+  const auto s = sidesOf(mesh, t, p);
+  return s[0] >= 0 && s[1] >= 0 && s[2] >= 0;
+}
+
+// Triangles (positive ones only) listed in each cell they may touch.
+struct TriangleLocator
+{
+  const Mesh& mesh;
+  UniformGrid grid;
+
+  TriangleLocator(const Mesh& m, std::size_t targetCells) : mesh(m), grid(m.bounds, targetCells)
+  {
+    grid.fill(mesh.triangles.size(), [&](std::size_t t) {
+      return mesh.positive[t] ? mesh.triangleBox(static_cast<std::uint32_t>(t)) : Box{};
+    });
+  }
+
+  // A positive triangle whose closed area holds p, or kNone.
+  std::uint32_t closedTriangleAt(const Point& p) const
+  {
+    if (!mesh.bounds.contains(p))
+      return kNone;
+    const std::size_t cell = grid.cellAt(p);
+    for (const std::uint32_t* t = grid.begin(cell); t != grid.end(cell); ++t)
+      if (inClosedTriangle(mesh, *t, p))
+        return *t;
+    return kNone;
+  }
+};
+
+// ---------------------------------------------------------------------------
+// 1. The simplicial complex: indices, orientation, coincident vertices,
+//    edge manifoldness and orientation consistency.
+// ---------------------------------------------------------------------------
+void checkTrianglesAndVertices(Mesh& mesh, FailureLog& log)
+{
+  const std::uint32_t pointCount = static_cast<std::uint32_t>(mesh.points.size());
+  const std::uint32_t triangleCount = static_cast<std::uint32_t>(mesh.triangles.size());
+  mesh.indexValid.assign(triangleCount, 0);
+  mesh.positive.assign(triangleCount, 0);
+  mesh.used.assign(pointCount, 0);
+
+  for (std::uint32_t t = 0; t < triangleCount; ++t)
+  {
+    const auto& tri = mesh.triangles[t];
+    bool inRange = true;
+    for (int i = 0; i < 3; ++i)
+      if (tri[i] >= pointCount)
+      {
+        log.add("index", "triangle " + std::to_string(t) + " corner " + std::to_string(i) + " is " +
+                           std::to_string(tri[i]) + ", but there are only " +
+                           std::to_string(pointCount) + " points");
+        inRange = false;
+      }
+    if (!inRange)
+      continue;
+    bool finite = true;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Point& p = mesh.points[tri[i]];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        finite = false;
+    }
+    if (!finite)
+    {
+      log.add("nonfinite", mesh.describeTriangle(t) + " has a non-finite coordinate");
+      continue;
+    }
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0])
+    {
+      log.add("degenerate", mesh.describeTriangle(t) + " repeats a corner");
+      continue;
+    }
+    mesh.indexValid[t] = 1;
+    for (int i = 0; i < 3; ++i)
+      mesh.used[tri[i]] = 1;
+    const int turn = orientation(mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2));
+    if (turn > 0)
+      mesh.positive[t] = 1;
+    else if (turn == 0)
+      log.add("degenerate", mesh.describeTriangle(t) + " has zero area (collinear corners)");
+    else
+      log.add("clockwise", mesh.describeTriangle(t) + " is clockwise (negative area)");
+  }
+
+  for (std::uint32_t v = 0; v < pointCount; ++v)
+    if (mesh.used[v])
+    {
+      mesh.usedIds.push_back(v);
+      mesh.bounds.include(mesh.points[v]);
+    }
+
+  // Coincident vertices: sort the used ones by coordinates, compare neighbours.
+  std::vector<std::uint32_t> byPosition = mesh.usedIds;
+  std::sort(byPosition.begin(), byPosition.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const Point &p = mesh.points[a], &q = mesh.points[b];
+    return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && a < b)));
+  });
+  for (std::size_t i = 1; i < byPosition.size(); ++i)
+  {
+    const Point &p = mesh.points[byPosition[i - 1]], &q = mesh.points[byPosition[i]];
+    if (p.x == q.x && p.y == q.y)
+      log.add("coincident", "vertices " + std::to_string(byPosition[i - 1]) + " and " +
+                              std::to_string(byPosition[i]) + " are both at " + describe(p));
+  }
+
+  // Duplicate triangles: the same corner set twice (in any order).
+  std::vector<std::pair<std::array<std::uint32_t, 3>, std::uint32_t>> cornerSets;
+  for (std::uint32_t t = 0; t < triangleCount; ++t)
+    if (mesh.indexValid[t])
+    {
+      auto corners = mesh.triangles[t];
+      std::sort(corners.begin(), corners.end());
+      cornerSets.push_back({corners, t});
+    }
+  std::sort(cornerSets.begin(), cornerSets.end());
+  for (std::size_t i = 1; i < cornerSets.size(); ++i)
+    if (cornerSets[i].first == cornerSets[i - 1].first)
+      log.add("duplicate", mesh.describeTriangle(cornerSets[i].second) + " has the same corners as triangle " +
+                             std::to_string(cornerSets[i - 1].second));
+
+  // Edges: every directed edge a->b of every triangle, sorted by undirected key.
+  // An undirected edge may have at most two triangles, one on each side: then
+  // its two directed copies run opposite ways. The same direction twice means
+  // two triangles on the same side of the edge (they overlap) or a triangle
+  // whose orientation disagrees with its neighbour's.
+  struct DirectedEdge
+  {
+    std::uint64_t key;
+    bool forward; // runs from the smaller index to the larger
+    std::uint32_t triangle;
+  };
+  std::vector<DirectedEdge> directed;
+  directed.reserve(static_cast<std::size_t>(triangleCount) * 3);
+  for (std::uint32_t t = 0; t < triangleCount; ++t)
+    if (mesh.indexValid[t])
+      for (int i = 0; i < 3; ++i)
+      {
+        const std::uint32_t a = mesh.triangles[t][i], b = mesh.triangles[t][(i + 1) % 3];
+        directed.push_back({edgeKey(a, b), a < b, t});
+      }
+  std::sort(directed.begin(), directed.end(), [](const DirectedEdge& p, const DirectedEdge& q) {
+    return p.key < q.key || (p.key == q.key && p.triangle < q.triangle);
+  });
+  for (std::size_t i = 0; i < directed.size();)
+  {
+    std::size_t j = i;
+    std::uint32_t forward = 0, backward = 0;
+    while (j < directed.size() && directed[j].key == directed[i].key)
+      (directed[j++].forward ? forward : backward)++;
+    const std::uint32_t a = static_cast<std::uint32_t>(directed[i].key >> 32);
+    const std::uint32_t b = static_cast<std::uint32_t>(directed[i].key & 0xffffffffu);
+    mesh.edgeKeys.push_back(directed[i].key);
+    if (j - i > 2 || forward > 1 || backward > 1)
+    {
+      std::string triangleList;
+      for (std::size_t k = i; k < j; ++k)
+        triangleList += (k > i ? ", " : "") + std::to_string(directed[k].triangle);
+      const std::string edgeName = "edge " + std::to_string(a) + "-" + std::to_string(b) + " " +
+                                   describe(mesh.points[a]) + "-" + describe(mesh.points[b]);
+      if (j - i > 2)
+        log.add("edge", edgeName + " is shared by " + std::to_string(j - i) + " triangles: " + triangleList);
+      else
+        log.add("orientation", edgeName + " runs the same way in triangles " + triangleList +
+                                 " (overlap or inconsistent orientation)");
+    }
+    i = j;
+  }
+}
+
+// ---------------------------------------------------------------------------
+// 1 (continued). No overlap. Two triangles of a valid complex meet only in a
+// shared vertex or a shared edge. If the interiors of two counter-clockwise
+// triangles intersect, then either two of their edges cross properly, or a
+// corner of one lies in the other (strictly inside, or inside one of its
+// edges), or they share an edge from the same side (caught above as a
+// directed edge used twice), or corners coincide (caught above). So it is
+// enough to look for proper edge crossings and for vertices in triangles.
+// ---------------------------------------------------------------------------
+void checkOverlap(const Mesh& mesh, const TriangleLocator& locator, FailureLog& log)
+{
+  // Vertices in triangles: a triangle holding vertex v has v in its bounding
+  // box, so it is listed in v's cell.
+  for (const std::uint32_t v : mesh.usedIds)
+  {
+    const Point& p = mesh.points[v];
+    const std::size_t cell = locator.grid.cellAt(p);
+    for (const std::uint32_t* it = locator.grid.begin(cell); it != locator.grid.end(cell); ++it)
+    {
+      const std::uint32_t t = *it;
+      const auto& tri = mesh.triangles[t];
+      if (tri[0] == v || tri[1] == v || tri[2] == v)
+        continue;
+      const auto s = sidesOf(mesh, t, p);
+      const int zeros = (s[0] == 0) + (s[1] == 0) + (s[2] == 0);
+      if (s[0] < 0 || s[1] < 0 || s[2] < 0 || zeros >= 2)
+        continue; // outside, or at a corner position (a coincident vertex, reported above)
+      if (zeros == 0)
+        log.add("vertex-inside", mesh.describeVertex(v) + " lies strictly inside " + mesh.describeTriangle(t));
+      else
+        log.add("vertex-on-edge", mesh.describeVertex(v) + " lies inside an edge of " + mesh.describeTriangle(t));
+    }
+  }
+
+  // Proper crossings of distinct edges: each edge is listed in the cells of
+  // its bounding box; a pair is tested only in the cell holding the lower-left
+  // corner of the overlap of their boxes, so once.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  {
+    std::unordered_set<std::uint64_t> seen;
+    for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
+      if (mesh.positive[t])
+        for (int i = 0; i < 3; ++i)
+        {
+          const std::uint32_t a = mesh.triangles[t][i], b = mesh.triangles[t][(i + 1) % 3];
+          if (seen.insert(edgeKey(a, b)).second)
+            edges.push_back({a, b});
+        }
+  }
+  auto edgeBox = [&](std::size_t e) {
+    Box box;
+    box.include(mesh.points[edges[e].first]);
+    box.include(mesh.points[edges[e].second]);
+    return box;
+  };
+  UniformGrid grid(mesh.bounds, mesh.usedIds.size());
+  grid.fill(edges.size(), edgeBox);
+  for (std::size_t cell = 0; cell < grid.cellCount(); ++cell)
+  {
+    const std::uint32_t* first = grid.begin(cell);
+    const std::uint32_t* last = grid.end(cell);
+    for (const std::uint32_t* i = first; i != last; ++i)
+    {
+      const auto [a, b] = edges[*i];
+      const Box boxI = edgeBox(*i);
+      for (const std::uint32_t* j = i + 1; j != last; ++j)
+      {
+        const auto [c, d] = edges[*j];
+        if (a == c || a == d || b == c || b == d)
+          continue; // edges sharing an end cannot cross properly
+        const Box boxJ = edgeBox(*j);
+        if (!boxI.overlaps(boxJ))
+          continue;
+        const Point lowerLeft{std::max(boxI.minX, boxJ.minX), std::max(boxI.minY, boxJ.minY)};
+        if (grid.cellAt(lowerLeft) != cell)
+          continue;
+        const Point &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c], &pd = mesh.points[d];
+        // Proper crossing: c and d strictly on opposite sides of ab, and a and
+        // b strictly on opposite sides of cd.
+        if (orientation(pa, pb, pc) * orientation(pa, pb, pd) < 0 &&
+            orientation(pc, pd, pa) * orientation(pc, pd, pb) < 0)
+          log.add("crossing", "edge " + std::to_string(a) + "-" + std::to_string(b) + " " + describe(pa) + "-" +
+                                describe(pb) + " crosses edge " + std::to_string(c) + "-" + std::to_string(d) +
+                                " " + describe(pc) + "-" + describe(pd));
+      }
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------
+// The input PSLG after merging coincident points and dropping zero-length and
+// repeated segments.
+// ---------------------------------------------------------------------------
+struct CleanInput
+{
+  std::vector<Point> points;                                  // distinct input points
+  std::vector<std::uint32_t> representative;                  // input point -> distinct point
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> segments; // distinct points, nonzero length
+  std::vector<std::uint32_t> originalSegment;                 // first input segment each came from
+};
+
+CleanInput cleanInput(const Pslg& input, FailureLog& log)
+{
+  CleanInput clean;
+  const std::uint32_t count = static_cast<std::uint32_t>(input.points.size() / 2);
+  if (input.points.size() % 2 != 0)
+    log.add("index", "input points array has odd length " + std::to_string(input.points.size()));
+  std::vector<std::uint32_t> order(count);
+  std::iota(order.begin(), order.end(), 0u);
+  auto at = [&](std::uint32_t i) { return Point{input.points[2 * i], input.points[2 * i + 1]}; };
+  // Lexicographic order with NaN coordinates sorted last (a strict weak order
+  // even for bad input); NaN points never compare equal, so stay distinct.
+  auto key = [&](std::uint32_t i) {
+    const Point p = at(i);
+    return std::make_tuple(std::isnan(p.x), std::isnan(p.x) ? 0.0 : p.x, std::isnan(p.y),
+                           std::isnan(p.y) ? 0.0 : p.y, i);
+  };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+  clean.representative.assign(count, kNone);
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    const Point p = at(order[i]);
+    if (i > 0)
+    {
+      const Point q = at(order[i - 1]);
+      if (p.x == q.x && p.y == q.y)
+      {
+        clean.representative[order[i]] = clean.representative[order[i - 1]];
+        continue;
+      }
+    }
+    clean.representative[order[i]] = static_cast<std::uint32_t>(clean.points.size());
+    clean.points.push_back(p);
+  }
+
+  std::unordered_set<std::uint64_t> seen;
+  for (std::size_t s = 0; s + 1 < input.segments.size(); s += 2)
+  {
+    const std::uint32_t a = input.segments[s], b = input.segments[s + 1];
+    if (a >= count || b >= count)
+    {
+      log.add("index", "input segment " + std::to_string(s / 2) + " (" + std::to_string(a) + ", " +
+                         std::to_string(b) + ") refers to a missing point");
+      continue;
+    }
+    const std::uint32_t ra = clean.representative[a], rb = clean.representative[b];
+    if (ra == rb || !seen.insert(edgeKey(ra, rb)).second)
+      continue;
+    clean.segments.push_back({ra, rb});
+    clean.originalSegment.push_back(static_cast<std::uint32_t>(s / 2));
+  }
+  return clean;
+}
+
+double largestAbsCoordinate(const Mesh& mesh, const CleanInput& input)
+{
+  double largest = 0;
+  for (const std::uint32_t v : mesh.usedIds)
+    largest = std::max({largest, std::fabs(mesh.points[v].x), std::fabs(mesh.points[v].y)});
+  for (const Point& p : input.points)
+    if (std::isfinite(p.x) && std::isfinite(p.y))
+      largest = std::max({largest, std::fabs(p.x), std::fabs(p.y)});
+  return largest;
+}
+
+// ---------------------------------------------------------------------------
+// 2. Segments as chains of mesh edges.
+//
+// A mesh vertex is on segment ab when its distance to the line ab is at most
+// tolerance = max(1e-9 * |ab|, 64 * DBL_EPSILON * largest |coordinate|) and its
+// position along ab is within [-tolerance, |ab| + tolerance]. The vertices on
+// ab, sorted along it, cut ab into pieces; each piece must be a mesh edge. A
+// piece that lies outside the meshed area (its midpoint, and its end if that
+// end is not a mesh vertex, outside every triangle) is not required: that part
+// of the segment was removed with a hole or the exterior. Crossing segments
+// need nothing special: the crossing vertex lies on both.
+// ---------------------------------------------------------------------------
+struct SegmentGeometry
+{
+  Point a, b;
+  double length = 0, tolerance = 0;
+  double dx = 0, dy = 0; // unit direction a -> b
+
+  SegmentGeometry(const Point& from, const Point& to, double coordinateTolerance) : a(from), b(to)
+  {
+    length = std::hypot(b.x - a.x, b.y - a.y);
+    tolerance = std::max(1e-9 * length, coordinateTolerance);
+    dx = (b.x - a.x) / length;
+    dy = (b.y - a.y) / length;
+  }
+  double along(const Point& p) const { return (p.x - a.x) * dx + (p.y - a.y) * dy; }
+  double offLine(const Point& p) const { return std::fabs((p.x - a.x) * dy - (p.y - a.y) * dx); }
+  bool holds(const Point& p) const
+  {
+    const double t = along(p);
+    return offLine(p) <= tolerance && t >= -tolerance && t <= length + tolerance;
+  }
+};
+
+// Mesh vertices on a segment, found by visiting only the grid cells the
+// (tolerance-widened) segment passes through: row by row, the part of the
+// segment within the row's height gives a range of columns.
+std::vector<std::pair<double, std::uint32_t>> verticesOnSegment(const Mesh& mesh, const UniformGrid& vertexGrid,
+                                                                 const SegmentGeometry& seg)
+{
+  std::vector<std::pair<double, std::uint32_t>> found; // (position along, vertex)
+  if (vertexGrid.cellCount() == 0)
+    return found;
+  const double tol = seg.tolerance;
+  const double segMinY = std::min(seg.a.y, seg.b.y), segMaxY = std::max(seg.a.y, seg.b.y);
+  const std::uint32_t r0 = vertexGrid.row(segMinY - tol), r1 = vertexGrid.row(segMaxY + tol);
+  const double deltaX = seg.b.x - seg.a.x, deltaY = seg.b.y - seg.a.y;
+  for (std::uint32_t r = r0; r <= r1; ++r)
+  {
+    // Border rows extend to infinity (the grid clamps), interior rows are one cell high.
+    const double low = (r == 0) ? -std::numeric_limits<double>::infinity() : vertexGrid.rowBottom(r) - tol;
+    const double high = (r + 1 == vertexGrid.rows()) ? std::numeric_limits<double>::infinity()
+                                                     : vertexGrid.rowBottom(r + 1) + tol;
+    double t0 = 0, t1 = 1; // parameters of the part of the segment with y in [low, high]
+    if (deltaY != 0)
+    {
+      double u0 = (low - seg.a.y) / deltaY, u1 = (high - seg.a.y) / deltaY;
+      if (u0 > u1)
+        std::swap(u0, u1);
+      t0 = std::max(0.0, u0);
+      t1 = std::min(1.0, u1);
+      if (t0 > t1)
+        continue;
+    }
+    else if (seg.a.y < low || seg.a.y > high)
+      continue;
+    const double x0 = seg.a.x + deltaX * t0, x1 = seg.a.x + deltaX * t1;
+    const std::uint32_t c0 = vertexGrid.column(std::min(x0, x1) - tol);
+    const std::uint32_t c1 = vertexGrid.column(std::max(x0, x1) + tol);
+    for (std::uint32_t c = c0; c <= c1; ++c)
+    {
+      const std::size_t cell = vertexGrid.cellIndex(c, r);
+      for (const std::uint32_t* v = vertexGrid.begin(cell); v != vertexGrid.end(cell); ++v)
+        if (seg.holds(mesh.points[*v]))
+          found.push_back({seg.along(mesh.points[*v]), *v});
+    }
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+// The mesh vertex within tolerance of p (the closest), or kNone.
+std::uint32_t meshVertexNear(const Mesh& mesh, const UniformGrid& vertexGrid, const Point& p, double tolerance)
+{
+  if (vertexGrid.cellCount() == 0)
+    return kNone;
+  std::uint32_t best = kNone;
+  double bestDistance = tolerance;
+  for (std::uint32_t r = vertexGrid.row(p.y - tolerance); r <= vertexGrid.row(p.y + tolerance); ++r)
+    for (std::uint32_t c = vertexGrid.column(p.x - tolerance); c <= vertexGrid.column(p.x + tolerance); ++c)
+    {
+      const std::size_t cell = vertexGrid.cellIndex(c, r);
+      for (const std::uint32_t* v = vertexGrid.begin(cell); v != vertexGrid.end(cell); ++v)
+      {
+        const double distance = std::hypot(mesh.points[*v].x - p.x, mesh.points[*v].y - p.y);
+        if (distance <= bestDistance)
+        {
+          best = *v;
+          bestDistance = distance;
+        }
+      }
+    }
+  return best;
+}
+
+// Which mesh vertices lie on which input segments (by the rule above).
+struct SegmentMembership
+{
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> vertexSegment; // (vertex, segment), sorted
+
+  using Entry = std::pair<std::uint32_t, std::uint32_t>;
+  std::pair<std::vector<Entry>::const_iterator, std::vector<Entry>::const_iterator>
+  segmentsOf(std::uint32_t v) const
+  {
+    return std::equal_range(vertexSegment.begin(), vertexSegment.end(), Entry{v, 0u},
+                            [](const Entry& p, const Entry& q) { return p.first < q.first; });
+  }
+};
+
+SegmentMembership checkSegments(const Mesh& mesh, const TriangleLocator& locator, const UniformGrid& vertexGrid,
+                                const CleanInput& input, double coordinateTolerance, const Criteria& criteria,
+                                Report& report, FailureLog& log)
+{
+  SegmentMembership membership;
+  for (std::uint32_t s = 0; s < input.segments.size(); ++s)
+  {
+    const Point a = input.points[input.segments[s].first];
+    const Point b = input.points[input.segments[s].second];
+    if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y))
+      continue;
+    const SegmentGeometry seg(a, b, coordinateTolerance);
+    ++report.segmentsChecked;
+    const auto onSegment = verticesOnSegment(mesh, vertexGrid, seg);
+    for (const auto& [position, v] : onSegment)
+      membership.vertexSegment.push_back({v, s});
+    if (!criteria.requireAllSegments)
+      continue;
+
+    // The chain from a to b: a and b themselves when no mesh vertex is there.
+    struct Node
+    {
+      Point p;
+      std::uint32_t vertex;
+    };
+    std::vector<Node> chain;
+    const bool startIsVertex = !onSegment.empty() && onSegment.front().first <= seg.tolerance &&
+                               std::hypot(mesh.points[onSegment.front().second].x - a.x,
+                                          mesh.points[onSegment.front().second].y - a.y) <= seg.tolerance;
+    const bool endIsVertex = !onSegment.empty() && onSegment.back().first >= seg.length - seg.tolerance &&
+                             std::hypot(mesh.points[onSegment.back().second].x - b.x,
+                                        mesh.points[onSegment.back().second].y - b.y) <= seg.tolerance;
+    if (!startIsVertex)
+      chain.push_back({a, kNone});
+    for (const auto& [position, v] : onSegment)
+      chain.push_back({mesh.points[v], v});
+    if (!endIsVertex)
+      chain.push_back({b, kNone});
+
+    for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+    {
+      const Node &p = chain[i], &q = chain[i + 1];
+      if (p.vertex != kNone && q.vertex != kNone && mesh.hasEdge(p.vertex, q.vertex))
+        continue;
+      const Point middle{0.5 * (p.p.x + q.p.x), 0.5 * (p.p.y + q.p.y)};
+      const bool covered = locator.closedTriangleAt(middle) != kNone ||
+                           (p.vertex == kNone && locator.closedTriangleAt(p.p) != kNone) ||
+                           (q.vertex == kNone && locator.closedTriangleAt(q.p) != kNone);
+      if (!covered)
+      {
+        ++report.segmentPiecesOutsideMesh;
+        continue;
+      }
+      auto name = [&](const Node& n) {
+        return n.vertex == kNone ? "input point " + describe(n.p) + " (not a mesh vertex)"
+                                 : mesh.describeVertex(n.vertex);
+      };
+      log.add("segment", "input segment " + std::to_string(input.originalSegment[s]) + " " + describe(a) + "-" +
+                           describe(b) + " is not a chain of mesh edges: no edge from " + name(p) + " to " +
+                           name(q) + " inside the mesh");
+      break; // one line per segment
+    }
+  }
+  std::sort(membership.vertexSegment.begin(), membership.vertexSegment.end());
+  return membership;
+}
+
+// Input points inside the meshed area must be mesh vertices.
+std::vector<std::uint32_t> checkInputPoints(const Mesh& mesh, const TriangleLocator& locator,
+                                            const UniformGrid& vertexGrid, const CleanInput& input,
+                                            double coordinateTolerance, Report& report, FailureLog& log)
+{
+  std::vector<std::uint32_t> vertexOf(input.points.size(), kNone);
+  for (std::uint32_t i = 0; i < input.points.size(); ++i)
+  {
+    const Point& p = input.points[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+      continue;
+    vertexOf[i] = meshVertexNear(mesh, vertexGrid, p, coordinateTolerance);
+    if (vertexOf[i] != kNone)
+      continue;
+    const std::uint32_t t = locator.closedTriangleAt(p);
+    if (t == kNone)
+      ++report.inputPointsOutsideMesh;
+    else
+      log.add("input-point", "input point " + describe(p) + " lies in " + mesh.describeTriangle(t) +
+                               " but is not a mesh vertex");
+  }
+  return vertexOf;
+}
+
+// ---------------------------------------------------------------------------
+// 3. Holes: no hole seed in or on a triangle.
+// ---------------------------------------------------------------------------
+void checkHoles(const Mesh& mesh, const TriangleLocator& locator, const Pslg& input, FailureLog& log)
+{
+  for (std::size_t h = 0; h + 1 < input.holes.size(); h += 2)
+  {
+    const Point p{input.holes[h], input.holes[h + 1]};
+    const std::uint32_t t = locator.closedTriangleAt(p);
+    if (t != kNone)
+      log.add("hole", "hole point " + std::to_string(h / 2) + " " + describe(p) + " lies in " +
+                        mesh.describeTriangle(t));
+  }
+}
+
+// ---------------------------------------------------------------------------
+// 5. Domain by parity. The closed loops are what is left of the segments after
+// repeatedly removing segments with an endpoint of degree one. A point is
+// inside the loops when a ray from it towards +x crosses them an odd number of
+// times; segments are bucketed in horizontal strips so each ray meets few.
+// Each segment counts as half-open in y (lower end in, upper end out), so a
+// ray through a loop vertex counts once.
+// ---------------------------------------------------------------------------
+void checkDomainByParity(const Mesh& mesh, const CleanInput& input, FailureLog& log)
+{
+  std::vector<std::uint32_t> degree(input.points.size(), 0);
+  for (const auto& [a, b] : input.segments)
+  {
+    ++degree[a];
+    ++degree[b];
+  }
+  std::vector<std::vector<std::uint32_t>> incident(input.points.size());
+  for (std::uint32_t s = 0; s < input.segments.size(); ++s)
+  {
+    incident[input.segments[s].first].push_back(s);
+    incident[input.segments[s].second].push_back(s);
+  }
+  std::vector<char> removed(input.segments.size(), 0);
+  std::vector<std::uint32_t> dangling;
+  for (std::uint32_t p = 0; p < degree.size(); ++p)
+    if (degree[p] == 1)
+      dangling.push_back(p);
+  while (!dangling.empty())
+  {
+    const std::uint32_t p = dangling.back();
+    dangling.pop_back();
+    for (const std::uint32_t s : incident[p])
+      if (!removed[s])
+      {
+        removed[s] = 1;
+        for (const std::uint32_t end : {input.segments[s].first, input.segments[s].second})
+          if (--degree[end] == 1)
+            dangling.push_back(end);
+      }
+  }
+  std::vector<std::pair<Point, Point>> loops;
+  Box loopBox;
+  for (std::uint32_t s = 0; s < input.segments.size(); ++s)
+    if (!removed[s])
+    {
+      loops.push_back({input.points[input.segments[s].first], input.points[input.segments[s].second]});
+      loopBox.include(loops.back().first);
+      loopBox.include(loops.back().second);
+    }
+  if (loops.empty())
+  {
+    log.add("domain", "the input has no closed loop of segments, so no triangle is inside the domain");
+    return;
+  }
+
+  const std::size_t stripCount = std::min<std::size_t>(loops.size(), 1 << 16);
+  const double height = loopBox.maxY - loopBox.minY;
+  const double stripHeight = height > 0 ? height / stripCount : 1;
+  auto stripOf = [&](double y) {
+    const double position = (y - loopBox.minY) / stripHeight;
+    if (!(position > 0))
+      return std::size_t(0);
+    return std::min(stripCount - 1, static_cast<std::size_t>(position));
+  };
+  std::vector<std::vector<std::uint32_t>> strips(stripCount);
+  for (std::uint32_t s = 0; s < loops.size(); ++s)
+  {
+    const auto& [a, b] = loops[s];
+    for (std::size_t k = stripOf(std::min(a.y, b.y)); k <= stripOf(std::max(a.y, b.y)); ++k)
+      strips[k].push_back(s);
+  }
+
+  for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
+  {
+    if (!mesh.indexValid[t])
+      continue;
+    const Point c{(mesh.corner(t, 0).x + mesh.corner(t, 1).x + mesh.corner(t, 2).x) / 3,
+                  (mesh.corner(t, 0).y + mesh.corner(t, 1).y + mesh.corner(t, 2).y) / 3};
+    bool inside = false;
+    if (loopBox.contains(c))
+      for (const std::uint32_t s : strips[stripOf(c.y)])
+      {
+        const auto& [a, b] = loops[s];
+        if ((a.y > c.y) == (b.y > c.y))
+          continue; // the segment does not straddle the ray's height
+        const double crossingX = a.x + (c.y - a.y) * (b.x - a.x) / (b.y - a.y);
+        if (c.x < crossingX)
+          inside = !inside;
+      }
+    if (!inside)
+      log.add("domain", mesh.describeTriangle(t) + " has its centroid " + describe(c) +
+                          " outside the input's closed loops");
+  }
+}
+
+// ---------------------------------------------------------------------------
+// 6. Small input angles. At every mesh vertex on input segments, each segment
+// leaves in one direction (the vertex is its end) or two (the vertex is inside
+// it, e.g. where two segments cross). Two different segments whose directions
+// are less than smallInputAngleDegrees apart meet at a small angle there: the
+// mesher cannot make the triangles in that wedge good, so a triangle with a
+// corner at that vertex, or with two corners on those two segments, is exempt.
+// Input points that are not mesh vertices (outside the mesh) are also sites,
+// with the segments that end at them.
+// ---------------------------------------------------------------------------
+struct SmallAngles
+{
+  std::vector<char> atVertex;               // mesh vertex is a small-angle site
+  std::unordered_set<std::uint64_t> segmentPairs; // segment pairs meeting at a small angle
+};
+
+SmallAngles findSmallAngles(const Mesh& mesh, const CleanInput& input, const SegmentMembership& membership,
+                            const std::vector<std::uint32_t>& inputVertex, double coordinateTolerance,
+                            double thresholdDegrees)
+{
+  SmallAngles small;
+  small.atVertex.assign(mesh.points.size(), 0);
+  const double threshold = thresholdDegrees * kPi / 180;
+  struct Ray
+  {
+    double angle;
+    std::uint32_t segment;
+  };
+  // Marks pairs of rays from different segments less than the threshold apart.
+  auto examine = [&](const std::vector<Ray>& rays) {
+    bool found = false;
+    for (std::size_t i = 0; i < rays.size(); ++i)
+      for (std::size_t j = i + 1; j < rays.size(); ++j)
+      {
+        if (rays[i].segment == rays[j].segment)
+          continue;
+        double between = std::fabs(rays[i].angle - rays[j].angle);
+        if (between > kPi)
+          between = 2 * kPi - between;
+        if (between < threshold)
+        {
+          small.segmentPairs.insert(edgeKey(rays[i].segment, rays[j].segment));
+          found = true;
+        }
+      }
+    return found;
+  };
+  auto directionAngle = [](const Point& from, const Point& to) { return std::atan2(to.y - from.y, to.x - from.x); };
+
+  std::vector<Ray> rays;
+  const auto& pairs = membership.vertexSegment;
+  for (std::size_t i = 0; i < pairs.size();)
+  {
+    const std::uint32_t v = pairs[i].first;
+    std::size_t j = i;
+    rays.clear();
+    const Point& p = mesh.points[v];
+    for (; j < pairs.size() && pairs[j].first == v; ++j)
+    {
+      const std::uint32_t s = pairs[j].second;
+      const Point a = input.points[input.segments[s].first], b = input.points[input.segments[s].second];
+      const SegmentGeometry seg(a, b, coordinateTolerance);
+      const bool atA = std::hypot(p.x - a.x, p.y - a.y) <= seg.tolerance;
+      const bool atB = std::hypot(p.x - b.x, p.y - b.y) <= seg.tolerance;
+      if (!atB)
+        rays.push_back({directionAngle(p, b), s}); // the segment leaves towards b
+      if (!atA)
+        rays.push_back({directionAngle(p, a), s});
+    }
+    if (rays.size() > 1 && examine(rays))
+      small.atVertex[v] = 1;
+    i = j;
+  }
+
+  // Input points missing from the mesh: their segments' pairs still matter
+  // for triangles touching both segments.
+  std::vector<std::vector<std::uint32_t>> incident(input.points.size());
+  for (std::uint32_t s = 0; s < input.segments.size(); ++s)
+  {
+    incident[input.segments[s].first].push_back(s);
+    incident[input.segments[s].second].push_back(s);
+  }
+  for (std::uint32_t i = 0; i < input.points.size(); ++i)
+  {
+    if (inputVertex[i] != kNone || incident[i].size() < 2)
+      continue;
+    rays.clear();
+    for (const std::uint32_t s : incident[i])
+    {
+      const std::uint32_t other = input.segments[s].first == i ? input.segments[s].second : input.segments[s].first;
+      rays.push_back({directionAngle(input.points[i], input.points[other]), s});
+    }
+    examine(rays);
+  }
+  return small;
+}
+
+bool isExempt(const Mesh& mesh, std::uint32_t t, const SmallAngles& small, const SegmentMembership& membership)
+{
+  const auto& tri = mesh.triangles[t];
+  for (int i = 0; i < 3; ++i)
+    if (small.atVertex[tri[i]])
+      return true;
+  if (small.segmentPairs.empty())
+    return false;
+  for (int i = 0; i < 3; ++i)
+  {
+    const auto [firstP, lastP] = membership.segmentsOf(tri[i]);
+    const auto [firstQ, lastQ] = membership.segmentsOf(tri[(i + 1) % 3]);
+    for (auto p = firstP; p != lastP; ++p)
+      for (auto q = firstQ; q != lastQ; ++q)
+        if (p->second != q->second && small.segmentPairs.count(edgeKey(p->second, q->second)))
+          return true;
+  }
+  return false;
+}
+
+// ---------------------------------------------------------------------------
+// 4, 6, 7. Area, angles and sizes, triangle by triangle.
+// ---------------------------------------------------------------------------
+void checkQuality(const Mesh& mesh, const SmallAngles& small, const SegmentMembership& membership,
+                  const Criteria& criteria, Report& report, FailureLog& log)
+{
+  long double areaSum = 0;
+  double minAngle = std::numeric_limits<double>::infinity(), maxAngle = 0;
+  bool anyPositive = false;
+  for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
+  {
+    if (!mesh.indexValid[t])
+      continue;
+    const Point a = mesh.corner(t, 0), b = mesh.corner(t, 1), c = mesh.corner(t, 2);
+    const long double doubleArea = static_cast<long double>(b.x - a.x) * (c.y - a.y) -
+                                   static_cast<long double>(b.y - a.y) * (c.x - a.x);
+    const double area = static_cast<double>(doubleArea / 2);
+    areaSum += doubleArea / 2;
+    if (!mesh.positive[t])
+      continue;
+    anyPositive = true;
+
+    // The angle at each corner from the two edge vectors leaving it:
+    // atan2(|cross|, dot) is accurate for small and large angles alike.
+    const Point corners[3] = {a, b, c};
+    double triangleMin = 180, triangleMax = 0, longest = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Point& p = corners[i];
+      const Point& q = corners[(i + 1) % 3];
+      const Point& r = corners[(i + 2) % 3];
+      const double ux = q.x - p.x, uy = q.y - p.y, vx = r.x - p.x, vy = r.y - p.y;
+      const double angle = std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / kPi;
+      triangleMin = std::min(triangleMin, angle);
+      triangleMax = std::max(triangleMax, angle);
+      longest = std::max(longest, std::hypot(ux, uy));
+    }
+    minAngle = std::min(minAngle, triangleMin);
+    maxAngle = std::max(maxAngle, triangleMax);
+    report.maxTriangleArea = std::max(report.maxTriangleArea, area);
+    report.maxEdgeLength = std::max(report.maxEdgeLength, longest);
+
+    if (criteria.minAngleDegrees > 0 && triangleMin < criteria.minAngleDegrees - 1e-9)
+    {
+      ++report.trianglesBelowAngleBound;
+      if (isExempt(mesh, t, small, membership))
+        ++report.exemptTriangles;
+      else
+      {
+        std::ostringstream out;
+        out << mesh.describeTriangle(t) << " has minimum angle " << std::setprecision(10) << triangleMin
+            << " degrees, below the bound " << criteria.minAngleDegrees;
+        log.add("angle", out.str());
+      }
+    }
+    if (criteria.maxArea > 0 && area > criteria.maxArea * (1 + 1e-9))
+    {
+      std::ostringstream out;
+      out << mesh.describeTriangle(t) << " has area " << std::setprecision(15) << area << " above the bound "
+          << criteria.maxArea;
+      log.add("size", out.str());
+    }
+    if (criteria.maxEdgeLength > 0 && longest > criteria.maxEdgeLength * (1 + 1e-9))
+    {
+      std::ostringstream out;
+      out << mesh.describeTriangle(t) << " has an edge of length " << std::setprecision(15) << longest
+          << " above the bound " << criteria.maxEdgeLength;
+      log.add("size", out.str());
+    }
+  }
+  report.area = static_cast<double>(areaSum);
+  report.minAngleDegrees = anyPositive ? minAngle : 0;
+  report.maxAngleDegrees = anyPositive ? maxAngle : 0;
+
+  if (!std::isnan(criteria.expectedArea))
+  {
+    const double difference = std::fabs(report.area - criteria.expectedArea);
+    if (!(difference <= criteria.areaRelativeTolerance * std::fabs(criteria.expectedArea)))
+    {
+      std::ostringstream out;
+      out << std::setprecision(17) << "triangle areas sum to " << report.area << ", expected "
+          << criteria.expectedArea << " (difference " << difference << ", relative tolerance "
+          << criteria.areaRelativeTolerance << ")";
+      log.add("area", out.str());
+    }
+  }
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------
+std::string Report::summary() const
+{
+  std::ostringstream out;
+  out << std::setprecision(6) << (ok ? "ok" : "FAILED") << ": " << triangles << " triangles, " << vertices
+      << " vertices, area " << area << ", angles " << minAngleDegrees << ".." << maxAngleDegrees << " deg, "
+      << trianglesBelowAngleBound << " below angle bound (" << exemptTriangles << " exempt)";
+  if (!ok)
+  {
+    out << ", " << failureCount << " failures";
+    if (!failures.empty())
+      out << "; first: " << failures.front();
+  }
+  return out.str();
+}
+
+bool Report::hasFailure(const std::string& kind) const
+{
+  const std::string prefix = kind + ": ";
+  for (const std::string& line : failures)
+    if (line.compare(0, prefix.size(), prefix) == 0)
+      return true;
+  return false;
+}
+
+Report verifyMesh(const std::vector<double>& points, const std::vector<std::uint32_t>& triangles,
+                  const Pslg& input, const Criteria& criteria)
+{
+  Report report;
+  FailureLog log;
+
+  Mesh mesh;
+  if (points.size() % 2 != 0)
+    log.add("index", "mesh points array has odd length " + std::to_string(points.size()));
+  mesh.points.resize(points.size() / 2);
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    mesh.points[i] = {points[2 * i], points[2 * i + 1]};
+  if (triangles.size() % 3 != 0)
+    log.add("index", "triangle array length " + std::to_string(triangles.size()) + " is not a multiple of 3");
+  mesh.triangles.resize(triangles.size() / 3);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    mesh.triangles[t] = {triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]};
+  report.triangles = static_cast<std::uint32_t>(mesh.triangles.size());
+  report.vertices = static_cast<std::uint32_t>(mesh.points.size());
+
+  checkTrianglesAndVertices(mesh, log);
+  if (mesh.usedIds.empty())
+    log.add("empty", "the mesh has no usable triangle (" + std::to_string(mesh.triangles.size()) + " given)");
+  report.usedVertices = static_cast<std::uint32_t>(mesh.usedIds.size());
+  report.edges = static_cast<std::uint32_t>(mesh.edgeKeys.size());
+  {
+    std::vector<std::uint64_t> sides;
+    for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
+      if (mesh.indexValid[t])
+        for (int i = 0; i < 3; ++i)
+          sides.push_back(edgeKey(mesh.triangles[t][i], mesh.triangles[t][(i + 1) % 3]));
+    std::sort(sides.begin(), sides.end());
+    for (std::size_t i = 0; i < sides.size(); ++i)
+      if ((i == 0 || sides[i] != sides[i - 1]) && (i + 1 == sides.size() || sides[i] != sides[i + 1]))
+        ++report.boundaryEdges;
+  }
+
+  const TriangleLocator locator(mesh, mesh.usedIds.size());
+  checkOverlap(mesh, locator, log);
+
+  // Used vertices, each listed in the cell holding it.
+  UniformGrid vertexGrid(mesh.bounds, mesh.usedIds.size());
+  {
+    std::vector<Box> boxes(mesh.points.size());
+    for (const std::uint32_t v : mesh.usedIds)
+      boxes[v].include(mesh.points[v]);
+    vertexGrid.fill(mesh.points.size(), [&](std::size_t v) { return boxes[v]; });
+  }
+
+  const CleanInput clean = cleanInput(input, log);
+  const double coordinateTolerance = 64 * DBL_EPSILON * largestAbsCoordinate(mesh, clean);
+  const std::vector<std::uint32_t> inputVertex =
+      checkInputPoints(mesh, locator, vertexGrid, clean, coordinateTolerance, report, log);
+  const SegmentMembership membership =
+      checkSegments(mesh, locator, vertexGrid, clean, coordinateTolerance, criteria, report, log);
+  checkHoles(mesh, locator, input, log);
+  if (criteria.checkDomainByParity)
+    checkDomainByParity(mesh, clean, log);
+
+  const SmallAngles small =
+      findSmallAngles(mesh, clean, membership, inputVertex, coordinateTolerance, criteria.smallInputAngleDegrees);
+  for (const char flag : small.atVertex)
+    report.smallAngleVertices += flag ? 1 : 0;
+  checkQuality(mesh, small, membership, criteria, report, log);
+
+  report.failureCount = log.total();
+  report.failures = log.lines();
+  report.ok = log.total() == 0;
+  return report;
+}
+
+} // namespace meshcheck

@@ -1,0 +1,562 @@
+// TestMeshVerifier.cxx — the verifier on hand-made meshes: valid ones pass,
+// and each kind of corruption is caught with a failure of the right kind.
+#include "MeshVerifier.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace
+{
+
+using meshcheck::Criteria;
+using meshcheck::Pslg;
+using meshcheck::Report;
+using meshcheck::verifyMesh;
+using Points = std::vector<double>;
+using Indices = std::vector<std::uint32_t>;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The unit square as its input (four corners, four sides) and as two triangles
+// split along the diagonal 0-2.
+const Points kSquarePoints = {0, 0, 1, 0, 1, 1, 0, 1};
+const Indices kSquareTriangles = {0, 1, 2, 0, 2, 3};
+Pslg squareInput()
+{
+  return Pslg{kSquarePoints, {0, 1, 1, 2, 2, 3, 3, 0}, {}};
+}
+
+// The square [0,3]^2 with the hole [1,2]^2: eight triangles around the ring.
+// Points 0-3 are the outer corners, 4-7 the inner ones, both counter-clockwise.
+const Points kRingPoints = {0, 0, 3, 0, 3, 3, 0, 3, 1, 1, 2, 1, 2, 2, 1, 2};
+const Indices kRingTriangles = {0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7};
+Pslg ringInput()
+{
+  return Pslg{kRingPoints, {0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5, 6, 6, 7, 7, 4}, {1.5, 1.5}};
+}
+
+// A mesh with the input it was made from.
+struct MeshAndInput
+{
+  Points points;
+  Indices triangles;
+  Pslg input;
+};
+
+std::string describe(const Report& report)
+{
+  std::string text = report.summary();
+  for (const auto& line : report.failures)
+    text += "\n  " + line;
+  return text;
+}
+
+Criteria strict()
+{
+  Criteria criteria;
+  criteria.checkDomainByParity = true;
+  return criteria;
+}
+
+TEST(MeshVerifier, ValidSquarePasses)
+{
+  Criteria criteria = strict();
+  criteria.expectedArea = 1;
+  criteria.minAngleDegrees = 44;
+  const Report report = verifyMesh(kSquarePoints, kSquareTriangles, squareInput(), criteria);
+  EXPECT_TRUE(report.ok) << describe(report);
+  EXPECT_EQ(report.triangles, 2u);
+  EXPECT_EQ(report.vertices, 4u);
+  EXPECT_EQ(report.edges, 5u);
+  EXPECT_EQ(report.boundaryEdges, 4u);
+  EXPECT_EQ(report.segmentsChecked, 4u);
+  EXPECT_NEAR(report.area, 1.0, 1e-15);
+  EXPECT_NEAR(report.minAngleDegrees, 45.0, 1e-12);
+  EXPECT_NEAR(report.maxAngleDegrees, 90.0, 1e-12);
+  EXPECT_EQ(report.trianglesBelowAngleBound, 0u);
+  EXPECT_NE(report.summary().find("ok"), std::string::npos);
+}
+
+TEST(MeshVerifier, ValidSquareWithHolePasses)
+{
+  Criteria criteria = strict();
+  criteria.expectedArea = 8;
+  const Report report = verifyMesh(kRingPoints, kRingTriangles, ringInput(), criteria);
+  EXPECT_TRUE(report.ok) << describe(report);
+  EXPECT_EQ(report.triangles, 8u);
+  EXPECT_EQ(report.boundaryEdges, 8u);
+  EXPECT_NEAR(report.area, 8.0, 1e-14);
+}
+
+TEST(MeshVerifier, ValidFanPasses)
+{
+  // A regular hexagon around its centre: six equilateral triangles.
+  Points points = {0, 0};
+  Indices triangles;
+  Pslg input;
+  for (int i = 0; i < 6; ++i)
+  {
+    points.push_back(std::cos(i * kPi / 3));
+    points.push_back(std::sin(i * kPi / 3));
+    triangles.insert(triangles.end(), {0u, 1u + i, 1u + (i + 1) % 6});
+    input.segments.insert(input.segments.end(), {1u + i, 1u + (i + 1) % 6});
+  }
+  input.points = points;
+  Criteria criteria = strict();
+  criteria.minAngleDegrees = 59.999;
+  criteria.expectedArea = 3 * std::sqrt(3.0) / 2;
+  const Report report = verifyMesh(points, triangles, input, criteria);
+  EXPECT_TRUE(report.ok) << describe(report);
+  EXPECT_NEAR(report.minAngleDegrees, 60.0, 1e-9);
+  EXPECT_NEAR(report.maxAngleDegrees, 60.0, 1e-9);
+}
+
+TEST(MeshVerifier, CrossingSegmentsWithVertexAtCrossingPass)
+{
+  // Both diagonals of the square are segments; the mesh has a vertex where
+  // they cross and four triangles around it.
+  Pslg input = squareInput();
+  input.segments.insert(input.segments.end(), {0, 2, 1, 3});
+  const Points points = {0, 0, 1, 0, 1, 1, 0, 1, 0.5, 0.5};
+  const Indices triangles = {0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4};
+  Criteria criteria; // interior segments make even-odd parity meaningless
+  criteria.expectedArea = 1;
+  const Report report = verifyMesh(points, triangles, input, criteria);
+  EXPECT_TRUE(report.ok) << describe(report);
+
+  // Without the crossing vertex the second diagonal is missing.
+  const Report missing = verifyMesh(kSquarePoints, kSquareTriangles, input, criteria);
+  EXPECT_FALSE(missing.ok);
+  EXPECT_TRUE(missing.hasFailure("segment")) << describe(missing);
+}
+
+TEST(MeshVerifier, SegmentSplitIntoChainPasses)
+{
+  // The bottom side carries two extra vertices; the chain 0-4-5-1 replaces edge 0-1.
+  const Points points = {0, 0, 1, 0, 1, 1, 0, 1, 1.0 / 3, 0, 2.0 / 3, 0};
+  const Indices triangles = {0, 4, 3, 4, 5, 3, 5, 2, 3, 5, 1, 2};
+  Criteria criteria = strict();
+  criteria.expectedArea = 1;
+  const Report report = verifyMesh(points, triangles, squareInput(), criteria);
+  EXPECT_TRUE(report.ok) << describe(report);
+
+  // With only one extra vertex the chain is 0-4-1.
+  const Points fewer = {0, 0, 1, 0, 1, 1, 0, 1, 1.0 / 3, 0};
+  const Report shorter = verifyMesh(fewer, {0, 4, 3, 4, 1, 2, 4, 2, 3}, squareInput(), criteria);
+  EXPECT_TRUE(shorter.ok) << describe(shorter);
+}
+
+// The triangle (0,0) (3,1) (0,1) whose oblique side is split into 7 pieces at
+// points computed in floating point (so not exactly on the line), meshed as a
+// fan from the apex (0,1). Vertex 0 is the apex, vertices 1..8 run along the side.
+MeshAndInput obliqueFan(double offset)
+{
+  MeshAndInput fan;
+  fan.points = {0, 1};
+  for (int k = 0; k <= 7; ++k)
+    fan.points.insert(fan.points.end(), {3.0 * k / 7, 1.0 * k / 7});
+  for (std::uint32_t k = 1; k <= 7; ++k)
+    fan.triangles.insert(fan.triangles.end(), {k, k + 1, 0});
+  fan.points[2 * 4 + 1] += offset; // vertex 4, in the middle of the side
+  fan.input.points = {0, 0, 3, 1, 0, 1};
+  fan.input.segments = {0, 1, 1, 2, 2, 0};
+  return fan;
+}
+
+TEST(MeshVerifier, ObliqueSegmentWithRoundedSplitPointsPasses)
+{
+  Criteria criteria = strict();
+  criteria.expectedArea = 1.5;
+  const MeshAndInput fan = obliqueFan(0);
+  const Report report = verifyMesh(fan.points, fan.triangles, fan.input, criteria);
+  EXPECT_TRUE(report.ok) << describe(report);
+
+  // A split point pushed 1e-6 off the side, out of the domain: the side is
+  // no longer a chain, and the area is off.
+  const MeshAndInput outward = obliqueFan(-1e-6);
+  const Report out = verifyMesh(outward.points, outward.triangles, outward.input, criteria);
+  EXPECT_TRUE(out.hasFailure("segment")) << describe(out);
+  EXPECT_TRUE(out.hasFailure("area")) << describe(out);
+
+  // Pushed into the domain: the missing piece of the side is outside the mesh,
+  // so only the area shows it.
+  const MeshAndInput inward = obliqueFan(1e-6);
+  const Report in = verifyMesh(inward.points, inward.triangles, inward.input, criteria);
+  EXPECT_TRUE(in.hasFailure("area")) << describe(in);
+  EXPECT_FALSE(in.hasFailure("segment")) << describe(in);
+}
+
+TEST(MeshVerifier, FlippedTriangleIsCaught)
+{
+  const Report report = verifyMesh(kSquarePoints, {0, 2, 1, 0, 2, 3}, squareInput(), strict());
+  EXPECT_FALSE(report.ok);
+  EXPECT_TRUE(report.hasFailure("clockwise")) << describe(report);
+  EXPECT_TRUE(report.hasFailure("orientation")) << describe(report);
+}
+
+TEST(MeshVerifier, DegenerateTrianglesAreCaught)
+{
+  // A zero-area triangle on three collinear points and one with a repeated corner.
+  const Points points = {0, 0, 1, 0, 2, 0, 1, 1};
+  const Report collinear = verifyMesh(points, {0, 1, 2}, Pslg{}, Criteria{});
+  EXPECT_TRUE(collinear.hasFailure("degenerate")) << describe(collinear);
+  const Report repeated = verifyMesh(points, {0, 1, 1}, Pslg{}, Criteria{});
+  EXPECT_TRUE(repeated.hasFailure("degenerate")) << describe(repeated);
+}
+
+TEST(MeshVerifier, NearlyCollinearTriangleGetsExactSign)
+{
+  // b and c are on the line y = x; a is one unit in the last place to the
+  // right of it, so a, b, c turn clockwise. In doubles, 12 - a.x and 24 - a.x
+  // round to 11.5 and 23.5 and the naive determinant is exactly 0.
+  const double ax = std::nextafter(0.5, 1.0);
+  const Points points = {ax, 0.5, 12, 12, 24, 24};
+  const Report clockwise = verifyMesh(points, {0, 1, 2}, Pslg{}, Criteria{});
+  EXPECT_TRUE(clockwise.hasFailure("clockwise")) << describe(clockwise);
+  const Report counterClockwise = verifyMesh(points, {0, 2, 1}, Pslg{}, Criteria{});
+  EXPECT_TRUE(counterClockwise.ok) << describe(counterClockwise);
+
+  // Exactly on the line: zero area.
+  const Points onLine = {0.5, 0.5, 12, 12, 24, 24};
+  const Report collinear = verifyMesh(onLine, {0, 1, 2}, Pslg{}, Criteria{});
+  EXPECT_TRUE(collinear.hasFailure("degenerate")) << describe(collinear);
+}
+
+TEST(MeshVerifier, DuplicateTriangleIsCaught)
+{
+  const Report report = verifyMesh(kSquarePoints, {0, 1, 2, 0, 2, 3, 1, 2, 0}, squareInput(), strict());
+  EXPECT_FALSE(report.ok);
+  EXPECT_TRUE(report.hasFailure("duplicate")) << describe(report);
+}
+
+TEST(MeshVerifier, EdgeSharedByThreeTrianglesIsCaught)
+{
+  // A third triangle on the diagonal 0-2, with its apex (2, 0.5) outside the square.
+  Points points = kSquarePoints;
+  points.insert(points.end(), {2, 0.5});
+  const Report report = verifyMesh(points, {0, 1, 2, 0, 2, 3, 0, 4, 2}, squareInput(), Criteria{});
+  EXPECT_FALSE(report.ok);
+  EXPECT_TRUE(report.hasFailure("edge")) << describe(report);
+}
+
+TEST(MeshVerifier, OverlappingTrianglesWithoutSharedEdgesAreCaught)
+{
+  // Two triangles crossing like a star of David: no shared vertex, edges cross.
+  const Points star = {0, 0, 2, 0, 1, 2, 0, 1.5, 1, -0.5, 2, 1.5};
+  const Report crossing = verifyMesh(star, {0, 1, 2, 3, 4, 5}, Pslg{}, Criteria{});
+  EXPECT_FALSE(crossing.ok);
+  EXPECT_TRUE(crossing.hasFailure("crossing")) << describe(crossing);
+
+  // A small triangle strictly inside a big one: no edge crosses, but its
+  // corners are inside the big triangle.
+  const Points nested = {0, 0, 4, 0, 0, 4, 1, 1, 2, 1, 1, 2};
+  const Report inside = verifyMesh(nested, {0, 1, 2, 3, 4, 5}, Pslg{}, Criteria{});
+  EXPECT_FALSE(inside.ok);
+  EXPECT_TRUE(inside.hasFailure("vertex-inside")) << describe(inside);
+  EXPECT_FALSE(inside.hasFailure("crossing")) << describe(inside);
+
+  // The two triangles apart pass.
+  const Points apart = {0, 0, 4, 0, 0, 4, 5, 5, 6, 5, 5, 6};
+  EXPECT_TRUE(verifyMesh(apart, {0, 1, 2, 3, 4, 5}, Pslg{}, Criteria{}).ok);
+}
+
+TEST(MeshVerifier, TJunctionIsCaught)
+{
+  // Triangle 0-2-3 is split at the midpoint 4 of the diagonal, but triangle
+  // 0-1-2 keeps the whole diagonal: vertex 4 sits inside its edge 0-2.
+  Points points = kSquarePoints;
+  points.insert(points.end(), {0.5, 0.5});
+  const Report report = verifyMesh(points, {0, 1, 2, 0, 4, 3, 4, 2, 3}, squareInput(), Criteria{});
+  EXPECT_FALSE(report.ok);
+  EXPECT_TRUE(report.hasFailure("vertex-on-edge")) << describe(report);
+}
+
+TEST(MeshVerifier, CoincidentVerticesAreCaught)
+{
+  // Vertex 4 repeats corner 2: the two triangles no longer share the diagonal.
+  Points points = kSquarePoints;
+  points.insert(points.end(), {1, 1});
+  const Report report = verifyMesh(points, {0, 1, 2, 0, 4, 3}, squareInput(), Criteria{});
+  EXPECT_FALSE(report.ok);
+  EXPECT_TRUE(report.hasFailure("coincident")) << describe(report);
+}
+
+TEST(MeshVerifier, MissingSegmentEdgeIsCaught)
+{
+  // The input asks for the diagonal 0-2, the mesh uses the other diagonal 1-3.
+  Pslg input = squareInput();
+  input.segments.insert(input.segments.end(), {0, 2});
+  const Indices otherDiagonal = {0, 1, 3, 1, 2, 3};
+  const Report report = verifyMesh(kSquarePoints, otherDiagonal, input, Criteria{});
+  EXPECT_FALSE(report.ok);
+  EXPECT_TRUE(report.hasFailure("segment")) << describe(report);
+  EXPECT_TRUE(verifyMesh(kSquarePoints, kSquareTriangles, input, Criteria{}).ok);
+
+  Criteria lenient;
+  lenient.requireAllSegments = false;
+  EXPECT_TRUE(verifyMesh(kSquarePoints, otherDiagonal, input, lenient).ok);
+}
+
+TEST(MeshVerifier, InputPointInsideMeshButNotVertexIsCaught)
+{
+  Pslg input = squareInput();
+  input.points.insert(input.points.end(), {0.25, 0.5});
+  const Report report = verifyMesh(kSquarePoints, kSquareTriangles, input, strict());
+  EXPECT_FALSE(report.ok);
+  EXPECT_TRUE(report.hasFailure("input-point")) << describe(report);
+
+  // A point outside the meshed square is fine.
+  Pslg outside = squareInput();
+  outside.points.insert(outside.points.end(), {5, 5});
+  const Report far = verifyMesh(kSquarePoints, kSquareTriangles, outside, strict());
+  EXPECT_TRUE(far.ok) << describe(far);
+  EXPECT_EQ(far.inputPointsOutsideMesh, 1u);
+}
+
+TEST(MeshVerifier, TriangleCoveringHolePointIsCaught)
+{
+  // The ring with its hole filled by two more triangles.
+  Indices filled = kRingTriangles;
+  filled.insert(filled.end(), {4, 5, 6, 4, 6, 7});
+  Criteria criteria;
+  const Report report = verifyMesh(kRingPoints, filled, ringInput(), criteria);
+  EXPECT_FALSE(report.ok);
+  EXPECT_TRUE(report.hasFailure("hole")) << describe(report);
+
+  // By parity the filling triangles are outside the domain too.
+  criteria.checkDomainByParity = true;
+  EXPECT_TRUE(verifyMesh(kRingPoints, filled, ringInput(), criteria).hasFailure("domain"));
+
+  // A hole point on a triangle edge counts as covered.
+  Pslg onEdge = squareInput();
+  onEdge.holes = {0.5, 0.5};
+  EXPECT_TRUE(verifyMesh(kSquarePoints, kSquareTriangles, onEdge, Criteria{}).hasFailure("hole"));
+}
+
+TEST(MeshVerifier, TriangleOutsideDomainIsCaughtByParity)
+{
+  // The square plus a separate triangle to its right.
+  Points points = kSquarePoints;
+  points.insert(points.end(), {2, 0, 3, 0, 2, 1});
+  const Indices triangles = {0, 1, 2, 0, 2, 3, 4, 5, 6};
+  EXPECT_TRUE(verifyMesh(points, triangles, squareInput(), Criteria{}).ok);
+  const Report report = verifyMesh(points, triangles, squareInput(), strict());
+  EXPECT_FALSE(report.ok);
+  EXPECT_TRUE(report.hasFailure("domain")) << describe(report);
+
+  // A dangling segment is not a loop: it does not make the outside inside.
+  Pslg withTail = squareInput();
+  withTail.points.insert(withTail.points.end(), {2.5, 0.25});
+  withTail.segments.insert(withTail.segments.end(), {1, 4});
+  const Report tail = verifyMesh(kSquarePoints, kSquareTriangles, withTail, strict());
+  EXPECT_TRUE(tail.ok) << describe(tail);
+}
+
+TEST(MeshVerifier, WrongAreaIsCaught)
+{
+  Criteria criteria;
+  criteria.expectedArea = 1 + 1e-6;
+  const Report report = verifyMesh(kSquarePoints, kSquareTriangles, squareInput(), criteria);
+  EXPECT_FALSE(report.ok);
+  EXPECT_TRUE(report.hasFailure("area")) << describe(report);
+
+  criteria.areaRelativeTolerance = 1e-5;
+  EXPECT_TRUE(verifyMesh(kSquarePoints, kSquareTriangles, squareInput(), criteria).ok);
+}
+
+TEST(MeshVerifier, SkinnyTriangleBelowBoundIsCaught)
+{
+  // A 10 x 1 rectangle as two triangles: minimum angle atan(0.1) ~ 5.71
+  // degrees, and the rectangle's input corners are right angles (no exemption).
+  const Points points = {0, 0, 10, 0, 10, 1, 0, 1};
+  const Pslg input{points, {0, 1, 1, 2, 2, 3, 3, 0}, {}};
+  Criteria criteria = strict();
+  criteria.minAngleDegrees = 20;
+  const Report report = verifyMesh(points, {0, 1, 2, 0, 2, 3}, input, criteria);
+  EXPECT_FALSE(report.ok);
+  EXPECT_TRUE(report.hasFailure("angle")) << describe(report);
+  EXPECT_EQ(report.trianglesBelowAngleBound, 2u);
+  EXPECT_EQ(report.exemptTriangles, 0u);
+  EXPECT_NEAR(report.minAngleDegrees, std::atan(0.1) * 180 / kPi, 1e-9);
+
+  criteria.minAngleDegrees = 5.7;
+  EXPECT_TRUE(verifyMesh(points, {0, 1, 2, 0, 2, 3}, input, criteria).ok);
+}
+
+// A wedge with a 10-degree corner at the origin: segments to (1, 0) and to
+// (cos 10, sin 10), closed by the segment between those two.
+Pslg wedgeInput()
+{
+  const double angle = 10 * kPi / 180;
+  return Pslg{{0, 0, 1, 0, std::cos(angle), std::sin(angle)}, {0, 1, 1, 2, 2, 0}, {}};
+}
+
+TEST(MeshVerifier, SkinnyTriangleAtTenDegreeInputCornerIsExempt)
+{
+  const Pslg input = wedgeInput();
+  Criteria criteria = strict();
+  criteria.minAngleDegrees = 20;
+  const Report report = verifyMesh(input.points, {0, 1, 2}, input, criteria);
+  EXPECT_TRUE(report.ok) << describe(report);
+  EXPECT_EQ(report.trianglesBelowAngleBound, 1u);
+  EXPECT_EQ(report.exemptTriangles, 1u);
+  EXPECT_EQ(report.smallAngleVertices, 1u);
+  EXPECT_NEAR(report.minAngleDegrees, 10.0, 1e-9);
+
+  // When only angles below 5 degrees count as small, it is not exempt.
+  criteria.smallInputAngleDegrees = 5;
+  const Report strictAngle = verifyMesh(input.points, {0, 1, 2}, input, criteria);
+  EXPECT_FALSE(strictAngle.ok);
+  EXPECT_TRUE(strictAngle.hasFailure("angle")) << describe(strictAngle);
+  EXPECT_EQ(strictAngle.exemptTriangles, 0u);
+}
+
+TEST(MeshVerifier, SkinnyTriangleTouchingBothSidesOfSmallAngleIsExempt)
+{
+  // The wedge split at the midpoints a = 3 and b = 4 of its two long sides:
+  // triangle a-1-b has no corner at the apex but touches both sides.
+  Pslg input = wedgeInput();
+  Points points = input.points;
+  points.insert(points.end(), {0.5, 0, 0.5 * input.points[4], 0.5 * input.points[5]});
+  const Indices triangles = {0, 3, 4, 3, 1, 4, 4, 1, 2};
+  Criteria criteria = strict();
+  criteria.minAngleDegrees = 20;
+  criteria.expectedArea = 0.5 * std::sin(10 * kPi / 180);
+  const Report report = verifyMesh(points, triangles, input, criteria);
+  EXPECT_TRUE(report.ok) << describe(report);
+  EXPECT_EQ(report.trianglesBelowAngleBound, 3u);
+  EXPECT_EQ(report.exemptTriangles, 3u);
+}
+
+TEST(MeshVerifier, OversizedTriangleIsCaught)
+{
+  Criteria criteria;
+  criteria.maxArea = 0.4;
+  const Report area = verifyMesh(kSquarePoints, kSquareTriangles, squareInput(), criteria);
+  EXPECT_FALSE(area.ok);
+  EXPECT_TRUE(area.hasFailure("size")) << describe(area);
+
+  criteria.maxArea = 0.5; // exactly the triangles' area
+  EXPECT_TRUE(verifyMesh(kSquarePoints, kSquareTriangles, squareInput(), criteria).ok);
+
+  Criteria edge;
+  edge.maxEdgeLength = 1.4; // the diagonal is sqrt(2) ~ 1.414
+  const Report longEdge = verifyMesh(kSquarePoints, kSquareTriangles, squareInput(), edge);
+  EXPECT_FALSE(longEdge.ok);
+  EXPECT_TRUE(longEdge.hasFailure("size")) << describe(longEdge);
+  edge.maxEdgeLength = std::sqrt(2.0);
+  EXPECT_TRUE(verifyMesh(kSquarePoints, kSquareTriangles, squareInput(), edge).ok);
+}
+
+TEST(MeshVerifier, IndexOutOfRangeIsCaught)
+{
+  const Report report = verifyMesh(kSquarePoints, {0, 1, 2, 0, 2, 7}, squareInput(), Criteria{});
+  EXPECT_FALSE(report.ok);
+  EXPECT_TRUE(report.hasFailure("index")) << describe(report);
+  EXPECT_NE(report.failures.front().find("7"), std::string::npos) << describe(report);
+
+  const Report ragged = verifyMesh(kSquarePoints, {0, 1, 2, 0}, squareInput(), Criteria{});
+  EXPECT_TRUE(ragged.hasFailure("index")) << describe(ragged);
+}
+
+TEST(MeshVerifier, BadInputValuesDoNotCrash)
+{
+  // A NaN input point and a segment to a missing point are reported, not trusted.
+  Pslg input = squareInput();
+  input.points.insert(input.points.end(), {std::nan(""), 0.5});
+  input.segments.insert(input.segments.end(), {0, 9});
+  const Report report = verifyMesh(kSquarePoints, kSquareTriangles, input, Criteria{});
+  EXPECT_TRUE(report.hasFailure("index")) << describe(report);
+
+  // A NaN mesh coordinate makes its triangles unusable.
+  Points points = kSquarePoints;
+  points[5] = std::nan("");
+  const Report nanMesh = verifyMesh(points, kSquareTriangles, squareInput(), Criteria{});
+  EXPECT_TRUE(nanMesh.hasFailure("nonfinite")) << describe(nanMesh);
+}
+
+TEST(MeshVerifier, EmptyMeshIsCaught)
+{
+  const Report report = verifyMesh(kSquarePoints, {}, squareInput(), Criteria{});
+  EXPECT_FALSE(report.ok);
+  EXPECT_TRUE(report.hasFailure("empty")) << describe(report);
+  EXPECT_EQ(report.triangles, 0u);
+}
+
+TEST(MeshVerifier, FailureLinesAreCappedButCounted)
+{
+  // 50 separate clockwise triangles.
+  Points points;
+  Indices triangles;
+  for (std::uint32_t i = 0; i < 50; ++i)
+  {
+    points.insert(points.end(), {3.0 * i, 0, 3.0 * i + 1, 0, 3.0 * i, 1});
+    triangles.insert(triangles.end(), {3 * i, 3 * i + 2, 3 * i + 1});
+  }
+  const Report report = verifyMesh(points, triangles, Pslg{}, Criteria{});
+  EXPECT_FALSE(report.ok);
+  EXPECT_EQ(report.failureCount, 50u);
+  EXPECT_EQ(report.failures.size(), 21u); // 20 lines and "... and 30 more"
+  EXPECT_NE(report.failures.back().find("30 more"), std::string::npos) << describe(report);
+}
+
+// An n x n grid over [0,1]^2, each cell split along an alternating diagonal,
+// with the square's four sides (through all boundary vertices) as input.
+MeshAndInput gridMesh(std::uint32_t n)
+{
+  MeshAndInput grid;
+  auto id = [n](std::uint32_t i, std::uint32_t j) { return j * (n + 1) + i; };
+  for (std::uint32_t j = 0; j <= n; ++j)
+    for (std::uint32_t i = 0; i <= n; ++i)
+      grid.points.insert(grid.points.end(), {double(i) / n, double(j) / n});
+  for (std::uint32_t j = 0; j < n; ++j)
+    for (std::uint32_t i = 0; i < n; ++i)
+    {
+      const std::uint32_t a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if ((i + j) % 2 == 0)
+        grid.triangles.insert(grid.triangles.end(), {a, b, c, a, c, d});
+      else
+        grid.triangles.insert(grid.triangles.end(), {a, b, d, b, c, d});
+    }
+  grid.input.points = {0, 0, 1, 0, 1, 1, 0, 1};
+  grid.input.segments = {0, 1, 1, 2, 2, 3, 3, 0};
+  return grid;
+}
+
+TEST(MeshVerifier, LargeGridPassesAndLocalCorruptionIsFound)
+{
+  const std::uint32_t n = 150; // 45,000 triangles
+  MeshAndInput grid = gridMesh(n);
+  Criteria criteria = strict();
+  criteria.expectedArea = 1;
+  criteria.minAngleDegrees = 45 - 1e-6;
+  criteria.maxArea = 0.5 / (n * n);
+  const Report report = verifyMesh(grid.points, grid.triangles, grid.input, criteria);
+  EXPECT_TRUE(report.ok) << describe(report);
+  EXPECT_EQ(report.triangles, 2 * n * n);
+  EXPECT_EQ(report.boundaryEdges, 4 * n);
+
+  // Push one interior vertex across its neighbours: its triangles now fold
+  // over the ones next to them.
+  const std::uint32_t moved = 70 * (n + 1) + 80;
+  grid.points[2 * moved] += 2.5 / n;
+  grid.points[2 * moved + 1] += 0.3 / n;
+  const Report folded = verifyMesh(grid.points, grid.triangles, grid.input, criteria);
+  EXPECT_FALSE(folded.ok);
+  EXPECT_TRUE(folded.hasFailure("clockwise")) << describe(folded);
+  EXPECT_TRUE(folded.hasFailure("crossing") || folded.hasFailure("vertex-inside") ||
+              folded.hasFailure("vertex-on-edge")) << describe(folded);
+  for (const auto& line : folded.failures)
+  {
+    if ((line.rfind("crossing", 0) == 0 || line.rfind("clockwise", 0) == 0) &&
+        line.find("more") == std::string::npos)
+    {
+      EXPECT_NE(line.find(std::to_string(moved)), std::string::npos) << line;
+    }
+  }
+}
+
+} // namespace

@@ -1,0 +1,723 @@
+// ruppert-mesh — mesh a PSLG from the command line with vtkRuppertMeshFilter.
+//
+// A plain VTK pipeline: reader (by input extension) -> vtkRuppertMeshFilter ->
+// writer (by output extension). Everything VTK would print (errors, warnings)
+// goes through a vtkOutputWindow of our own, so a failure ends with exactly
+// one line on stderr and a non-zero exit status.
+#include "vtkRuppertMeshFilter.h"
+#include "vtkTrianglePolyReader.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkLogger.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridWriter.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLUnstructuredGridWriter.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+const char* const kUsage =
+  "usage: ruppert-mesh INPUT OUTPUT [options]\n"
+  "\n"
+  "Mesh the planar straight-line graph in INPUT with Ruppert's Delaunay refinement\n"
+  "and write the quality triangle mesh to OUTPUT.\n"
+  "\n"
+  "  INPUT   .poly or .node (Triangle's formats), .vtp (VTK XML polydata) or\n"
+  "          .vtk (legacy VTK polydata): lines, polylines and polygon edges are\n"
+  "          segments, vertices are isolated points\n"
+  "  OUTPUT  .vtu (VTK XML unstructured grid) or .vtk (legacy VTK)\n"
+  "\n"
+  "options:\n"
+  "  -q, --min-angle DEG     smallest angle allowed, 0..34 degrees (default 20; 0: off)\n"
+  "  -a, --max-area AREA     largest triangle area allowed (default 0: off)\n"
+  "      --max-edge L        longest triangle edge allowed (default 0: off)\n"
+  "  -S, --max-steiner N     at most N Steiner points (default: no limit)\n"
+  "      --domain MODE       interior (default: inside closed loops, minus holes),\n"
+  "                          hull (convex hull) or box (bounding square, 3x the span)\n"
+  "      --conforming        recover segments by splitting them (conforming Delaunay)\n"
+  "                          instead of inserting them as constraints\n"
+  "      --no-refine         output the (constrained) Delaunay triangulation only\n"
+  "      --stats FILE.json   write the mesh statistics as JSON\n"
+  "      --quiet             print neither statistics nor progress\n"
+  "  -h, --help              print this help\n"
+  "\n"
+  "On success the exit status is 0 and a statistics summary is printed on stdout.\n"
+  "On bad usage or bad input the exit status is non-zero and one line on stderr\n"
+  "names the problem.\n";
+
+// A failure the user must fix; the message becomes the one stderr line.
+struct Failure
+{
+  std::string message;
+  int exitCode;
+};
+constexpr int kExitUsage = 2;
+constexpr int kExitInput = 1;
+
+struct Options
+{
+  std::string input;
+  std::string output;
+  double minAngle = 20.0;
+  double maxArea = 0.0;
+  double maxEdge = 0.0;
+  long long maxSteiner = -1;
+  int domain = vtkRuppertMeshFilter::INTERIOR;
+  bool conforming = false;
+  bool refine = true;
+  std::string statsFile;
+  bool quiet = false;
+  bool help = false;
+};
+
+std::string lowerExtension(const std::string& path)
+{
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return std::string();
+  }
+  std::string extension = path.substr(dot);
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+double parseReal(const std::string& option, const std::string& text, double low, double high)
+{
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
+    !std::isfinite(value))
+  {
+    throw Failure{ option + ": '" + text + "' is not a number", kExitUsage };
+  }
+  if (value < low || value > high)
+  {
+    std::ostringstream message;
+    message << option << ": " << text << " is out of range [" << low << ", ";
+    if (high == std::numeric_limits<double>::max())
+    {
+      message << "inf)";
+    }
+    else
+    {
+      message << high << "]";
+    }
+    throw Failure{ message.str(), kExitUsage };
+  }
+  return value;
+}
+
+long long parseCount(const std::string& option, const std::string& text)
+{
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
+  {
+    throw Failure{ option + ": '" + text + "' is not an integer", kExitUsage };
+  }
+  if (value < 0)
+  {
+    throw Failure{ option + ": " + text + " is negative", kExitUsage };
+  }
+  return value;
+}
+
+Options parseArguments(int argc, char* argv[])
+{
+  Options options;
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i)
+  {
+    std::string argument = argv[i];
+    std::string attachedValue;
+    bool hasAttachedValue = false;
+    if (argument.rfind("--", 0) == 0)
+    {
+      const std::size_t equals = argument.find('=');
+      if (equals != std::string::npos)
+      {
+        attachedValue = argument.substr(equals + 1);
+        argument = argument.substr(0, equals);
+        hasAttachedValue = true;
+      }
+    }
+    auto value = [&]() -> std::string {
+      if (hasAttachedValue)
+      {
+        return attachedValue;
+      }
+      if (i + 1 >= argc)
+      {
+        throw Failure{ argument + " needs a value (see ruppert-mesh --help)", kExitUsage };
+      }
+      return argv[++i];
+    };
+    auto flag = [&]() {
+      if (hasAttachedValue)
+      {
+        throw Failure{ argument + " takes no value", kExitUsage };
+      }
+    };
+
+    if (argument == "-h" || argument == "--help")
+    {
+      flag();
+      options.help = true;
+    }
+    else if (argument == "-q" || argument == "--min-angle")
+    {
+      options.minAngle = parseReal(argument, value(), 0.0, 34.0);
+    }
+    else if (argument == "-a" || argument == "--max-area")
+    {
+      options.maxArea = parseReal(argument, value(), 0.0, std::numeric_limits<double>::max());
+    }
+    else if (argument == "--max-edge")
+    {
+      options.maxEdge = parseReal(argument, value(), 0.0, std::numeric_limits<double>::max());
+    }
+    else if (argument == "-S" || argument == "--max-steiner")
+    {
+      options.maxSteiner = parseCount(argument, value());
+    }
+    else if (argument == "--domain")
+    {
+      const std::string mode = value();
+      if (mode == "interior")
+      {
+        options.domain = vtkRuppertMeshFilter::INTERIOR;
+      }
+      else if (mode == "hull")
+      {
+        options.domain = vtkRuppertMeshFilter::CONVEX_HULL;
+      }
+      else if (mode == "box")
+      {
+        options.domain = vtkRuppertMeshFilter::BOUNDING_BOX;
+      }
+      else
+      {
+        throw Failure{ "--domain: '" + mode + "' is not one of interior, hull, box", kExitUsage };
+      }
+    }
+    else if (argument == "--conforming")
+    {
+      flag();
+      options.conforming = true;
+    }
+    else if (argument == "--no-refine")
+    {
+      flag();
+      options.refine = false;
+    }
+    else if (argument == "--stats")
+    {
+      options.statsFile = value();
+    }
+    else if (argument == "--quiet")
+    {
+      flag();
+      options.quiet = true;
+    }
+    else if (argument.size() > 1 && argument[0] == '-')
+    {
+      throw Failure{ "unknown option " + argument + " (see ruppert-mesh --help)", kExitUsage };
+    }
+    else
+    {
+      positional.push_back(argument);
+    }
+  }
+  if (options.help)
+  {
+    return options;
+  }
+  if (positional.size() != 2)
+  {
+    throw Failure{ "expected INPUT and OUTPUT, got " + std::to_string(positional.size()) +
+        " file name(s) (see ruppert-mesh --help)",
+      kExitUsage };
+  }
+  options.input = positional[0];
+  options.output = positional[1];
+  const std::string in = lowerExtension(options.input);
+  if (in != ".poly" && in != ".node" && in != ".vtp" && in != ".vtk")
+  {
+    throw Failure{ "INPUT " + options.input + ": unsupported extension (.poly, .node, .vtp, .vtk)",
+      kExitUsage };
+  }
+  const std::string out = lowerExtension(options.output);
+  if (out != ".vtu" && out != ".vtk")
+  {
+    throw Failure{ "OUTPUT " + options.output + ": unsupported extension (.vtu, .vtk)",
+      kExitUsage };
+  }
+  return options;
+}
+
+// VTK's messages look like "ERROR: In file.cxx, line 12\nvtkClass (0x...): text\n\n";
+// keep "text" on one line.
+std::string oneLine(const char* vtkText)
+{
+  std::string text = vtkText ? vtkText : "";
+  if (text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0 ||
+    text.rfind("Generic Warning: In ", 0) == 0)
+  {
+    const std::size_t newline = text.find('\n');
+    text = newline == std::string::npos ? std::string() : text.substr(newline + 1);
+  }
+  if (text.rfind("vtk", 0) == 0)
+  {
+    const std::size_t objectEnd = text.find("): ");
+    if (objectEnd != std::string::npos && objectEnd < text.find('\n'))
+    {
+      text = text.substr(objectEnd + 3);
+    }
+  }
+  std::string line;
+  bool space = false;
+  for (char c : text)
+  {
+    if (std::isspace(static_cast<unsigned char>(c)))
+    {
+      space = !line.empty();
+      continue;
+    }
+    if (space)
+    {
+      line += ' ';
+      space = false;
+    }
+    line += c;
+  }
+  return line;
+}
+
+// Collects what VTK reports: the first error decides the failure message,
+// warnings are shown after a successful run.
+class CollectingOutputWindow : public vtkOutputWindow
+{
+public:
+  static CollectingOutputWindow* New();
+  vtkTypeMacro(CollectingOutputWindow, vtkOutputWindow);
+
+  void DisplayErrorText(const char* text) override
+  {
+    if (this->FirstError.empty())
+    {
+      this->FirstError = oneLine(text);
+    }
+  }
+  void DisplayWarningText(const char* text) override { this->Warnings.push_back(oneLine(text)); }
+  void DisplayGenericWarningText(const char* text) override
+  {
+    this->Warnings.push_back(oneLine(text));
+  }
+  void DisplayText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
+
+  // Throws the first error reported since the last call, if any.
+  void throwIfError(const std::string& context)
+  {
+    if (!this->FirstError.empty())
+    {
+      std::string message = this->FirstError;
+      this->FirstError.clear();
+      throw Failure{ context + message, kExitInput };
+    }
+  }
+
+  std::vector<std::string> Warnings;
+
+private:
+  std::string FirstError;
+};
+vtkStandardNewMacro(CollectingOutputWindow);
+
+// A progress line on stderr, updated in place, shown only for runs longer
+// than half a second so that quick runs stay silent.
+struct ProgressLine
+{
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  bool shown = false;
+  int lastPercent = -1;
+  std::size_t width = 0;
+
+  static void onProgress(vtkObject* caller, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ProgressLine*>(clientData);
+    auto* algorithm = vtkAlgorithm::SafeDownCast(caller);
+    const double fraction = callData ? *static_cast<double*>(callData) : 0.0;
+    const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - self->start).count();
+    const int percent = static_cast<int>(100.0 * fraction);
+    if (elapsed < 0.5 || percent == self->lastPercent)
+    {
+      return;
+    }
+    self->lastPercent = percent;
+    const char* phase = algorithm && algorithm->GetProgressText() ? algorithm->GetProgressText()
+                                                                  : "meshing";
+    std::string line = "ruppert-mesh: " + std::string(phase) + " " + std::to_string(percent) + "%";
+    const std::size_t padding = self->width > line.size() ? self->width - line.size() : 0;
+    self->width = std::max(self->width, line.size());
+    std::cerr << '\r' << line << std::string(padding, ' ') << std::flush;
+    self->shown = true;
+  }
+
+  void clear()
+  {
+    if (this->shown)
+    {
+      std::cerr << '\r' << std::string(this->width, ' ') << '\r' << std::flush;
+      this->shown = false;
+    }
+  }
+};
+
+// The statistics the filter leaves in its output's field data, with the
+// JSON key each is written under.
+struct StatisticField
+{
+  const char* json;
+  const char* array;
+};
+const StatisticField kStatistics[] = {
+  { "input_vertices", "InputVertices" },
+  { "input_segments", "InputSegments" },
+  { "merged_duplicate_points", "MergedDuplicatePoints" },
+  { "dropped_zero_length_segments", "DroppedZeroLengthSegments" },
+  { "dropped_repeated_segments", "DroppedRepeatedSegments" },
+  { "segment_intersections", "SegmentIntersections" },
+  { "points_splitting_segments", "PointsSplittingSegments" },
+  { "closed_loop_faces", "ClosedLoopFaces" },
+  { "holes_from_nesting", "HolesFromNesting" },
+  { "holes_from_seeds", "HolesFromSeeds" },
+  { "output_vertices", "OutputVertices" },
+  { "triangles", "Triangles" },
+  { "segment_split_vertices", "SegmentSplitVertices" },
+  { "triangle_split_vertices", "TriangleSplitVertices" },
+  { "intersection_vertices", "IntersectionVertices" },
+  { "steiner_points", "SteinerPoints" },
+  { "min_angle", "MinAngleReached" },
+  { "max_angle", "MaxAngleReached" },
+  { "triangles_below_bound_at_small_input_angles", "TrianglesBelowBoundAtSmallInputAngles" },
+  { "converged", "Converged" },
+  { "seconds", "Seconds" },
+};
+
+double statistic(vtkFieldData* fieldData, const char* name)
+{
+  vtkDataArray* array = fieldData ? fieldData->GetArray(name) : nullptr;
+  if (!array || array->GetNumberOfTuples() < 1)
+  {
+    throw Failure{ std::string("internal error: the filter output has no ") + name + " array",
+      kExitInput };
+  }
+  return array->GetComponent(0, 0);
+}
+
+std::string jsonString(const std::string& text)
+{
+  std::string quoted = "\"";
+  for (char c : text)
+  {
+    switch (c)
+    {
+      case '"':
+        quoted += "\\\"";
+        break;
+      case '\\':
+        quoted += "\\\\";
+        break;
+      case '\n':
+        quoted += "\\n";
+        break;
+      case '\t':
+        quoted += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20)
+        {
+          char escaped[8];
+          std::snprintf(escaped, sizeof(escaped), "\\u%04x", c);
+          quoted += escaped;
+        }
+        else
+        {
+          quoted += c;
+        }
+    }
+  }
+  return quoted + "\"";
+}
+
+std::string jsonNumber(vtkDataArray* array)
+{
+  const double value = array->GetComponent(0, 0);
+  std::ostringstream text;
+  if (array->GetDataType() != VTK_DOUBLE && array->GetDataType() != VTK_FLOAT)
+  {
+    text << static_cast<long long>(value);
+  }
+  else
+  {
+    text.precision(17);
+    text << value;
+  }
+  return text.str();
+}
+
+void writeStatsJson(const Options& options, vtkFieldData* fieldData,
+  const std::vector<std::string>& warnings)
+{
+  std::ostringstream json;
+  json << "{\n";
+  json << "  \"input\": " << jsonString(options.input) << ",\n";
+  json << "  \"output\": " << jsonString(options.output) << ",\n";
+  for (const StatisticField& field : kStatistics)
+  {
+    statistic(fieldData, field.array); // fails loudly when missing
+    vtkDataArray* array = fieldData->GetArray(field.array);
+    json << "  \"" << field.json << "\": ";
+    if (std::strcmp(field.json, "converged") == 0)
+    {
+      json << (array->GetComponent(0, 0) != 0.0 ? "true" : "false");
+    }
+    else
+    {
+      json << jsonNumber(array);
+    }
+    json << ",\n";
+  }
+  json.precision(17);
+  json << "  \"options\": {\"min_angle\": " << options.minAngle
+       << ", \"max_area\": " << options.maxArea << ", \"max_edge\": " << options.maxEdge
+       << ", \"max_steiner_points\": " << options.maxSteiner << ", \"domain\": "
+       << jsonString(options.domain == vtkRuppertMeshFilter::INTERIOR
+              ? "interior"
+              : (options.domain == vtkRuppertMeshFilter::CONVEX_HULL ? "hull" : "box"))
+       << ", \"conforming\": " << (options.conforming ? "true" : "false")
+       << ", \"refine\": " << (options.refine ? "true" : "false") << "},\n";
+  json << "  \"warnings\": [";
+  for (std::size_t i = 0; i < warnings.size(); ++i)
+  {
+    json << (i ? ", " : "") << jsonString(warnings[i]);
+  }
+  json << "]\n}\n";
+
+  std::ofstream file(options.statsFile);
+  file << json.str();
+  file.close();
+  if (!file)
+  {
+    throw Failure{ "--stats: cannot write " + options.statsFile, kExitInput };
+  }
+}
+
+void printSummary(const Options& options, vtkFieldData* fieldData)
+{
+  auto count = [&](const char* name) {
+    return static_cast<long long>(statistic(fieldData, name));
+  };
+  std::ostringstream text;
+  text << options.input << ": " << count("InputVertices") << " vertices and "
+       << count("InputSegments") << " segments meshed into " << count("Triangles")
+       << " triangles on " << count("OutputVertices") << " vertices ("
+       << count("SteinerPoints") << " Steiner points: " << count("SegmentSplitVertices")
+       << " on segments, " << count("TriangleSplitVertices") << " at circumcenters, "
+       << count("IntersectionVertices") << " at segment crossings). ";
+  text.setf(std::ios::fixed);
+  text.precision(2);
+  text << "Angles from " << statistic(fieldData, "MinAngleReached") << " to "
+       << statistic(fieldData, "MaxAngleReached") << " degrees (bound " << options.minAngle
+       << ")";
+  if (count("TrianglesBelowBoundAtSmallInputAngles") > 0)
+  {
+    text << ", " << count("TrianglesBelowBoundAtSmallInputAngles")
+         << " triangles below it at small input angles";
+  }
+  text << "; " << (count("Converged") ? "converged" : "stopped at the Steiner point budget");
+  text.precision(3);
+  text << " in " << statistic(fieldData, "Seconds") << " s. ";
+  text << "Input repair: " << count("MergedDuplicatePoints") << " duplicate points merged, "
+       << count("DroppedZeroLengthSegments") << " zero-length and "
+       << count("DroppedRepeatedSegments") << " repeated segments dropped, "
+       << count("SegmentIntersections") << " crossings and " << count("PointsSplittingSegments")
+       << " points on segments split. Domain: " << count("ClosedLoopFaces")
+       << " closed-loop faces, " << count("HolesFromNesting") << " holes from nesting, "
+       << count("HolesFromSeeds") << " from hole points. Written to " << options.output << ".";
+  std::cout << text.str() << std::endl;
+}
+
+vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path)
+{
+  const std::string extension = lowerExtension(path);
+  if (extension == ".poly" || extension == ".node")
+  {
+    auto reader = vtkSmartPointer<vtkTrianglePolyReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".vtp")
+  {
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  auto reader = vtkSmartPointer<vtkPolyDataReader>::New();
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+
+int run(int argc, char* argv[], CollectingOutputWindow* messages)
+{
+  const Options options = parseArguments(argc, argv);
+  if (options.help)
+  {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (!std::ifstream(options.input))
+  {
+    throw Failure{ "cannot open INPUT " + options.input, kExitInput };
+  }
+
+  vtkSmartPointer<vtkAlgorithm> reader = makeReader(options.input);
+  reader->Update();
+  messages->throwIfError(options.input + ": ");
+  auto* polyData = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!polyData)
+  {
+    throw Failure{ options.input + ": not polygonal data", kExitInput };
+  }
+  if (lowerExtension(options.input) == ".vtk")
+  {
+    auto* legacy = vtkPolyDataReader::SafeDownCast(reader);
+    if (legacy && !legacy->IsFilePolyData())
+    {
+      throw Failure{ options.input + ": not a legacy VTK polydata file", kExitInput };
+    }
+  }
+
+  vtkNew<vtkRuppertMeshFilter> mesher;
+  mesher->SetInputConnection(reader->GetOutputPort());
+  mesher->SetMinimumAngle(options.minAngle);
+  mesher->SetMaximumArea(options.maxArea);
+  mesher->SetMaximumEdgeLength(options.maxEdge);
+  mesher->SetMaximumSteinerPoints(static_cast<vtkIdType>(options.maxSteiner));
+  mesher->SetDomain(options.domain);
+  mesher->SetConformingSegments(options.conforming);
+  mesher->SetRefine(options.refine);
+
+  ProgressLine progress;
+  if (!options.quiet)
+  {
+    vtkNew<vtkCallbackCommand> onProgress;
+    onProgress->SetCallback(&ProgressLine::onProgress);
+    onProgress->SetClientData(&progress);
+    mesher->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  }
+  mesher->Update();
+  progress.clear();
+  messages->throwIfError(options.input + ": ");
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  if (!mesh || mesh->GetNumberOfCells() == 0)
+  {
+    throw Failure{ options.input + ": the mesh has no triangles (no points, or no region to mesh)",
+      kExitInput };
+  }
+
+  int written = 0;
+  if (lowerExtension(options.output) == ".vtu")
+  {
+    vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    writer->SetInputData(mesh);
+    writer->SetFileName(options.output.c_str());
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    written = writer->Write();
+  }
+  else
+  {
+    vtkNew<vtkUnstructuredGridWriter> writer;
+    writer->SetInputData(mesh);
+    writer->SetFileName(options.output.c_str());
+    writer->SetFileTypeToBinary();
+    written = writer->Write();
+  }
+  messages->throwIfError(options.output + ": ");
+  if (!written)
+  {
+    throw Failure{ options.output + ": cannot write the mesh", kExitInput };
+  }
+
+  if (!options.statsFile.empty())
+  {
+    writeStatsJson(options, mesh->GetFieldData(), messages->Warnings);
+  }
+  if (!options.quiet)
+  {
+    for (const std::string& warning : messages->Warnings)
+    {
+      std::cerr << "ruppert-mesh: warning: " << warning << "\n";
+    }
+    printSummary(options, mesh->GetFieldData());
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  // VTK's logger would print errors on stderr a second time.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  vtkNew<CollectingOutputWindow> messages;
+  vtkOutputWindow::SetInstance(messages);
+  try
+  {
+    return run(argc, argv, messages);
+  }
+  catch (const Failure& failure)
+  {
+    std::cerr << "ruppert-mesh: " << failure.message << std::endl;
+    return failure.exitCode;
+  }
+  catch (const std::exception& error)
+  {
+    std::cerr << "ruppert-mesh: " << oneLine(error.what()) << std::endl;
+    return kExitInput;
+  }
+}
