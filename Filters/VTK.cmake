@@ -18,7 +18,10 @@ find_package(VTK REQUIRED
 # filter and the .poly reader. It is scanned and built here, once, so that
 # both the command line tool and the ParaView plugin can use it; the plugin
 # passes it to paraview_add_plugin(... MODULES RuppertMesh::RuppertMeshFilters)
-# which adds the client-server wrapping.
+# which adds the client-server wrapping. The module is a static library
+# (position-independent) unless BUILD_SHARED_LIBS is ON, so the tool needs no
+# run-time path to it; a loadable plugin needs BUILD_SHARED_LIBS ON where
+# paraview_add_plugin is called, or paraview_plugin_build makes it static too.
 vtk_module_scan(
   MODULE_FILES      "${CMAKE_CURRENT_LIST_DIR}/vtk.module"
   REQUEST_MODULES   RuppertMesh::RuppertMeshFilters

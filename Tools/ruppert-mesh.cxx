@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -347,14 +348,19 @@ public:
   void DisplayText(const char*) override {}
   void DisplayDebugText(const char*) override {}
 
-  // Throws the first error reported since the last call, if any.
-  void throwIfError(const std::string& context)
+  // Throws the first error reported since the last call, if any, prefixed
+  // with the file it is about unless the message names it already.
+  void throwIfError(const std::string& file)
   {
     if (!this->FirstError.empty())
     {
       std::string message = this->FirstError;
       this->FirstError.clear();
-      throw Failure{ context + message, kExitInput };
+      if (message.find(file) == std::string::npos)
+      {
+        message = file + ": " + message;
+      }
+      throw Failure{ message, kExitInput };
     }
   }
 
@@ -483,20 +489,22 @@ std::string jsonString(const std::string& text)
   return quoted + "\"";
 }
 
+// Integers as integers; reals in the shortest form that reads back exactly.
+std::string jsonReal(double value)
+{
+  char text[32];
+  const std::to_chars_result end = std::to_chars(text, text + sizeof(text), value);
+  return std::string(text, end.ptr);
+}
+
 std::string jsonNumber(vtkDataArray* array)
 {
   const double value = array->GetComponent(0, 0);
-  std::ostringstream text;
   if (array->GetDataType() != VTK_DOUBLE && array->GetDataType() != VTK_FLOAT)
   {
-    text << static_cast<long long>(value);
+    return std::to_string(static_cast<long long>(value));
   }
-  else
-  {
-    text.precision(17);
-    text << value;
-  }
-  return text.str();
+  return jsonReal(value);
 }
 
 void writeStatsJson(const Options& options, vtkFieldData* fieldData,
@@ -521,9 +529,9 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
     }
     json << ",\n";
   }
-  json.precision(17);
-  json << "  \"options\": {\"min_angle\": " << options.minAngle
-       << ", \"max_area\": " << options.maxArea << ", \"max_edge\": " << options.maxEdge
+  json << "  \"options\": {\"min_angle\": " << jsonReal(options.minAngle)
+       << ", \"max_area\": " << jsonReal(options.maxArea)
+       << ", \"max_edge\": " << jsonReal(options.maxEdge)
        << ", \"max_steiner_points\": " << options.maxSteiner << ", \"domain\": "
        << jsonString(options.domain == vtkRuppertMeshFilter::INTERIOR
               ? "interior"
@@ -616,7 +624,7 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
 
   vtkSmartPointer<vtkAlgorithm> reader = makeReader(options.input);
   reader->Update();
-  messages->throwIfError(options.input + ": ");
+  messages->throwIfError(options.input);
   auto* polyData = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!polyData)
   {
@@ -651,7 +659,7 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   }
   mesher->Update();
   progress.clear();
-  messages->throwIfError(options.input + ": ");
+  messages->throwIfError(options.input);
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   if (!mesh || mesh->GetNumberOfCells() == 0)
   {
@@ -677,7 +685,7 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
     writer->SetFileTypeToBinary();
     written = writer->Write();
   }
-  messages->throwIfError(options.output + ": ");
+  messages->throwIfError(options.output);
   if (!written)
   {
     throw Failure{ options.output + ": cannot write the mesh", kExitInput };

@@ -48,10 +48,19 @@ Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const Refi
   pieceEnds_.assign(2 * std::size_t(mesh_.vertexCount()), kNone);
 }
 
-bool Refiner::budgetReached() const
+bool Refiner::budgetReached()
 {
-  return settings_.maxSteinerPoints >= 0 &&
-    segmentSplits + triangleSplits >= std::uint64_t(settings_.maxSteinerPoints);
+  const std::uint64_t inserted = segmentSplits + triangleSplits;
+  if (settings_.maxSteinerPoints >= 0)
+  {
+    return inserted >= std::uint64_t(settings_.maxSteinerPoints);
+  }
+  if (settings_.internalSteinerLimit > 0 && inserted >= settings_.internalSteinerLimit)
+  {
+    stoppedAtInternalLimit = true;
+    return true;
+  }
+  return false;
 }
 
 void Refiner::run()
@@ -104,7 +113,18 @@ void Refiner::run()
     }
     if (splitTriangle(top.triangle) == TriangleOutcome::Deferred)
     {
-      bad_.push(top);
+      // Each deferral normally comes with a subsegment split that changes the
+      // neighbourhood; a triangle deferred again and again is stuck behind
+      // subsegments that cannot be split (resolution limit, thin fans).
+      BadTriangle again = top;
+      if (++again.deferrals <= 16)
+      {
+        bad_.push(again);
+      }
+      else
+      {
+        ++unsplittable;
+      }
     }
   }
 }
@@ -264,7 +284,7 @@ void Refiner::assessTriangle(std::uint32_t t)
   }
   if (key >= 0.0)
   {
-    bad_.push({ key, t, c[0], c[1], c[2] });
+    bad_.push({ key, t, c[0], c[1], c[2], 0 });
   }
 }
 

@@ -36,6 +36,10 @@ struct RefinementSettings
   double maxArea = 0.0;       // in the triangulation's (scaled) units; <= 0 off
   double maxEdgeLength = 0.0; // idem
   std::int64_t maxSteinerPoints = -1;
+  // When no budget is given: a safety stop far above any mesh the bounds can
+  // ask for, reached only when the angle bound is unreachable (e.g. above
+  // ~34 degrees). Reaching it is reported, never silent.
+  std::uint64_t internalSteinerLimit = 0; // 0: none
   bool splitTriangles = true;  // false: only split encroached subsegments (conforming recovery)
   double resolutionLimit = 0.0; // subsegments and circumradii below this are not split
   const std::vector<RegionInfo>* regions = nullptr;
@@ -54,6 +58,7 @@ public:
   std::uint64_t triangleSplits = 0;
   std::uint64_t unsplittable = 0; // refusals at the resolution limit or for thin fans
   bool converged = true;
+  bool stoppedAtInternalLimit = false;
 
 private:
   struct BadTriangle
@@ -61,6 +66,7 @@ private:
     double key;         // larger is worse
     std::uint32_t triangle;
     std::uint32_t a, b, c; // corners when queued, to recognise a reused slot
+    std::uint32_t deferrals; // times its split gave way to subsegment splits
     bool operator<(const BadTriangle& o) const
     {
       // Ties broken by slot and corners so the order is fully deterministic.
@@ -92,7 +98,7 @@ private:
   };
   TriangleOutcome splitTriangle(std::uint32_t t);
   void afterInsertion();
-  bool budgetReached() const;
+  bool budgetReached();
   void reportProgress();
 
   Triangulation& mesh_;

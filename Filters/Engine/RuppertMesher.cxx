@@ -314,6 +314,29 @@ MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
     settings.maxEdgeLength =
       options.refine && options.maxEdgeLength > 0.0 ? std::ldexp(options.maxEdgeLength, scaleExponent) : 0.0;
     settings.maxSteinerPoints = options.maxSteinerPoints;
+    {
+      // The internal safety stop: 10^5 + 200 per input vertex, plus four
+      // times the count the size bounds alone call for.
+      double domainArea = 0.0;
+      for (std::uint32_t t = 0; t < mesh.triangleSlots(); ++t)
+      {
+        if (mesh.isAlive(t))
+        {
+          const std::uint32_t* c = &mesh.corner[3 * t];
+          domainArea += 0.5 * signedArea2(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]));
+        }
+      }
+      double limit = 1e5 + 200.0 * double(mesh.vertexCount());
+      if (settings.maxArea > 0.0)
+      {
+        limit += 4.0 * domainArea / settings.maxArea;
+      }
+      if (settings.maxEdgeLength > 0.0)
+      {
+        limit += 4.0 * domainArea / (0.4 * settings.maxEdgeLength * settings.maxEdgeLength);
+      }
+      settings.internalSteinerLimit = std::uint64_t(std::min(limit, 4e9));
+    }
     settings.splitTriangles = options.refine;
     // Below 2^-40 of the input's span nothing is split: this bounds every
     // cascade (an unreachable angle bound ends here instead of looping).
@@ -323,7 +346,13 @@ MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
     Refiner refiner(mesh, kinds, settings);
     refiner.run();
     stats.converged = refiner.converged;
-    if (!refiner.converged)
+    if (refiner.stoppedAtInternalLimit)
+    {
+      out.warnings.push_back("refinement stopped at the internal limit of " +
+        std::to_string(settings.internalSteinerLimit) +
+        " Steiner points: the angle bound is probably unreachable for this input (above ~34 degrees)");
+    }
+    else if (!refiner.converged)
     {
       out.warnings.push_back("refinement stopped at the Steiner point budget of " +
         std::to_string(options.maxSteinerPoints) + " points");

@@ -49,7 +49,7 @@ struct ErrorCounter
 
 fs::path scratchDirectory()
 {
-  const fs::path dir = fs::path(RUPPERT_TEST_OUTPUT_DIR) / "TestTrianglePolyReader";
+  const fs::path dir = fs::path(RUPPERT_TEST_OUTPUT_DIR) / "reader-scratch";
   fs::create_directories(dir);
   return dir;
 }

@@ -1,0 +1,17 @@
+# Engine tests: predicates, triangulation, constraints, repair, domains,
+# refinement on every Data/ input. Every mesh is checked by the independent
+# verifier (Testing/Verifier).
+find_package(CGAL REQUIRED)
+
+add_executable(TestEngine
+  TestPredicates.cxx
+  TestTriangulation.cxx
+  TestInputRepair.cxx
+  TestDomains.cxx
+  TestRefinement.cxx
+  TestDataInputs.cxx
+  EngineTestSupport.cxx
+)
+target_link_libraries(TestEngine PRIVATE RuppertEngine MeshVerifier GTest::gtest_main CGAL::CGAL)
+target_compile_definitions(TestEngine PRIVATE RUPPERT_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
+gtest_discover_tests(TestEngine DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

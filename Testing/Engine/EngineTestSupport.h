@@ -1,0 +1,39 @@
+// EngineTestSupport.h — helpers shared by the engine tests: run the engine,
+// hand its output to the independent verifier, read the Data/ corpus.
+#pragma once
+
+#include "MeshVerifier.h"
+#include "RuppertMesher.h"
+
+#include <string>
+#include <vector>
+
+namespace testsupport
+{
+
+// A Data/ input with the facts its header comments state.
+struct DataInput
+{
+  std::string name;
+  ruppert::MeshInput mesh;
+  double area = 0.0;   // "# area: " — the domain's exact area
+  bool closed = true;  // "# closed: " — no means the convex hull is meshed
+};
+
+std::vector<std::string> dataFileNames();          // every Data/*.poly, sorted
+DataInput loadDataInput(const std::string& name);  // name without directory
+
+// The verifier's view of an input: its points and segments, plus the convex
+// hull edges when the input has no closed loop (the hull is then the
+// boundary of the domain, and its corners with segments are input angles).
+meshcheck::Pslg verifierInput(const ruppert::MeshInput& input, bool addConvexHull);
+
+// Verify `out` against `input` and the options' bounds; expectedArea NaN skips
+// the area check.
+meshcheck::Report verify(const ruppert::MeshOutput& out, const ruppert::MeshInput& input,
+  const ruppert::MeshOptions& options, double expectedArea, bool addConvexHull = false);
+
+// A square [x0, x0 + side]^2 as four points and four segments appended to `input`.
+void addSquare(ruppert::MeshInput& input, double x0, double y0, double side);
+
+} // namespace testsupport

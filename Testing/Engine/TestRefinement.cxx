@@ -1,0 +1,205 @@
+// TestRefinement.cxx — the refinement loop's promises: bounds met, budget
+// honoured, deterministic, abortable, scale-free, conforming on request.
+#include "EngineTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+using namespace ruppert;
+
+namespace
+{
+MeshInput squareWithHole()
+{
+  MeshInput in;
+  testsupport::addSquare(in, 0, 0, 1);
+  testsupport::addSquare(in, 0.4, 0.4, 0.2);
+  return in;
+}
+} // namespace
+
+TEST(Refinement, AreaAndEdgeBoundsAreMet)
+{
+  const MeshInput in = squareWithHole();
+  MeshOptions o;
+  o.minAngleDegrees = 30;
+  o.maxArea = 1e-3;
+  MeshOutput out = generateMesh(in, o);
+  EXPECT_GT(out.stats.triangles, 960u / 1u); // area 0.96 / 1e-3
+  meshcheck::Report r = testsupport::verify(out, in, o, 0.96);
+  EXPECT_TRUE(r.ok) << r.summary();
+
+  MeshOptions e;
+  e.minAngleDegrees = 25;
+  e.maxEdgeLength = 0.02;
+  out = generateMesh(in, e);
+  r = testsupport::verify(out, in, e, 0.96);
+  EXPECT_TRUE(r.ok) << r.summary();
+  EXPECT_LE(r.maxEdgeLength, 0.02 * (1 + 1e-9));
+}
+
+TEST(Refinement, SameInputSameMeshBitForBit)
+{
+  const testsupport::DataInput d = testsupport::loadDataInput("lake-like.poly");
+  MeshOptions o;
+  o.minAngleDegrees = 30;
+  const MeshOutput a = generateMesh(d.mesh, o);
+  const MeshOutput b = generateMesh(d.mesh, o);
+  ASSERT_EQ(a.points.size(), b.points.size());
+  EXPECT_EQ(0, std::memcmp(a.points.data(), b.points.data(), a.points.size() * sizeof(double)));
+  EXPECT_EQ(a.triangles, b.triangles);
+}
+
+TEST(Refinement, SteinerBudgetStopsWithTheBestMeshSoFar)
+{
+  const testsupport::DataInput d = testsupport::loadDataInput("lake-like.poly");
+  MeshOptions o;
+  o.minAngleDegrees = 30;
+  const MeshOutput full = generateMesh(d.mesh, o);
+  ASSERT_TRUE(full.stats.converged);
+  o.maxSteinerPoints = std::int64_t(full.stats.steinerPoints / 4);
+  const MeshOutput part = generateMesh(d.mesh, o);
+  EXPECT_FALSE(part.stats.converged);
+  EXPECT_LE(part.stats.steinerPoints, std::uint64_t(o.maxSteinerPoints));
+  EXPECT_FALSE(part.warnings.empty());
+  // Worst first: a quarter of the points already lifts the worst angle.
+  const MeshOptions raw = [] {
+    MeshOptions r;
+    r.refine = false;
+    return r;
+  }();
+  const MeshOutput cdt = generateMesh(d.mesh, raw);
+  EXPECT_GT(part.stats.minAngleDegrees, cdt.stats.minAngleDegrees);
+  const meshcheck::Report r = testsupport::verify(part, d.mesh, o, d.area);
+  EXPECT_TRUE(r.ok) << r.summary();
+}
+
+TEST(Refinement, ProgressIsReportedAndAbortThrows)
+{
+  const MeshInput in = squareWithHole();
+  MeshOptions o;
+  o.maxArea = 1e-6; // ~1M triangles: long enough to be aborted
+  int calls = 0;
+  double last = -1.0;
+  bool monotone = true;
+  o.progress = [&](double fraction, const char*) {
+    monotone = monotone && fraction >= 0.0 && fraction <= 1.0;
+    last = fraction;
+    return ++calls < 5;
+  };
+  EXPECT_THROW(generateMesh(in, o), Aborted);
+  EXPECT_EQ(calls, 5);
+  EXPECT_TRUE(monotone);
+}
+
+TEST(Refinement, ScaledAndTranslatedInputsGiveTheSameMeshShape)
+{
+  const testsupport::DataInput d = testsupport::loadDataInput("letter-r.poly");
+  MeshOptions o;
+  o.minAngleDegrees = 30;
+  const MeshOutput reference = generateMesh(d.mesh, o);
+  for (const double scale : { 1e-150, 1e150, 0x1p-400, 0x1p400 })
+  {
+    MeshInput in = d.mesh;
+    for (double& c : in.points)
+    {
+      c *= scale;
+    }
+    for (double& c : in.holes)
+    {
+      c *= scale;
+    }
+    const MeshOutput out = generateMesh(in, o);
+    const meshcheck::Report r = testsupport::verify(out, in, o, d.area * scale * scale);
+    EXPECT_TRUE(r.ok) << "scale " << scale << ": " << r.summary();
+    if (std::ldexp(1.0, std::ilogb(scale)) == scale)
+    {
+      EXPECT_EQ(out.stats.triangles, reference.stats.triangles) << "power-of-two scaling is exact";
+    }
+  }
+  MeshInput moved = d.mesh;
+  for (std::size_t i = 0; i < moved.points.size(); ++i)
+  {
+    moved.points[i] += 1e12;
+  }
+  for (double& c : moved.holes)
+  {
+    c += 1e12;
+  }
+  const MeshOutput out = generateMesh(moved, o);
+  meshcheck::Criteria c;
+  c.minAngleDegrees = 29.0; // coordinates near 1e12 keep only ~4 digits of the unit-size shape
+  const meshcheck::Report r = meshcheck::verifyMesh(out.points, out.triangles, testsupport::verifierInput(moved, false), c);
+  EXPECT_TRUE(r.ok) << r.summary();
+}
+
+TEST(Refinement, ConformingModeWithoutRefinementLeavesNoEncroachedSubsegment)
+{
+  const testsupport::DataInput d = testsupport::loadDataInput("letter-a.poly");
+  MeshOptions o;
+  o.refine = false;
+  o.segmentMode = SegmentMode::Conforming;
+  const MeshOutput out = generateMesh(d.mesh, o);
+  // Every subsegment's diametral circle is empty of the apexes of its triangles.
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < out.segmentEdges.size() / 2; ++i)
+  {
+    const double* a = &out.points[2 * out.segmentEdges[2 * i]];
+    const double* b = &out.points[2 * out.segmentEdges[2 * i + 1]];
+    for (std::size_t v = 0; v < out.points.size() / 2; ++v)
+    {
+      const double* p = &out.points[2 * v];
+      const double dot = (a[0] - p[0]) * (b[0] - p[0]) + (a[1] - p[1]) * (b[1] - p[1]);
+      ASSERT_GE(dot, -1e-12) << "vertex " << v << " encroaches subsegment " << i;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 19u);
+  const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area);
+  EXPECT_TRUE(r.ok) << r.summary();
+}
+
+TEST(Refinement, UnreachableAngleStopsAtTheInternalLimitWithAWarning)
+{
+  const testsupport::DataInput d = testsupport::loadDataInput("spokes.poly");
+  MeshOptions o;
+  o.minAngleDegrees = 40;
+  const MeshOutput out = generateMesh(d.mesh, o);
+  EXPECT_FALSE(out.stats.converged);
+  bool warned = false;
+  for (const std::string& w : out.warnings)
+  {
+    warned = warned || w.find("internal limit") != std::string::npos;
+  }
+  EXPECT_TRUE(warned);
+  const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area);
+  EXPECT_TRUE(r.ok) << r.summary();
+}
+
+TEST(Refinement, OutputTrianglesAreCounterClockwiseAndKindsAreCounted)
+{
+  const testsupport::DataInput d = testsupport::loadDataInput("square-with-holes.poly");
+  MeshOptions o;
+  o.minAngleDegrees = 33;
+  const MeshOutput out = generateMesh(d.mesh, o);
+  std::uint32_t kinds[5] = {};
+  for (const VertexKind k : out.vertexKinds)
+  {
+    ++kinds[int(k)];
+  }
+  EXPECT_EQ(kinds[int(VertexKind::SegmentSplit)], out.stats.segmentSplitVertices);
+  EXPECT_EQ(kinds[int(VertexKind::TriangleSplit)], out.stats.triangleSplitVertices);
+  EXPECT_EQ(out.stats.steinerPoints, std::uint64_t(kinds[1]) + kinds[2]);
+  EXPECT_EQ(kinds[int(VertexKind::Input)], d.mesh.points.size() / 2);
+  EXPECT_GE(out.stats.minAngleDegrees, 33.0);
+  // Input coordinates come through exactly.
+  for (std::size_t i = 0; i < d.mesh.points.size() / 2; ++i)
+  {
+    const std::uint32_t v = out.inputPointToVertex[i];
+    ASSERT_NE(v, kNoVertex);
+    EXPECT_EQ(out.points[2 * v], d.mesh.points[2 * i]);
+    EXPECT_EQ(out.points[2 * v + 1], d.mesh.points[2 * i + 1]);
+  }
+}
