@@ -379,6 +379,17 @@ struct ProgressLine
   bool shown = false;
   int lastPercent = -1;
   std::size_t width = 0;
+  const char* stage = "meshing"; // shown when the algorithm gives no progress text
+
+  void watch(vtkAlgorithm* algorithm, const char* stageName)
+  {
+    this->stage = stageName;
+    this->lastPercent = -1;
+    vtkNew<vtkCallbackCommand> onProgress;
+    onProgress->SetCallback(&ProgressLine::onProgress);
+    onProgress->SetClientData(this);
+    algorithm->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  }
 
   static void onProgress(vtkObject* caller, unsigned long, void* clientData, void* callData)
   {
@@ -394,7 +405,7 @@ struct ProgressLine
     }
     self->lastPercent = percent;
     const char* phase = algorithm && algorithm->GetProgressText() ? algorithm->GetProgressText()
-                                                                  : "meshing";
+                                                                  : self->stage;
     std::string line = "ruppert-mesh: " + std::string(phase) + " " + std::to_string(percent) + "%";
     const std::size_t padding = self->width > line.size() ? self->width - line.size() : 0;
     self->width = std::max(self->width, line.size());
@@ -622,8 +633,14 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
     throw Failure{ "cannot open INPUT " + options.input, kExitInput };
   }
 
+  ProgressLine progress;
   vtkSmartPointer<vtkAlgorithm> reader = makeReader(options.input);
+  if (!options.quiet)
+  {
+    progress.watch(reader, "reading");
+  }
   reader->Update();
+  progress.clear();
   messages->throwIfError(options.input);
   auto* polyData = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!polyData)
@@ -649,13 +666,9 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   mesher->SetConformingSegments(options.conforming);
   mesher->SetRefine(options.refine);
 
-  ProgressLine progress;
   if (!options.quiet)
   {
-    vtkNew<vtkCallbackCommand> onProgress;
-    onProgress->SetCallback(&ProgressLine::onProgress);
-    onProgress->SetClientData(&progress);
-    mesher->AddObserver(vtkCommand::ProgressEvent, onProgress);
+    progress.watch(mesher, "meshing");
   }
   mesher->Update();
   progress.clear();
@@ -675,6 +688,11 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
     writer->SetFileName(options.output.c_str());
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToLZ4(); // several times faster than zlib on big meshes
+    if (!options.quiet)
+    {
+      progress.watch(writer, "writing");
+    }
     written = writer->Write();
   }
   else
@@ -683,8 +701,13 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
     writer->SetInputData(mesh);
     writer->SetFileName(options.output.c_str());
     writer->SetFileTypeToBinary();
+    if (!options.quiet)
+    {
+      progress.watch(writer, "writing");
+    }
     written = writer->Write();
   }
+  progress.clear();
   messages->throwIfError(options.output);
   if (!written)
   {

@@ -1,7 +1,7 @@
 // MeshVerifier.cxx — see MeshVerifier.h for what is checked and why.
 //
 // The file reads top to bottom in the order of the checks: exact geometric
-// signs, the failure log, the uniform grid used for every proximity query,
+// signs, the failure log, the box tree used for every proximity query,
 // then the mesh checks (topology, overlap), the input checks (points,
 // segments, holes, area, domain) and the quality checks (angles, sizes).
 #include "MeshVerifier.h"
@@ -154,11 +154,34 @@ std::string describe(const Point& p)
 }
 
 // ---------------------------------------------------------------------------
-// Uniform grid of square cells over a bounding box. Items (vertices, edges,
-// triangles) are listed in every cell their bounding box overlaps; the lists
-// are stored compressed (one offset array, one item array). Coordinates
-// outside the box are clamped to the border cells, so any query point finds
-// every item whose box contains it.
+// Bounding-box tree: every proximity query (vertices in triangles, edge pairs
+// that may cross, the triangle holding a point, mesh vertices near an input
+// point or along an input segment, segments met by a parity ray) goes through
+// one of these.
+//
+// Why not a uniform grid: meshes from Delaunay refinement are graded, their
+// triangle sizes spanning many orders of magnitude toward small input
+// features. A single cell size suits only one of those scales; near the small
+// features one cell holds thousands of tiny items, and testing the items of a
+// cell against each other goes quadratic (minutes for 200k triangles).
+//
+// The tree adapts to the grading instead of fixing a scale. Items are split
+// recursively into two halves of equal count at the median of their box
+// centres along the wider spread of the centres, until at most kLeafSize
+// remain; every node keeps the box enclosing its items. Because each split
+// halves the count, the depth is log2(n / kLeafSize) whatever the sizes and
+// positions are (even for identical centres), and a dense cluster of tiny
+// items simply gets more levels under it. A query descends only into nodes
+// whose box meets the query region. In a graded mesh the items near a point
+// have sizes close to the local spacing (the grading is gradual), so a query
+// visits O(log n) nodes plus the ones holding what it finds, and a whole
+// check over n items costs O(n log n), independent of the grading.
+//
+// The query region decides nothing by itself: it only has to contain every
+// item the exact test after it could accept (bounding boxes are closed and
+// computed exactly from the coordinates, so an item whose box misses the
+// region cannot pass the exact test), keeping each check exactly as strict as
+// testing all items.
 // ---------------------------------------------------------------------------
 struct Box
 {
@@ -174,6 +197,13 @@ struct Box
     maxX = std::max(maxX, p.x);
     maxY = std::max(maxY, p.y);
   }
+  void include(const Box& other)
+  {
+    minX = std::min(minX, other.minX);
+    minY = std::min(minY, other.minY);
+    maxX = std::max(maxX, other.maxX);
+    maxY = std::max(maxY, other.maxY);
+  }
   bool empty() const { return !(minX <= maxX && minY <= maxY); }
   bool overlaps(const Box& other) const
   {
@@ -185,94 +215,142 @@ struct Box
   }
 };
 
-class UniformGrid
+Box boxAround(const Point& p, double margin)
+{
+  Box box;
+  box.minX = p.x - margin;
+  box.minY = p.y - margin;
+  box.maxX = p.x + margin;
+  box.maxY = p.y + margin;
+  return box;
+}
+
+class BoxTree
 {
 public:
-  // About targetCells cells over bounds, never more than 4 * targetCells + 16.
-  UniformGrid(const Box& bounds, std::size_t targetCells)
-  {
-    if (bounds.empty())
-      return; // a single cell at the origin
-    originX_ = bounds.minX;
-    originY_ = bounds.minY;
-    const double width = bounds.maxX - bounds.minX;
-    const double height = bounds.maxY - bounds.minY;
-    const double target = static_cast<double>(std::max<std::size_t>(targetCells, 1));
-    if (width > 0 && height > 0)
-      cellSize_ = std::sqrt(width * height / target);
-    else if (width > 0 || height > 0)
-      cellSize_ = std::max(width, height) / target;
-    if (!(cellSize_ > 0) || !std::isfinite(cellSize_))
-      cellSize_ = 1;
-    const double limit = 4 * target + 16;
-    columns_ = static_cast<std::uint32_t>(std::min(width / cellSize_, limit)) + 1;
-    rows_ = static_cast<std::uint32_t>(std::min(height / cellSize_, limit)) + 1;
-    while (static_cast<double>(columns_) * rows_ > limit)
-    {
-      cellSize_ *= 1.5;
-      columns_ = static_cast<std::uint32_t>(width / cellSize_) + 1;
-      rows_ = static_cast<std::uint32_t>(height / cellSize_) + 1;
-    }
-  }
+  static constexpr std::uint32_t kLeafSize = 8;
 
-  std::uint32_t column(double x) const { return clampCell((x - originX_) / cellSize_, columns_); }
-  std::uint32_t row(double y) const { return clampCell((y - originY_) / cellSize_, rows_); }
-  std::uint32_t rows() const { return rows_; }
-  double rowBottom(std::uint32_t r) const { return originY_ + r * cellSize_; }
-  double cellSize() const { return cellSize_; }
-
-  // boxOf(i) gives item i's bounding box; items with an empty box are left out.
+  // boxOf(i) gives item i's bounding box; items with an empty box (or a NaN
+  // coordinate) are left out.
   template <class BoxOf>
-  void fill(std::size_t itemCount, BoxOf boxOf)
+  BoxTree(std::size_t itemCount, BoxOf boxOf)
   {
-    start_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
-    forEachCellOfItems(itemCount, boxOf, [&](std::size_t cell, std::uint32_t) { ++start_[cell + 1]; });
-    std::partial_sum(start_.begin(), start_.end(), start_.begin());
-    items_.resize(start_.back());
-    std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
-    forEachCellOfItems(itemCount, boxOf,
-                       [&](std::size_t cell, std::uint32_t item) { items_[next[cell]++] = item; });
-  }
-
-  std::size_t cellIndex(std::uint32_t c, std::uint32_t r) const
-  {
-    return static_cast<std::size_t>(r) * columns_ + c;
-  }
-  std::size_t cellCount() const { return start_.empty() ? 0 : start_.size() - 1; }
-  const std::uint32_t* begin(std::size_t cell) const { return items_.data() + start_[cell]; }
-  const std::uint32_t* end(std::size_t cell) const { return items_.data() + start_[cell + 1]; }
-  std::size_t cellAt(const Point& p) const { return cellIndex(column(p.x), row(p.y)); }
-
-private:
-  static std::uint32_t clampCell(double position, std::uint32_t count)
-  {
-    if (!(position > 0)) // also NaN
-      return 0;
-    if (position >= count - 1)
-      return count - 1;
-    return static_cast<std::uint32_t>(position);
-  }
-
-  template <class BoxOf, class Visit>
-  void forEachCellOfItems(std::size_t itemCount, BoxOf& boxOf, Visit visit) const
-  {
+    std::vector<std::uint32_t> ids;
+    std::vector<Box> boxes;
     for (std::size_t i = 0; i < itemCount; ++i)
     {
       const Box box = boxOf(i);
-      if (box.empty())
-        continue;
-      const std::uint32_t c0 = column(box.minX), c1 = column(box.maxX);
-      const std::uint32_t r0 = row(box.minY), r1 = row(box.maxY);
-      for (std::uint32_t r = r0; r <= r1; ++r)
-        for (std::uint32_t c = c0; c <= c1; ++c)
-          visit(cellIndex(c, r), static_cast<std::uint32_t>(i));
+      if (!box.empty())
+      {
+        ids.push_back(static_cast<std::uint32_t>(i));
+        boxes.push_back(box);
+      }
+    }
+    if (ids.empty())
+      return;
+    std::vector<std::uint32_t> order(ids.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::vector<Point> centres(ids.size());
+    for (std::size_t k = 0; k < boxes.size(); ++k)
+    {
+      // Only the split order uses the centres: a NaN (a box from -inf to inf)
+      // would break the sort, so it becomes 0.
+      const double x = 0.5 * boxes[k].minX + 0.5 * boxes[k].maxX, y = 0.5 * boxes[k].minY + 0.5 * boxes[k].maxY;
+      centres[k] = {std::isnan(x) ? 0 : x, std::isnan(y) ? 0 : y};
+    }
+    nodes_.reserve(2 * ids.size() / kLeafSize + 2);
+    build(order, boxes, centres, 0, static_cast<std::uint32_t>(order.size()));
+    items_.resize(order.size());
+    itemBoxes_.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+      items_[k] = ids[order[k]];
+      itemBoxes_[k] = boxes[order[k]];
     }
   }
 
-  double originX_ = 0, originY_ = 0, cellSize_ = 1;
-  std::uint32_t columns_ = 1, rows_ = 1;
-  std::vector<std::uint32_t> start_;
+  // Calls visit(item) for every item whose box meets the region, where
+  // meets(box) must be true for every box that shares a point with the region
+  // (and may be true for others: it only prunes).
+  template <class Meets, class Visit>
+  void forEachMeeting(const Meets& meets, const Visit& visit) const
+  {
+    if (nodes_.empty())
+      return;
+    std::uint32_t stack[128]; // depth <= log2(2^32 / kLeafSize) + 1, one pending sibling per level
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0)
+    {
+      const Node& node = nodes_[stack[--top]];
+      if (!meets(node.box))
+        continue;
+      if (node.secondChild == 0)
+      {
+        for (std::uint32_t k = node.first; k < node.last; ++k)
+          if (meets(itemBoxes_[k]))
+            visit(items_[k]);
+        continue;
+      }
+      stack[top++] = node.secondChild;
+      stack[top++] = static_cast<std::uint32_t>(&node - nodes_.data()) + 1; // first child follows its parent
+    }
+  }
+  template <class Visit>
+  void forEachOverlapping(const Box& region, const Visit& visit) const
+  {
+    forEachMeeting([&](const Box& box) { return box.overlaps(region); }, visit);
+  }
+  template <class Visit>
+  void forEachContaining(const Point& p, const Visit& visit) const
+  {
+    forEachMeeting([&](const Box& box) { return box.contains(p); }, visit);
+  }
+
+  // The items in the tree's order: neighbours in it are near in space, so
+  // queries made in this order reuse what is in the cache.
+  const std::vector<std::uint32_t>& itemsInTreeOrder() const { return items_; }
+
+private:
+  struct Node
+  {
+    Box box;
+    std::uint32_t first = 0, last = 0; // a leaf's items: positions [first, last) in items_
+    std::uint32_t secondChild = 0;     // 0 for a leaf; the first child is the next node
+  };
+
+  std::uint32_t build(std::vector<std::uint32_t>& order, const std::vector<Box>& boxes,
+                      const std::vector<Point>& centres, std::uint32_t first, std::uint32_t last)
+  {
+    const std::uint32_t index = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.emplace_back();
+    Box box, centreBox;
+    for (std::uint32_t k = first; k < last; ++k)
+    {
+      box.include(boxes[order[k]]);
+      centreBox.include(centres[order[k]]);
+    }
+    nodes_[index].box = box;
+    nodes_[index].first = first;
+    nodes_[index].last = last;
+    if (last - first <= kLeafSize)
+      return index;
+    const std::uint32_t middle = first + (last - first) / 2;
+    if (centreBox.maxX - centreBox.minX >= centreBox.maxY - centreBox.minY)
+      std::nth_element(order.begin() + first, order.begin() + middle, order.begin() + last,
+                       [&](std::uint32_t a, std::uint32_t b) { return centres[a].x < centres[b].x; });
+    else
+      std::nth_element(order.begin() + first, order.begin() + middle, order.begin() + last,
+                       [&](std::uint32_t a, std::uint32_t b) { return centres[a].y < centres[b].y; });
+    build(order, boxes, centres, first, middle);
+    const std::uint32_t second = build(order, boxes, centres, middle, last);
+    nodes_[index].secondChild = second;
+    return index;
+  }
+
+  std::vector<Node> nodes_; // depth-first order, the root first
   std::vector<std::uint32_t> items_;
+  std::vector<Box> itemBoxes_; // parallel to items_
 };
 
 std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b)
@@ -338,29 +416,28 @@ bool inClosedTriangle(const Mesh& mesh, std::uint32_t t, const Point& p)
   return s[0] >= 0 && s[1] >= 0 && s[2] >= 0;
 }
 
-// Triangles (positive ones only) listed in each cell they may touch.
+// The positive triangles in a box tree.
 struct TriangleLocator
 {
   const Mesh& mesh;
-  UniformGrid grid;
+  BoxTree tree;
 
-  TriangleLocator(const Mesh& m, std::size_t targetCells) : mesh(m), grid(m.bounds, targetCells)
+  explicit TriangleLocator(const Mesh& m)
+    : mesh(m), tree(m.triangles.size(), [&m](std::size_t t) {
+        return m.positive[t] ? m.triangleBox(static_cast<std::uint32_t>(t)) : Box{};
+      })
   {
-    grid.fill(mesh.triangles.size(), [&](std::size_t t) {
-      return mesh.positive[t] ? mesh.triangleBox(static_cast<std::uint32_t>(t)) : Box{};
-    });
   }
 
-  // A positive triangle whose closed area holds p, or kNone.
+  // The positive triangle of smallest index whose closed area holds p, or kNone.
   std::uint32_t closedTriangleAt(const Point& p) const
   {
-    if (!mesh.bounds.contains(p))
-      return kNone;
-    const std::size_t cell = grid.cellAt(p);
-    for (const std::uint32_t* t = grid.begin(cell); t != grid.end(cell); ++t)
-      if (inClosedTriangle(mesh, *t, p))
-        return *t;
-    return kNone;
+    std::uint32_t found = kNone;
+    tree.forEachContaining(p, [&](std::uint32_t t) {
+      if (t < found && inClosedTriangle(mesh, t, p))
+        found = t;
+    });
+    return found;
   }
 };
 
@@ -513,45 +590,46 @@ void checkTrianglesAndVertices(Mesh& mesh, FailureLog& log)
 // directed edge used twice), or corners coincide (caught above). So it is
 // enough to look for proper edge crossings and for vertices in triangles.
 // ---------------------------------------------------------------------------
-void checkOverlap(const Mesh& mesh, const TriangleLocator& locator, FailureLog& log)
+void checkOverlap(const Mesh& mesh, const TriangleLocator& locator, const BoxTree& vertexTree, FailureLog& log)
 {
   // Vertices in triangles: a triangle holding vertex v has v in its bounding
-  // box, so it is listed in v's cell.
-  for (const std::uint32_t v : mesh.usedIds)
+  // box (v is a convex combination of its corners), so the triangles whose
+  // box contains v are all the candidates.
+  for (const std::uint32_t v : vertexTree.itemsInTreeOrder())
   {
     const Point& p = mesh.points[v];
-    const std::size_t cell = locator.grid.cellAt(p);
-    for (const std::uint32_t* it = locator.grid.begin(cell); it != locator.grid.end(cell); ++it)
-    {
-      const std::uint32_t t = *it;
+    locator.tree.forEachContaining(p, [&](std::uint32_t t) {
       const auto& tri = mesh.triangles[t];
       if (tri[0] == v || tri[1] == v || tri[2] == v)
-        continue;
+        return;
       const auto s = sidesOf(mesh, t, p);
       const int zeros = (s[0] == 0) + (s[1] == 0) + (s[2] == 0);
       if (s[0] < 0 || s[1] < 0 || s[2] < 0 || zeros >= 2)
-        continue; // outside, or at a corner position (a coincident vertex, reported above)
+        return; // outside, or at a corner position (a coincident vertex, reported above)
       if (zeros == 0)
         log.add("vertex-inside", mesh.describeVertex(v) + " lies strictly inside " + mesh.describeTriangle(t));
       else
         log.add("vertex-on-edge", mesh.describeVertex(v) + " lies inside an edge of " + mesh.describeTriangle(t));
-    }
+    });
   }
 
-  // Proper crossings of distinct edges: each edge is listed in the cells of
-  // its bounding box; a pair is tested only in the cell holding the lower-left
-  // corner of the overlap of their boxes, so once.
+  // Proper crossings of distinct edges. Two segments that cross share a
+  // point, so their bounding boxes overlap: each edge asks the tree for the
+  // edges whose box overlaps its own and tests those of higher index (each
+  // pair once).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
   {
-    std::unordered_set<std::uint64_t> seen;
+    std::vector<std::uint64_t> keys;
+    keys.reserve(3 * mesh.triangles.size());
     for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
       if (mesh.positive[t])
         for (int i = 0; i < 3; ++i)
-        {
-          const std::uint32_t a = mesh.triangles[t][i], b = mesh.triangles[t][(i + 1) % 3];
-          if (seen.insert(edgeKey(a, b)).second)
-            edges.push_back({a, b});
-        }
+          keys.push_back(edgeKey(mesh.triangles[t][i], mesh.triangles[t][(i + 1) % 3]));
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    edges.reserve(keys.size());
+    for (const std::uint64_t key : keys)
+      edges.push_back({static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key & 0xffffffffu)});
   }
   auto edgeBox = [&](std::size_t e) {
     Box box;
@@ -559,37 +637,26 @@ void checkOverlap(const Mesh& mesh, const TriangleLocator& locator, FailureLog& 
     box.include(mesh.points[edges[e].second]);
     return box;
   };
-  UniformGrid grid(mesh.bounds, mesh.usedIds.size());
-  grid.fill(edges.size(), edgeBox);
-  for (std::size_t cell = 0; cell < grid.cellCount(); ++cell)
+  const BoxTree tree(edges.size(), edgeBox);
+  for (const std::uint32_t i : tree.itemsInTreeOrder())
   {
-    const std::uint32_t* first = grid.begin(cell);
-    const std::uint32_t* last = grid.end(cell);
-    for (const std::uint32_t* i = first; i != last; ++i)
-    {
-      const auto [a, b] = edges[*i];
-      const Box boxI = edgeBox(*i);
-      for (const std::uint32_t* j = i + 1; j != last; ++j)
-      {
-        const auto [c, d] = edges[*j];
-        if (a == c || a == d || b == c || b == d)
-          continue; // edges sharing an end cannot cross properly
-        const Box boxJ = edgeBox(*j);
-        if (!boxI.overlaps(boxJ))
-          continue;
-        const Point lowerLeft{std::max(boxI.minX, boxJ.minX), std::max(boxI.minY, boxJ.minY)};
-        if (grid.cellAt(lowerLeft) != cell)
-          continue;
-        const Point &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c], &pd = mesh.points[d];
-        // Proper crossing: c and d strictly on opposite sides of ab, and a and
-        // b strictly on opposite sides of cd.
-        if (orientation(pa, pb, pc) * orientation(pa, pb, pd) < 0 &&
-            orientation(pc, pd, pa) * orientation(pc, pd, pb) < 0)
-          log.add("crossing", "edge " + std::to_string(a) + "-" + std::to_string(b) + " " + describe(pa) + "-" +
-                                describe(pb) + " crosses edge " + std::to_string(c) + "-" + std::to_string(d) +
-                                " " + describe(pc) + "-" + describe(pd));
-      }
-    }
+    const auto [a, b] = edges[i];
+    const Point &pa = mesh.points[a], &pb = mesh.points[b];
+    tree.forEachOverlapping(edgeBox(i), [&](std::uint32_t j) {
+      if (j <= i)
+        return;
+      const auto [c, d] = edges[j];
+      if (a == c || a == d || b == c || b == d)
+        return; // edges sharing an end cannot cross properly
+      const Point &pc = mesh.points[c], &pd = mesh.points[d];
+      // Proper crossing: c and d strictly on opposite sides of ab, and a and
+      // b strictly on opposite sides of cd.
+      if (orientation(pa, pb, pc) * orientation(pa, pb, pd) < 0 &&
+          orientation(pc, pd, pa) * orientation(pc, pd, pb) < 0)
+        log.add("crossing", "edge " + std::to_string(a) + "-" + std::to_string(b) + " " + describe(pa) + "-" +
+                              describe(pb) + " crosses edge " + std::to_string(c) + "-" + std::to_string(d) + " " +
+                              describe(pc) + "-" + describe(pd));
+    });
   }
 }
 
@@ -703,74 +770,58 @@ struct SegmentGeometry
   }
 };
 
-// Mesh vertices on a segment, found by visiting only the grid cells the
-// (tolerance-widened) segment passes through: row by row, the part of the
-// segment within the row's height gives a range of columns.
-std::vector<std::pair<double, std::uint32_t>> verticesOnSegment(const Mesh& mesh, const UniformGrid& vertexGrid,
+// Mesh vertices on a segment. Every vertex seg.holds() accepts is within
+// sqrt(2) * tolerance of the segment (plus rounding far below the tolerance,
+// which is at least 64 * DBL_EPSILON * largest |coordinate|), so the tree is
+// asked only for the nodes within 2 * tolerance of it: their box overlaps the
+// segment's widened box, and their corners are not all farther than that from
+// the segment's line on one side. The cost follows the vertices near the
+// segment, not all vertices.
+std::vector<std::pair<double, std::uint32_t>> verticesOnSegment(const Mesh& mesh, const BoxTree& vertexTree,
                                                                  const SegmentGeometry& seg)
 {
   std::vector<std::pair<double, std::uint32_t>> found; // (position along, vertex)
-  if (vertexGrid.cellCount() == 0)
-    return found;
-  const double tol = seg.tolerance;
-  const double segMinY = std::min(seg.a.y, seg.b.y), segMaxY = std::max(seg.a.y, seg.b.y);
-  const std::uint32_t r0 = vertexGrid.row(segMinY - tol), r1 = vertexGrid.row(segMaxY + tol);
-  const double deltaX = seg.b.x - seg.a.x, deltaY = seg.b.y - seg.a.y;
-  for (std::uint32_t r = r0; r <= r1; ++r)
-  {
-    // Border rows extend to infinity (the grid clamps), interior rows are one cell high.
-    const double low = (r == 0) ? -std::numeric_limits<double>::infinity() : vertexGrid.rowBottom(r) - tol;
-    const double high = (r + 1 == vertexGrid.rows()) ? std::numeric_limits<double>::infinity()
-                                                     : vertexGrid.rowBottom(r + 1) + tol;
-    double t0 = 0, t1 = 1; // parameters of the part of the segment with y in [low, high]
-    if (deltaY != 0)
-    {
-      double u0 = (low - seg.a.y) / deltaY, u1 = (high - seg.a.y) / deltaY;
-      if (u0 > u1)
-        std::swap(u0, u1);
-      t0 = std::max(0.0, u0);
-      t1 = std::min(1.0, u1);
-      if (t0 > t1)
-        continue;
-    }
-    else if (seg.a.y < low || seg.a.y > high)
-      continue;
-    const double x0 = seg.a.x + deltaX * t0, x1 = seg.a.x + deltaX * t1;
-    const std::uint32_t c0 = vertexGrid.column(std::min(x0, x1) - tol);
-    const std::uint32_t c1 = vertexGrid.column(std::max(x0, x1) + tol);
-    for (std::uint32_t c = c0; c <= c1; ++c)
-    {
-      const std::size_t cell = vertexGrid.cellIndex(c, r);
-      for (const std::uint32_t* v = vertexGrid.begin(cell); v != vertexGrid.end(cell); ++v)
-        if (seg.holds(mesh.points[*v]))
-          found.push_back({seg.along(mesh.points[*v]), *v});
-    }
-  }
+  const double margin = 2 * seg.tolerance;
+  Box widened;
+  widened.include(seg.a);
+  widened.include(seg.b);
+  widened.minX -= margin;
+  widened.minY -= margin;
+  widened.maxX += margin;
+  widened.maxY += margin;
+  auto signedOffLine = [&](double x, double y) { return (x - seg.a.x) * seg.dy - (y - seg.a.y) * seg.dx; };
+  auto nearSegment = [&](const Box& box) {
+    if (!box.overlaps(widened))
+      return false;
+    const double corners[4] = {signedOffLine(box.minX, box.minY), signedOffLine(box.maxX, box.minY),
+                               signedOffLine(box.minX, box.maxY), signedOffLine(box.maxX, box.maxY)};
+    const double lowest = std::min(std::min(corners[0], corners[1]), std::min(corners[2], corners[3]));
+    const double highest = std::max(std::max(corners[0], corners[1]), std::max(corners[2], corners[3]));
+    return lowest <= margin && highest >= -margin;
+  };
+  vertexTree.forEachMeeting(nearSegment, [&](std::uint32_t v) {
+    if (seg.holds(mesh.points[v]))
+      found.push_back({seg.along(mesh.points[v]), v});
+  });
   std::sort(found.begin(), found.end());
   return found;
 }
 
-// The mesh vertex within tolerance of p (the closest), or kNone.
-std::uint32_t meshVertexNear(const Mesh& mesh, const UniformGrid& vertexGrid, const Point& p, double tolerance)
+// The mesh vertex within tolerance of p (the closest; of equally close ones
+// the smallest index), or kNone.
+std::uint32_t meshVertexNear(const Mesh& mesh, const BoxTree& vertexTree, const Point& p, double tolerance)
 {
-  if (vertexGrid.cellCount() == 0)
-    return kNone;
   std::uint32_t best = kNone;
   double bestDistance = tolerance;
-  for (std::uint32_t r = vertexGrid.row(p.y - tolerance); r <= vertexGrid.row(p.y + tolerance); ++r)
-    for (std::uint32_t c = vertexGrid.column(p.x - tolerance); c <= vertexGrid.column(p.x + tolerance); ++c)
+  // Twice the tolerance: the box edges p +- tolerance round, the distance test does not.
+  vertexTree.forEachOverlapping(boxAround(p, 2 * tolerance), [&](std::uint32_t v) {
+    const double distance = std::hypot(mesh.points[v].x - p.x, mesh.points[v].y - p.y);
+    if (distance < bestDistance || (distance == bestDistance && v < best))
     {
-      const std::size_t cell = vertexGrid.cellIndex(c, r);
-      for (const std::uint32_t* v = vertexGrid.begin(cell); v != vertexGrid.end(cell); ++v)
-      {
-        const double distance = std::hypot(mesh.points[*v].x - p.x, mesh.points[*v].y - p.y);
-        if (distance <= bestDistance)
-        {
-          best = *v;
-          bestDistance = distance;
-        }
-      }
+      best = v;
+      bestDistance = distance;
     }
+  });
   return best;
 }
 
@@ -788,7 +839,7 @@ struct SegmentMembership
   }
 };
 
-SegmentMembership checkSegments(const Mesh& mesh, const TriangleLocator& locator, const UniformGrid& vertexGrid,
+SegmentMembership checkSegments(const Mesh& mesh, const TriangleLocator& locator, const BoxTree& vertexTree,
                                 const CleanInput& input, double coordinateTolerance, const Criteria& criteria,
                                 Report& report, FailureLog& log)
 {
@@ -801,7 +852,7 @@ SegmentMembership checkSegments(const Mesh& mesh, const TriangleLocator& locator
       continue;
     const SegmentGeometry seg(a, b, coordinateTolerance);
     ++report.segmentsChecked;
-    const auto onSegment = verticesOnSegment(mesh, vertexGrid, seg);
+    const auto onSegment = verticesOnSegment(mesh, vertexTree, seg);
     for (const auto& [position, v] : onSegment)
       membership.vertexSegment.push_back({v, s});
     if (!criteria.requireAllSegments)
@@ -857,7 +908,7 @@ SegmentMembership checkSegments(const Mesh& mesh, const TriangleLocator& locator
 
 // Input points inside the meshed area must be mesh vertices.
 std::vector<std::uint32_t> checkInputPoints(const Mesh& mesh, const TriangleLocator& locator,
-                                            const UniformGrid& vertexGrid, const CleanInput& input,
+                                            const BoxTree& vertexTree, const CleanInput& input,
                                             double coordinateTolerance, Report& report, FailureLog& log)
 {
   std::vector<std::uint32_t> vertexOf(input.points.size(), kNone);
@@ -866,7 +917,7 @@ std::vector<std::uint32_t> checkInputPoints(const Mesh& mesh, const TriangleLoca
     const Point& p = input.points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
       continue;
-    vertexOf[i] = meshVertexNear(mesh, vertexGrid, p, coordinateTolerance);
+    vertexOf[i] = meshVertexNear(mesh, vertexTree, p, coordinateTolerance);
     if (vertexOf[i] != kNone)
       continue;
     const std::uint32_t t = locator.closedTriangleAt(p);
@@ -898,7 +949,7 @@ void checkHoles(const Mesh& mesh, const TriangleLocator& locator, const Pslg& in
 // 5. Domain by parity. The closed loops are what is left of the segments after
 // repeatedly removing segments with an endpoint of degree one. A point is
 // inside the loops when a ray from it towards +x crosses them an odd number of
-// times; segments are bucketed in horizontal strips so each ray meets few.
+// times; a box tree of the segments hands each ray only those it may cross.
 // Each segment counts as half-open in y (lower end in, upper end out), so a
 // ray through a loop vertex counts once.
 // ---------------------------------------------------------------------------
@@ -949,22 +1000,12 @@ void checkDomainByParity(const Mesh& mesh, const CleanInput& input, FailureLog& 
     return;
   }
 
-  const std::size_t stripCount = std::min<std::size_t>(loops.size(), 1 << 16);
-  const double height = loopBox.maxY - loopBox.minY;
-  const double stripHeight = height > 0 ? height / stripCount : 1;
-  auto stripOf = [&](double y) {
-    const double position = (y - loopBox.minY) / stripHeight;
-    if (!(position > 0))
-      return std::size_t(0);
-    return std::min(stripCount - 1, static_cast<std::size_t>(position));
-  };
-  std::vector<std::vector<std::uint32_t>> strips(stripCount);
-  for (std::uint32_t s = 0; s < loops.size(); ++s)
-  {
-    const auto& [a, b] = loops[s];
-    for (std::size_t k = stripOf(std::min(a.y, b.y)); k <= stripOf(std::max(a.y, b.y)); ++k)
-      strips[k].push_back(s);
-  }
+  const BoxTree loopTree(loops.size(), [&](std::size_t s) {
+    Box box;
+    box.include(loops[s].first);
+    box.include(loops[s].second);
+    return box;
+  });
 
   for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
   {
@@ -973,16 +1014,20 @@ void checkDomainByParity(const Mesh& mesh, const CleanInput& input, FailureLog& 
     const Point c{(mesh.corner(t, 0).x + mesh.corner(t, 1).x + mesh.corner(t, 2).x) / 3,
                   (mesh.corner(t, 0).y + mesh.corner(t, 1).y + mesh.corner(t, 2).y) / 3};
     bool inside = false;
+    // A segment the ray crosses spans the ray's height and reaches right of
+    // its start: only those boxes are visited.
+    auto meetsRay = [&](const Box& box) { return box.minY <= c.y && c.y <= box.maxY && c.x <= box.maxX; };
     if (loopBox.contains(c))
-      for (const std::uint32_t s : strips[stripOf(c.y)])
-      {
+      loopTree.forEachMeeting(meetsRay, [&](std::uint32_t s) {
         const auto& [a, b] = loops[s];
         if ((a.y > c.y) == (b.y > c.y))
-          continue; // the segment does not straddle the ray's height
-        const double crossingX = a.x + (c.y - a.y) * (b.x - a.x) / (b.y - a.y);
+          return; // the segment does not straddle the ray's height
+        // Clamped to the segment's x range, which rounding could leave.
+        const double crossingX =
+            std::clamp(a.x + (c.y - a.y) * (b.x - a.x) / (b.y - a.y), std::min(a.x, b.x), std::max(a.x, b.x));
         if (c.x < crossingX)
           inside = !inside;
-      }
+      });
     if (!inside)
       log.add("domain", mesh.describeTriangle(t) + " has its centroid " + describe(c) +
                           " outside the input's closed loops");
@@ -1258,24 +1303,22 @@ Report verifyMesh(const std::vector<double>& points, const std::vector<std::uint
         ++report.boundaryEdges;
   }
 
-  const TriangleLocator locator(mesh, mesh.usedIds.size());
-  checkOverlap(mesh, locator, log);
-
-  // Used vertices, each listed in the cell holding it.
-  UniformGrid vertexGrid(mesh.bounds, mesh.usedIds.size());
-  {
-    std::vector<Box> boxes(mesh.points.size());
-    for (const std::uint32_t v : mesh.usedIds)
-      boxes[v].include(mesh.points[v]);
-    vertexGrid.fill(mesh.points.size(), [&](std::size_t v) { return boxes[v]; });
-  }
+  const TriangleLocator locator(mesh);
+  // The used vertices, each a box of one point.
+  const BoxTree vertexTree(mesh.points.size(), [&](std::size_t v) {
+    Box box;
+    if (mesh.used[v])
+      box.include(mesh.points[v]);
+    return box;
+  });
+  checkOverlap(mesh, locator, vertexTree, log);
 
   const CleanInput clean = cleanInput(input, log);
   const double coordinateTolerance = 64 * DBL_EPSILON * largestAbsCoordinate(mesh, clean);
   const std::vector<std::uint32_t> inputVertex =
-      checkInputPoints(mesh, locator, vertexGrid, clean, coordinateTolerance, report, log);
+      checkInputPoints(mesh, locator, vertexTree, clean, coordinateTolerance, report, log);
   const SegmentMembership membership =
-      checkSegments(mesh, locator, vertexGrid, clean, coordinateTolerance, criteria, report, log);
+      checkSegments(mesh, locator, vertexTree, clean, coordinateTolerance, criteria, report, log);
   checkHoles(mesh, locator, input, log);
   if (criteria.checkDomainByParity)
     checkDomainByParity(mesh, clean, log);

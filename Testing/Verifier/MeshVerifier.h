@@ -38,7 +38,8 @@
 //
 // Orientation and point-in-triangle tests use an exact sign (floating-point
 // filter, then an exact expansion sum), so a failure is never a rounding
-// artefact. Overlap tests use a uniform grid: about a second for 200k triangles.
+// artefact. Proximity queries go through a bounding-box tree that adapts to
+// strongly graded meshes: about a second for 500k triangles.
 #pragma once
 
 #include <cstdint>
