@@ -104,8 +104,8 @@ void Refiner::run()
       }
       continue;
     }
-    const BadTriangle top = bad_.top();
-    bad_.pop();
+    int bucket = 0;
+    const BadTriangle top = bad_.pop(bucket);
     const std::uint32_t* c = &mesh_.corner[3 * std::size_t(top.triangle)];
     if (c[0] != top.a || c[1] != top.b || c[2] != top.c)
     {
@@ -119,7 +119,7 @@ void Refiner::run()
       BadTriangle again = top;
       if (++again.deferrals <= 16)
       {
-        bad_.push(again);
+        bad_.push(bucket, again);
       }
       else
       {
@@ -246,17 +246,17 @@ void Refiner::assessTriangle(std::uint32_t t)
   const double cross = signedArea2(p0, p1, p2);
   const double area = 0.5 * std::fabs(cross);
 
-  double key = -1.0;
+  int bucket = -1;
   if (skinnyRatio_ > 0.0)
   {
     // (circumradius / shortest)^2 = l0 l1 l2 / (4 cross^2 lmin)
     const double ratio = l[0] * l[1] * l[2] / (4.0 * cross * cross * l[shortest]);
     if (ratio > skinnyRatio_ && !isExemptSkinny(t, 3 * t + shortest))
     {
-      key = 2.0 + ratio; // skinny: above every size key
+      bucket = BadTriangleQueue::skinnyBucket(ratio / skinnyRatio_); // above every oversized one
     }
   }
-  if (key < 0.0)
+  if (bucket < 0)
   {
     double sizeExcess = 0.0;
     double maxArea = settings_.maxArea;
@@ -278,13 +278,12 @@ void Refiner::assessTriangle(std::uint32_t t)
     }
     if (sizeExcess > 0.0)
     {
-      // Oversized: keys in (0, 2), larger excess first.
-      key = 2.0 - 1.0 / (1.0 + sizeExcess);
+      bucket = BadTriangleQueue::sizeBucket(sizeExcess);
     }
   }
-  if (key >= 0.0)
+  if (bucket >= 0)
   {
-    bad_.push({ key, t, c[0], c[1], c[2], 0 });
+    bad_.push(bucket, { t, c[0], c[1], c[2], 0 });
   }
 }
 

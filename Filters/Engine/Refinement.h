@@ -18,12 +18,12 @@
 // angle would only send splits bouncing toward the apex.
 #pragma once
 
+#include "BadTriangleQueue.h"
 #include "Domain.h"
 #include "RuppertMesher.h"
 #include "Triangulation.h"
 
 #include <cstdint>
-#include <queue>
 #include <string>
 #include <vector>
 
@@ -61,22 +61,6 @@ public:
   bool stoppedAtInternalLimit = false;
 
 private:
-  struct BadTriangle
-  {
-    double key;         // larger is worse
-    std::uint32_t triangle;
-    std::uint32_t a, b, c; // corners when queued, to recognise a reused slot
-    std::uint32_t deferrals; // times its split gave way to subsegment splits
-    bool operator<(const BadTriangle& o) const
-    {
-      // Ties broken by slot and corners so the order is fully deterministic.
-      if (key != o.key)
-      {
-        return key < o.key;
-      }
-      return triangle > o.triangle;
-    }
-  };
   struct EncroachedSegment
   {
     std::uint32_t u, v;
@@ -105,7 +89,7 @@ private:
   std::vector<VertexKind>& kinds_;
   RefinementSettings settings_;
   double skinnyRatio_ = 0.0; // (circumradius / shortest edge)^2 above which a triangle is skinny
-  std::priority_queue<BadTriangle> bad_;
+  BadTriangleQueue bad_;
   std::vector<EncroachedSegment> encroached_;
   std::vector<std::uint32_t> pieceEnds_; // per vertex: the input-like vertices ending its segment piece
   std::uint64_t insertionsSinceProgress_ = 0;

@@ -1,0 +1,86 @@
+// BadTriangleQueue.h — worst-first order for triangles awaiting a split.
+//
+// A binary heap over millions of entries spends its time in cache misses. The
+// refinement needs "worst first" only up to a fine quantisation of the key, so
+// entries go into buckets by key — skinny triangles by log2 of their
+// (circumradius / shortest edge)^2 excess, 16 buckets per doubling, above all
+// oversized ones, bucketed by log2 of their size excess, 8 per doubling — and
+// the highest non-empty bucket is served first, first in first out within a
+// bucket. Push and pop are O(1); the order is deterministic.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace ruppert
+{
+
+struct BadTriangle
+{
+  std::uint32_t triangle;
+  std::uint32_t a, b, c;   // corners when queued, to recognise a reused slot
+  std::uint32_t deferrals; // times its split gave way to subsegment splits
+};
+
+class BadTriangleQueue
+{
+public:
+  static constexpr int kSizeBuckets = 64;
+  static constexpr int kSkinnyBuckets = 448;
+  static constexpr int kBuckets = kSizeBuckets + kSkinnyBuckets;
+
+  BadTriangleQueue()
+    : buckets_(kBuckets)
+    , heads_(kBuckets, 0)
+  {
+  }
+
+  // excess > 1: how far the triangle is over its bound (ratio / allowed ratio).
+  static int skinnyBucket(double excess)
+  {
+    const int k = kSizeBuckets + int(16.0 * std::log2(excess));
+    return k < kSizeBuckets ? kSizeBuckets : (k >= kBuckets ? kBuckets - 1 : k);
+  }
+  static int sizeBucket(double excess)
+  {
+    const int k = int(8.0 * std::log2(excess));
+    return k < 0 ? 0 : (k >= kSizeBuckets ? kSizeBuckets - 1 : k);
+  }
+
+  void push(int bucket, const BadTriangle& t)
+  {
+    buckets_[bucket].push_back(t);
+    ++size_;
+    if (bucket > top_)
+    {
+      top_ = bucket;
+    }
+  }
+
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+
+  // Remove and return the oldest entry of the highest non-empty bucket,
+  // reporting its bucket (to push it back at the same rank).
+  BadTriangle pop(int& bucket)
+  {
+    while (heads_[top_] == buckets_[top_].size())
+    {
+      buckets_[top_].clear();
+      heads_[top_] = 0;
+      --top_;
+    }
+    bucket = top_;
+    --size_;
+    return buckets_[top_][heads_[top_]++];
+  }
+
+private:
+  std::vector<std::vector<BadTriangle>> buckets_;
+  std::vector<std::size_t> heads_;
+  std::size_t size_ = 0;
+  int top_ = 0;
+};
+
+} // namespace ruppert
