@@ -273,11 +273,7 @@ void Triangulation::commitCavity(std::uint32_t v)
     splitSegment = segment[cavitySplitEdge];
   }
   // Record what each boundary edge carries before the cavity slots are reused.
-  struct BoundaryEdge
-  {
-    std::uint32_t from, to, outside, segment, region;
-  };
-  static thread_local std::vector<BoundaryEdge> edges;
+  std::vector<BoundaryEdge>& edges = boundaryScratch_;
   edges.clear();
   for (const std::uint32_t e : cavityBoundary)
   {

@@ -134,6 +134,11 @@ private:
   std::vector<std::uint32_t> visitStamp_;           // per triangle, for findCavity()
   std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> edgeStack_;
+  struct BoundaryEdge
+  {
+    std::uint32_t from, to, outside, segment, region;
+  };
+  std::vector<BoundaryEdge> boundaryScratch_; // commitCavity(): the boundary before its slots are reused
 };
 
 } // namespace ruppert
