@@ -235,38 +235,32 @@ public:
   template <class BoxOf>
   BoxTree(std::size_t itemCount, BoxOf boxOf)
   {
-    std::vector<std::uint32_t> ids;
     std::vector<Box> boxes;
+    std::vector<Entry> entries;
     for (std::size_t i = 0; i < itemCount; ++i)
     {
       const Box box = boxOf(i);
-      if (!box.empty())
-      {
-        ids.push_back(static_cast<std::uint32_t>(i));
-        boxes.push_back(box);
-      }
-    }
-    if (ids.empty())
-      return;
-    std::vector<std::uint32_t> order(ids.size());
-    std::iota(order.begin(), order.end(), 0u);
-    std::vector<Point> centres(ids.size());
-    for (std::size_t k = 0; k < boxes.size(); ++k)
-    {
-      // Only the split order uses the centres: a NaN (a box from -inf to inf)
+      if (box.empty())
+        continue;
+      // Only the split order uses the centre: a NaN (a box from -inf to inf)
       // would break the sort, so it becomes 0.
-      const double x = 0.5 * boxes[k].minX + 0.5 * boxes[k].maxX, y = 0.5 * boxes[k].minY + 0.5 * boxes[k].maxY;
-      centres[k] = {std::isnan(x) ? 0 : x, std::isnan(y) ? 0 : y};
+      const double x = 0.5 * box.minX + 0.5 * box.maxX, y = 0.5 * box.minY + 0.5 * box.maxY;
+      entries.push_back({{std::isnan(x) ? 0 : x, std::isnan(y) ? 0 : y}, static_cast<std::uint32_t>(boxes.size())});
+      boxes.push_back(box);
+      items_.push_back(static_cast<std::uint32_t>(i));
     }
-    nodes_.reserve(2 * ids.size() / kLeafSize + 2);
-    build(order, boxes, centres, 0, static_cast<std::uint32_t>(order.size()));
-    items_.resize(order.size());
-    itemBoxes_.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
+    if (entries.empty())
+      return;
+    nodes_.reserve(4 * entries.size() / kLeafSize + 2);
+    build(entries, boxes, 0, static_cast<std::uint32_t>(entries.size()));
+    std::vector<std::uint32_t> items(entries.size());
+    itemBoxes_.resize(entries.size());
+    for (std::size_t k = 0; k < entries.size(); ++k)
     {
-      items_[k] = ids[order[k]];
-      itemBoxes_[k] = boxes[order[k]];
+      items[k] = items_[entries[k].slot];
+      itemBoxes_[k] = boxes[entries[k].slot];
     }
+    items_ = std::move(items);
   }
 
   // Calls visit(item) for every item whose box meets the region, where
@@ -282,7 +276,8 @@ public:
     stack[top++] = 0;
     while (top > 0)
     {
-      const Node& node = nodes_[stack[--top]];
+      const std::uint32_t index = stack[--top];
+      const Node& node = nodes_[index];
       if (!meets(node.box))
         continue;
       if (node.secondChild == 0)
@@ -293,7 +288,7 @@ public:
         continue;
       }
       stack[top++] = node.secondChild;
-      stack[top++] = static_cast<std::uint32_t>(&node - nodes_.data()) + 1; // first child follows its parent
+      stack[top++] = index + 1; // the first child follows its parent
     }
   }
   template <class Visit>
@@ -307,28 +302,46 @@ public:
     forEachMeeting([&](const Box& box) { return box.contains(p); }, visit);
   }
 
-  // The items in the tree's order: neighbours in it are near in space, so
-  // queries made in this order reuse what is in the cache.
-  const std::vector<std::uint32_t>& itemsInTreeOrder() const { return items_; }
+  // Calls visit(a, b) once for every item a of this tree and b of other whose
+  // boxes overlap, by descending both trees together: a pair of nodes whose
+  // boxes miss each other is dropped with everything under it.
+  template <class Visit>
+  void forEachOverlappingPair(const BoxTree& other, const Visit& visit) const
+  {
+    if (!nodes_.empty() && !other.nodes_.empty())
+      join(other, 0, 0, false, visit);
+  }
+  // The same within one tree: every unordered pair of distinct items once.
+  template <class Visit>
+  void forEachOverlappingPair(const Visit& visit) const
+  {
+    if (!nodes_.empty())
+      join(*this, 0, 0, true, visit);
+  }
 
 private:
   struct Node
   {
     Box box;
-    std::uint32_t first = 0, last = 0; // a leaf's items: positions [first, last) in items_
+    std::uint32_t first = 0, last = 0; // the items under it: positions [first, last) in items_
     std::uint32_t secondChild = 0;     // 0 for a leaf; the first child is the next node
   };
+  struct Entry // an item's box centre and where its box is in the build's list
+  {
+    Point centre;
+    std::uint32_t slot;
+  };
 
-  std::uint32_t build(std::vector<std::uint32_t>& order, const std::vector<Box>& boxes,
-                      const std::vector<Point>& centres, std::uint32_t first, std::uint32_t last)
+  std::uint32_t build(std::vector<Entry>& entries, const std::vector<Box>& boxes, std::uint32_t first,
+                      std::uint32_t last)
   {
     const std::uint32_t index = static_cast<std::uint32_t>(nodes_.size());
     nodes_.emplace_back();
     Box box, centreBox;
     for (std::uint32_t k = first; k < last; ++k)
     {
-      box.include(boxes[order[k]]);
-      centreBox.include(centres[order[k]]);
+      box.include(boxes[entries[k].slot]);
+      centreBox.include(entries[k].centre);
     }
     nodes_[index].box = box;
     nodes_[index].first = first;
@@ -337,15 +350,64 @@ private:
       return index;
     const std::uint32_t middle = first + (last - first) / 2;
     if (centreBox.maxX - centreBox.minX >= centreBox.maxY - centreBox.minY)
-      std::nth_element(order.begin() + first, order.begin() + middle, order.begin() + last,
-                       [&](std::uint32_t a, std::uint32_t b) { return centres[a].x < centres[b].x; });
+      std::nth_element(entries.begin() + first, entries.begin() + middle, entries.begin() + last,
+                       [](const Entry& a, const Entry& b) { return a.centre.x < b.centre.x; });
     else
-      std::nth_element(order.begin() + first, order.begin() + middle, order.begin() + last,
-                       [&](std::uint32_t a, std::uint32_t b) { return centres[a].y < centres[b].y; });
-    build(order, boxes, centres, first, middle);
-    const std::uint32_t second = build(order, boxes, centres, middle, last);
-    nodes_[index].secondChild = second;
+      std::nth_element(entries.begin() + first, entries.begin() + middle, entries.begin() + last,
+                       [](const Entry& a, const Entry& b) { return a.centre.y < b.centre.y; });
+    build(entries, boxes, first, middle);
+    nodes_[index].secondChild = build(entries, boxes, middle, last);
     return index;
+  }
+
+  bool isLeaf(std::uint32_t node) const { return nodes_[node].secondChild == 0; }
+  std::uint32_t count(std::uint32_t node) const { return nodes_[node].last - nodes_[node].first; }
+
+  // Pairs under node a of this tree and node b of other. Within one tree
+  // (self), a == b stands for the pairs inside one node, and only (first
+  // child, second child) pairs are formed across, so each pair comes once.
+  template <class Visit>
+  void join(const BoxTree& other, std::uint32_t a, std::uint32_t b, bool self, const Visit& visit) const
+  {
+    const Node& nodeA = nodes_[a];
+    const Node& nodeB = other.nodes_[b];
+    if (!nodeA.box.overlaps(nodeB.box))
+      return;
+    if (self && a == b)
+    {
+      if (isLeaf(a))
+      {
+        for (std::uint32_t i = nodeA.first; i < nodeA.last; ++i)
+          for (std::uint32_t j = i + 1; j < nodeA.last; ++j)
+            if (itemBoxes_[i].overlaps(itemBoxes_[j]))
+              visit(items_[i], items_[j]);
+        return;
+      }
+      join(other, a + 1, a + 1, true, visit);
+      join(other, a + 1, nodeA.secondChild, true, visit);
+      join(other, nodeA.secondChild, nodeA.secondChild, true, visit);
+      return;
+    }
+    const bool leafA = isLeaf(a), leafB = other.isLeaf(b);
+    if (leafA && leafB)
+    {
+      for (std::uint32_t i = nodeA.first; i < nodeA.last; ++i)
+        for (std::uint32_t j = nodeB.first; j < nodeB.last; ++j)
+          if (itemBoxes_[i].overlaps(other.itemBoxes_[j]))
+            visit(items_[i], other.items_[j]);
+      return;
+    }
+    // Open the node with more items (a leaf cannot be opened).
+    if (leafB || (!leafA && count(a) >= other.count(b)))
+    {
+      join(other, a + 1, b, self, visit);
+      join(other, nodeA.secondChild, b, self, visit);
+    }
+    else
+    {
+      join(other, a, b + 1, self, visit);
+      join(other, a, nodeB.secondChild, self, visit);
+    }
   }
 
   std::vector<Node> nodes_; // depth-first order, the root first
@@ -371,6 +433,7 @@ struct Mesh
   std::vector<char> positive;   // indexValid and counter-clockwise: used by geometric checks
   std::vector<char> used;       // vertex referenced by an indexValid triangle
   std::vector<std::uint64_t> edgeKeys; // distinct undirected edges (of indexValid triangles), sorted
+  std::uint32_t boundaryEdges = 0;     // of them, the edges of exactly one triangle
   Box bounds;                          // of the used vertices
   std::vector<std::uint32_t> usedIds;
 
@@ -564,6 +627,8 @@ void checkTrianglesAndVertices(Mesh& mesh, FailureLog& log)
     const std::uint32_t a = static_cast<std::uint32_t>(directed[i].key >> 32);
     const std::uint32_t b = static_cast<std::uint32_t>(directed[i].key & 0xffffffffu);
     mesh.edgeKeys.push_back(directed[i].key);
+    if (j - i == 1)
+      ++mesh.boundaryEdges;
     if (j - i > 2 || forward > 1 || backward > 1)
     {
       std::string triangleList;
@@ -593,40 +658,42 @@ void checkTrianglesAndVertices(Mesh& mesh, FailureLog& log)
 void checkOverlap(const Mesh& mesh, const TriangleLocator& locator, const BoxTree& vertexTree, FailureLog& log)
 {
   // Vertices in triangles: a triangle holding vertex v has v in its bounding
-  // box (v is a convex combination of its corners), so the triangles whose
-  // box contains v are all the candidates.
-  for (const std::uint32_t v : vertexTree.itemsInTreeOrder())
-  {
-    const Point& p = mesh.points[v];
-    locator.tree.forEachContaining(p, [&](std::uint32_t t) {
-      const auto& tri = mesh.triangles[t];
-      if (tri[0] == v || tri[1] == v || tri[2] == v)
-        return;
-      const auto s = sidesOf(mesh, t, p);
-      const int zeros = (s[0] == 0) + (s[1] == 0) + (s[2] == 0);
-      if (s[0] < 0 || s[1] < 0 || s[2] < 0 || zeros >= 2)
-        return; // outside, or at a corner position (a coincident vertex, reported above)
-      if (zeros == 0)
-        log.add("vertex-inside", mesh.describeVertex(v) + " lies strictly inside " + mesh.describeTriangle(t));
-      else
-        log.add("vertex-on-edge", mesh.describeVertex(v) + " lies inside an edge of " + mesh.describeTriangle(t));
-    });
-  }
+  // box (v is a convex combination of its corners), so the (vertex, triangle)
+  // pairs whose boxes overlap are all the candidates.
+  vertexTree.forEachOverlappingPair(locator.tree, [&](std::uint32_t v, std::uint32_t t) {
+    const auto& tri = mesh.triangles[t];
+    if (tri[0] == v || tri[1] == v || tri[2] == v)
+      return;
+    const auto s = sidesOf(mesh, t, mesh.points[v]);
+    const int zeros = (s[0] == 0) + (s[1] == 0) + (s[2] == 0);
+    if (s[0] < 0 || s[1] < 0 || s[2] < 0 || zeros >= 2)
+      return; // outside, or at a corner position (a coincident vertex, reported above)
+    if (zeros == 0)
+      log.add("vertex-inside", mesh.describeVertex(v) + " lies strictly inside " + mesh.describeTriangle(t));
+    else
+      log.add("vertex-on-edge", mesh.describeVertex(v) + " lies inside an edge of " + mesh.describeTriangle(t));
+  });
 
   // Proper crossings of distinct edges. Two segments that cross share a
-  // point, so their bounding boxes overlap: each edge asks the tree for the
-  // edges whose box overlaps its own and tests those of higher index (each
-  // pair once).
+  // point, so their bounding boxes overlap: the pairs of edges with
+  // overlapping boxes are all the candidates.
+  // The edges of the positive triangles: all edges when every valid
+  // triangle is positive (a correct mesh), else collected anew.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
   {
     std::vector<std::uint64_t> keys;
-    keys.reserve(3 * mesh.triangles.size());
-    for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
-      if (mesh.positive[t])
-        for (int i = 0; i < 3; ++i)
-          keys.push_back(edgeKey(mesh.triangles[t][i], mesh.triangles[t][(i + 1) % 3]));
-    std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    if (mesh.positive == mesh.indexValid)
+      keys = mesh.edgeKeys;
+    else
+    {
+      keys.reserve(3 * mesh.triangles.size());
+      for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
+        if (mesh.positive[t])
+          for (int i = 0; i < 3; ++i)
+            keys.push_back(edgeKey(mesh.triangles[t][i], mesh.triangles[t][(i + 1) % 3]));
+      std::sort(keys.begin(), keys.end());
+      keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    }
     edges.reserve(keys.size());
     for (const std::uint64_t key : keys)
       edges.push_back({static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key & 0xffffffffu)});
@@ -638,26 +705,21 @@ void checkOverlap(const Mesh& mesh, const TriangleLocator& locator, const BoxTre
     return box;
   };
   const BoxTree tree(edges.size(), edgeBox);
-  for (const std::uint32_t i : tree.itemsInTreeOrder())
-  {
+  tree.forEachOverlappingPair([&](std::uint32_t i, std::uint32_t j) {
+    if (i > j)
+      std::swap(i, j); // name the pair in edge order
     const auto [a, b] = edges[i];
-    const Point &pa = mesh.points[a], &pb = mesh.points[b];
-    tree.forEachOverlapping(edgeBox(i), [&](std::uint32_t j) {
-      if (j <= i)
-        return;
-      const auto [c, d] = edges[j];
-      if (a == c || a == d || b == c || b == d)
-        return; // edges sharing an end cannot cross properly
-      const Point &pc = mesh.points[c], &pd = mesh.points[d];
-      // Proper crossing: c and d strictly on opposite sides of ab, and a and
-      // b strictly on opposite sides of cd.
-      if (orientation(pa, pb, pc) * orientation(pa, pb, pd) < 0 &&
-          orientation(pc, pd, pa) * orientation(pc, pd, pb) < 0)
-        log.add("crossing", "edge " + std::to_string(a) + "-" + std::to_string(b) + " " + describe(pa) + "-" +
-                              describe(pb) + " crosses edge " + std::to_string(c) + "-" + std::to_string(d) + " " +
-                              describe(pc) + "-" + describe(pd));
-    });
-  }
+    const auto [c, d] = edges[j];
+    if (a == c || a == d || b == c || b == d)
+      return; // edges sharing an end cannot cross properly
+    const Point &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c], &pd = mesh.points[d];
+    // Proper crossing: c and d strictly on opposite sides of ab, and a and
+    // b strictly on opposite sides of cd.
+    if (orientation(pa, pb, pc) * orientation(pa, pb, pd) < 0 && orientation(pc, pd, pa) * orientation(pc, pd, pb) < 0)
+      log.add("crossing", "edge " + std::to_string(a) + "-" + std::to_string(b) + " " + describe(pa) + "-" +
+                            describe(pb) + " crosses edge " + std::to_string(c) + "-" + std::to_string(d) + " " +
+                            describe(pc) + "-" + describe(pd));
+  });
 }
 
 // ---------------------------------------------------------------------------
@@ -1291,17 +1353,7 @@ Report verifyMesh(const std::vector<double>& points, const std::vector<std::uint
     log.add("empty", "the mesh has no usable triangle (" + std::to_string(mesh.triangles.size()) + " given)");
   report.usedVertices = static_cast<std::uint32_t>(mesh.usedIds.size());
   report.edges = static_cast<std::uint32_t>(mesh.edgeKeys.size());
-  {
-    std::vector<std::uint64_t> sides;
-    for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
-      if (mesh.indexValid[t])
-        for (int i = 0; i < 3; ++i)
-          sides.push_back(edgeKey(mesh.triangles[t][i], mesh.triangles[t][(i + 1) % 3]));
-    std::sort(sides.begin(), sides.end());
-    for (std::size_t i = 0; i < sides.size(); ++i)
-      if ((i == 0 || sides[i] != sides[i - 1]) && (i + 1 == sides.size() || sides[i] != sides[i + 1]))
-        ++report.boundaryEdges;
-  }
+  report.boundaryEdges = mesh.boundaryEdges;
 
   const TriangleLocator locator(mesh);
   // The used vertices, each a box of one point.

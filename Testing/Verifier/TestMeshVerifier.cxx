@@ -559,4 +559,105 @@ TEST(MeshVerifier, LargeGridPassesAndLocalCorruptionIsFound)
   }
 }
 
+// A disc graded toward its centre as Delaunay refinement grades toward a small
+// feature: rings of kSpokes vertices at radii shrinking by 2 every
+// kRingsPerHalving rings, over kHalvings halvings (1 down to 2^-40), all at the
+// same kSpokes angles, so consecutive rings bound a strip of quads, each split
+// into two triangles of about 45 degrees; a fan of triangles closes the
+// centre. ~51k triangles whose sizes span 12 orders of magnitude: a uniform
+// grid puts thousands of them in its central cell. The input is the outer
+// polygon, four spoke segments (chains of radial mesh edges) from it down to
+// ring kSpokeEnd, and the centre as an input point.
+struct GradedDisc
+{
+  static constexpr std::uint32_t kSpokes = 80;
+  static constexpr std::uint32_t kRingsPerHalving = 8;
+  static constexpr std::uint32_t kHalvings = 40;
+  static constexpr std::uint32_t kRings = kRingsPerHalving * kHalvings + 1; // ring 0 has radius 1
+  static constexpr std::uint32_t kSpokeEnd = 16 * kRingsPerHalving;          // radius 2^-16
+
+  MeshAndInput mesh;
+  std::uint32_t centre = 0;
+
+  static std::uint32_t id(std::uint32_t ring, std::uint32_t spoke) { return ring * kSpokes + spoke % kSpokes; }
+
+  GradedDisc()
+  {
+    for (std::uint32_t ring = 0; ring < kRings; ++ring)
+    {
+      const double radius = std::exp2(-double(ring) / kRingsPerHalving);
+      for (std::uint32_t k = 0; k < kSpokes; ++k)
+      {
+        const double angle = 2 * kPi * k / kSpokes;
+        mesh.points.insert(mesh.points.end(), {radius * std::cos(angle), radius * std::sin(angle)});
+      }
+    }
+    centre = kRings * kSpokes;
+    mesh.points.insert(mesh.points.end(), {0, 0});
+    // Ring r is outside ring r + 1; counter-clockwise along the angle.
+    for (std::uint32_t ring = 0; ring + 1 < kRings; ++ring)
+      for (std::uint32_t k = 0; k < kSpokes; ++k)
+      {
+        const std::uint32_t outA = id(ring, k), outB = id(ring, k + 1);
+        const std::uint32_t inA = id(ring + 1, k), inB = id(ring + 1, k + 1);
+        mesh.triangles.insert(mesh.triangles.end(), {inA, outA, outB, inA, outB, inB});
+      }
+    for (std::uint32_t k = 0; k < kSpokes; ++k)
+      mesh.triangles.insert(mesh.triangles.end(), {centre, id(kRings - 1, k), id(kRings - 1, k + 1)});
+
+    // Input: the outer polygon (input points 0..kSpokes-1), the spoke ends,
+    // and the centre.
+    mesh.input.points.assign(mesh.points.begin(), mesh.points.begin() + 2 * kSpokes);
+    for (std::uint32_t k = 0; k < kSpokes; ++k)
+      mesh.input.segments.insert(mesh.input.segments.end(), {k, (k + 1) % kSpokes});
+    for (std::uint32_t k = 0; k < kSpokes; k += kSpokes / 4)
+    {
+      const std::uint32_t end = static_cast<std::uint32_t>(mesh.input.points.size() / 2);
+      mesh.input.points.insert(mesh.input.points.end(),
+                               {mesh.points[2 * id(kSpokeEnd, k)], mesh.points[2 * id(kSpokeEnd, k) + 1]});
+      mesh.input.segments.insert(mesh.input.segments.end(), {k, end});
+    }
+    mesh.input.points.insert(mesh.input.points.end(), {0, 0});
+  }
+
+  // The area of the outer polygon, which the rings tile exactly.
+  static double area() { return 0.5 * kSpokes * std::sin(2 * kPi / kSpokes); }
+};
+
+TEST(MeshVerifier, StronglyGradedDiscPassesAndDeepCorruptionIsFound)
+{
+  GradedDisc disc;
+  Criteria criteria = strict(); // the spokes dangle, so the loops are the outer polygon
+  criteria.expectedArea = GradedDisc::area();
+  const Report report = verifyMesh(disc.mesh.points, disc.mesh.triangles, disc.mesh.input, criteria);
+  EXPECT_TRUE(report.ok) << describe(report);
+  // The strips' triangles have angles near 40, 50 and 90 degrees; the centre
+  // fan's angle at the centre is the smallest.
+  EXPECT_NEAR(report.minAngleDegrees, 360.0 / GradedDisc::kSpokes, 1e-6);
+  EXPECT_EQ(report.triangles, 2 * GradedDisc::kSpokes * (GradedDisc::kRings - 1) + GradedDisc::kSpokes);
+  EXPECT_EQ(report.boundaryEdges, GradedDisc::kSpokes);
+  EXPECT_EQ(report.segmentsChecked, GradedDisc::kSpokes + 4);
+  EXPECT_EQ(report.inputPointsOutsideMesh, 0u);
+  EXPECT_EQ(report.segmentPiecesOutsideMesh, 0u);
+
+  // An extra counter-clockwise triangle 35 halvings deep (radius ~3e-11): two
+  // corners two spokes apart on one ring and one between them two rings in.
+  // Its chord on the outer ring crosses the radial edges in between.
+  const std::uint32_t ring = 35 * GradedDisc::kRingsPerHalving;
+  MeshAndInput corrupted = disc.mesh;
+  corrupted.triangles.insert(corrupted.triangles.end(),
+                             {GradedDisc::id(ring + 2, 11), GradedDisc::id(ring, 10), GradedDisc::id(ring, 12)});
+  const std::string added = "triangle " + std::to_string(corrupted.triangles.size() / 3 - 1) + " ";
+  const Report overlapping = verifyMesh(corrupted.points, corrupted.triangles, corrupted.input, criteria);
+  EXPECT_FALSE(overlapping.ok);
+  EXPECT_FALSE(overlapping.hasFailure("clockwise")) << describe(overlapping);
+  EXPECT_TRUE(overlapping.hasFailure("crossing")) << describe(overlapping);
+  EXPECT_TRUE(overlapping.hasFailure("vertex-inside")) << describe(overlapping); // id(ring + 1, 11)
+  for (const auto& line : overlapping.failures)
+    if (line.rfind("vertex-inside", 0) == 0)
+    {
+      EXPECT_NE(line.find(added), std::string::npos) << line;
+    }
+}
+
 } // namespace
