@@ -645,8 +645,18 @@ TEST(MeshVerifier, StronglyGradedDiscPassesAndDeepCorruptionIsFound)
   // Its chord on the outer ring crosses the radial edges in between.
   const std::uint32_t ring = 35 * GradedDisc::kRingsPerHalving;
   MeshAndInput corrupted = disc.mesh;
-  corrupted.triangles.insert(corrupted.triangles.end(),
-                             {GradedDisc::id(ring + 2, 11), GradedDisc::id(ring, 10), GradedDisc::id(ring, 12)});
+  std::uint32_t extra[3] = {GradedDisc::id(ring + 2, 11), GradedDisc::id(ring, 10), GradedDisc::id(ring, 12)};
+  {
+    // Make sure it is counter-clockwise whichever way the ring ids run.
+    const double* p0 = &corrupted.points[2 * extra[0]];
+    const double* p1 = &corrupted.points[2 * extra[1]];
+    const double* p2 = &corrupted.points[2 * extra[2]];
+    if ((p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0]) < 0)
+    {
+      std::swap(extra[1], extra[2]);
+    }
+  }
+  corrupted.triangles.insert(corrupted.triangles.end(), {extra[0], extra[1], extra[2]});
   const std::string added = "triangle " + std::to_string(corrupted.triangles.size() / 3 - 1) + " ";
   const Report overlapping = verifyMesh(corrupted.points, corrupted.triangles, corrupted.input, criteria);
   EXPECT_FALSE(overlapping.ok);
