@@ -44,3 +44,22 @@ vtk_module_autoinit(TARGETS ruppert-mesh MODULES
 set_target_properties(ruppert-mesh PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 install(TARGETS ruppert-mesh RUNTIME DESTINATION bin)
+
+# The ParaView plugin RuppertMesh (Plugin/paraview.plugin, Plugin/CMakeLists.txt):
+# paraview_plugin_build adds Plugin/ as a subdirectory, which turns
+# BUILD_SHARED_LIBS on for itself and links the module above into the plugin.
+# The plugin lands in <build>/lib/paraview-5.11/plugins/RuppertMesh/RuppertMesh.so
+# and installs to <prefix>/lib/paraview-5.11/plugins/RuppertMesh/, the layout
+# of ParaView's own plugins (for the prefix /usr, GNUInstallDirs makes that
+# lib/<multiarch>/paraview-5.11/plugins, where Debian's ParaView looks).
+if(EXISTS "${PROJECT_SOURCE_DIR}/Plugin/paraview.plugin")
+  paraview_plugin_scan(
+    PLUGIN_FILES            "${PROJECT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS        ruppert_paraview_plugins
+    ENABLE_BY_DEFAULT       ON
+    HIDE_PLUGINS_FROM_CACHE ON)
+  paraview_plugin_build(
+    PLUGINS              ${ruppert_paraview_plugins}
+    LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+    INSTALL_HEADERS      OFF)
+endif()

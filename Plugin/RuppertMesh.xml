@@ -1,0 +1,193 @@
+<ServerManagerConfiguration>
+  <!--
+    RuppertMesh plugin: the proxies ParaView shows for the VTK module
+    RuppertMesh::RuppertMeshFilters. Property names are those of the VTK
+    setters (command="Set<Name>"), so pvpython reads like the C++ API:
+      mesh = RuppertMesh(Input=OpenDataFile('letter-a.poly'), MinimumAngle=30)
+  -->
+  <ProxyGroup name="filters">
+    <SourceProxy name="RuppertMesh"
+                 class="vtkRuppertMeshFilter"
+                 label="Ruppert Mesh">
+      <Documentation
+        long_help="Quality triangle mesh of a planar straight-line graph (polylines, polygons, points) by Ruppert's Delaunay refinement."
+        short_help="Quality triangle mesh of polylines and PSLGs.">
+        Meshes the region bounded by the input's lines and polygons with
+        triangles whose angles are all at least Minimum Angle (J. Ruppert,
+        A Delaunay Refinement Algorithm for Quality 2-Dimensional Mesh
+        Generation, 1995). Every segment of a line or polyline, every edge of
+        a polygon (the closing one included) is an input segment: it comes
+        out as a chain of mesh edges. Vertex cells are points the mesh must
+        contain. The mesh is built in the input's plane z = const; a
+        non-planar input is flattened to z = 0 with a warning. Field data
+        HolePoints (x, y) and RegionSeeds (x, y, attribute, maximum area), as
+        written by the Triangle PSLG reader, mark holes and regions.
+
+        The output is an unstructured grid of triangles with the cell arrays
+        MinAngle and MaxAngle (degrees), Area, RadiusEdgeRatio and Region, the
+        point arrays VertexKind (0 input, 1 segment split, 2 circumcenter,
+        3 segment intersection, 4 bounding box corner) and InputPointId, and
+        one field array per mesher statistic (SteinerPoints, Converged,
+        MinAngleReached, ...). A bad input (for example all points on one
+        line) gives one error message and an empty output.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          Polydata in a plane z = const: lines, polylines and polygons give
+          the segments, vertices the isolated points. Triangle strips are
+          ignored.
+        </Documentation>
+      </InputProperty>
+
+      <!-- Bounded by a minimum and a maximum, so the panel shows a slider
+           with a text box. -->
+      <DoubleVectorProperty name="MinimumAngle"
+                            label="Minimum Angle"
+                            command="SetMinimumAngle"
+                            number_of_elements="1"
+                            default_values="20">
+        <DoubleRangeDomain name="range" min="0" max="34"/>
+        <Documentation>
+          Lower bound on every triangle angle, in degrees; 0 turns the angle
+          criterion off. Ruppert's proof guarantees termination up to about
+          20.7 degrees; in practice refinement ends up to about 33 degrees.
+          Above about 33 degrees refinement may not end by itself: it then
+          stops at an internal limit on the number of inserted points (about
+          100000 plus 200 per input vertex) with a warning, and the field
+          array Converged is 0. Small input angles cannot be
+          improved: triangles next to them may stay below the bound.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaximumArea"
+                            label="Maximum Area"
+                            command="SetMaximumArea"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Upper bound on the area of every triangle, in the input's units
+          squared; 0 turns it off.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaximumEdgeLength"
+                            label="Maximum Edge Length"
+                            command="SetMaximumEdgeLength"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Upper bound on the longest edge of every triangle; 0 turns it off.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IdTypeVectorProperty name="MaximumSteinerPoints"
+                            label="Maximum Steiner Points"
+                            command="SetMaximumSteinerPoints"
+                            number_of_elements="1"
+                            default_values="-1"
+                            panel_visibility="advanced">
+        <Documentation>
+          Most points refinement may insert (segment splits and
+          circumcenters); -1 for no limit. When the budget runs out before the
+          bounds are met the field array Converged is 0.
+        </Documentation>
+      </IdTypeVectorProperty>
+
+      <IntVectorProperty name="Domain"
+                         label="Domain"
+                         command="SetDomain"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Interior"/>
+          <Entry value="1" text="Convex hull"/>
+          <Entry value="2" text="Bounding box"/>
+        </EnumerationDomain>
+        <Documentation>
+          Which part of the plane is meshed. Interior: inside the closed loops
+          of segments, minus holes (from loop nesting and hole points).
+          Convex hull: the convex hull of the input points. Bounding box: the
+          square of Ruppert's paper, three times the input's span, centred on
+          it.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ConformingSegments"
+                         label="Conforming Segments"
+                         command="SetConformingSegments"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Off: segments are constraints of a constrained Delaunay
+          triangulation. On: segments are split until every piece is an edge
+          of the Delaunay triangulation (the paper's conforming variant; more
+          points).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Refine"
+                         label="Refine"
+                         command="SetRefine"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          On: insert points until the angle, area and edge length bounds are
+          met. Off: output the (constrained) Delaunay triangulation of the
+          input points, with the domain applied.
+        </Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Mesh Generation"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="sources">
+    <SourceProxy name="TrianglePolyReader"
+                 class="vtkTrianglePolyReader"
+                 label="Triangle PSLG Reader">
+      <Documentation
+        long_help="Reads Triangle's .poly (PSLG) and .node (points) files as polydata."
+        short_help="Reads Triangle .poly and .node files.">
+        Reads the vertices, segments, holes and regional attributes of a
+        .poly file (or the vertices of a .node file; a .poly file without
+        vertices takes them from the .node file next to it). Isolated
+        vertices become vertex cells, segments line cells. Point data
+        VertexId, BoundaryMarker and Attribute0, Attribute1, ...; cell data
+        SegmentMarker; field data HolePoints and RegionSeeds, which the Ruppert
+        Mesh filter reads. A malformed file gives one error naming the file
+        and line, and an empty output.
+      </Documentation>
+
+      <StringVectorProperty name="FileName"
+                            animateable="0"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>
+          The .poly or .node file to read; the extension decides the format.
+        </Documentation>
+      </StringVectorProperty>
+
+      <Hints>
+        <ReaderFactory extensions="poly node"
+                       file_description="Triangle PSLG files"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,228 @@
+"""pvpython: what the server-manager XML (Plugin/RuppertMesh.xml) declares.
+
+* The filter proxy: label, menu category, vtkPolyData-only input, one
+  <Documentation> per property, the MinimumAngle range and the Domain
+  enumeration.
+* Every property reaches the VTK object (its Set<Name> command) and has the
+  effect it documents on the mesh of Data/letter-a.poly.
+* The reader proxy: the reader factory offers it for .poly and .node files,
+  under the "Triangle PSLG files" description.
+"""
+
+import math
+import os
+
+from paraview import servermanager
+from paraview.simple import Delete, OpenDataFile, PolyLineSource, Sphere, Wavelet
+
+import plugin_test_support as support
+
+plugin, data = support.plugin_and_data_from_arguments()
+support.load_plugin(plugin, globals())
+failures = support.Failures()
+
+letter_a = os.path.join(data, "letter-a.poly")
+reader = OpenDataFile(letter_a)
+mesher = RuppertMesh(Input=reader)
+proxy = mesher.SMProxy
+
+# --- The filter proxy's declaration -----------------------------------------
+failures.check(proxy.GetXMLLabel() == "Ruppert Mesh", "the filter's label is 'Ruppert Mesh'")
+menu = proxy.GetHints().FindNestedElementByName("ShowInMenu") if proxy.GetHints() else None
+failures.check(menu is not None and menu.GetAttribute("category") == "Mesh Generation",
+               "the filter is in the 'Mesh Generation' menu category")
+
+properties = ["MinimumAngle", "MaximumArea", "MaximumEdgeLength", "MaximumSteinerPoints",
+              "Domain", "ConformingSegments", "Refine"]
+failures.check(sorted(mesher.ListProperties()) == sorted(properties + ["Input"]),
+               "the filter has exactly the properties %s (got %s)" %
+               (properties + ["Input"], mesher.ListProperties()))
+for name in properties + ["Input"]:
+    documentation = proxy.GetProperty(name).GetDocumentation()
+    text = documentation.GetDescription() if documentation else ""
+    failures.check(text and len(text.split()) >= 8,
+                   "%s has a <Documentation> of a sentence or more" % name)
+angle_doc = proxy.GetProperty("MinimumAngle").GetDocumentation().GetDescription()
+failures.check("33" in angle_doc and "internal limit" in angle_doc,
+               "the MinimumAngle documentation warns about bounds above ~33 degrees")
+
+angle_range = proxy.GetProperty("MinimumAngle").GetDomain("range")
+failures.check(angle_range is not None and angle_range.GetMinimumExists(0) and
+               angle_range.GetMaximumExists(0) and angle_range.GetMinimum(0) == 0.0 and
+               angle_range.GetMaximum(0) == 34.0,
+               "MinimumAngle has a DoubleRangeDomain 0..34 (min and max: a slider)")
+failures.check(mesher.GetProperty("Domain").Available ==
+               ["Interior", "Convex hull", "Bounding box"],
+               "Domain enumerates Interior, Convex hull, Bounding box")
+failures.check(proxy.GetProperty("MaximumSteinerPoints").IsA("vtkSMIdTypeVectorProperty"),
+               "MaximumSteinerPoints is an IdTypeVectorProperty")
+for name in ("ConformingSegments", "Refine"):
+    failures.check(proxy.GetProperty(name).GetDomain("bool") is not None,
+                   "%s is a checkbox (BooleanDomain)" % name)
+
+input_types = proxy.GetProperty("Input").GetDomain("input_type")
+wavelet, sphere = Wavelet(), Sphere()
+failures.check(input_types is not None and
+               input_types.IsInDomain(sphere.SMProxy, 0) and
+               not input_types.IsInDomain(wavelet.SMProxy, 0),
+               "the input accepts polydata (Sphere) and refuses image data (Wavelet)")
+Delete(wavelet)
+Delete(sphere)
+
+# --- Every property reaches the VTK filter ----------------------------------
+# The module is not Python-wrapped, so Python sees the filter object as a
+# vtkPolyDataAlgorithm without its getters; its PrintSelf (what str() of the
+# object prints) still runs, and lists every setting as "Name: value".
+def vtk_settings():
+    settings = {}
+    for line in str(mesher.GetClientSideObject()).splitlines():
+        name, _, value = line.strip().partition(": ")
+        settings[name] = value
+    return settings
+
+
+values = {"MinimumAngle": (27.5, "27.5"), "MaximumArea": (0.25, "0.25"),
+          "MaximumEdgeLength": (0.75, "0.75"), "MaximumSteinerPoints": (123, "123"),
+          "Domain": (2, "box"), "ConformingSegments": (1, "On"), "Refine": (0, "Off")}
+before = vtk_settings()
+for name, (value, _) in values.items():
+    proxy.GetProperty(name).SetElement(0, value)
+proxy.UpdateVTKObjects()
+after = vtk_settings()
+for name, (value, printed) in values.items():
+    failures.check(after.get(name) == printed and after[name] != before.get(name),
+                   "%s = %s reaches the VTK filter (printed %s, was %s)" %
+                   (name, value, after.get(name), before.get(name)))
+for name in values:
+    proxy.GetProperty(name).ResetToXMLDefaults()
+proxy.UpdateVTKObjects()
+documented = {"MinimumAngle": "20", "MaximumArea": "0", "MaximumEdgeLength": "0",
+              "MaximumSteinerPoints": "-1", "Domain": "interior", "ConformingSegments": "Off",
+              "Refine": "On"}
+reset = {name: value for name, value in vtk_settings().items() if name in values}
+failures.check(reset == documented,
+               "the XML defaults are the documented VTK defaults %s (got %s)" % (documented, reset))
+defaults = {"MinimumAngle": 20.0, "MaximumArea": 0.0, "MaximumEdgeLength": 0.0,
+            "MaximumSteinerPoints": -1, "Domain": "Interior", "ConformingSegments": 0,
+            "Refine": 1}
+
+# --- What each property does to the mesh of letter-a.poly --------------------
+pslg = support.fetch(reader)
+domain_area = support.area_from_poly_header(letter_a)
+
+
+def mesh_with(**settings):
+    for name, value in defaults.items():
+        setattr(mesher, name, settings.get(name, value))
+    mesh = support.fetch(mesher)
+    return mesh, support.check_triangle_mesh(failures, mesh, "letter-a %s" % settings)
+
+
+def total_area(geometry):
+    return math.fsum(area for area, _ in geometry)
+
+
+def convex_hull_area(xy):
+    """Andrew's monotone chain, then the shoelace formula."""
+    xy = sorted(set(xy))
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    def half(points):
+        chain = []
+        for p in points:
+            while len(chain) >= 2 and cross(chain[-2], chain[-1], p) <= 0:
+                chain.pop()
+            chain.append(p)
+        return chain[:-1]
+
+    hull = half(xy) + half(list(reversed(xy)))
+    return 0.5 * abs(math.fsum(hull[k][0] * hull[(k + 1) % len(hull)][1] -
+                               hull[(k + 1) % len(hull)][0] * hull[k][1]
+                               for k in range(len(hull))))
+
+
+reference, geometry = mesh_with()
+triangles = reference.GetNumberOfCells()
+
+_, geometry = mesh_with(MaximumArea=0.05)
+failures.check(geometry and max(area for area, _ in geometry) <= 0.05 * (1 + 1e-9),
+               "MaximumArea 0.05: no triangle is larger")
+failures.check(len(geometry) > triangles, "MaximumArea 0.05: more triangles than without")
+
+mesh, geometry = mesh_with(MaximumEdgeLength=0.4)
+if geometry:
+    points = mesh.GetPoints()
+    longest = max(support.longest_edge(points, [mesh.GetCell(c).GetPointId(k) for k in range(3)])
+                  for c in range(mesh.GetNumberOfCells()))
+    failures.check(longest <= 0.4 * (1 + 1e-9),
+                   "MaximumEdgeLength 0.4: longest edge %.12g is within it" % longest)
+
+mesh, geometry = mesh_with(MinimumAngle=33, MaximumArea=0.01, MaximumSteinerPoints=10)
+failures.check(support.field_value(mesh, "SteinerPoints") == 10 and
+               support.field_value(mesh, "Converged") == 0,
+               "MaximumSteinerPoints 10: exactly 10 Steiner points, not converged (got %s, %s)" %
+               (support.field_value(mesh, "SteinerPoints"), support.field_value(mesh, "Converged")))
+
+# letter-a's counter stays a hole in the hull (its hole point still applies),
+# so the hull is checked on a hole-free, non-convex polyline instead.
+outline = [(0.0, 0.0), (5.0, 0.0), (5.5, 2.5), (3.0, 1.2), (2.2, 3.5), (0.3, 2.8)]
+polyline = PolyLineSource(Points=[c for x, y in outline for c in (x, y, 0.0)], Closed=1)
+mesher.Input = polyline
+_, geometry = mesh_with(Domain="Convex hull")
+hull_area = convex_hull_area(outline)
+failures.check(abs(total_area(geometry) - hull_area) <= 1e-9 * hull_area,
+               "Domain 'Convex hull': the mesh of a non-convex hexagon covers its hull, "
+               "area %.15g (got %.15g)" % (hull_area, total_area(geometry)))
+mesher.Input = reader
+Delete(polyline)
+
+mesh, geometry = mesh_with(Domain="Bounding box")
+box, bounds = mesh.GetBounds(), pslg.GetBounds()
+failures.check(box[0] < bounds[0] and box[1] > bounds[1] and box[2] < bounds[2] and
+               box[3] > bounds[3] and total_area(geometry) > 9.0 * 10.0,
+               "Domain 'Bounding box': the mesh reaches beyond the input's bounds")
+
+mesh, geometry = mesh_with(Refine=0)
+kinds = mesh.GetPointData().GetArray("VertexKind")
+failures.check(support.field_value(mesh, "SteinerPoints") == 0 and
+               support.array_range(kinds) == (0, 0) and
+               mesh.GetNumberOfPoints() == pslg.GetNumberOfPoints() and
+               abs(total_area(geometry) - domain_area) <= 1e-9 * domain_area,
+               "Refine off: the constrained Delaunay triangulation of the input points only")
+
+mesh, geometry = mesh_with(ConformingSegments=1, MinimumAngle=25)
+failures.check(geometry and min(min(angles) for _, angles in geometry) >= 25 - 1e-9 and
+               abs(total_area(geometry) - domain_area) <= 1e-9 * domain_area,
+               "ConformingSegments on: the bound still holds over the same domain")
+
+Delete(mesher)
+Delete(reader)
+
+# --- The reader factory ---------------------------------------------------
+session = servermanager.ActiveConnection.Session
+factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
+file_types = factory.GetSupportedFileTypes(session)
+failures.check("Triangle PSLG files" in file_types and "*.poly" in file_types and
+               "*.node" in file_types,
+               "the File > Open filter lists 'Triangle PSLG files' with *.poly and *.node")
+
+node_file = os.path.join(os.getcwd(), "four-points.node")
+with open(node_file, "w") as stream:
+    stream.write("# four points, one inside the triangle of the other three\n"
+                 "4 2 0 0\n1 0 0\n2 6 0\n3 3 4\n4 3 1\n")
+failures.check(factory.CanReadFile(node_file, session) and
+               factory.GetReaderName() == "TrianglePolyReader",
+               "the reader factory picks TrianglePolyReader for a .node file")
+points_only = OpenDataFile(node_file)
+mesher = RuppertMesh(Input=points_only, Domain="Convex hull", MinimumAngle=25)
+mesh = support.fetch(mesher)
+geometry = support.check_triangle_mesh(failures, mesh, "four-points.node")
+failures.check(abs(total_area(geometry) - 12.0) <= 1e-9 * 12.0 and
+               min(min(angles) for _, angles in geometry) >= 25 - 1e-9,
+               "four-points.node: its hull (area 12) meshed at 25 degrees")
+Delete(mesher)
+Delete(points_only)
+
+failures.exit()
