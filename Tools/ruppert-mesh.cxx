@@ -686,8 +686,11 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
     writer->SetInputData(mesh);
     writer->SetFileName(options.output.c_str());
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
+    // Inline base64 ("binary"), not raw appended data: Debian 12's expat
+    // (2.5.0-1+deb12u5, with reparse deferral) makes ParaView 5.11's XML reader
+    // fail on raw appended data ("junk after document element"), so files in
+    // that mode could not be opened in ParaView on the very machine we target.
+    writer->SetDataModeToBinary();
     writer->SetCompressorTypeToLZ4(); // several times faster than zlib on big meshes
     if (!options.quiet)
     {

@@ -3,7 +3,8 @@
 #
 # Installs what is missing (apt), builds into build/, then meshes
 # Data/lake-like.poly (or Data/letter-a.poly) at a 25 degree bound into
-# build/sample.vtu and prints the statistics (summary and JSON).
+# build/sample.vtu, prints the statistics (summary and JSON) and draws the
+# mesh coloured by MinAngle into build/sample.png.
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -22,3 +23,9 @@ echo
 cat "$build/sample-stats.json"
 echo
 echo "Mesh written to $build/sample.vtu (open it in ParaView: paraview $build/sample.vtu)"
+
+# The picture: the mesh coloured by each triangle's smallest angle, rendered
+# by pvpython under a virtual X server (Debian's ParaView renders through X).
+echo
+xvfb-run -a -s "-screen 0 1280x1024x24" pvpython "$repo/scripts/render-mesh.py" \
+  "$build/sample.vtu" "$build/sample.png"

@@ -57,3 +57,9 @@ add_test(NAME ruppert-mesh.runs-without-library-path
   COMMAND ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH $<TARGET_FILE:ruppert-mesh> --help)
 set_tests_properties(ruppert-mesh.runs-without-library-path PROPERTIES
   PASS_REGULAR_EXPRESSION "usage: ruppert-mesh")
+
+# What ruppert-mesh writes must open in ParaView on this machine.
+add_test(NAME ruppert-mesh.output-opens-in-paraview
+  COMMAND ParaView::pvpython ${CMAKE_CURRENT_SOURCE_DIR}/ReadBackMesh.py
+    $<TARGET_FILE:ruppert-mesh> ${PROJECT_SOURCE_DIR}/Data/letter-r.poly
+    ${CMAKE_CURRENT_BINARY_DIR}/cli/read-back)

@@ -139,7 +139,7 @@ function(expect_vtu file)
   if(NOT EXISTS "${file}")
     fail("no output file ${file}")
   endif()
-  file(STRINGS "${file}" header LIMIT_COUNT 1)
+  file(STRINGS "${file}" header REGEX "<VTKFile " LIMIT_COUNT 1) # after an optional <?xml ...?> line
   if(NOT header MATCHES "<VTKFile type=\"UnstructuredGrid\"")
     fail("${file} is not a VTK XML unstructured grid")
   endif()
