@@ -3,10 +3,15 @@
 // A binary heap over millions of entries spends its time in cache misses. The
 // refinement needs "worst first" only up to a fine quantisation of the key, so
 // entries go into buckets by key — skinny triangles by log2 of their
-// (circumradius / shortest edge)^2 excess, 16 buckets per doubling, above all
+// (circumradius / shortest edge)^2 excess, 32 buckets per doubling, above all
 // oversized ones, bucketed by log2 of their size excess, 8 per doubling — and
-// the highest non-empty bucket is served first, first in first out within a
-// bucket. Push and pop are O(1); the order is deterministic.
+// the highest non-empty bucket is served first, last in first out within a
+// bucket. LIFO matters: a triangle whose split gave way to subsegment splits
+// is pushed back and comes straight back once they are done (first in first
+// out let other triangles of its rank go first, placing their circumcenters
+// before the neighbourhood settled: 1.5x the triangles on the nested squares
+// at 33 degrees), and the newest triangles are the ones still in cache.
+// Push and pop are O(1); the order is deterministic.
 #pragma once
 
 #include <cmath>
@@ -32,14 +37,13 @@ public:
 
   BadTriangleQueue()
     : buckets_(kBuckets)
-    , heads_(kBuckets, 0)
   {
   }
 
   // excess > 1: how far the triangle is over its bound (ratio / allowed ratio).
   static int skinnyBucket(double excess)
   {
-    const int k = kSizeBuckets + int(16.0 * std::log2(excess));
+    const int k = kSizeBuckets + int(32.0 * std::log2(excess));
     return k < kSizeBuckets ? kSizeBuckets : (k >= kBuckets ? kBuckets - 1 : k);
   }
   static int sizeBucket(double excess)
@@ -61,24 +65,23 @@ public:
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
 
-  // Remove and return the oldest entry of the highest non-empty bucket,
+  // Remove and return the newest entry of the highest non-empty bucket,
   // reporting its bucket (to push it back at the same rank).
   BadTriangle pop(int& bucket)
   {
-    while (heads_[top_] == buckets_[top_].size())
+    while (buckets_[top_].empty())
     {
-      buckets_[top_].clear();
-      heads_[top_] = 0;
       --top_;
     }
     bucket = top_;
     --size_;
-    return buckets_[top_][heads_[top_]++];
+    const BadTriangle t = buckets_[top_].back();
+    buckets_[top_].pop_back();
+    return t;
   }
 
 private:
   std::vector<std::vector<BadTriangle>> buckets_;
-  std::vector<std::size_t> heads_;
   std::size_t size_ = 0;
   int top_ = 0;
 };

@@ -46,6 +46,60 @@ Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const Refi
     skinnyRatio_ = 1.0 / (4.0 * s * s);
   }
   pieceEnds_.assign(2 * std::size_t(mesh_.vertexCount()), kNone);
+  findAcuteApexes();
+}
+
+void Refiner::findAcuteApexes()
+{
+  // Sort the directions of the subsegments leaving each vertex by angle; the
+  // vertex is an acute apex when two consecutive ones are less than 90
+  // degrees apart. There splits can bounce between segments (the paper's
+  // Fig. 24), so there even a segment's first split goes on a shell, keeping
+  // the split points of all segments around the apex on the same circles.
+  struct Direction
+  {
+    std::uint32_t vertex;
+    double angle;
+  };
+  std::vector<Direction> directions;
+  for (std::uint32_t e = 0; e < mesh_.corner.size(); ++e)
+  {
+    if (!mesh_.isAlive(triangleOf(e)) || !mesh_.isConstrained(e))
+    {
+      continue;
+    }
+    // Each subsegment once from each end: from the origin of each half-edge,
+    // and from the destination of a boundary half-edge (no twin to see it).
+    const std::uint32_t ends[2][2] = { { mesh_.origin(e), mesh_.destination(e) },
+      { mesh_.destination(e), mesh_.origin(e) } };
+    for (int k = 0; k < (mesh_.twin[e] == kNone ? 2 : 1); ++k)
+    {
+      const double* a = mesh_.point(ends[k][0]);
+      const double* b = mesh_.point(ends[k][1]);
+      directions.push_back({ ends[k][0], std::atan2(b[1] - a[1], b[0] - a[0]) });
+    }
+  }
+  std::sort(directions.begin(), directions.end(), [](const Direction& x, const Direction& y) {
+    return x.vertex != y.vertex ? x.vertex < y.vertex : x.angle < y.angle;
+  });
+  acuteApex_.assign(mesh_.vertexCount(), 0);
+  for (std::size_t i = 0; i < directions.size();)
+  {
+    std::size_t j = i;
+    while (j < directions.size() && directions[j].vertex == directions[i].vertex)
+    {
+      ++j;
+    }
+    for (std::size_t k = i; j - i >= 2 && k < j; ++k)
+    {
+      const double next = k + 1 < j ? directions[k + 1].angle : directions[i].angle + 2.0 * kPi;
+      if (next - directions[k].angle < kPi / 3.0)
+      {
+        acuteApex_[directions[i].vertex] = 1;
+      }
+    }
+    i = j;
+  }
 }
 
 bool Refiner::budgetReached()
@@ -301,7 +355,14 @@ bool Refiner::splitPoint(std::uint32_t e, double* out) const
   // Concentric shells: when exactly one end is an input vertex, put the
   // split point at the power-of-two distance from it nearest to half the
   // length (between 1/(2 sqrt 2) and sqrt(2)/2 of the way along).
-  const bool aInput = isInputLike(a), bInput = isInputLike(b);
+  bool aInput = isInputLike(a), bInput = isInputLike(b);
+  if (aInput && bInput && acuteApex_[a] != acuteApex_[b])
+  {
+    // A whole input segment with one end at an acute apex: split it on the
+    // apex's shells at once.
+    aInput = acuteApex_[a];
+    bInput = acuteApex_[b];
+  }
   if (aInput != bInput)
   {
     const double shell = std::ldexp(1.0, int(std::lround(std::log2(0.5 * length))));

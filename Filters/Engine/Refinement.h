@@ -68,6 +68,7 @@ private:
   };
 
   bool isInputLike(std::uint32_t v) const { return kinds_[v] != VertexKind::SegmentSplit; }
+  void findAcuteApexes();
   void assessTriangle(std::uint32_t t);
   bool isExemptSkinny(std::uint32_t t, std::uint32_t shortestEdge) const;
   void checkSubsegmentsOf(std::uint32_t t);
@@ -92,6 +93,7 @@ private:
   BadTriangleQueue bad_;
   std::vector<EncroachedSegment> encroached_;
   std::vector<std::uint32_t> pieceEnds_; // per vertex: the input-like vertices ending its segment piece
+  std::vector<char> acuteApex_;          // per vertex: two subsegments meet there at less than 90 degrees
   std::uint64_t insertionsSinceProgress_ = 0;
 };
 

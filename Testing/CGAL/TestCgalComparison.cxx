@@ -93,18 +93,12 @@ struct KnownLoss
   double measuredRatio; // ours / CGAL triangles when the entry was made
   const char* reason;
 };
+// None at present. The four former entries (spokes at 20.7/25/28 degrees,
+// 1.26-1.30; fig24-small-angle at 20.7, 1.20) became wins (0.74-0.80, 0.60)
+// once segments at an acute input vertex were split on its concentric shells
+// from their first split. An entry with a null file keeps the array non-empty.
 constexpr KnownLoss kKnownLosses[] = {
-  // Spokes meeting at 2 to 5 degrees at the hub (5, 5): within 1 of the hub we
-  // have 517 triangles to CGAL's 220 and CGAL none closer than 0.3. CGAL's
-  // small-angle clusters stop splitting the spokes early and leave 2 to 14
-  // triangles below the bound that the verifier does not exempt; we meet the
-  // bound there. With S the hub no longer dominates and we win (0.90 to 0.94).
-  { "spokes.poly", 20.7, false, 1.304, "hub of 2-5 degree spokes: CGAL stops early there and leaves skinny triangles" },
-  { "spokes.poly", 25.0, false, 1.256, "hub of 2-5 degree spokes: CGAL stops early there and leaves skinny triangles" },
-  { "spokes.poly", 28.0, false, 1.259, "hub of 2-5 degree spokes: CGAL stops early there and leaves skinny triangles" },
-  // A 10-triangle mesh: two more triangles from a different order of segment
-  // splits near the 10 degree corner (equal at 25, fewer at 28 degrees).
-  { "fig24-small-angle.poly", 20.7, false, 1.200, "12 triangles to CGAL's 10 on a 10-triangle mesh" },
+  { nullptr, 0.0, false, 0.0, "" },
 };
 
 const KnownLoss* findKnownLoss(const std::string& file, double angle, bool withSizeBound)
@@ -602,6 +596,31 @@ std::string structuralFailures(const meshcheck::Report& r)
 
 } // namespace
 
+// Cases whose two meshes are written out for Testing/CGAL/draw_comparison.py
+// (our mesh beside CGAL's, with both min-angle histograms).
+bool isPictureCase(const std::string& file, double angle, bool withSizeBound)
+{
+  return !withSizeBound && angle == 25.0 &&
+    (file == "letter-r.poly" || file == "spokes.poly" || file == "lake-like.poly" || file == "comb.poly");
+}
+
+// Plain text: "points N", N lines "x y", "triangles M", M lines "a b c".
+void writeMeshText(const std::string& path, const std::vector<double>& points, const std::vector<std::uint32_t>& triangles)
+{
+  std::ofstream out(path);
+  out.precision(17);
+  out << "points " << points.size() / 2 << "\n";
+  for (std::size_t i = 0; i + 1 < points.size(); i += 2)
+  {
+    out << points[i] << " " << points[i + 1] << "\n";
+  }
+  out << "triangles " << triangles.size() / 3 << "\n";
+  for (std::size_t i = 0; i + 2 < triangles.size(); i += 3)
+  {
+    out << triangles[i] << " " << triangles[i + 1] << " " << triangles[i + 2] << "\n";
+  }
+}
+
 TEST(CgalComparison, EveryClosedDataInput)
 {
   std::vector<Row> rows;
@@ -692,6 +711,13 @@ TEST(CgalComparison, EveryClosedDataInput)
           row.oursTriangles = ours.triangles;
           row.oursMinAngle = ours.minAngleDegrees;
 
+          if (row.cgalOk && isPictureCase(file, angle, withSizeBound))
+          {
+            const std::string stem = std::string(RUPPERT_CGAL_TABLE_DIR) + "/" + file.substr(0, file.size() - 5) + "-q" +
+              formatted("%g", angle);
+            writeMeshText(stem + "-ours.txt", out.points, out.triangles);
+            writeMeshText(stem + "-cgal.txt", cgal.mesh.points, cgal.mesh.triangles);
+          }
           if (row.cgalOk)
           {
             EXPECT_NEAR(ours.area, cgalReport.area, 1e-9 * std::abs(d.area)) << "the two meshes cover different domains";
