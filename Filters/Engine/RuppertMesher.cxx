@@ -336,6 +336,24 @@ MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
         limit += 4.0 * domainArea / (0.4 * settings.maxEdgeLength * settings.maxEdgeLength);
       }
       settings.internalSteinerLimit = std::uint64_t(std::min(limit, 4e9));
+      // Reserve storage from the size bounds' estimate (triangles of about
+      // two thirds of the area bound each: about 0.8 vertices per maxArea),
+      // so the arrays do not grow by copying during refinement.
+      double expectedVertices = 0.0;
+      if (settings.maxArea > 0.0)
+      {
+        expectedVertices = 0.8 * domainArea / settings.maxArea;
+      }
+      if (settings.maxEdgeLength > 0.0)
+      {
+        expectedVertices = std::max(expectedVertices,
+          0.8 * domainArea / (0.433 * settings.maxEdgeLength * settings.maxEdgeLength));
+      }
+      if (expectedVertices > 0.0 && expectedVertices < 2e9)
+      {
+        mesh.reserve(mesh.vertexCount() + std::size_t(expectedVertices));
+        kinds.reserve(mesh.vertexCount() + std::size_t(expectedVertices));
+      }
     }
     settings.splitTriangles = options.refine;
     // Below 2^-40 of the input's span nothing is split: this bounds every
@@ -407,9 +425,18 @@ MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
   {
     out.inputPointToVertex[i] = outputId[inputFirst + repaired.inputToUnique[i]];
   }
+  // Angle statistics without trigonometry per triangle: the smallest angle
+  // is opposite the shortest edge and sin^2 of it, lmin^2 cross^2 / (l0 l1 l2),
+  // grows with it up to 60 degrees; the largest is opposite the longest edge
+  // and its cosine, (la + lb - lc) / (2 sqrt(la lb)), falls as it grows. Only
+  // the two extreme triangles get their angles measured.
   const double minAngleBound = options.refine ? options.minAngleDegrees : 0.0;
-  stats.minAngleDegrees = 180.0;
-  stats.maxAngleDegrees = 0.0;
+  const double sinBound = std::sin(minAngleBound * kPi / 180.0);
+  const double sin2Bound = sinBound * sinBound;
+  double smallestSin2 = HUGE_VAL, largestCos = HUGE_VAL;
+  std::uint32_t smallestAt = kNone, largestAt = kNone;
+  out.triangles.reserve(3 * std::size_t(mesh.liveTriangleCount()));
+  out.triangleRegion.reserve(mesh.liveTriangleCount());
   for (std::uint32_t t = 0; t < mesh.triangleSlots(); ++t)
   {
     if (!mesh.isAlive(t))
@@ -422,13 +449,37 @@ MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
       out.triangles.push_back(outputId[c[i]]);
     }
     out.triangleRegion.push_back(domain.regions[mesh.region[t]].attribute);
-    double lo = 0, hi = 0;
-    triangleAngles(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]), lo, hi);
-    stats.minAngleDegrees = std::min(stats.minAngleDegrees, lo);
-    stats.maxAngleDegrees = std::max(stats.maxAngleDegrees, hi);
-    if (lo < minAngleBound)
     {
-      ++stats.trianglesBelowBoundAtSmallInputAngles;
+      const double* p0 = mesh.point(c[0]);
+      const double* p1 = mesh.point(c[1]);
+      const double* p2 = mesh.point(c[2]);
+      double l[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        const double* a = mesh.point(c[i]);
+        const double* b = mesh.point(c[(i + 1) % 3]);
+        l[i] = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]);
+      }
+      const double cross = signedArea2(p0, p1, p2);
+      const double lmin = std::min(l[0], std::min(l[1], l[2]));
+      const double lmax = std::max(l[0], std::max(l[1], l[2]));
+      const double lmid = l[0] + l[1] + l[2] - lmin - lmax;
+      const double sin2 = lmin * cross * cross / (l[0] * l[1] * l[2]);
+      const double cosLargest = (lmin + lmid - lmax) / (2.0 * std::sqrt(lmin * lmid));
+      if (sin2 < smallestSin2)
+      {
+        smallestSin2 = sin2;
+        smallestAt = t;
+      }
+      if (cosLargest < largestCos)
+      {
+        largestCos = cosLargest;
+        largestAt = t;
+      }
+      if (sin2 < sin2Bound)
+      {
+        ++stats.trianglesBelowBoundAtSmallInputAngles;
+      }
     }
     for (std::uint32_t i = 0; i < 3; ++i)
     {
@@ -443,6 +494,15 @@ MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
       out.segmentEdges.push_back(outputId[mesh.destination(e)]);
       out.segmentEdgeInputSegment.push_back(s);
     }
+  }
+  {
+    double lo = 0.0, hi = 0.0;
+    const std::uint32_t* c = &mesh.corner[3 * std::size_t(smallestAt)];
+    triangleAngles(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]), lo, hi);
+    stats.minAngleDegrees = lo;
+    c = &mesh.corner[3 * std::size_t(largestAt)];
+    triangleAngles(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]), lo, hi);
+    stats.maxAngleDegrees = hi;
   }
   stats.outputVertices = std::uint32_t(out.points.size() / 2);
   stats.triangles = std::uint32_t(out.triangles.size() / 3);

@@ -37,9 +37,9 @@ std::uint32_t Triangulation::allocateTriangle()
     return t;
   }
   const std::uint32_t t = triangleSlots();
-  corner.insert(corner.end(), 3, kNone);
-  twin.insert(twin.end(), 3, kNone);
-  segment.insert(segment.end(), 3, kNone);
+  corner.resize(corner.size() + 3, kNone);
+  twin.resize(twin.size() + 3, kNone);
+  segment.resize(segment.size() + 3, kNone);
   region.push_back(0);
   visitStamp_.push_back(0);
   return t;
