@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 #include <cstdint>
 #include <vector>
 
@@ -40,15 +41,26 @@ public:
   {
   }
 
+  // log2(x) for x >= 1, to within 0.09, monotone: the exponent plus the
+  // mantissa's fraction read straight from the bits (no libm call).
+  static double roughLog2(double x)
+  {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    const int exponent = int((bits >> 52) & 0x7ff) - 1023;
+    const double fraction = double(bits & ((std::uint64_t(1) << 52) - 1)) * 0x1p-52;
+    return exponent + fraction;
+  }
+
   // excess > 1: how far the triangle is over its bound (ratio / allowed ratio).
   static int skinnyBucket(double excess)
   {
-    const int k = kSizeBuckets + int(32.0 * std::log2(excess));
+    const int k = kSizeBuckets + int(32.0 * roughLog2(excess));
     return k < kSizeBuckets ? kSizeBuckets : (k >= kBuckets ? kBuckets - 1 : k);
   }
   static int sizeBucket(double excess)
   {
-    const int k = int(8.0 * std::log2(excess));
+    const int k = int(8.0 * roughLog2(excess));
     return k < 0 ? 0 : (k >= kSizeBuckets ? kSizeBuckets - 1 : k);
   }
 

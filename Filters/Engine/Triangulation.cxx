@@ -3,6 +3,7 @@
 
 #include "Predicates.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace ruppert
@@ -36,12 +37,17 @@ std::uint32_t Triangulation::allocateTriangle()
     freeTriangles.pop_back();
     return t;
   }
-  const std::uint32_t t = triangleSlots();
-  corner.resize(corner.size() + 3, kNone);
-  twin.resize(twin.size() + 3, kNone);
-  segment.resize(segment.size() + 3, kNone);
-  region.push_back(0);
-  visitStamp_.push_back(0);
+  const std::uint32_t t = slotCount_++;
+  if (3 * std::size_t(slotCount_) > corner.size())
+  {
+    // Grow all per-triangle arrays together, by half again, not per triangle.
+    const std::size_t slots = std::max<std::size_t>(64, slotCount_ + slotCount_ / 2);
+    corner.resize(3 * slots, kNone);
+    twin.resize(3 * slots, kNone);
+    segment.resize(3 * slots, kNone);
+    region.resize(slots, 0);
+    visitStamp_.resize(slots, 0);
+  }
   return t;
 }
 

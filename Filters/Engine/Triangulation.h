@@ -52,7 +52,9 @@ public:
 
   const double* point(std::uint32_t v) const { return &xy[2 * std::size_t(v)]; }
   std::uint32_t vertexCount() const { return std::uint32_t(xy.size() / 2); }
-  std::uint32_t triangleSlots() const { return std::uint32_t(corner.size() / 3); }
+  // Slots in use (live or on the free list). The arrays are grown ahead in
+  // chunks, so they may be longer; slots past this count are unused.
+  std::uint32_t triangleSlots() const { return slotCount_; }
   bool isAlive(std::uint32_t t) const { return corner[3 * std::size_t(t)] != kNone; }
   std::uint32_t liveTriangleCount() const
   {
@@ -132,6 +134,7 @@ private:
 
   mutable std::uint32_t randomState_ = 0x9e3779b9u; // xorshift state for locate()
   std::vector<std::uint32_t> visitStamp_;           // per triangle, for findCavity()
+  std::uint32_t slotCount_ = 0;
   std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> edgeStack_;
   struct BoundaryEdge
