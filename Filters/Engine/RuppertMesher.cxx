@@ -1,4 +1,5 @@
-// RuppertMesher.cxx — the pipeline: repair, triangulate, constrain, carve, refine, output.
+// RuppertMesher.cxx — the pipeline: repair and scale, triangulate the points,
+// insert the segments, carve the domain, refine, write the output.
 #include "RuppertMesher.h"
 
 #include "Constraints.h"
@@ -121,40 +122,84 @@ private:
 
 } // namespace
 
-MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
+namespace
 {
-  const Clock clock;
-  checkOptions(options);
-  MeshOutput out;
-  MeshStats& stats = out.stats;
-  stats.inputVertices = std::uint32_t(input.points.size() / 2);
-  stats.inputSegments = std::uint32_t(input.segments.size() / 2);
 
-  const RepairedInput repaired = repairInput(input);
-  stats.mergedDuplicatePoints = repaired.mergedPoints;
-  stats.droppedZeroLengthSegments = repaired.zeroLengthSegments;
-  stats.droppedRepeatedSegments = repaired.repeatedSegments;
-  const std::uint32_t uniqueCount = std::uint32_t(repaired.points.size() / 2);
+// One meshing run, stage by stage. Coordinates inside are scaled by a power
+// of two (exact) so the largest is of order 1: the predicates' error bounds
+// then hold for inputs at 1e-150 or 1e150, and unscaling gives the input
+// coordinates back bit for bit.
+class MeshingRun
+{
+public:
+  MeshingRun(const MeshInput& input, const MeshOptions& options, MeshOutput& out)
+    : input_(input)
+    , options_(options)
+    , out_(out)
+    , stats_(out.stats)
+    , constraints_(mesh_, kinds_)
+  {
+  }
+
+  void repairAndScale();
+  void triangulatePoints();
+  void insertSegments();
+  void carveDomain();
+  void refine();
+  void writeOutput();
+
+private:
+  void progress(double fraction, const char* phase) const
+  {
+    if (options_.progress && !options_.progress(fraction, phase))
+    {
+      throw Aborted(std::string("meshing aborted during ") + phase);
+    }
+  }
+  double scaled(double c) const { return std::ldexp(c, scaleExponent_); }
+  void constrainConvexHull();
+  double domainArea() const;
+  RefinementSettings refinementSettings();
+
+  const MeshInput& input_;
+  const MeshOptions& options_;
+  MeshOutput& out_;
+  MeshStats& stats_;
+  RepairedInput repaired_;
+  int scaleExponent_ = 0;
+  double unscale_ = 1.0;
+  double center_[2] = { 0.0, 0.0 };
+  double span_ = 0.0;
+  // Vertices: 0-2 the enclosing triangle, then the box corners (box mode),
+  // then the unique input points, then everything inserted later.
+  Triangulation mesh_;
+  std::vector<VertexKind> kinds_;
+  std::uint32_t boxFirst_ = kNone;
+  std::uint32_t inputFirst_ = 0;
+  ConstraintInserter constraints_;
+  DomainResult domain_;
+};
+
+void MeshingRun::repairAndScale()
+{
+  stats_.inputVertices = std::uint32_t(input_.points.size() / 2);
+  stats_.inputSegments = std::uint32_t(input_.segments.size() / 2);
+  repaired_ = repairInput(input_);
+  stats_.mergedDuplicatePoints = repaired_.mergedPoints;
+  stats_.droppedZeroLengthSegments = repaired_.zeroLengthSegments;
+  stats_.droppedRepeatedSegments = repaired_.repeatedSegments;
+  const std::uint32_t uniqueCount = std::uint32_t(repaired_.points.size() / 2);
   if (uniqueCount < 3)
   {
     throw InputError("the input has " + std::to_string(uniqueCount) +
       " distinct points; at least three that are not collinear are needed");
   }
-  auto progress = [&options](double fraction, const char* phase) {
-    if (options.progress && !options.progress(fraction, phase))
-    {
-      throw Aborted(std::string("meshing aborted during ") + phase);
-    }
-  };
-
-  // Scale by a power of two (exact) so the largest coordinate is of order 1:
-  // the predicates' error bounds then hold for inputs at 1e-150 or 1e150.
   double maxAbs = 0.0, lo[2] = { HUGE_VAL, HUGE_VAL }, hi[2] = { -HUGE_VAL, -HUGE_VAL };
   for (std::uint32_t i = 0; i < uniqueCount; ++i)
   {
     for (int k = 0; k < 2; ++k)
     {
-      const double c = repaired.points[2 * i + k];
+      const double c = repaired_.points[2 * i + k];
       maxAbs = std::max(maxAbs, std::fabs(c));
       lo[k] = std::min(lo[k], c);
       hi[k] = std::max(hi[k], c);
@@ -162,225 +207,252 @@ MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
   }
   int exponent = 0;
   std::frexp(maxAbs, &exponent);
-  const int scaleExponent = -exponent;
-  auto scaled = [scaleExponent](double c) { return std::ldexp(c, scaleExponent); };
-  const double unscale = std::ldexp(1.0, -scaleExponent);
-  const double center[2] = { scaled(0.5 * lo[0] + 0.5 * hi[0]), scaled(0.5 * lo[1] + 0.5 * hi[1]) };
-  const double span = std::max(scaled(hi[0]) - scaled(lo[0]), scaled(hi[1]) - scaled(lo[1]));
+  scaleExponent_ = -exponent;
+  unscale_ = std::ldexp(1.0, exponent);
+  center_[0] = scaled(0.5 * lo[0] + 0.5 * hi[0]);
+  center_[1] = scaled(0.5 * lo[1] + 0.5 * hi[1]);
+  span_ = std::max(scaled(hi[0]) - scaled(lo[0]), scaled(hi[1]) - scaled(lo[1]));
+  constraints_.reportScale = unscale_;
+}
 
-  // Vertices: 0-2 the enclosing triangle, then the box corners (box mode),
-  // then the unique input points.
-  Triangulation mesh;
-  mesh.reserve(std::size_t(uniqueCount) * 3 + 16);
-  std::vector<VertexKind> kinds;
-  const double r = 16.0 * span;
-  const double s0[2] = { center[0] - r, center[1] - r };
-  const double s1[2] = { center[0] + r, center[1] - r };
-  const double s2[2] = { center[0], center[1] + r };
-  mesh.initialize(s0, s1, s2);
-  kinds.assign(3, VertexKind::Input);
-  std::uint32_t boxFirst = kNone;
-  if (options.domain == DomainMode::BoundingBox)
+void MeshingRun::triangulatePoints()
+{
+  const std::uint32_t uniqueCount = std::uint32_t(repaired_.points.size() / 2);
+  mesh_.reserve(std::size_t(uniqueCount) * 3 + 16);
+  const double r = 16.0 * span_;
+  const double s0[2] = { center_[0] - r, center_[1] - r };
+  const double s1[2] = { center_[0] + r, center_[1] - r };
+  const double s2[2] = { center_[0], center_[1] + r };
+  mesh_.initialize(s0, s1, s2);
+  kinds_.assign(3, VertexKind::Input);
+  if (options_.domain == DomainMode::BoundingBox)
   {
     // The paper's bounding square: side 3x the span, centred on the input.
-    boxFirst = mesh.vertexCount();
-    const double h = 1.5 * span;
-    mesh.addVertex(center[0] - h, center[1] - h);
-    mesh.addVertex(center[0] + h, center[1] - h);
-    mesh.addVertex(center[0] + h, center[1] + h);
-    mesh.addVertex(center[0] - h, center[1] + h);
-    kinds.insert(kinds.end(), 4, VertexKind::BoundingBoxCorner);
+    boxFirst_ = mesh_.vertexCount();
+    const double h = 1.5 * span_;
+    mesh_.addVertex(center_[0] - h, center_[1] - h);
+    mesh_.addVertex(center_[0] + h, center_[1] - h);
+    mesh_.addVertex(center_[0] + h, center_[1] + h);
+    mesh_.addVertex(center_[0] - h, center_[1] + h);
+    kinds_.insert(kinds_.end(), 4, VertexKind::BoundingBoxCorner);
   }
-  const std::uint32_t inputFirst = mesh.vertexCount();
+  inputFirst_ = mesh_.vertexCount();
   for (std::uint32_t i = 0; i < uniqueCount; ++i)
   {
-    mesh.addVertex(scaled(repaired.points[2 * i]), scaled(repaired.points[2 * i + 1]));
-    kinds.push_back(VertexKind::Input);
+    mesh_.addVertex(scaled(repaired_.points[2 * i]), scaled(repaired_.points[2 * i + 1]));
+    kinds_.push_back(VertexKind::Input);
   }
 
-  // Delaunay triangulation by Bowyer-Watson insertion in Hilbert order.
+  // Bowyer-Watson insertion in Hilbert order, each walk starting from the
+  // triangle the previous insertion made.
+  std::vector<std::uint32_t> order(mesh_.vertexCount() - 3);
+  std::iota(order.begin(), order.end(), 3u);
+  std::vector<std::uint32_t> key(mesh_.vertexCount(), 0);
+  const double cell = span_ > 0.0 ? 65535.0 / span_ : 0.0;
+  for (const std::uint32_t v : order)
   {
-    std::vector<std::uint32_t> order(mesh.vertexCount() - 3);
-    std::iota(order.begin(), order.end(), 3u);
-    std::vector<std::uint32_t> key(mesh.vertexCount(), 0);
-    const double cell = span > 0.0 ? 65535.0 / span : 0.0;
-    for (const std::uint32_t v : order)
-    {
-      const double* p = mesh.point(v);
-      const double gx = std::min(65535.0, std::max(0.0, (p[0] - (center[0] - 0.5 * span)) * cell));
-      const double gy = std::min(65535.0, std::max(0.0, (p[1] - (center[1] - 0.5 * span)) * cell));
-      key[v] = hilbertIndex(std::uint32_t(gx), std::uint32_t(gy));
-    }
-    std::stable_sort(order.begin(), order.end(), [&key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
-    std::uint32_t last = 0;
-    std::size_t done = 0;
-    for (const std::uint32_t v : order)
-    {
-      const std::uint32_t t = mesh.locate(mesh.point(v), last);
-      mesh.findCavity(mesh.point(v), t);
-      mesh.commitCavity(v);
-      last = mesh.newTriangles.front();
-      if ((++done & 0xffff) == 0)
-      {
-        progress(0.1 * double(done) / double(order.size()), "triangulating");
-      }
-    }
+    const double* p = mesh_.point(v);
+    const double gx = std::min(65535.0, std::max(0.0, (p[0] - (center_[0] - 0.5 * span_)) * cell));
+    const double gy = std::min(65535.0, std::max(0.0, (p[1] - (center_[1] - 0.5 * span_)) * cell));
+    key[v] = hilbertIndex(std::uint32_t(gx), std::uint32_t(gy));
   }
+  std::stable_sort(order.begin(), order.end(), [&key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  std::uint32_t last = 0;
+  std::size_t done = 0;
+  for (const std::uint32_t v : order)
   {
-    bool anyRealTriangle = false;
-    for (std::uint32_t t = 0; t < mesh.triangleSlots() && !anyRealTriangle; ++t)
+    const std::uint32_t t = mesh_.locate(mesh_.point(v), last);
+    mesh_.findCavity(mesh_.point(v), t);
+    mesh_.commitCavity(v);
+    last = mesh_.newTriangles.front();
+    if ((++done & 0xffff) == 0)
     {
-      const std::uint32_t* c = &mesh.corner[3 * t];
-      anyRealTriangle = mesh.isAlive(t) && c[0] >= 3 && c[1] >= 3 && c[2] >= 3;
-    }
-    if (!anyRealTriangle)
-    {
-      throw InputError("all " + std::to_string(uniqueCount) +
-        " input points are collinear; there is nothing to triangulate");
+      progress(0.1 * double(done) / double(order.size()), "triangulating");
     }
   }
 
-  // Segments as constraints.
-  ConstraintInserter constraints(mesh, kinds);
-  constraints.reportScale = unscale;
-  for (std::size_t i = 0; i < repaired.segmentInputId.size(); ++i)
+  bool anyRealTriangle = false;
+  for (std::uint32_t t = 0; t < mesh_.triangleSlots() && !anyRealTriangle; ++t)
   {
-    constraints.insertSegment(inputFirst + repaired.segments[2 * i], inputFirst + repaired.segments[2 * i + 1],
-      repaired.segmentInputId[i]);
+    const std::uint32_t* c = &mesh_.corner[3 * t];
+    anyRealTriangle = mesh_.isAlive(t) && c[0] >= 3 && c[1] >= 3 && c[2] >= 3;
+  }
+  if (!anyRealTriangle)
+  {
+    throw InputError("all " + std::to_string(uniqueCount) +
+      " input points are collinear; there is nothing to triangulate");
+  }
+}
+
+void MeshingRun::constrainConvexHull()
+{
+  const std::vector<std::uint32_t> hull = convexHull(mesh_, 3, mesh_.vertexCount());
+  for (std::size_t i = 0; i < hull.size(); ++i)
+  {
+    constraints_.insertSegment(hull[i], hull[(i + 1) % hull.size()], kBoundarySegment);
+  }
+}
+
+void MeshingRun::insertSegments()
+{
+  const std::size_t count = repaired_.segmentInputId.size();
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    constraints_.insertSegment(inputFirst_ + repaired_.segments[2 * i], inputFirst_ + repaired_.segments[2 * i + 1],
+      repaired_.segmentInputId[i]);
     if ((i & 0xfff) == 0xfff)
     {
-      progress(0.1 + 0.1 * double(i) / double(repaired.segmentInputId.size()), "inserting segments");
+      progress(0.1 + 0.1 * double(i) / double(count), "inserting segments");
     }
   }
-  auto constrainHull = [&]() {
-    const std::vector<std::uint32_t> hull = convexHull(mesh, 3, mesh.vertexCount());
-    for (std::size_t i = 0; i < hull.size(); ++i)
-    {
-      constraints.insertSegment(hull[i], hull[(i + 1) % hull.size()], kBoundarySegment);
-    }
-  };
-  if (options.domain == DomainMode::BoundingBox)
+  // The outer boundary when the input does not give one.
+  if (options_.domain == DomainMode::BoundingBox)
   {
     for (std::uint32_t i = 0; i < 4; ++i)
     {
-      constraints.insertSegment(boxFirst + i, boxFirst + (i + 1) % 4, kBoundarySegment);
+      constraints_.insertSegment(boxFirst_ + i, boxFirst_ + (i + 1) % 4, kBoundarySegment);
     }
   }
-  else if (options.domain == DomainMode::ConvexHull)
+  else if (options_.domain == DomainMode::ConvexHull)
   {
-    constrainHull();
+    constrainConvexHull();
   }
-  else if (!hasClosedLoop(mesh, 0))
+  else if (!hasClosedLoop(mesh_, 0))
   {
-    out.warnings.push_back("the input has no closed loop of segments; meshing its convex hull");
-    constrainHull();
+    out_.warnings.push_back("the input has no closed loop of segments; meshing its convex hull");
+    constrainConvexHull();
   }
-  stats.segmentIntersections = constraints.intersectionsInserted;
-  stats.pointsSplittingSegments = constraints.pointsOnSegments;
-  out.warnings.insert(out.warnings.end(), constraints.warnings.begin(), constraints.warnings.end());
-  if (stats.segmentIntersections > 0)
+  stats_.segmentIntersections = constraints_.intersectionsInserted;
+  stats_.pointsSplittingSegments = constraints_.pointsOnSegments;
+  out_.warnings.insert(out_.warnings.end(), constraints_.warnings.begin(), constraints_.warnings.end());
+  if (stats_.segmentIntersections > 0)
   {
-    out.warnings.push_back(std::to_string(stats.segmentIntersections) +
+    out_.warnings.push_back(std::to_string(stats_.segmentIntersections) +
       " segment crossings were split at their intersection points");
   }
+}
 
-  // The domain.
-  std::vector<double> holes(input.holes.size());
-  std::transform(input.holes.begin(), input.holes.end(), holes.begin(), scaled);
-  std::vector<RegionSeed> regions = input.regions;
+void MeshingRun::carveDomain()
+{
+  std::vector<double> holes(input_.holes.size());
+  std::transform(input_.holes.begin(), input_.holes.end(), holes.begin(), [this](double c) { return scaled(c); });
+  std::vector<RegionSeed> regions = input_.regions;
   for (RegionSeed& seed : regions)
   {
     seed.x = scaled(seed.x);
     seed.y = scaled(seed.y);
-    seed.maxArea = seed.maxArea > 0.0 ? std::ldexp(seed.maxArea, 2 * scaleExponent) : 0.0;
+    seed.maxArea = seed.maxArea > 0.0 ? std::ldexp(seed.maxArea, 2 * scaleExponent_) : 0.0;
   }
-  DomainResult domain = carveDomain(mesh, options.domain, 0, holes, regions);
-  out.warnings.insert(out.warnings.end(), domain.warnings.begin(), domain.warnings.end());
-  stats.closedLoopFaces = domain.keptFaces;
-  stats.holesFromNesting = domain.holesFromNesting;
-  stats.holesFromSeeds = domain.holesFromSeeds;
-  if (mesh.liveTriangleCount() == 0)
+  domain_ = ruppert::carveDomain(mesh_, options_.domain, 0, holes, regions);
+  out_.warnings.insert(out_.warnings.end(), domain_.warnings.begin(), domain_.warnings.end());
+  stats_.closedLoopFaces = domain_.keptFaces;
+  stats_.holesFromNesting = domain_.holesFromNesting;
+  stats_.holesFromSeeds = domain_.holesFromSeeds;
+  if (mesh_.liveTriangleCount() == 0)
   {
     throw InputError("the domain is empty: every face of the input is a hole or lies outside the boundary");
   }
   progress(0.2, "refining");
+}
 
-  // Refinement (also the conforming recovery of segments).
-  if (options.refine || options.segmentMode == SegmentMode::Conforming)
+double MeshingRun::domainArea() const
+{
+  double area = 0.0;
+  for (std::uint32_t t = 0; t < mesh_.triangleSlots(); ++t)
   {
-    RefinementSettings settings;
-    settings.minAngleDegrees = options.refine ? options.minAngleDegrees : 0.0;
-    settings.maxArea = options.refine && options.maxArea > 0.0 ? std::ldexp(options.maxArea, 2 * scaleExponent) : 0.0;
-    settings.maxEdgeLength =
-      options.refine && options.maxEdgeLength > 0.0 ? std::ldexp(options.maxEdgeLength, scaleExponent) : 0.0;
-    settings.maxSteinerPoints = options.maxSteinerPoints;
+    if (mesh_.isAlive(t))
     {
-      // The internal safety stop: 10^5 + 200 per input vertex, plus four
-      // times the count the size bounds alone call for.
-      double domainArea = 0.0;
-      for (std::uint32_t t = 0; t < mesh.triangleSlots(); ++t)
-      {
-        if (mesh.isAlive(t))
-        {
-          const std::uint32_t* c = &mesh.corner[3 * t];
-          domainArea += 0.5 * signedArea2(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]));
-        }
-      }
-      double limit = 1e5 + 200.0 * double(mesh.vertexCount());
-      if (settings.maxArea > 0.0)
-      {
-        limit += 4.0 * domainArea / settings.maxArea;
-      }
-      if (settings.maxEdgeLength > 0.0)
-      {
-        limit += 4.0 * domainArea / (0.4 * settings.maxEdgeLength * settings.maxEdgeLength);
-      }
-      settings.internalSteinerLimit = std::uint64_t(std::min(limit, 4e9));
-      // Reserve storage from the size bounds' estimate (triangles of about
-      // two thirds of the area bound each: about 0.8 vertices per maxArea),
-      // so the arrays do not grow by copying during refinement.
-      double expectedVertices = 0.0;
-      if (settings.maxArea > 0.0)
-      {
-        expectedVertices = 0.8 * domainArea / settings.maxArea;
-      }
-      if (settings.maxEdgeLength > 0.0)
-      {
-        expectedVertices = std::max(expectedVertices,
-          0.8 * domainArea / (0.433 * settings.maxEdgeLength * settings.maxEdgeLength));
-      }
-      if (expectedVertices > 0.0 && expectedVertices < 2e9)
-      {
-        mesh.reserve(mesh.vertexCount() + std::size_t(expectedVertices));
-        kinds.reserve(mesh.vertexCount() + std::size_t(expectedVertices));
-      }
-    }
-    settings.splitTriangles = options.refine;
-    // Below 2^-40 of the input's span nothing is split: this bounds every
-    // cascade (an unreachable angle bound ends here instead of looping).
-    settings.resolutionLimit = std::ldexp(span, -40);
-    settings.regions = &domain.regions;
-    settings.progress = &options.progress;
-    Refiner refiner(mesh, kinds, settings);
-    refiner.run();
-    stats.converged = refiner.converged;
-    if (refiner.stoppedAtInternalLimit)
-    {
-      out.warnings.push_back("refinement stopped at the internal limit of " +
-        std::to_string(settings.internalSteinerLimit) +
-        " Steiner points: the angle bound is probably unreachable for this input (above ~34 degrees)");
-    }
-    else if (!refiner.converged)
-    {
-      out.warnings.push_back("refinement stopped at the Steiner point budget of " +
-        std::to_string(options.maxSteinerPoints) + " points");
-    }
-    if (refiner.unsplittable > 0)
-    {
-      out.warnings.push_back(std::to_string(refiner.unsplittable) +
-        " splits were refused at the resolution limit; some triangles may miss the bounds");
+      const std::uint32_t* c = &mesh_.corner[3 * t];
+      area += 0.5 * signedArea2(mesh_.point(c[0]), mesh_.point(c[1]), mesh_.point(c[2]));
     }
   }
+  return area;
+}
+
+RefinementSettings MeshingRun::refinementSettings()
+{
+  RefinementSettings settings;
+  const bool refine = options_.refine;
+  settings.minAngleDegrees = refine ? options_.minAngleDegrees : 0.0;
+  settings.maxArea = refine && options_.maxArea > 0.0 ? std::ldexp(options_.maxArea, 2 * scaleExponent_) : 0.0;
+  settings.maxEdgeLength = refine && options_.maxEdgeLength > 0.0 ? std::ldexp(options_.maxEdgeLength, scaleExponent_) : 0.0;
+  settings.maxSteinerPoints = options_.maxSteinerPoints;
+  settings.splitTriangles = refine;
+  // Below 2^-40 of the input's span nothing is split: this bounds every
+  // cascade (an unreachable angle bound ends here instead of looping).
+  settings.resolutionLimit = std::ldexp(span_, -40);
+  settings.regions = &domain_.regions;
+  settings.progress = &options_.progress;
+
+  // The internal safety stop: 10^5 + 200 per input vertex, plus four times
+  // the count the size bounds alone call for.
+  const double area = domainArea();
+  double limit = 1e5 + 200.0 * double(mesh_.vertexCount());
+  // About 0.8 vertices per maxArea (triangles of about two thirds of the
+  // bound each), and per 0.433 maxEdge^2 (the equilateral triangle's area).
+  double expectedVertices = 0.0;
+  if (settings.maxArea > 0.0)
+  {
+    limit += 4.0 * area / settings.maxArea;
+    expectedVertices = 0.8 * area / settings.maxArea;
+  }
+  if (settings.maxEdgeLength > 0.0)
+  {
+    limit += 4.0 * area / (0.4 * settings.maxEdgeLength * settings.maxEdgeLength);
+    expectedVertices = std::max(expectedVertices, 0.8 * area / (0.433 * settings.maxEdgeLength * settings.maxEdgeLength));
+  }
+  settings.internalSteinerLimit = std::uint64_t(std::min(limit, 4e9));
+  // Reserve storage from that estimate, so the arrays do not grow by copying
+  // during refinement.
+  if (expectedVertices > 0.0 && expectedVertices < 2e9)
+  {
+    mesh_.reserve(mesh_.vertexCount() + std::size_t(expectedVertices));
+    kinds_.reserve(mesh_.vertexCount() + std::size_t(expectedVertices));
+  }
+  return settings;
+}
+
+void MeshingRun::refine()
+{
+  // Refinement also performs the conforming recovery of segments.
+  if (!options_.refine && options_.segmentMode != SegmentMode::Conforming)
+  {
+    return;
+  }
+  const RefinementSettings settings = refinementSettings();
+  Refiner refiner(mesh_, kinds_, settings);
+  refiner.run();
+  stats_.converged = refiner.converged;
+  if (refiner.stoppedAtInternalLimit)
+  {
+    out_.warnings.push_back("refinement stopped at the internal limit of " +
+      std::to_string(settings.internalSteinerLimit) +
+      " Steiner points: the angle bound is probably unreachable for this input (above ~34 degrees)");
+  }
+  else if (!refiner.converged)
+  {
+    out_.warnings.push_back("refinement stopped at the Steiner point budget of " +
+      std::to_string(options_.maxSteinerPoints) + " points");
+  }
+  if (refiner.unsplittable > 0)
+  {
+    out_.warnings.push_back(std::to_string(refiner.unsplittable) +
+      " splits were refused at the resolution limit; some triangles may miss the bounds");
+  }
+}
+
+void MeshingRun::writeOutput()
+{
+  // Short local names for the members this stage reads.
+  MeshOutput& out = out_;
+  MeshStats& stats = stats_;
+  const Triangulation& mesh = mesh_;
+  const std::vector<VertexKind>& kinds = kinds_;
+  const RepairedInput& repaired = repaired_;
+  const DomainResult& domain = domain_;
+  const MeshOptions& options = options_;
+  const double unscale = unscale_;
+  const std::uint32_t inputFirst = inputFirst_;
 
   // Output: live triangles, their vertices renumbered in creation order.
   std::vector<std::uint32_t> outputId(mesh.vertexCount(), kNoVertex);
@@ -507,8 +579,27 @@ MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
   stats.outputVertices = std::uint32_t(out.points.size() / 2);
   stats.triangles = std::uint32_t(out.triangles.size() / 3);
   stats.steinerPoints = stats.segmentSplitVertices + stats.triangleSplitVertices;
-  stats.seconds = clock.seconds();
-  progress(1.0, "done");
+}
+
+} // namespace
+
+MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
+{
+  const Clock clock;
+  checkOptions(options);
+  MeshOutput out;
+  MeshingRun run(input, options, out);
+  run.repairAndScale();
+  run.triangulatePoints();
+  run.insertSegments();
+  run.carveDomain();
+  run.refine();
+  run.writeOutput();
+  out.stats.seconds = clock.seconds();
+  if (options.progress && !options.progress(1.0, "done"))
+  {
+    throw Aborted("meshing aborted at the end");
+  }
   return out;
 }
 
