@@ -11,6 +11,15 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(RUPPERT_BUILD_VTK "Build the VTK filter module, the ruppert-mesh tool and the ParaView plugin" ON)
 include(CTest)
+include(GNUInstallDirs)
+
+# Where `cmake --install` puts the CMake package (RuppertMeshConfig.cmake and
+# the exported targets); the build tree gets the same layout under
+# <build>/<this>, so an outside project can use either. Filters/VTK.cmake
+# passes it to vtk_module_build, which exports the VTK module there.
+set(RUPPERT_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/RuppertMesh")
+# The public headers of the engine and of the VTK module go to one folder.
+set(RUPPERT_INSTALL_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}/RuppertMesh")
 
 # The engine: plain C++17, CGAL kernel predicates only (no VTK, no ParaView).
 add_subdirectory(Filters/Engine)
@@ -19,6 +28,47 @@ add_subdirectory(Filters/Engine)
 if(RUPPERT_BUILD_VTK AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Filters/VTK.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/Filters/VTK.cmake)
 endif()
+
+# The installed CMake package RuppertMesh: find_package(RuppertMesh) gives
+# RuppertMesh::RuppertEngine (the engine alone) and, when the VTK module is
+# built, RuppertMesh::RuppertMeshFilters. Both are static libraries, so their
+# private link dependencies (the engine, CGAL, VTK) are part of the export;
+# cmake/RuppertMeshConfig.cmake.in finds CGAL and ParaView's VTK for them.
+install(TARGETS RuppertEngine EXPORT RuppertMeshTargets
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+install(FILES
+    Filters/Engine/RuppertMesher.h
+    Filters/Engine/TrianglePolyFile.h
+  DESTINATION "${RUPPERT_INSTALL_INCLUDEDIR}")
+if(NOT TARGET RuppertMesh::RuppertMeshFilters)
+  # Without the VTK module nobody else installs the export set; with it,
+  # vtk_module_build (Filters/VTK.cmake) exports and installs the same set
+  # to the same file, RuppertMesh-targets.cmake.
+  export(EXPORT RuppertMeshTargets NAMESPACE RuppertMesh::
+    FILE "${PROJECT_BINARY_DIR}/${RUPPERT_INSTALL_CMAKEDIR}/RuppertMesh-targets.cmake")
+  install(EXPORT RuppertMeshTargets NAMESPACE RuppertMesh::
+    DESTINATION "${RUPPERT_INSTALL_CMAKEDIR}"
+    FILE "RuppertMesh-targets.cmake")
+endif()
+# The config file refers only to files beside it, so one copy serves the build
+# tree (<build>/<RUPPERT_INSTALL_CMAKEDIR>) and the install tree.
+set(RUPPERT_CONFIG_HAS_VTK_MODULE OFF)
+if(TARGET RuppertMesh::RuppertMeshFilters)
+  set(RUPPERT_CONFIG_HAS_VTK_MODULE ON)
+endif()
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/RuppertMeshConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/${RUPPERT_INSTALL_CMAKEDIR}/RuppertMeshConfig.cmake"
+  INSTALL_DESTINATION "${RUPPERT_INSTALL_CMAKEDIR}"
+  NO_SET_AND_CHECK_MACRO NO_CHECK_REQUIRED_COMPONENTS_MACRO)
+# 0.x: a new minor version may change the API.
+write_basic_package_version_file(
+  "${PROJECT_BINARY_DIR}/${RUPPERT_INSTALL_CMAKEDIR}/RuppertMeshConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+    "${PROJECT_BINARY_DIR}/${RUPPERT_INSTALL_CMAKEDIR}/RuppertMeshConfig.cmake"
+    "${PROJECT_BINARY_DIR}/${RUPPERT_INSTALL_CMAKEDIR}/RuppertMeshConfigVersion.cmake"
+  DESTINATION "${RUPPERT_INSTALL_CMAKEDIR}")
 
 if(BUILD_TESTING)
   add_subdirectory(Testing)

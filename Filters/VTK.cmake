@@ -12,7 +12,11 @@ find_package(ParaView 5.11 REQUIRED
 # The VTK modules the filter module and the ruppert-mesh tool use. VTK_DIR
 # now points into ParaView's package, so this is ParaView's own VTK.
 find_package(VTK REQUIRED
-  COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOLegacy IOXML)
+  COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOLegacy IOXML
+  OPTIONAL_COMPONENTS WrappingPythonCore Python)
+# What the filter module itself links (Filters/vtk.module): an outside project
+# that links the installed module finds these (cmake/RuppertMeshConfig.cmake.in).
+set(RUPPERT_CONFIG_VTK_COMPONENTS CommonCore CommonDataModel CommonExecutionModel)
 
 # The VTK module RuppertMesh::RuppertMeshFilters (Filters/vtk.module): the
 # filter and the .poly reader. It is scanned and built here, once, so that
@@ -27,11 +31,32 @@ vtk_module_scan(
   REQUEST_MODULES   RuppertMesh::RuppertMeshFilters
   PROVIDES_MODULES  ruppert_vtk_modules
   HIDE_MODULES_FROM_CACHE ON)
+#
+# `cmake --install` installs it for outside projects: the static library, its
+# headers in <prefix>/include/RuppertMesh next to the engine's, and the export
+# set RuppertMeshTargets (with the engine, which the top-level CMakeLists.txt
+# adds to it) as RuppertMesh-targets.cmake beside RuppertMeshConfig.cmake; the
+# build tree gets the same files under <build>/lib/cmake/RuppertMesh.
 vtk_module_build(
-  MODULES           ${ruppert_vtk_modules}
-  PACKAGE           RuppertMesh
-  INSTALL_HEADERS   OFF
-  ENABLE_WRAPPING   ON)
+  MODULES             ${ruppert_vtk_modules}
+  PACKAGE             RuppertMesh
+  INSTALL_EXPORT      RuppertMeshTargets
+  INSTALL_HEADERS     ON
+  HEADERS_DESTINATION "${RUPPERT_INSTALL_INCLUDEDIR}"
+  CMAKE_DESTINATION   "${RUPPERT_INSTALL_CMAKEDIR}"
+  ENABLE_WRAPPING     ON)
+
+# Python: the package `ruppertmesh` (vtkRuppertMeshFilter, vtkTrianglePolyReader),
+# importable from pvpython, or from the Python ParaView was built for with
+# ParaView's site-packages on its path. The module library is static, so the
+# Python extension module is a shared library with the module's classes (and
+# the engine) linked into it; ParaView's VTK comes from its shared libraries.
+# It lands in <build>/<RUPPERT_PYTHON_SITE_PACKAGES>/ruppertmesh/ and installs
+# to <prefix>/<RUPPERT_PYTHON_SITE_PACKAGES>/ruppertmesh/.
+option(RUPPERT_WRAP_PYTHON "Build the Python package ruppertmesh" ON)
+if(RUPPERT_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
+  include("${PROJECT_SOURCE_DIR}/cmake/RuppertMeshPython.cmake")
+endif()
 
 # The command line tool: reader -> vtkRuppertMeshFilter -> writer.
 add_executable(ruppert-mesh "${PROJECT_SOURCE_DIR}/Tools/ruppert-mesh.cxx")

@@ -1,11 +1,14 @@
 // vtkRuppertMeshFilter.cxx — vtkPolyData -> PSLG -> engine -> vtkUnstructuredGrid.
 //
-// Three steps, each in its own function below:
+// The steps, each in its own function below:
 //   1. collectPlanarGraph: the input's cells become the engine's points and
-//      segments (VTK point ids compacted to the points cells use);
-//   2. ruppert::generateMesh does all the geometry;
-//   3. the mesh becomes triangles, annotated with their quality measures and
-//      the engine's statistics.
+//      segments (VTK point ids compacted to the points cells use); fitPlane
+//      chooses the plane and projects the points into it;
+//   2. collectSeeds / collectSeedPoints: holes and regions, projected too;
+//   3. ruppert::generateMesh does all the geometry;
+//   4. fillGrid: the mesh becomes triangles back in 3D, annotated with their
+//      quality measures and the engine's statistics; transferPointData
+//      carries the input's point data over.
 #include "vtkRuppertMeshFilter.h"
 
 #include "RuppertMesher.h"
@@ -17,19 +20,25 @@
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkGenericCell.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticCellLocator.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -44,13 +53,60 @@ namespace
 
 constexpr std::uint32_t kUnusedPoint = std::numeric_limits<std::uint32_t>::max();
 
+// An orthonormal frame of the mesh plane: in-plane coordinates
+//   u = (p - origin) . axisU,  v = (p - origin) . axisV,
+// and back, p = origin + u axisU + v axisV; normal = axisU x axisV.
+struct PlaneFrame
+{
+  std::array<double, 3> origin{ 0.0, 0.0, 0.0 };
+  std::array<double, 3> axisU{ 1.0, 0.0, 0.0 };
+  std::array<double, 3> axisV{ 0.0, 1.0, 0.0 };
+  std::array<double, 3> normal{ 0.0, 0.0, 1.0 };
+
+  // For an axis plane the axes are unit vectors, so u and v are exactly the
+  // coordinates kept (x * 1 + y * 0 + ... rounds to x) and lift() puts the
+  // dropped coordinate exactly at the origin's.
+  void project(const double p[3], double& u, double& v) const
+  {
+    const double d[3] = { p[0] - origin[0], p[1] - origin[1], p[2] - origin[2] };
+    u = d[0] * axisU[0] + d[1] * axisU[1] + d[2] * axisU[2];
+    v = d[0] * axisV[0] + d[1] * axisV[1] + d[2] * axisV[2];
+  }
+
+  void lift(double u, double v, double p[3]) const
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      p[i] = origin[i] + u * axisU[i] + v * axisV[i];
+    }
+  }
+};
+
+// The axis planes, in the order of vtkRuppertMeshFilter::PlaneModes 1..3:
+// the coordinate dropped (the normal's axis), the normal's sign and the
+// coordinate that becomes u; v = normal x u. XZ takes normal -y so that
+// (u, v) = (x, z) is right-handed about it.
+struct AxisPlane
+{
+  int normalAxis;
+  double normalSign;
+  int uAxis;
+  const char* name;
+  const char* droppedName;
+};
+constexpr AxisPlane kAxisPlanes[3] = {
+  { 2, +1.0, 0, "XY", "z" },
+  { 0, +1.0, 1, "YZ", "x" },
+  { 1, -1.0, 0, "XZ", "y" },
+};
+
 // The PSLG read off a vtkPolyData, plus what is needed to map the mesh back.
 struct PlanarGraph
 {
-  ruppert::MeshInput input;
+  ruppert::MeshInput input;               // points in plane coordinates (u, v)
+  std::vector<double> points3d;           // the same points as given, x y z
   std::vector<vtkIdType> engineToPointId; // engine input point -> VTK point id
-  double planeZ = 0.0;
-  bool planar = true;
+  PlaneFrame frame;
   vtkIdType ignoredStrips = 0;
 };
 
@@ -62,6 +118,7 @@ struct GraphError
 
 // Builds the engine's point list lazily: a VTK point enters the PSLG the
 // first time a cell uses it, so points no cell refers to stay out of the mesh.
+// The points are kept in 3D until the plane is known (fitPlane projects them).
 class PointCompactor
 {
 public:
@@ -99,10 +156,7 @@ public:
     }
     engineIndex = static_cast<std::uint32_t>(this->Graph.engineToPointId.size());
     this->Graph.engineToPointId.push_back(pointId);
-    this->Graph.input.points.push_back(p[0]);
-    this->Graph.input.points.push_back(p[1]);
-    this->ZMin = std::min(this->ZMin, p[2]);
-    this->ZMax = std::max(this->ZMax, p[2]);
+    this->Graph.points3d.insert(this->Graph.points3d.end(), p, p + 3);
     return engineIndex;
   }
 
@@ -114,36 +168,204 @@ public:
     this->Graph.input.segments.push_back(eb);
   }
 
-  // The mesh lies in the plane z = const of the input. "Planar" allows the
-  // round-off of a transform: a z spread below 1e-9 of the point set's size.
-  void finishPlane()
-  {
-    if (this->Graph.engineToPointId.empty())
-    {
-      return;
-    }
-    const std::vector<double>& xy = this->Graph.input.points;
-    double span = std::abs(this->ZMin);
-    for (std::size_t i = 0; i < xy.size(); ++i)
-    {
-      span = std::max(span, std::abs(xy[i]));
-    }
-    this->Graph.planar = (this->ZMax - this->ZMin) <= 1e-9 * std::max(1.0, span);
-    this->Graph.planeZ = this->Graph.planar ? this->ZMin : 0.0;
-  }
-
 private:
   vtkPoints* Points;
   PlanarGraph& Graph;
   std::vector<std::uint32_t> PointToEngine;
-  double ZMin = std::numeric_limits<double>::infinity();
-  double ZMax = -std::numeric_limits<double>::infinity();
 };
+
+// The frame of an axis plane through `centroid`: unit axes, the origin on the
+// coordinate axis along the normal.
+PlaneFrame axisPlaneFrame(const AxisPlane& plane, const double centroid[3])
+{
+  PlaneFrame frame;
+  frame.origin = { 0.0, 0.0, 0.0 };
+  frame.origin[plane.normalAxis] = centroid[plane.normalAxis];
+  frame.normal = { 0.0, 0.0, 0.0 };
+  frame.normal[plane.normalAxis] = plane.normalSign;
+  frame.axisU = { 0.0, 0.0, 0.0 };
+  frame.axisU[plane.uAxis] = 1.0;
+  vtkMath::Cross(frame.normal.data(), frame.axisU.data(), frame.axisV.data());
+  return frame;
+}
+
+// The least-squares plane of the points: it passes through the centroid, and
+// its normal is the direction in which the points spread least — the
+// eigenvector of the smallest eigenvalue of their covariance matrix
+// sum (p - c)(p - c)^T. The frame's orientation is fixed by the axis plane
+// the normal is closest to, so that it changes continuously as an input
+// tilts away from an axis plane:
+//   * the normal's largest component gets that axis plane's normal sign;
+//   * axisU is that plane's u axis projected onto the plane and normalised
+//     (it is never parallel to the normal: the normal's component along it
+//     is at most its largest one, and |normal| = 1, so at most 1/sqrt(2));
+//   * axisV = normal x axisU;
+//   * the origin is the plane point whose two kept coordinates are 0.
+PlaneFrame bestFitFrame(const std::vector<double>& xyz, const double centroid[3])
+{
+  double covariance[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
+  for (std::size_t i = 0; i < xyz.size(); i += 3)
+  {
+    const double d[3] = { xyz[i] - centroid[0], xyz[i + 1] - centroid[1],
+      xyz[i + 2] - centroid[2] };
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        covariance[r][c] += d[r] * d[c];
+      }
+    }
+  }
+  double eigenvectors[3][3];
+  double eigenvalues[3];
+  double* rows[3] = { covariance[0], covariance[1], covariance[2] };
+  double* vectorRows[3] = { eigenvectors[0], eigenvectors[1], eigenvectors[2] };
+  vtkMath::Jacobi(rows, eigenvalues, vectorRows); // sorted decreasing, vectors in columns
+  std::array<double, 3> normal = { eigenvectors[0][2], eigenvectors[1][2], eigenvectors[2][2] };
+  vtkMath::Normalize(normal.data());
+
+  const AxisPlane* closest = &kAxisPlanes[0];
+  for (const AxisPlane& plane : kAxisPlanes)
+  {
+    if (std::abs(normal[plane.normalAxis]) > std::abs(normal[closest->normalAxis]))
+    {
+      closest = &plane;
+    }
+  }
+  if (normal[closest->normalAxis] * closest->normalSign < 0.0)
+  {
+    normal = { -normal[0], -normal[1], -normal[2] };
+  }
+
+  PlaneFrame frame;
+  frame.normal = normal;
+  frame.axisU = { 0.0, 0.0, 0.0 };
+  frame.axisU[closest->uAxis] = 1.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    frame.axisU[i] -= normal[closest->uAxis] * normal[i];
+  }
+  vtkMath::Normalize(frame.axisU.data());
+  vtkMath::Cross(frame.normal.data(), frame.axisU.data(), frame.axisV.data());
+  vtkMath::Normalize(frame.axisV.data());
+
+  // normal . (origin - centroid) = 0 with origin zero except along the
+  // normal's axis k: origin_k = c_k + (n_i c_i + n_j c_j) / n_k.
+  const int k = closest->normalAxis;
+  double offset = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    if (i != k)
+    {
+      offset += normal[i] * centroid[i];
+    }
+  }
+  frame.origin = { 0.0, 0.0, 0.0 };
+  frame.origin[k] = centroid[k] + offset / normal[k];
+  return frame;
+}
+
+// Chooses the mesh plane (vtkRuppertMeshFilter::Plane), checks that every
+// point is within relativeTolerance x (bounding box diagonal) of it, and
+// fills graph.input.points with the points' plane coordinates.
+void fitPlane(PlanarGraph& graph, int planeMode, double relativeTolerance)
+{
+  const std::vector<double>& xyz = graph.points3d;
+  const std::size_t count = xyz.size() / 3;
+  if (count == 0)
+  {
+    return;
+  }
+  // The centroid as the first point plus the mean offset from it: exact when
+  // a coordinate is the same everywhere, and no cancellation far from 0.
+  double centroid[3];
+  double low[3], high[3];
+  bool constant[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    double offsetSum = 0.0;
+    low[i] = high[i] = xyz[i];
+    constant[i] = true;
+    for (std::size_t p = 0; p < count; ++p)
+    {
+      const double value = xyz[3 * p + i];
+      offsetSum += value - xyz[i];
+      low[i] = std::min(low[i], value);
+      high[i] = std::max(high[i], value);
+      constant[i] = constant[i] && value == xyz[i];
+    }
+    centroid[i] = xyz[i] + offsetSum / static_cast<double>(count);
+  }
+  const double diagonal =
+    std::sqrt((high[0] - low[0]) * (high[0] - low[0]) + (high[1] - low[1]) * (high[1] - low[1]) +
+      (high[2] - low[2]) * (high[2] - low[2]));
+
+  const AxisPlane* axisPlane = nullptr;
+  if (planeMode >= vtkRuppertMeshFilter::XY_PLANE && planeMode <= vtkRuppertMeshFilter::XZ_PLANE)
+  {
+    axisPlane = &kAxisPlanes[planeMode - vtkRuppertMeshFilter::XY_PLANE];
+  }
+  else
+  {
+    for (const AxisPlane& plane : kAxisPlanes)
+    {
+      if (constant[plane.normalAxis])
+      {
+        axisPlane = &plane;
+        break;
+      }
+    }
+  }
+  graph.frame = axisPlane ? axisPlaneFrame(*axisPlane, centroid) : bestFitFrame(xyz, centroid);
+
+  // The distance of every point from the plane, along the normal.
+  const PlaneFrame& frame = graph.frame;
+  const double tolerance = relativeTolerance * diagonal;
+  std::size_t farthest = 0;
+  double farthestDistance = -1.0;
+  for (std::size_t p = 0; p < count; ++p)
+  {
+    double distance = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      distance += (xyz[3 * p + i] - centroid[i]) * frame.normal[i];
+    }
+    distance = std::abs(distance);
+    if (distance > farthestDistance)
+    {
+      farthestDistance = distance;
+      farthest = p;
+    }
+  }
+  if (farthestDistance > tolerance)
+  {
+    std::ostringstream message;
+    message << "input is not planar: point " << graph.engineToPointId[farthest] << " is "
+            << farthestDistance << " from the ";
+    if (axisPlane)
+    {
+      message << "plane " << axisPlane->droppedName << " = " << centroid[axisPlane->normalAxis]
+              << " (Plane " << axisPlane->name << "; ";
+    }
+    else
+    {
+      message << "best-fit plane (";
+    }
+    message << "tolerance " << tolerance << ")";
+    throw GraphError{ message.str() };
+  }
+
+  graph.input.points.resize(2 * count);
+  for (std::size_t p = 0; p < count; ++p)
+  {
+    frame.project(&xyz[3 * p], graph.input.points[2 * p], graph.input.points[2 * p + 1]);
+  }
+}
 
 // Step 1: lines and polylines give a segment per consecutive pair of points,
 // polygons a segment per edge including the one closing the loop, vertices
 // and polyvertices isolated points.
-PlanarGraph collectPlanarGraph(vtkPolyData* input)
+PlanarGraph collectPlanarGraph(vtkPolyData* input, int planeMode, double planarityTolerance)
 {
   PlanarGraph graph;
   vtkPoints* points = input->GetPoints();
@@ -214,12 +436,13 @@ PlanarGraph collectPlanarGraph(vtkPolyData* input)
   {
     throw GraphError{ "the input has more than 4294967294 segments" };
   }
-  compactor.finishPlane();
+  fitPlane(graph, planeMode, planarityTolerance);
   return graph;
 }
 
 // Hole points (x, y[, z]) and region seeds (x, y, attribute, maximum area)
-// come as field data arrays, as vtkTrianglePolyReader writes them.
+// come as field data arrays, as vtkTrianglePolyReader writes them; x, y are
+// taken as plane coordinates (u, v), which are x, y for a z = const input.
 void collectSeeds(vtkFieldData* fieldData, ruppert::MeshInput& input)
 {
   if (!fieldData)
@@ -256,6 +479,57 @@ void collectSeeds(vtkFieldData* fieldData, ruppert::MeshInput& input)
       seed.attribute = regions->GetComponent(i, 2);
       seed.maxArea = regions->GetComponent(i, 3);
       input.regions.push_back(seed);
+    }
+  }
+}
+
+// The Seeds port: every point, projected into the mesh plane, is a hole
+// unless the point arrays Region / MaxArea make it a region seed (the rule is
+// in the class comment: either array present and Region not NaN).
+void collectSeedPoints(vtkPointSet* seeds, const PlaneFrame& frame, ruppert::MeshInput& input)
+{
+  if (!seeds || seeds->GetNumberOfPoints() == 0)
+  {
+    return;
+  }
+  auto singleComponent = [&](const char* name) -> vtkDataArray* {
+    vtkDataArray* array = seeds->GetPointData()->GetArray(name);
+    if (array && array->GetNumberOfComponents() != 1)
+    {
+      throw GraphError{ std::string("Seeds point array ") + name + " needs 1 component, it has " +
+        std::to_string(array->GetNumberOfComponents()) };
+    }
+    return array;
+  };
+  vtkDataArray* region = singleComponent("Region");
+  vtkDataArray* maxArea = singleComponent("MaxArea");
+  for (vtkIdType i = 0; i < seeds->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    seeds->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      std::ostringstream message;
+      message << "seed point " << i << " has a non-finite coordinate (" << p[0] << ", " << p[1]
+              << ", " << p[2] << ")";
+      throw GraphError{ message.str() };
+    }
+    double u, v;
+    frame.project(p, u, v);
+    const double attribute = region ? region->GetComponent(i, 0) : 0.0;
+    if ((region || maxArea) && !std::isnan(attribute))
+    {
+      ruppert::RegionSeed seed;
+      seed.x = u;
+      seed.y = v;
+      seed.attribute = attribute;
+      seed.maxArea = maxArea ? maxArea->GetComponent(i, 0) : 0.0;
+      input.regions.push_back(seed);
+    }
+    else
+    {
+      input.holes.push_back(u);
+      input.holes.push_back(v);
     }
   }
 }
@@ -360,18 +634,427 @@ void addStatistics(vtkFieldData* fieldData, const ruppert::MeshStats& stats)
   addReal(fieldData, "Seconds", stats.seconds);
 }
 
-// Step 3: the mesh as a vtkUnstructuredGrid of triangles with its arrays.
-void fillGrid(const ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkUnstructuredGrid* grid)
+// For every output vertex, the input point it came from (the first one when
+// duplicates were merged), -1 for Steiner points.
+std::vector<vtkIdType> inputIdsOfVertices(const ruppert::MeshOutput& mesh, const PlanarGraph& graph)
+{
+  std::vector<vtkIdType> inputIds(mesh.points.size() / 2, -1);
+  for (std::size_t i = 0; i < mesh.inputPointToVertex.size() && i < graph.engineToPointId.size();
+       ++i)
+  {
+    const std::uint32_t v = mesh.inputPointToVertex[i];
+    if (v != ruppert::kNoVertex && v < inputIds.size() && inputIds[v] < 0)
+    {
+      inputIds[v] = graph.engineToPointId[i];
+    }
+  }
+  return inputIds;
+}
+
+// A vertex's point data as a combination of input points' values.
+struct Stencil
+{
+  std::vector<vtkIdType> ids;
+  std::vector<double> weights;
+};
+
+// The two rules that need no search:
+//   * an input vertex is its input point;
+//   * a vertex on an input segment a-b (it ends a mesh edge lying on it) is
+//     its projection onto a-b, a + t (b - a) with t = (p - a).(b - a) / |b - a|^2
+//     clamped to [0, 1], so its data is (1 - t) f(a) + t f(b).
+// Every other vertex gets an empty stencil.
+std::vector<Stencil> directStencils(const ruppert::MeshOutput& mesh, const PlanarGraph& graph,
+  const std::vector<vtkIdType>& vertexInputIds)
+{
+  std::vector<Stencil> stencils(vertexInputIds.size());
+  for (std::size_t v = 0; v < vertexInputIds.size(); ++v)
+  {
+    if (vertexInputIds[v] >= 0)
+    {
+      stencils[v].ids = { vertexInputIds[v] };
+      stencils[v].weights = { 1.0 };
+    }
+  }
+  const std::vector<double>& planar = graph.input.points;
+  const std::size_t edgeCount =
+    std::min(mesh.segmentEdgeInputSegment.size(), mesh.segmentEdges.size() / 2);
+  for (std::size_t e = 0; e < edgeCount; ++e)
+  {
+    const std::size_t segment = mesh.segmentEdgeInputSegment[e];
+    if (2 * segment + 1 >= graph.input.segments.size())
+    {
+      continue;
+    }
+    const std::uint32_t a = graph.input.segments[2 * segment];
+    const std::uint32_t b = graph.input.segments[2 * segment + 1];
+    const double ax = planar[2 * a], ay = planar[2 * a + 1];
+    const double dx = planar[2 * b] - ax, dy = planar[2 * b + 1] - ay;
+    const double lengthSquared = dx * dx + dy * dy;
+    for (int end = 0; end < 2; ++end)
+    {
+      const std::uint32_t v = mesh.segmentEdges[2 * e + end];
+      if (v >= stencils.size() || !stencils[v].ids.empty() || lengthSquared <= 0.0)
+      {
+        continue;
+      }
+      const double px = mesh.points[2 * v] - ax, py = mesh.points[2 * v + 1] - ay;
+      const double t = std::min(1.0, std::max(0.0, (px * dx + py * dy) / lengthSquared));
+      stencils[v].ids = { graph.engineToPointId[a], graph.engineToPointId[b] };
+      stencils[v].weights = { 1.0 - t, t };
+    }
+  }
+  return stencils;
+}
+
+// Point location in a triangulation in the plane: a uniform grid of buckets
+// over its bounding box, about one triangle per bucket, each bucket listing
+// the triangles whose bounding boxes overlap it (compressed-row storage).
+class TriangleBuckets
+{
+public:
+  TriangleBuckets(const std::vector<double>& points, const std::vector<std::uint32_t>& triangles)
+    : Points(points)
+    , Triangles(triangles)
+  {
+    const std::size_t triangleCount = triangles.size() / 3;
+    this->Low[0] = this->Low[1] = std::numeric_limits<double>::infinity();
+    double high[2] = { -this->Low[0], -this->Low[1] };
+    for (std::uint32_t v : triangles)
+    {
+      for (int i = 0; i < 2; ++i)
+      {
+        this->Low[i] = std::min(this->Low[i], points[2 * v + i]);
+        high[i] = std::max(high[i], points[2 * v + i]);
+      }
+    }
+    const double width = std::max(high[0] - this->Low[0], 0.0);
+    const double height = std::max(high[1] - this->Low[1], 0.0);
+    const double side =
+      std::sqrt(std::max(width * height, 1e-300) / static_cast<double>(triangleCount));
+    for (int i = 0; i < 2; ++i)
+    {
+      const double extent = i == 0 ? width : height;
+      this->Count[i] = static_cast<int>(std::min(2048.0, std::max(1.0, std::ceil(extent / side))));
+      this->Scale[i] = extent > 0.0 ? this->Count[i] / extent : 0.0;
+    }
+    // Two passes over the triangles: count per bucket, then fill.
+    this->Offsets.assign(static_cast<std::size_t>(this->Count[0]) * this->Count[1] + 1, 0);
+    for (int pass = 0; pass < 2; ++pass)
+    {
+      std::vector<std::uint32_t> filled;
+      if (pass == 1)
+      {
+        for (std::size_t b = 1; b < this->Offsets.size(); ++b)
+        {
+          this->Offsets[b] += this->Offsets[b - 1];
+        }
+        this->Entries.resize(this->Offsets.back());
+        filled.assign(this->Offsets.begin(), this->Offsets.end() - 1);
+      }
+      for (std::uint32_t t = 0; t < triangleCount; ++t)
+      {
+        int from[2], to[2];
+        for (int i = 0; i < 2; ++i)
+        {
+          double lowT = std::numeric_limits<double>::infinity(), highT = -lowT;
+          for (int k = 0; k < 3; ++k)
+          {
+            const double c = points[2 * triangles[3 * t + k] + i];
+            lowT = std::min(lowT, c);
+            highT = std::max(highT, c);
+          }
+          from[i] = this->bucketOf(lowT, i);
+          to[i] = this->bucketOf(highT, i);
+        }
+        for (int by = from[1]; by <= to[1]; ++by)
+        {
+          for (int bx = from[0]; bx <= to[0]; ++bx)
+          {
+            const std::size_t bucket = static_cast<std::size_t>(by) * this->Count[0] + bx;
+            if (pass == 0)
+            {
+              ++this->Offsets[bucket + 1];
+            }
+            else
+            {
+              this->Entries[filled[bucket]++] = t;
+            }
+          }
+        }
+      }
+    }
+  }
+
+  // The triangle holding (x, y), with the barycentric coordinates of the
+  // point in it (weights of its corners in order), or -1 when none does.
+  // Barycentric coordinates are ratios of signed areas, e.g.
+  //   w0 = area(p, b, c) / area(a, b, c);
+  // of the candidates the one whose smallest coordinate is largest wins, so
+  // a point on a shared edge (coordinate 0 in both) is found either way, and
+  // one rounding-off a boundary edge by 1e-12 still counts as inside.
+  std::int64_t locate(double x, double y, double weights[3]) const
+  {
+    const int bx = this->bucketOf(x, 0), by = this->bucketOf(y, 1);
+    const std::size_t bucket = static_cast<std::size_t>(by) * this->Count[0] + bx;
+    std::int64_t best = -1;
+    double bestMinimum = -1e-12;
+    for (std::uint32_t e = this->Offsets[bucket]; e < this->Offsets[bucket + 1]; ++e)
+    {
+      const std::uint32_t t = this->Entries[e];
+      const double* a = &this->Points[2 * this->Triangles[3 * t]];
+      const double* b = &this->Points[2 * this->Triangles[3 * t + 1]];
+      const double* c = &this->Points[2 * this->Triangles[3 * t + 2]];
+      const double area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+      if (area == 0.0)
+      {
+        continue;
+      }
+      const double w0 = ((b[0] - x) * (c[1] - y) - (b[1] - y) * (c[0] - x)) / area;
+      const double w1 = ((c[0] - x) * (a[1] - y) - (c[1] - y) * (a[0] - x)) / area;
+      const double w2 = 1.0 - w0 - w1;
+      const double minimum = std::min({ w0, w1, w2 });
+      if (minimum > bestMinimum)
+      {
+        best = t;
+        bestMinimum = minimum;
+        weights[0] = w0;
+        weights[1] = w1;
+        weights[2] = w2;
+      }
+    }
+    return best;
+  }
+
+private:
+  int bucketOf(double coordinate, int axis) const
+  {
+    const double position = (coordinate - this->Low[axis]) * this->Scale[axis];
+    return static_cast<int>(std::min(static_cast<double>(this->Count[axis] - 1),
+      std::max(0.0, std::floor(position))));
+  }
+
+  const std::vector<double>& Points;
+  const std::vector<std::uint32_t>& Triangles;
+  double Low[2];
+  double Scale[2];
+  int Count[2];
+  std::vector<std::uint32_t> Offsets;
+  std::vector<std::uint32_t> Entries;
+};
+
+// The third rule, for vertices inside the domain (circumcenters) and outside
+// the input's hull (bounding box corners): barycentric interpolation in the
+// triangle of the input's own constrained Delaunay triangulation holding the
+// vertex, or at the closest point of that triangulation when none holds it.
+// The triangulation is the engine's, run again on the same points and
+// segments with refinement off, over the convex hull and without seeds, so
+// that it covers every point the Interior and ConvexHull domains produce;
+// its own vertices are input points and segment crossings, whose stencils
+// the first two rules give. An input whose points are all on a line has no
+// such triangulation (only the bounding box domain meshes it): the nearest
+// input point then.
+void fillInteriorStencils(const PlanarGraph& graph, const ruppert::MeshOptions& options,
+  const ruppert::MeshOutput& mesh, std::vector<Stencil>& stencils)
+{
+  ruppert::MeshInput unseeded = graph.input;
+  unseeded.holes.clear();
+  unseeded.regions.clear();
+  ruppert::MeshOptions triangulationOptions = options;
+  triangulationOptions.refine = false;
+  triangulationOptions.domain = ruppert::DomainMode::ConvexHull;
+  triangulationOptions.segmentMode = ruppert::SegmentMode::Constrained;
+  ruppert::MeshOutput triangulation;
+  try
+  {
+    triangulation = ruppert::generateMesh(unseeded, triangulationOptions);
+  }
+  catch (const ruppert::InputError&)
+  {
+    triangulation = ruppert::MeshOutput();
+  }
+  std::vector<Stencil> cornerStencils;
+  std::vector<std::size_t> outside;
+  if (!triangulation.triangles.empty())
+  {
+    cornerStencils =
+      directStencils(triangulation, graph, inputIdsOfVertices(triangulation, graph));
+    const TriangleBuckets buckets(triangulation.points, triangulation.triangles);
+    for (std::size_t v = 0; v < stencils.size(); ++v)
+    {
+      if (!stencils[v].ids.empty())
+      {
+        continue;
+      }
+      double weights[3];
+      const std::int64_t t = buckets.locate(mesh.points[2 * v], mesh.points[2 * v + 1], weights);
+      if (t < 0)
+      {
+        outside.push_back(v);
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const Stencil& corner = cornerStencils[triangulation.triangles[3 * t + k]];
+        for (std::size_t j = 0; j < corner.ids.size(); ++j)
+        {
+          stencils[v].ids.push_back(corner.ids[j]);
+          stencils[v].weights.push_back(weights[k] * corner.weights[j]);
+        }
+      }
+    }
+  }
+  else
+  {
+    for (std::size_t v = 0; v < stencils.size(); ++v)
+    {
+      if (stencils[v].ids.empty())
+      {
+        outside.push_back(v);
+      }
+    }
+  }
+  if (outside.empty())
+  {
+    return;
+  }
+
+  // Points outside: the closest point of the triangulation (or the nearest
+  // input point), found with a VTK cell locator over the same cells.
+  auto support = vtkSmartPointer<vtkPolyData>::New();
+  auto supportPoints = vtkSmartPointer<vtkPoints>::New();
+  supportPoints->SetDataTypeToDouble();
+  auto supportCells = vtkSmartPointer<vtkCellArray>::New();
+  std::vector<Stencil> supportStencils;
+  if (!triangulation.triangles.empty())
+  {
+    for (std::size_t v = 0; v < triangulation.points.size() / 2; ++v)
+    {
+      supportPoints->InsertNextPoint(
+        triangulation.points[2 * v], triangulation.points[2 * v + 1], 0.0);
+    }
+    for (std::size_t t = 0; t < triangulation.triangles.size(); t += 3)
+    {
+      const vtkIdType corners[3] = { triangulation.triangles[t], triangulation.triangles[t + 1],
+        triangulation.triangles[t + 2] };
+      supportCells->InsertNextCell(3, corners);
+    }
+    support->SetPolys(supportCells);
+    supportStencils = std::move(cornerStencils);
+  }
+  else
+  {
+    for (std::size_t p = 0; p < graph.engineToPointId.size(); ++p)
+    {
+      const vtkIdType id = supportPoints->InsertNextPoint(
+        graph.input.points[2 * p], graph.input.points[2 * p + 1], 0.0);
+      supportCells->InsertNextCell(1, &id);
+      supportStencils.push_back(Stencil{ { graph.engineToPointId[p] }, { 1.0 } });
+    }
+    support->SetVerts(supportCells);
+  }
+  support->SetPoints(supportPoints);
+
+  auto locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+  locator->SetDataSet(support);
+  locator->BuildLocator();
+  auto cell = vtkSmartPointer<vtkGenericCell>::New();
+  for (std::size_t v : outside)
+  {
+    const double x[3] = { mesh.points[2 * v], mesh.points[2 * v + 1], 0.0 };
+    double closest[3], onCell[3], pcoords[3], weights[8], distance2;
+    int subId = 0;
+    vtkIdType cellId = -1;
+    locator->FindClosestPoint(x, closest, cell, cellId, subId, distance2);
+    if (cellId < 0)
+    {
+      continue;
+    }
+    cell->EvaluatePosition(closest, onCell, subId, pcoords, distance2, weights);
+    for (vtkIdType k = 0; k < cell->GetNumberOfPoints(); ++k)
+    {
+      const Stencil& corner = supportStencils[static_cast<std::size_t>(cell->GetPointId(k))];
+      for (std::size_t j = 0; j < corner.ids.size(); ++j)
+      {
+        stencils[v].ids.push_back(corner.ids[j]);
+        stencils[v].weights.push_back(weights[k] * corner.weights[j]);
+      }
+    }
+  }
+}
+
+// Step 4b: the input's point data on the mesh vertices, by the three rules
+// above. Input vertices are copied, not interpolated, so they keep their
+// values bit for bit (integer arrays too).
+void transferPointData(vtkPointData* inputData, const PlanarGraph& graph,
+  const ruppert::MeshOptions& options, const ruppert::MeshOutput& mesh,
+  const std::vector<vtkIdType>& vertexInputIds, vtkPointData* outputData)
+{
+  if (!inputData || inputData->GetNumberOfArrays() == 0)
+  {
+    return;
+  }
+  std::vector<Stencil> stencils = directStencils(mesh, graph, vertexInputIds);
+  if (std::any_of(stencils.begin(), stencils.end(), [](const Stencil& s) { return s.ids.empty(); }))
+  {
+    fillInteriorStencils(graph, options, mesh, stencils);
+  }
+  const vtkIdType vertexCount = static_cast<vtkIdType>(stencils.size());
+  outputData->InterpolateAllocate(inputData, vertexCount);
+  auto ids = vtkSmartPointer<vtkIdList>::New();
+  for (vtkIdType v = 0; v < vertexCount; ++v)
+  {
+    const Stencil& stencil = stencils[static_cast<std::size_t>(v)];
+    if (vertexInputIds[static_cast<std::size_t>(v)] >= 0)
+    {
+      outputData->CopyData(inputData, vertexInputIds[static_cast<std::size_t>(v)], v);
+      continue;
+    }
+    ids->SetNumberOfIds(static_cast<vtkIdType>(stencil.ids.size()));
+    for (std::size_t j = 0; j < stencil.ids.size(); ++j)
+    {
+      ids->SetId(static_cast<vtkIdType>(j), stencil.ids[j]);
+    }
+    outputData->InterpolatePoint(inputData, v, ids, const_cast<double*>(stencil.weights.data()));
+  }
+}
+
+void addVector(vtkFieldData* fieldData, const char* name, const std::array<double, 3>& value)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(3);
+  array->InsertNextTuple(value.data());
+  fieldData->AddArray(array);
+}
+
+// Step 4: the mesh as a vtkUnstructuredGrid of triangles with its arrays,
+// back in the input's plane in 3D.
+void fillGrid(const ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkPolyData* input,
+  const ruppert::MeshOptions& options, vtkUnstructuredGrid* grid)
 {
   const vtkIdType vertexCount = static_cast<vtkIdType>(mesh.points.size() / 2);
   const vtkIdType triangleCount = static_cast<vtkIdType>(mesh.triangles.size() / 3);
+  const std::vector<vtkIdType> vertexInputIds = inputIdsOfVertices(mesh, graph);
 
+  // Input vertices are the input's points themselves (no round trip through
+  // the plane coordinates); Steiner points are lifted from the plane.
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(vertexCount);
   for (vtkIdType v = 0; v < vertexCount; ++v)
   {
-    points->SetPoint(v, mesh.points[2 * v], mesh.points[2 * v + 1], graph.planeZ);
+    double p[3];
+    const vtkIdType inputId = vertexInputIds[static_cast<std::size_t>(v)];
+    if (inputId >= 0)
+    {
+      input->GetPoint(inputId, p);
+    }
+    else
+    {
+      graph.frame.lift(mesh.points[2 * v], mesh.points[2 * v + 1], p);
+    }
+    points->SetPoint(v, p);
   }
   grid->SetPoints(points);
 
@@ -385,6 +1068,8 @@ void fillGrid(const ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkUnst
   cells->SetData(3, connectivity);
   grid->SetCells(VTK_TRIANGLE, cells);
 
+  // Measured in the plane coordinates, which the orthonormal frame makes the
+  // same as in 3D.
   auto minAngle = namedDoubleArray("MinAngle", triangleCount);
   auto maxAngle = namedDoubleArray("MaxAngle", triangleCount);
   auto area = namedDoubleArray("Area", triangleCount);
@@ -411,6 +1096,10 @@ void fillGrid(const ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkUnst
   grid->GetCellData()->AddArray(radiusEdge);
   grid->GetCellData()->AddArray(region);
 
+  // The input's arrays first: the filter's own (added after) win a name clash.
+  transferPointData(
+    input->GetPointData(), graph, options, mesh, vertexInputIds, grid->GetPointData());
+
   auto kinds = vtkSmartPointer<vtkUnsignedCharArray>::New();
   kinds->SetName("VertexKind");
   kinds->SetNumberOfValues(vertexCount);
@@ -427,16 +1116,9 @@ void fillGrid(const ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkUnst
   auto inputIds = vtkSmartPointer<vtkIdTypeArray>::New();
   inputIds->SetName("InputPointId");
   inputIds->SetNumberOfValues(vertexCount);
-  inputIds->FillValue(-1);
-  for (std::size_t i = 0; i < mesh.inputPointToVertex.size() && i < graph.engineToPointId.size();
-       ++i)
+  for (vtkIdType v = 0; v < vertexCount; ++v)
   {
-    const std::uint32_t v = mesh.inputPointToVertex[i];
-    if (v != ruppert::kNoVertex && static_cast<vtkIdType>(v) < vertexCount &&
-      inputIds->GetValue(v) < 0)
-    {
-      inputIds->SetValue(v, graph.engineToPointId[i]);
-    }
+    inputIds->SetValue(v, vertexInputIds[static_cast<std::size_t>(v)]);
   }
   grid->GetPointData()->AddArray(inputIds);
 
@@ -452,12 +1134,39 @@ void fillGrid(const ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkUnst
     segmentEdges->SetTypedComponent(static_cast<vtkIdType>(i / 2), 1, mesh.segmentEdges[i + 1]);
   }
   fieldData->AddArray(segmentEdges);
+  addVector(fieldData, "PlaneOrigin", graph.frame.origin);
+  addVector(fieldData, "PlaneAxisU", graph.frame.axisU);
+  addVector(fieldData, "PlaneAxisV", graph.frame.axisV);
+  addVector(fieldData, "PlaneNormal", graph.frame.normal);
 }
 
 } // namespace
 
-vtkRuppertMeshFilter::vtkRuppertMeshFilter() = default;
+vtkRuppertMeshFilter::vtkRuppertMeshFilter()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
 vtkRuppertMeshFilter::~vtkRuppertMeshFilter() = default;
+
+void vtkRuppertMeshFilter::SetSeedsConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkRuppertMeshFilter::SetSeedsData(vtkDataObject* seeds)
+{
+  this->SetInputData(1, seeds);
+}
+
+const char* vtkRuppertMeshFilter::GetPlaneAsString()
+{
+  if (this->Plane >= XY_PLANE && this->Plane <= XZ_PLANE)
+  {
+    return kAxisPlanes[this->Plane - XY_PLANE].name;
+  }
+  return "Auto";
+}
 
 const char* vtkRuppertMeshFilter::GetDomainAsString()
 {
@@ -472,6 +1181,17 @@ vtkUnstructuredGrid* vtkRuppertMeshFilter::GetOutput()
 vtkUnstructuredGrid* vtkRuppertMeshFilter::GetOutput(int port)
 {
   return vtkUnstructuredGrid::SafeDownCast(this->GetOutputDataObject(port));
+}
+
+int vtkRuppertMeshFilter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
 }
 
 int vtkRuppertMeshFilter::FillOutputPortInformation(int, vtkInformation* info)
@@ -513,12 +1233,16 @@ int vtkRuppertMeshFilter::RequestData(
     return 0;
   }
   output->Initialize();
+  vtkPointSet* seeds = inputVector[1]->GetNumberOfInformationObjects() > 0
+    ? vtkPointSet::GetData(inputVector[1], 0)
+    : nullptr;
 
   PlanarGraph graph;
   try
   {
-    graph = collectPlanarGraph(input);
+    graph = collectPlanarGraph(input, this->Plane, this->PlanarityTolerance);
     collectSeeds(input->GetFieldData(), graph.input);
+    collectSeedPoints(seeds, graph.frame, graph.input);
   }
   catch (const GraphError& error)
   {
@@ -529,11 +1253,6 @@ int vtkRuppertMeshFilter::RequestData(
   {
     vtkDebugMacro("empty input, empty output");
     return 1;
-  }
-  if (!graph.planar)
-  {
-    vtkWarningMacro("the input is not in a plane z = const: z is ignored and the mesh is built "
-                    "in the plane z = 0");
   }
   if (graph.ignoredStrips > 0)
   {
@@ -555,35 +1274,45 @@ int vtkRuppertMeshFilter::RequestData(
     this->UpdateProgress(std::min(1.0, std::max(0.0, fraction)));
     return !this->CheckAbort();
   };
+  auto meshOrReport = [this](auto&& work) {
+    try
+    {
+      work();
+      return true;
+    }
+    catch (const ruppert::InputError& error)
+    {
+      vtkErrorMacro(<< error.what());
+    }
+    catch (const ruppert::Aborted&)
+    {
+      vtkDebugMacro("aborted, empty output");
+    }
+    catch (const std::exception& error)
+    {
+      vtkErrorMacro("meshing failed: " << error.what());
+    }
+    this->SetProgressText(nullptr);
+    return false;
+  };
 
   ruppert::MeshOutput mesh;
-  try
+  if (!meshOrReport([&] { mesh = ruppert::generateMesh(graph.input, options); }))
   {
-    mesh = ruppert::generateMesh(graph.input, options);
-  }
-  catch (const ruppert::InputError& error)
-  {
-    vtkErrorMacro(<< error.what());
     return 1;
   }
-  catch (const ruppert::Aborted&)
-  {
-    vtkDebugMacro("aborted, empty output");
-    this->SetProgressText(nullptr);
-    return 1;
-  }
-  catch (const std::exception& error)
-  {
-    vtkErrorMacro("meshing failed: " << error.what());
-    return 1;
-  }
-  this->SetProgressText(nullptr);
-
   for (const std::string& warning : mesh.warnings)
   {
     vtkWarningMacro(<< warning);
   }
-  fillGrid(mesh, graph, output);
+  // Carrying point data over may run the engine once more (the input's own
+  // triangulation); an abort there also leaves an empty output.
+  if (!meshOrReport([&] { fillGrid(mesh, graph, input, options, output); }))
+  {
+    output->Initialize();
+    return 1;
+  }
+  this->SetProgressText(nullptr);
   return 1;
 }
 
@@ -597,4 +1326,6 @@ void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Domain: " << this->GetDomainAsString() << "\n";
   os << indent << "ConformingSegments: " << (this->ConformingSegments ? "On" : "Off") << "\n";
   os << indent << "Refine: " << (this->Refine ? "On" : "Off") << "\n";
+  os << indent << "Plane: " << this->GetPlaneAsString() << "\n";
+  os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
 }

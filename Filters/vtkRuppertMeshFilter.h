@@ -5,22 +5,76 @@
 // vtkPolyData into a planar straight-line graph, runs the engine, and turns
 // the mesh back into a vtkUnstructuredGrid of triangles.
 //
-// Input (vtkPolyData):
+// Input (vtkPolyData, port 0):
 //   * lines and polylines: every pair of consecutive points is a segment;
 //   * polygons: closed loops, every edge a segment including the closing one;
 //   * vertices and polyvertices: isolated points the mesh must contain;
 //   * triangle strips are not segments and are ignored (with a warning);
 //   * an input without any cell is taken as a point cloud (every point isolated).
 //   Points are those used by cells; points shared by id or with exactly the
-//   same coordinates are one mesh vertex. The z coordinate is dropped: the
-//   mesh is built in the input's z = const plane (a warning when the input
-//   is not planar; its z then becomes 0).
+//   same coordinates (after projection into the plane) are one mesh vertex.
 //   Field data, as written by vtkTrianglePolyReader:
 //   * `HolePoints` (2 or 3 components: x, y[, z]): seeds of holes;
 //   * `RegionSeeds` (4 components: x, y, attribute, maximum area).
+//   Their x, y are the in-plane coordinates (u, v) described below, which are
+//   x and y for an input in a plane z = const; a third HolePoints component
+//   is ignored. For other planes give seeds through the Seeds port.
+//
+// The plane. The input may lie in any plane in 3D (a slice of a 3D model, a
+// contour in the XZ plane). The filter chooses the plane (property Plane),
+// checks that every point used is within PlanarityTolerance x (the diagonal
+// of the points' bounding box) of it — otherwise it is an error naming the
+// farthest point and its distance — and meshes the projection onto the plane
+// in the orthonormal in-plane coordinates
+//     u = (p - origin) . axisU,   v = (p - origin) . axisV,
+// normal = axisU x axisV (so counter-clockwise in (u, v) is counter-clockwise
+// seen from the normal's tip). The three axis planes are
+//     XY: u = x, v = y, normal +z;   YZ: u = y, v = z, normal +x;
+//     XZ: u = x, v = z, normal -y,
+// with the origin on the coordinate axis along the normal, so u and v are
+// exactly the kept coordinates. Auto (the default) uses an axis plane when
+// one coordinate is exactly the same at every point (checked in the order
+// z, x, y: an input in z = const meshes exactly as a 2D input); otherwise the
+// least-squares plane through the centroid whose normal is the eigenvector of
+// the smallest eigenvalue of the points' 3x3 covariance. Its normal is
+// signed like the normal of the axis plane it is closest to (largest normal
+// component), axisU is that axis plane's u axis projected onto the plane,
+// and the origin is the point of the plane above the coordinate origin along
+// that axis: a slightly tilted XY input gets u ~ x, v ~ y.
+// Output points map back to 3D: input vertices (InputPointId >= 0) are the
+// input's own points, bit for bit; Steiner points are origin + u axisU +
+// v axisV, on the plane.
+//
+// Seeds (optional port 1, any vtkPointSet such as vtkPolyData): each point,
+// projected into the plane, is a hole seed or a region seed:
+//   * without point arrays `Region` and `MaxArea`, every point is a hole;
+//   * with either array (1 component each), a point is a region seed with
+//     attribute Region (0 when there is no Region array) and maximum area
+//     MaxArea (0 = no region-specific bound when there is no MaxArea array),
+//     except that a point whose Region value is NaN is a hole.
+//   Seeds add to the field data seeds of the main input.
+//
+// Point data of the input is carried to the output (every array VTK
+// interpolates: not global or pedigree ids):
+//   * input vertices keep their values exactly (copied via InputPointId);
+//   * points added on an input segment (segment splits and crossings)
+//     interpolate linearly between that segment's two end points, at the
+//     point's projection onto it;
+//   * all other Steiner points (circumcenters, bounding box corners)
+//     interpolate barycentrically in the triangle containing them of the
+//     input's own constrained Delaunay triangulation (the engine run with
+//     refine off over the convex hull, without seeds); a point outside that
+//     triangulation (only bounding box meshes have them) takes the value at
+//     the closest point of the triangulation.
+//   Interpolation was chosen over marking Steiner points invalid because a
+//   mesh is usually made to carry fields: both rules reproduce any field that
+//   is linear over the plane exactly (up to round-off), they are
+//   deterministic, and they never invent values outside the range of the
+//   input values around the point. Integer arrays are rounded by VTK.
 //
 // Output (vtkUnstructuredGrid): VTK_TRIANGLE cells over double-precision
-// points (input coordinates come through exactly, z = the input plane's z);
+// points in the input's plane (input points come through exactly);
+//   * the input's point data, as above;
 //   * cell data `MinAngle`, `MaxAngle` (degrees), `Area`, `RadiusEdgeRatio`
 //     (circumradius / shortest edge) and `Region` (region attribute);
 //   * point data `VertexKind` (values of ruppert::VertexKind: 0 input,
@@ -36,9 +90,13 @@
 //     `SteinerPoints`, `MinAngleReached`, `MaxAngleReached`,
 //     `TrianglesBelowBoundAtSmallInputAngles`, `Converged`, `Seconds`) and
 //     `SegmentEdges` (2 components: the output vertex ids of every mesh edge
-//     lying on an input segment).
+//     lying on an input segment), and the plane used: `PlaneOrigin`,
+//     `PlaneAxisU`, `PlaneAxisV`, `PlaneNormal` (one 3-component tuple each).
+//   The cell arrays measure the triangles in the plane (u, v), which is the
+//   same as in 3D: the in-plane axes are orthonormal.
 //
-// Errors: bad input (non-finite coordinates, a degenerate PSLG, ...) is
+// Errors: bad input (non-finite coordinates, a non-planar input, a degenerate
+// PSLG, ...) is
 // reported with one vtkErrorMacro line naming the problem and gives an empty
 // output; RequestData still returns 1 so that a pipeline keeps running and
 // recovers when the input is fixed. An aborted run (SetAbortExecute, or an
@@ -48,6 +106,8 @@
 #include "RuppertMeshFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkAlgorithmOutput;
+class vtkDataObject;
 class vtkUnstructuredGrid;
 
 class RUPPERTMESHFILTERS_EXPORT vtkRuppertMeshFilter : public vtkPolyDataAlgorithm
@@ -64,6 +124,50 @@ public:
     CONVEX_HULL = 1,  // the convex hull of the input points
     BOUNDING_BOX = 2, // the paper's bounding square, 3x the input's span
   };
+
+  // The plane the input lies in; see the class comment for the in-plane
+  // coordinates each gives.
+  enum PlaneModes
+  {
+    AUTO_PLANE = 0, // an axis plane if a coordinate is constant, else the best fit
+    XY_PLANE = 1,   // z = const; u = x, v = y
+    YZ_PLANE = 2,   // x = const; u = y, v = z
+    XZ_PLANE = 3,   // y = const; u = x, v = z
+  };
+
+  ///@{
+  /**
+   * The optional seeds input (port 1): points marking holes, or regions when
+   * they carry the point arrays Region / MaxArea (see the class comment).
+   */
+  void SetSeedsConnection(vtkAlgorithmOutput* output);
+  void SetSeedsData(vtkDataObject* seeds);
+  ///@}
+
+  ///@{
+  /**
+   * Which plane the mesh is built in: Auto (default; the best-fit plane, or
+   * an axis plane when a coordinate is constant), XY, YZ or XZ (the dropped
+   * coordinate must then be constant within PlanarityTolerance).
+   */
+  vtkSetClampMacro(Plane, int, AUTO_PLANE, XZ_PLANE);
+  vtkGetMacro(Plane, int);
+  void SetPlaneToAuto() { this->SetPlane(AUTO_PLANE); }
+  void SetPlaneToXY() { this->SetPlane(XY_PLANE); }
+  void SetPlaneToYZ() { this->SetPlane(YZ_PLANE); }
+  void SetPlaneToXZ() { this->SetPlane(XZ_PLANE); }
+  const char* GetPlaneAsString();
+  ///@}
+
+  ///@{
+  /**
+   * How far from the plane an input point may be, as a fraction of the
+   * diagonal of the input points' bounding box; farther is an error.
+   * Default 1e-6.
+   */
+  vtkSetClampMacro(PlanarityTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(PlanarityTolerance, double);
+  ///@}
 
   ///@{
   /**
@@ -149,6 +253,7 @@ protected:
   vtkRuppertMeshFilter();
   ~vtkRuppertMeshFilter() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   // vtkPolyDataAlgorithm does not dispatch REQUEST_DATA_OBJECT; this does, so
   // that RequestDataObject can put a vtkUnstructuredGrid on the output port.
@@ -166,6 +271,8 @@ protected:
   int Domain = INTERIOR;
   bool ConformingSegments = false;
   bool Refine = true;
+  int Plane = AUTO_PLANE;
+  double PlanarityTolerance = 1e-6;
 
 private:
   vtkRuppertMeshFilter(const vtkRuppertMeshFilter&) = delete;

@@ -18,18 +18,26 @@
         Generation, 1995). Every segment of a line or polyline, every edge of
         a polygon (the closing one included) is an input segment: it comes
         out as a chain of mesh edges. Vertex cells are points the mesh must
-        contain. The mesh is built in the input's plane z = const; a
-        non-planar input is flattened to z = 0 with a warning. Field data
-        HolePoints (x, y) and RegionSeeds (x, y, attribute, maximum area), as
-        written by the Triangle PSLG reader, mark holes and regions.
+        contain. The input may lie in any plane (Plane: the best-fit plane by
+        default, or XY, YZ, XZ); an input farther from planar than Planarity
+        Tolerance is an error naming the farthest point. Holes and regions
+        come from the optional Seeds input, or from the field data
+        HolePoints (x, y) and RegionSeeds (x, y, attribute, maximum area)
+        written by the Triangle PSLG reader (x, y are plane coordinates:
+        x and y for an input in a plane z = const).
 
-        The output is an unstructured grid of triangles with the cell arrays
-        MinAngle and MaxAngle (degrees), Area, RadiusEdgeRatio and Region, the
-        point arrays VertexKind (0 input, 1 segment split, 2 circumcenter,
-        3 segment intersection, 4 bounding box corner) and InputPointId, and
-        one field array per mesher statistic (SteinerPoints, Converged,
-        MinAngleReached, ...). A bad input (for example all points on one
-        line) gives one error message and an empty output.
+        The output is an unstructured grid of triangles in the input's plane
+        with the cell arrays MinAngle and MaxAngle (degrees), Area,
+        RadiusEdgeRatio and Region, the input's point arrays (input vertices
+        keep their values; points on segments interpolate along their
+        segment; other points interpolate in the input's own constrained
+        Delaunay triangulation), the point arrays VertexKind (0 input,
+        1 segment split, 2 circumcenter, 3 segment intersection, 4 bounding
+        box corner) and InputPointId, one field array per mesher statistic
+        (SteinerPoints, Converged, MinAngleReached, ...) and the plane used
+        (PlaneOrigin, PlaneAxisU, PlaneAxisV, PlaneNormal). A bad input (for
+        example all points on one line) gives one error message and an empty
+        output.
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">
@@ -41,11 +49,74 @@
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
         <Documentation>
-          Polydata in a plane z = const: lines, polylines and polygons give
-          the segments, vertices the isolated points. Triangle strips are
-          ignored.
+          Polydata in a plane: lines, polylines and polygons give the
+          segments, vertices the isolated points. Triangle strips are
+          ignored. Its point arrays are carried to the mesh.
         </Documentation>
       </InputProperty>
+
+      <InputProperty name="Seeds"
+                     label="Seeds"
+                     command="SetInputConnection"
+                     port_index="1"
+                     null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <!-- null_on_empty: clearing the property disconnects port 1. -->
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>
+          Optional points (any point set), projected into the mesh plane,
+          that mark holes and regions. Without point arrays Region and
+          MaxArea every point is a hole. With either array a point is a
+          region seed: its face of the input gets the attribute Region
+          (0 without that array) in the output's Region cell array and the
+          largest triangle area MaxArea (0: no bound of its own); a point
+          whose Region is NaN is a hole.
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="Plane"
+                         label="Plane"
+                         command="SetPlane"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto"/>
+          <Entry value="1" text="XY"/>
+          <Entry value="2" text="YZ"/>
+          <Entry value="3" text="XZ"/>
+        </EnumerationDomain>
+        <Documentation>
+          The plane the input lies in and the mesh is built in. Auto: an axis
+          plane when one coordinate is the same at every input point,
+          otherwise the least-squares plane through the points. XY, YZ, XZ:
+          that axis plane; the dropped coordinate (z, x or y) must then be
+          constant within Planarity Tolerance. Input points keep their
+          coordinates exactly; inserted points lie on the plane.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="PlanarityTolerance"
+                            label="Planarity Tolerance"
+                            command="SetPlanarityTolerance"
+                            number_of_elements="1"
+                            default_values="1e-6"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          How far an input point may be from the plane, as a fraction of the
+          diagonal of the input's bounding box (default 1e-6, room for
+          round-off). A point farther away is an error that names it and its
+          distance, and the output is empty.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <!-- Bounded by a minimum and a maximum, so the panel shows a slider
            with a text box. -->

@@ -21,6 +21,7 @@ set(ruppert_plugin_tests
   TestPluginPolylineSource  # Poly Line Source and Programmable Source inputs at 30 degrees
   TestPluginBadInput        # collinear, coincident, NaN: one error, empty output, recovery
   TestPluginProxies         # the XML: labels, menu, domains, docs, every property's effect, reader factory
+  TestPluginPlanesAndSeeds  # XZ-plane and tilted (Transform) inputs, Plane modes, Seeds input, point data carried
 )
 foreach(test IN LISTS ruppert_plugin_tests)
   set(work_dir "${CMAKE_CURRENT_BINARY_DIR}/${test}")

@@ -33,11 +33,12 @@ failures.check(menu is not None and menu.GetAttribute("category") == "Mesh Gener
                "the filter is in the 'Mesh Generation' menu category")
 
 properties = ["MinimumAngle", "MaximumArea", "MaximumEdgeLength", "MaximumSteinerPoints",
-              "Domain", "ConformingSegments", "Refine"]
-failures.check(sorted(mesher.ListProperties()) == sorted(properties + ["Input"]),
+              "Domain", "ConformingSegments", "Refine", "Plane", "PlanarityTolerance"]
+inputs = ["Input", "Seeds"]
+failures.check(sorted(mesher.ListProperties()) == sorted(properties + inputs),
                "the filter has exactly the properties %s (got %s)" %
-               (properties + ["Input"], mesher.ListProperties()))
-for name in properties + ["Input"]:
+               (properties + inputs, mesher.ListProperties()))
+for name in properties + inputs:
     documentation = proxy.GetProperty(name).GetDocumentation()
     text = documentation.GetDescription() if documentation else ""
     failures.check(text and len(text.split()) >= 8,
@@ -83,7 +84,8 @@ def vtk_settings():
 
 values = {"MinimumAngle": (27.5, "27.5"), "MaximumArea": (0.25, "0.25"),
           "MaximumEdgeLength": (0.75, "0.75"), "MaximumSteinerPoints": (123, "123"),
-          "Domain": (2, "box"), "ConformingSegments": (1, "On"), "Refine": (0, "Off")}
+          "Domain": (2, "box"), "ConformingSegments": (1, "On"), "Refine": (0, "Off"),
+          "Plane": (3, "XZ"), "PlanarityTolerance": (0.001, "0.001")}
 before = vtk_settings()
 for name, (value, _) in values.items():
     proxy.GetProperty(name).SetElement(0, value)
@@ -98,7 +100,7 @@ for name in values:
 proxy.UpdateVTKObjects()
 documented = {"MinimumAngle": "20", "MaximumArea": "0", "MaximumEdgeLength": "0",
               "MaximumSteinerPoints": "-1", "Domain": "interior", "ConformingSegments": "Off",
-              "Refine": "On"}
+              "Refine": "On", "Plane": "Auto", "PlanarityTolerance": "1e-06"}
 reset = {name: value for name, value in vtk_settings().items() if name in values}
 failures.check(reset == documented,
                "the XML defaults are the documented VTK defaults %s (got %s)" % (documented, reset))

@@ -16,8 +16,10 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -27,6 +29,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -663,22 +666,6 @@ TEST(RuppertMeshFilter, SteinerBudgetIsHonoured)
   EXPECT_EQ(fieldValue(filter->GetOutput(), "Converged"), 0.0);
 }
 
-TEST(RuppertMeshFilter, NonPlanarInputWarns)
-{
-  PolyBuilder input;
-  std::vector<vtkIdType> outer;
-  input.square(0, 0, 1, 1, outer);
-  input.polygon(outer);
-  input.points->SetPoint(1, 1.0, 0.0, 0.5);
-  vtkNew<vtkRuppertMeshFilter> filter;
-  MessageCounter messages(filter);
-  filter->SetInputData(input.polyData);
-  filter->Update();
-  EXPECT_EQ(messages.errors, 0) << messages.lastError;
-  EXPECT_GE(messages.warnings, 1);
-  EXPECT_GT(filter->GetOutput()->GetNumberOfCells(), 0);
-}
-
 TEST(RuppertMeshFilter, PropertiesAreClampedAndPrinted)
 {
   vtkNew<vtkRuppertMeshFilter> filter;
@@ -727,6 +714,702 @@ TEST(RuppertMeshFilter, ConformingSegmentsGiveAValidMesh)
   criteria.checkDomainByParity = true;
   const meshcheck::Report report = meshcheck::verifyMesh(mesh.points, mesh.triangles, input.pslg, criteria);
   EXPECT_TRUE(report.ok) << failuresOf(report);
+}
+
+// --- Inputs in any plane, the Seeds port, point data -----------------------
+
+// A rigid motion taking the XY plane to a tilted plane: rotation by 0.7 rad
+// about the axis (1, 2, 3) / |(1, 2, 3)| (Rodrigues' formula), then a shift.
+struct RigidMotion
+{
+  double rotation[3][3];
+  double shift[3] = { 5.0, -3.0, 2.0 };
+
+  RigidMotion()
+  {
+    const double length = std::sqrt(14.0);
+    const double k[3] = { 1.0 / length, 2.0 / length, 3.0 / length };
+    const double angle = 0.7;
+    const double c = std::cos(angle), s = std::sin(angle);
+    const double cross[3][3] = { { 0, -k[2], k[1] }, { k[2], 0, -k[0] }, { -k[1], k[0], 0 } };
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int q = 0; q < 3; ++q)
+      {
+        rotation[r][q] = (r == q ? c : 0.0) + s * cross[r][q] + (1.0 - c) * k[r] * k[q];
+      }
+    }
+  }
+
+  void apply(const double in[3], double out[3]) const
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      out[r] = shift[r] + rotation[r][0] * in[0] + rotation[r][1] * in[1] + rotation[r][2] * in[2];
+    }
+  }
+
+  // The image of +z: the tilted plane's normal.
+  void normal(double n[3]) const
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      n[r] = rotation[r][2];
+    }
+  }
+};
+
+// Replaces every point p of polyData by move(p).
+template <typename Move>
+void movePoints(vtkPolyData* polyData, Move&& move)
+{
+  vtkPoints* points = polyData->GetPoints();
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double in[3], out[3];
+    points->GetPoint(i, in);
+    move(in, out);
+    points->SetPoint(i, out);
+  }
+  points->Modified();
+}
+
+// The area of a 3D triangle mesh, from the triangles' cross products.
+double surfaceArea(vtkUnstructuredGrid* grid)
+{
+  double sum = 0.0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    grid->GetCellPoints(c, ids);
+    double a[3], b[3], d[3];
+    grid->GetPoint(ids->GetId(0), a);
+    grid->GetPoint(ids->GetId(1), b);
+    grid->GetPoint(ids->GetId(2), d);
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double v[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    sum += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+  return sum;
+}
+
+// Every triangle's normal (b - a) x (c - a) points along `normal`.
+int trianglesAgainst(vtkUnstructuredGrid* grid, const double normal[3])
+{
+  int against = 0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    grid->GetCellPoints(c, ids);
+    double a[3], b[3], d[3];
+    grid->GetPoint(ids->GetId(0), a);
+    grid->GetPoint(ids->GetId(1), b);
+    grid->GetPoint(ids->GetId(2), d);
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double v[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    against += (n[0] * normal[0] + n[1] * normal[1] + n[2] * normal[2] > 0.0) ? 0 : 1;
+  }
+  return against;
+}
+
+std::array<double, 3> fieldVector(vtkUnstructuredGrid* grid, const char* name)
+{
+  std::array<double, 3> value{ std::nan(""), std::nan(""), std::nan("") };
+  vtkDataArray* array = grid->GetFieldData()->GetArray(name);
+  if (!array || array->GetNumberOfComponents() != 3 || array->GetNumberOfTuples() != 1)
+  {
+    ADD_FAILURE() << "field data array " << name << " missing or not one 3-vector";
+    return value;
+  }
+  array->GetTuple(0, value.data());
+  return value;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> meshOf(vtkRuppertMeshFilter* filter, vtkPolyData* input,
+  MessageCounter& messages)
+{
+  const int errorsBefore = messages.errors;
+  filter->SetInputData(input);
+  filter->Update();
+  EXPECT_EQ(messages.errors, errorsBefore) << messages.lastError;
+  auto copy = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  copy->DeepCopy(filter->GetOutput());
+  return copy;
+}
+
+// The square [0,4]^2 with an off-centre rectangular hole: no four of its
+// points are cocircular, so a rotated copy (whose plane coordinates differ
+// from the original's by round-off) must make the same triangulation and
+// refine it the same way.
+void buildSquareWithOffCentreHole(PolyBuilder& input)
+{
+  std::vector<vtkIdType> outer, hole;
+  input.square(0.0, 0.0, 4.0, 4.0, outer);
+  input.polygon(outer);
+  input.square(1.3, 1.1, 2.45, 2.9, hole);
+  input.polygon(hole);
+  input.vertex(input.point(3.2, 0.7));
+}
+constexpr double kOffCentreHoleArea = 16.0 - 1.15 * 1.8;
+
+TEST(RuppertMeshFilterPlanes, TiltedInputMeshesLikeTheXYOriginal)
+{
+  PolyBuilder flat, tilted;
+  buildSquareWithOffCentreHole(flat);
+  buildSquareWithOffCentreHole(tilted);
+  const RigidMotion motion;
+  movePoints(tilted.polyData, [&](const double in[3], double out[3]) { motion.apply(in, out); });
+
+  vtkNew<vtkRuppertMeshFilter> filter;
+  MessageCounter messages(filter);
+  filter->SetMinimumAngle(28.0);
+  filter->SetMaximumArea(0.1);
+  auto flatMesh = meshOf(filter, flat.polyData, messages);
+  auto tiltedMesh = meshOf(filter, tilted.polyData, messages);
+  EXPECT_EQ(messages.warnings, 0) << messages.lastWarning;
+
+  ASSERT_GT(flatMesh->GetNumberOfCells(), 0);
+  EXPECT_EQ(tiltedMesh->GetNumberOfCells(), flatMesh->GetNumberOfCells());
+  EXPECT_EQ(tiltedMesh->GetNumberOfPoints(), flatMesh->GetNumberOfPoints());
+  const double flatMin = fieldValue(flatMesh, "MinAngleReached");
+  EXPECT_GE(flatMin, 28.0 - 1e-9);
+  EXPECT_NEAR(fieldValue(tiltedMesh, "MinAngleReached"), flatMin, 1e-9);
+  EXPECT_NEAR(surfaceArea(tiltedMesh), kOffCentreHoleArea, 1e-9 * kOffCentreHoleArea);
+  EXPECT_NEAR(arraySum(tiltedMesh->GetCellData()->GetArray("Area")), kOffCentreHoleArea,
+    1e-9 * kOffCentreHoleArea);
+
+  // The plane found is the rotated XY plane: its normal is the image of +z
+  // (the normal's largest component, here z, is positive), and every output
+  // point lies on it.
+  double expectedNormal[3];
+  motion.normal(expectedNormal);
+  const std::array<double, 3> normal = fieldVector(tiltedMesh, "PlaneNormal");
+  for (int i = 0; i < 3; ++i)
+  {
+    EXPECT_NEAR(normal[i], expectedNormal[i], 1e-12) << "normal component " << i;
+  }
+  double onPlane[3];
+  tilted.polyData->GetPoint(0, onPlane);
+  const double size = std::sqrt(32.0);
+  for (vtkIdType v = 0; v < tiltedMesh->GetNumberOfPoints(); ++v)
+  {
+    double p[3];
+    tiltedMesh->GetPoint(v, p);
+    const double distance = (p[0] - onPlane[0]) * expectedNormal[0] +
+      (p[1] - onPlane[1]) * expectedNormal[1] + (p[2] - onPlane[2]) * expectedNormal[2];
+    ASSERT_LE(std::abs(distance), 1e-12 * size) << "point " << v << " is off the plane";
+  }
+  EXPECT_EQ(trianglesAgainst(tiltedMesh, expectedNormal), 0)
+    << "triangles are counter-clockwise about the plane's normal";
+
+  // Input vertices come back bit for bit.
+  vtkDataArray* inputIds = tiltedMesh->GetPointData()->GetArray("InputPointId");
+  ASSERT_NE(inputIds, nullptr);
+  int inputVertices = 0;
+  for (vtkIdType v = 0; v < tiltedMesh->GetNumberOfPoints(); ++v)
+  {
+    const vtkIdType inputId = static_cast<vtkIdType>(inputIds->GetComponent(v, 0));
+    if (inputId >= 0)
+    {
+      double p[3], in[3];
+      tiltedMesh->GetPoint(v, p);
+      tilted.polyData->GetPoint(inputId, in);
+      ASSERT_TRUE(in[0] == p[0] && in[1] == p[1] && in[2] == p[2]) << "input point " << inputId;
+      ++inputVertices;
+    }
+  }
+  // The meshes are congruent: every point of the flat mesh, moved, is a
+  // point of the tilted one. (Not vertex for vertex: the plane coordinates
+  // differ by round-off and by an in-plane rotation, which may change the
+  // order in which equally bad triangles are split, not the result.)
+  for (vtkIdType v = 0; v < flatMesh->GetNumberOfPoints(); ++v)
+  {
+    double flatPoint[3], moved[3];
+    flatMesh->GetPoint(v, flatPoint);
+    motion.apply(flatPoint, moved);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (vtkIdType w = 0; w < tiltedMesh->GetNumberOfPoints(); ++w)
+    {
+      const double* p = tiltedMesh->GetPoint(w);
+      nearest = std::min(nearest, std::hypot(p[0] - moved[0], p[1] - moved[1], p[2] - moved[2]));
+    }
+    ASSERT_LE(nearest, 1e-12 * size) << "flat mesh point " << v << " has no tilted counterpart";
+  }
+  EXPECT_EQ(inputVertices, tilted.polyData->GetNumberOfPoints());
+}
+
+TEST(RuppertMeshFilterPlanes, XYInputKeepsTheIdentityFrame)
+{
+  PolyBuilder input;
+  input.z = -1.25;
+  buildSquareWithOffCentreHole(input);
+  vtkNew<vtkRuppertMeshFilter> filter;
+  MessageCounter messages(filter);
+  auto mesh = meshOf(filter, input.polyData, messages);
+  EXPECT_EQ(fieldVector(mesh, "PlaneAxisU"), (std::array<double, 3>{ 1.0, 0.0, 0.0 }));
+  EXPECT_EQ(fieldVector(mesh, "PlaneAxisV"), (std::array<double, 3>{ 0.0, 1.0, 0.0 }));
+  EXPECT_EQ(fieldVector(mesh, "PlaneNormal"), (std::array<double, 3>{ 0.0, 0.0, 1.0 }));
+  EXPECT_EQ(fieldVector(mesh, "PlaneOrigin"), (std::array<double, 3>{ 0.0, 0.0, -1.25 }));
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    ASSERT_EQ(mesh->GetPoint(v)[2], -1.25) << "point " << v;
+  }
+  const double up[3] = { 0.0, 0.0, 1.0 };
+  EXPECT_EQ(trianglesAgainst(mesh, up), 0) << "counter-clockwise seen from +z";
+}
+
+// Each fixed plane, and Auto, on the same PSLG laid into that axis plane:
+// the plane coordinates are exactly the kept coordinates, so the mesh is the
+// XY mesh bit for bit with the dropped coordinate constant.
+TEST(RuppertMeshFilterPlanes, FixedPlaneModes)
+{
+  PolyBuilder flat;
+  buildSquareWithOffCentreHole(flat);
+  vtkNew<vtkRuppertMeshFilter> filter;
+  MessageCounter messages(filter);
+  filter->SetMinimumAngle(25.0);
+  auto flatMesh = meshOf(filter, flat.polyData, messages);
+  ASSERT_GT(flatMesh->GetNumberOfCells(), 0);
+
+  struct Case
+  {
+    int plane;
+    int uAxis, vAxis, droppedAxis;
+    double normal[3];
+  };
+  const Case cases[] = {
+    { vtkRuppertMeshFilter::XY_PLANE, 0, 1, 2, { 0, 0, 1 } },
+    { vtkRuppertMeshFilter::YZ_PLANE, 1, 2, 0, { 1, 0, 0 } },
+    { vtkRuppertMeshFilter::XZ_PLANE, 0, 2, 1, { 0, -1, 0 } },
+  };
+  const double level = 0.375;
+  for (const Case& c : cases)
+  {
+    for (const bool automatic : { false, true })
+    {
+      SCOPED_TRACE(std::string("plane ") + std::to_string(c.plane) + (automatic ? " (auto)" : ""));
+      PolyBuilder input;
+      buildSquareWithOffCentreHole(input);
+      movePoints(input.polyData, [&](const double in[3], double out[3]) {
+        out[c.uAxis] = in[0];
+        out[c.vAxis] = in[1];
+        out[c.droppedAxis] = level;
+      });
+      if (automatic)
+      {
+        filter->SetPlaneToAuto();
+      }
+      else
+      {
+        filter->SetPlane(c.plane);
+      }
+      auto mesh = meshOf(filter, input.polyData, messages);
+      ASSERT_EQ(mesh->GetNumberOfCells(), flatMesh->GetNumberOfCells());
+      ASSERT_EQ(mesh->GetNumberOfPoints(), flatMesh->GetNumberOfPoints());
+      for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+      {
+        const double* p = mesh->GetPoint(v);
+        double q[3];
+        flatMesh->GetPoint(v, q);
+        ASSERT_TRUE(p[c.uAxis] == q[0] && p[c.vAxis] == q[1] && p[c.droppedAxis] == level)
+          << "point " << v;
+      }
+      EXPECT_EQ(trianglesAgainst(mesh, c.normal), 0);
+      const std::array<double, 3> normal = fieldVector(mesh, "PlaneNormal");
+      EXPECT_EQ(normal, (std::array<double, 3>{ c.normal[0], c.normal[1], c.normal[2] }));
+    }
+  }
+
+  // A fixed plane that is not the input's is an error: the XY input's
+  // dropped coordinate for Plane YZ is x, spread over [0, 4].
+  filter->SetPlaneToYZ();
+  filter->SetInputData(flat.polyData);
+  filter->Update();
+  EXPECT_EQ(messages.errors, 1);
+  EXPECT_NE(messages.lastError.find("not planar"), std::string::npos) << messages.lastError;
+  EXPECT_NE(messages.lastError.find("plane x = "), std::string::npos) << messages.lastError;
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+
+  // A fixed plane accepts round-off: z noise of 1e-9 on a size of 5.7.
+  PolyBuilder noisy;
+  buildSquareWithOffCentreHole(noisy);
+  movePoints(noisy.polyData, [](const double in[3], double out[3]) {
+    out[0] = in[0];
+    out[1] = in[1];
+    out[2] = 1e-9 * std::sin(7.0 * in[0] + 3.0 * in[1]);
+  });
+  filter->SetPlaneToXY();
+  auto noisyMesh = meshOf(filter, noisy.polyData, messages);
+  EXPECT_EQ(noisyMesh->GetNumberOfCells(), flatMesh->GetNumberOfCells());
+}
+
+TEST(RuppertMeshFilterPlanes, NonPlanarInputIsAnErrorNamingTheDistance)
+{
+  // The square [0,4]^2 at z = 0 and a vertex at (2, 2, 1): the best-fit
+  // plane is z = 0.2 by symmetry (the centroid's z; no x-z or y-z
+  // covariance), so the vertex, point 4, is 0.8 from it.
+  PolyBuilder input;
+  std::vector<vtkIdType> outer;
+  input.square(0, 0, 4, 4, outer);
+  input.polygon(outer);
+  input.vertex(input.point(2, 2));
+  input.points->SetPoint(4, 2.0, 2.0, 1.0);
+
+  vtkNew<vtkRuppertMeshFilter> filter;
+  MessageCounter messages(filter);
+  filter->SetInputData(input.polyData);
+  filter->Update();
+  EXPECT_EQ(messages.errors, 1);
+  std::ostringstream tolerance;
+  tolerance << 1e-6 * std::sqrt(16.0 + 16.0 + 1.0);
+  const std::string expected = "input is not planar: point 4 is 0.8 from the best-fit plane "
+                               "(tolerance " + tolerance.str() + ")";
+  EXPECT_NE(messages.lastError.find(expected), std::string::npos)
+    << messages.lastError << "\nexpected: " << expected;
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+
+  // Fixed XY measures from the plane z = centroid z as well.
+  filter->SetPlaneToXY();
+  filter->Update();
+  EXPECT_EQ(messages.errors, 2);
+  EXPECT_NE(messages.lastError.find("point 4 is 0.8 from the plane z = 0.2"), std::string::npos)
+    << messages.lastError;
+
+  // A looser tolerance (0.8 < 0.2 x 5.74) meshes it, flattened.
+  filter->SetPlaneToAuto();
+  filter->SetPlanarityTolerance(0.2);
+  filter->Update();
+  EXPECT_EQ(messages.errors, 2) << messages.lastError;
+  EXPECT_GT(filter->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_NEAR(polygonArea(filter->GetOutput()), 16.0, 1e-9);
+}
+
+// A point set for the Seeds port, with optional Region / MaxArea arrays.
+vtkSmartPointer<vtkPolyData> seedPoints(const std::vector<std::array<double, 3>>& points,
+  const std::vector<double>& region = {}, const std::vector<double>& maxArea = {})
+{
+  auto seeds = vtkSmartPointer<vtkPolyData>::New();
+  auto coordinates = vtkSmartPointer<vtkPoints>::New();
+  for (const auto& p : points)
+  {
+    coordinates->InsertNextPoint(p.data());
+  }
+  seeds->SetPoints(coordinates);
+  auto addArray = [&](const char* name, const std::vector<double>& values) {
+    if (values.empty())
+    {
+      return;
+    }
+    auto array = vtkSmartPointer<vtkDoubleArray>::New();
+    array->SetName(name);
+    for (double value : values)
+    {
+      array->InsertNextValue(value);
+    }
+    seeds->GetPointData()->AddArray(array);
+  };
+  addArray("Region", region);
+  addArray("MaxArea", maxArea);
+  return seeds;
+}
+
+TEST(RuppertMeshFilterSeeds, SeedPointsAreHolesOrRegions)
+{
+  // Two squares side by side, A = [0,2]^2 and B = [3,5] x [0,2], and inside
+  // A the square C = [0.5,1.5]^2 (a hole by nesting), all in a tilted plane.
+  const RigidMotion motion;
+  auto tiltedPoint = [&](double x, double y, double offPlane) {
+    const double in[3] = { x, y, offPlane };
+    std::array<double, 3> out;
+    motion.apply(in, out.data());
+    return out;
+  };
+  PolyBuilder input;
+  std::vector<vtkIdType> a, b, c;
+  input.square(0, 0, 2, 2, a);
+  input.polygon(a);
+  input.square(3, 0, 5, 2, b);
+  input.polygon(b);
+  input.square(0.5, 0.5, 1.5, 1.5, c);
+  input.polygon(c);
+  movePoints(input.polyData, [&](const double in[3], double out[3]) { motion.apply(in, out); });
+
+  vtkNew<vtkRuppertMeshFilter> filter;
+  MessageCounter messages(filter);
+  filter->SetInputData(input.polyData);
+  filter->Update();
+  EXPECT_EQ(messages.errors, 0) << messages.lastError;
+  EXPECT_NEAR(surfaceArea(filter->GetOutput()), 3.0 + 4.0, 1e-9) << "A minus C, and B";
+
+  // Without arrays every seed is a hole; seeds are projected into the
+  // plane (this one is 0.3 off it, along the normal).
+  auto holes = seedPoints({ tiltedPoint(4.0, 1.0, 0.3) });
+  filter->SetSeedsData(holes);
+  filter->Update();
+  EXPECT_EQ(messages.errors, 0) << messages.lastError;
+  EXPECT_NEAR(surfaceArea(filter->GetOutput()), 3.0, 1e-9) << "B is a hole";
+  EXPECT_EQ(fieldValue(filter->GetOutput(), "HolesFromSeeds"), 1.0);
+
+  // With a Region array: a finite value makes a region seed (here keeping
+  // C, attribute 7, with its own area bound), NaN a hole (B); A gets 3.
+  auto regions = seedPoints({ tiltedPoint(1.0, 1.0, 0.0), tiltedPoint(4.0, 1.0, -0.2),
+                              tiltedPoint(0.25, 1.0, 0.0) },
+    { 7.0, std::nan(""), 3.0 }, { 0.01, 0.0, 0.0 });
+  filter->SetSeedsData(regions);
+  filter->Update();
+  EXPECT_EQ(messages.errors, 0) << messages.lastError;
+  vtkUnstructuredGrid* grid = filter->GetOutput();
+  EXPECT_NEAR(surfaceArea(grid), 4.0, 1e-9) << "A including C";
+  vtkDataArray* region = grid->GetCellData()->GetArray("Region");
+  vtkDataArray* area = grid->GetCellData()->GetArray("Area");
+  ASSERT_NE(region, nullptr);
+  double areaOfC = 0.0, areaOfA = 0.0;
+  int others = 0;
+  for (vtkIdType t = 0; t < grid->GetNumberOfCells(); ++t)
+  {
+    const double value = region->GetComponent(t, 0);
+    if (value == 7.0)
+    {
+      areaOfC += area->GetComponent(t, 0);
+      ASSERT_LE(area->GetComponent(t, 0), 0.01 * (1 + 1e-12)) << "C's own area bound";
+    }
+    else if (value == 3.0)
+    {
+      areaOfA += area->GetComponent(t, 0);
+    }
+    else
+    {
+      ++others;
+    }
+  }
+  EXPECT_EQ(others, 0);
+  EXPECT_NEAR(areaOfC, 1.0, 1e-9);
+  EXPECT_NEAR(areaOfA, 3.0, 1e-9);
+
+  // MaxArea alone also makes region seeds (attribute 0).
+  auto bounded = seedPoints({ tiltedPoint(4.0, 1.0, 0.0) }, {}, { 0.02 });
+  filter->SetSeedsData(bounded);
+  filter->Update();
+  grid = filter->GetOutput();
+  EXPECT_NEAR(surfaceArea(grid), 7.0, 1e-9);
+  double largestInB = 0.0;
+  int trianglesInB = 0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType t = 0; t < grid->GetNumberOfCells(); ++t)
+  {
+    grid->GetCellPoints(t, ids);
+    double centroid[3] = { 0, 0, 0 };
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        centroid[i] += grid->GetPoint(ids->GetId(k))[i] / 3.0;
+      }
+    }
+    // Back into the flat frame: B is where x > 2.5.
+    double flatX = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      flatX += motion.rotation[i][0] * (centroid[i] - motion.shift[i]);
+    }
+    if (flatX > 2.5)
+    {
+      largestInB = std::max(largestInB, grid->GetCellData()->GetArray("Area")->GetComponent(t, 0));
+      ++trianglesInB;
+    }
+  }
+  EXPECT_GT(trianglesInB, 100);
+  EXPECT_LE(largestInB, 0.02 * (1 + 1e-12));
+
+  // A malformed array is an error.
+  auto malformed = seedPoints({ tiltedPoint(4.0, 1.0, 0.0) });
+  vtkNew<vtkDoubleArray> twoComponents;
+  twoComponents->SetName("Region");
+  twoComponents->SetNumberOfComponents(2);
+  twoComponents->InsertNextTuple2(1.0, 2.0);
+  malformed->GetPointData()->AddArray(twoComponents);
+  filter->SetSeedsData(malformed);
+  filter->Update();
+  EXPECT_EQ(messages.errors, 1);
+  EXPECT_NE(messages.lastError.find("Seeds point array Region"), std::string::npos)
+    << messages.lastError;
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
+
+  // Disconnecting the seeds restores the unseeded mesh.
+  filter->SetSeedsData(nullptr);
+  filter->Update();
+  EXPECT_NEAR(surfaceArea(filter->GetOutput()), 7.0, 1e-9);
+}
+
+// f = 2x + 3y + 1 (and a copy of it as floats, and an integer id) on the
+// input points of a square with a hole and two crossing lines. Both
+// interpolation rules reproduce a linear field exactly (up to round-off), so
+// every output point must carry f of its own coordinates.
+void checkLinearFieldIsCarried(bool tilted, int domain)
+{
+  PolyBuilder input;
+  std::vector<vtkIdType> outer, hole;
+  input.square(0.0, 0.0, 4.0, 4.0, outer);
+  input.polygon(outer);
+  input.square(1.5, 1.5, 2.5, 2.6, hole);
+  input.polygon(hole);
+  input.polyline({ input.point(0.5, 0.5), input.point(1.2, 3.5) });
+  input.polyline({ input.point(0.3, 3.0), input.point(1.3, 0.6) });
+  const RigidMotion motion;
+  if (tilted)
+  {
+    movePoints(input.polyData, [&](const double in[3], double out[3]) { motion.apply(in, out); });
+  }
+  auto linear = [](const double p[3]) { return 2.0 * p[0] + 3.0 * p[1] + 1.0; };
+  vtkNew<vtkDoubleArray> f;
+  f->SetName("f");
+  vtkNew<vtkFloatArray> fFloat;
+  fFloat->SetName("fFloat");
+  vtkNew<vtkIntArray> label;
+  label->SetName("Label");
+  for (vtkIdType i = 0; i < input.polyData->GetNumberOfPoints(); ++i)
+  {
+    f->InsertNextValue(linear(input.polyData->GetPoint(i)));
+    fFloat->InsertNextValue(static_cast<float>(linear(input.polyData->GetPoint(i))));
+    label->InsertNextValue(static_cast<int>(100 + i));
+  }
+  input.polyData->GetPointData()->AddArray(f);
+  input.polyData->GetPointData()->AddArray(fFloat);
+  input.polyData->GetPointData()->AddArray(label);
+
+  vtkNew<vtkRuppertMeshFilter> filter;
+  MessageCounter messages(filter);
+  filter->SetMinimumAngle(30.0);
+  filter->SetMaximumArea(0.05);
+  filter->SetDomain(domain);
+  filter->SetInputData(input.polyData);
+  filter->Update();
+  EXPECT_EQ(messages.errors, 0) << messages.lastError;
+  vtkUnstructuredGrid* grid = filter->GetOutput();
+  ASSERT_GT(grid->GetNumberOfCells(), 0);
+  vtkDoubleArray* out = vtkDoubleArray::SafeDownCast(grid->GetPointData()->GetArray("f"));
+  vtkFloatArray* outFloat = vtkFloatArray::SafeDownCast(grid->GetPointData()->GetArray("fFloat"));
+  vtkIntArray* outLabel = vtkIntArray::SafeDownCast(grid->GetPointData()->GetArray("Label"));
+  ASSERT_NE(out, nullptr) << "the double array keeps its name and type";
+  ASSERT_NE(outFloat, nullptr);
+  ASSERT_NE(outLabel, nullptr);
+  ASSERT_EQ(out->GetNumberOfTuples(), grid->GetNumberOfPoints());
+  vtkDataArray* kinds = grid->GetPointData()->GetArray("VertexKind");
+  vtkDataArray* inputIds = grid->GetPointData()->GetArray("InputPointId");
+  int kindCount[5] = { 0, 0, 0, 0, 0 };
+  for (vtkIdType v = 0; v < grid->GetNumberOfPoints(); ++v)
+  {
+    const int kind = static_cast<int>(kinds->GetComponent(v, 0));
+    ++kindCount[kind];
+    const vtkIdType inputId = static_cast<vtkIdType>(inputIds->GetComponent(v, 0));
+    if (inputId >= 0)
+    {
+      ASSERT_EQ(out->GetValue(v), f->GetValue(inputId)) << "input point " << inputId;
+      ASSERT_EQ(outFloat->GetValue(v), fFloat->GetValue(inputId)) << "input point " << inputId;
+      ASSERT_EQ(outLabel->GetValue(v), label->GetValue(inputId)) << "input point " << inputId;
+    }
+    if (kind == 4) // VertexKind: bounding box corner
+    {
+      continue; // outside the input's hull: the closest point's value, not f
+    }
+    const double error = std::abs(out->GetValue(v) - linear(grid->GetPoint(v)));
+    ASSERT_LE(error, 1e-12) << "point " << v << " of kind " << kind;
+    ASSERT_NEAR(outFloat->GetValue(v), linear(grid->GetPoint(v)), 1e-5) << "point " << v;
+  }
+  EXPECT_GT(kindCount[1], 0) << "segment splits were checked";
+  EXPECT_GT(kindCount[2], 0) << "circumcenters were checked";
+  EXPECT_EQ(kindCount[3], 1) << "the crossing was checked";
+}
+
+TEST(RuppertMeshFilterPointData, LinearFieldIsReproducedInXY)
+{
+  checkLinearFieldIsCarried(false, vtkRuppertMeshFilter::INTERIOR);
+}
+
+TEST(RuppertMeshFilterPointData, LinearFieldIsReproducedInATiltedPlane)
+{
+  checkLinearFieldIsCarried(true, vtkRuppertMeshFilter::INTERIOR);
+}
+
+TEST(RuppertMeshFilterPointData, LinearFieldIsReproducedOverTheHull)
+{
+  checkLinearFieldIsCarried(true, vtkRuppertMeshFilter::CONVEX_HULL);
+}
+
+TEST(RuppertMeshFilterPointData, BoundingBoxPointsTakeTheClosestInputValue)
+{
+  // The unit square's corners with f = their index: Steiner points outside
+  // the square (the bounding box's corners and refinement near them) take
+  // the value at the closest point of the square, so every value stays in
+  // [0, 3] and those far out equal a corner's or an edge's value.
+  PolyBuilder input;
+  std::vector<vtkIdType> outer;
+  input.square(0, 0, 1, 1, outer);
+  input.polygon(outer);
+  vtkNew<vtkDoubleArray> f;
+  f->SetName("f");
+  for (double value : { 0.0, 1.0, 2.0, 3.0 })
+  {
+    f->InsertNextValue(value);
+  }
+  input.polyData->GetPointData()->AddArray(f);
+  vtkNew<vtkRuppertMeshFilter> filter;
+  MessageCounter messages(filter);
+  filter->SetDomainToBoundingBox();
+  filter->SetInputData(input.polyData);
+  filter->Update();
+  EXPECT_EQ(messages.errors, 0) << messages.lastError;
+  vtkUnstructuredGrid* grid = filter->GetOutput();
+  vtkDataArray* out = grid->GetPointData()->GetArray("f");
+  vtkDataArray* kinds = grid->GetPointData()->GetArray("VertexKind");
+  ASSERT_NE(out, nullptr);
+  int corners = 0;
+  for (vtkIdType v = 0; v < grid->GetNumberOfPoints(); ++v)
+  {
+    const double value = out->GetComponent(v, 0);
+    ASSERT_TRUE(value >= 0.0 && value <= 3.0) << "point " << v << ": " << value;
+    if (kinds->GetComponent(v, 0) == 4.0)
+    {
+      ++corners;
+      // The box corner beyond (0, 0) is closest to input corner 0, and so on.
+      const double* p = grid->GetPoint(v);
+      const int nearest = p[0] < 0.5 ? (p[1] < 0.5 ? 0 : 3) : (p[1] < 0.5 ? 1 : 2);
+      EXPECT_EQ(value, static_cast<double>(nearest)) << "box corner " << v;
+    }
+  }
+  EXPECT_EQ(corners, 4);
+}
+
+TEST(RuppertMeshFilterPlanes, PlanePropertiesAreClampedAndPrinted)
+{
+  vtkNew<vtkRuppertMeshFilter> filter;
+  EXPECT_EQ(filter->GetPlane(), vtkRuppertMeshFilter::AUTO_PLANE);
+  EXPECT_EQ(filter->GetPlanarityTolerance(), 1e-6);
+  EXPECT_STREQ(filter->GetPlaneAsString(), "Auto");
+  filter->SetPlaneToXZ();
+  EXPECT_EQ(filter->GetPlane(), vtkRuppertMeshFilter::XZ_PLANE);
+  EXPECT_STREQ(filter->GetPlaneAsString(), "XZ");
+  filter->SetPlane(7);
+  EXPECT_EQ(filter->GetPlane(), vtkRuppertMeshFilter::XZ_PLANE);
+  filter->SetPlane(-1);
+  EXPECT_EQ(filter->GetPlane(), vtkRuppertMeshFilter::AUTO_PLANE);
+  filter->SetPlaneToYZ();
+  filter->SetPlanarityTolerance(-3.0);
+  EXPECT_EQ(filter->GetPlanarityTolerance(), 0.0);
+  filter->SetPlanarityTolerance(2.5e-4);
+  std::ostringstream printed;
+  filter->Print(printed);
+  for (const char* word : { "Plane: YZ", "PlanarityTolerance: 0.00025" })
+  {
+    EXPECT_NE(printed.str().find(word), std::string::npos) << word << " in\n" << printed.str();
+  }
+  EXPECT_EQ(filter->GetNumberOfInputPorts(), 2);
 }
 
 // Data/*.poly through the reader and the filter, checked against the area
