@@ -45,6 +45,7 @@ Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const Refi
     const double s = std::sin(settings_.minAngleDegrees * kPi / 180.0);
     skinnyRatio_ = 1.0 / (4.0 * s * s);
   }
+  pieceEnds_.reserve(2 * std::max<std::size_t>(kinds_.capacity(), mesh_.vertexCount()));
   pieceEnds_.assign(2 * std::size_t(mesh_.vertexCount()), kNone);
   findAcuteApexes();
 }

@@ -456,6 +456,8 @@ void MeshingRun::writeOutput()
 
   // Output: live triangles, their vertices renumbered in creation order.
   std::vector<std::uint32_t> outputId(mesh.vertexCount(), kNoVertex);
+  out.points.reserve(2 * std::size_t(mesh.vertexCount()));
+  out.vertexKinds.reserve(mesh.vertexCount());
   for (std::uint32_t t = 0; t < mesh.triangleSlots(); ++t)
   {
     if (mesh.isAlive(t))

@@ -26,7 +26,6 @@ void Triangulation::reserve(std::size_t vertices)
   twin.reserve(6 * vertices);
   segment.reserve(6 * vertices);
   region.reserve(2 * vertices);
-  visitStamp_.reserve(2 * vertices);
 }
 
 std::uint32_t Triangulation::allocateTriangle()
@@ -46,7 +45,6 @@ std::uint32_t Triangulation::allocateTriangle()
     twin.resize(3 * slots, kNone);
     segment.resize(3 * slots, kNone);
     region.resize(slots, 0);
-    visitStamp_.resize(slots, 0);
   }
   return t;
 }
@@ -195,7 +193,10 @@ void Triangulation::findCavity(const double* p, std::uint32_t start, std::uint32
   // Bowyer-Watson: the triangles whose circumcircles contain p form a region
   // that is star-shaped from p. Grow it depth first from the triangle holding
   // p; visiting each triangle's edges in counter-clockwise order emits the
-  // boundary edges in counter-clockwise order around p.
+  // boundary edges in counter-clockwise order around p. A triangle taken
+  // into the cavity is marked by the top bit of its first corner (vertex ids
+  // stay below 2^31), which sits in the cache line the in-circle test loads
+  // anyway; the marks are cleared before returning.
   cavityTriangles.clear();
   cavityBoundary.clear();
   if (splitEdge != kNone && triangleOf(splitEdge) != start)
@@ -203,12 +204,7 @@ void Triangulation::findCavity(const double* p, std::uint32_t start, std::uint32
     splitEdge = twin[splitEdge]; // the half-edge of the split edge that is in `start`
   }
   cavitySplitEdge = splitEdge;
-  if (++stamp_ == 0)
-  {
-    std::fill(visitStamp_.begin(), visitStamp_.end(), 0);
-    stamp_ = 1;
-  }
-  visitStamp_[start] = stamp_;
+  corner[3 * start] |= kCavityMark;
   cavityTriangles.push_back(start);
   // Visit the start triangle's edges beginning just after the split edge, so
   // that when the split edge is on the boundary of the triangulation (no
@@ -229,14 +225,18 @@ void Triangulation::findCavity(const double* p, std::uint32_t start, std::uint32
     if (f != kNone)
     {
       const std::uint32_t t = triangleOf(f);
+      const bool visited = (corner[3 * t] & kCavityMark) != 0;
       if (e == splitEdge || e == splitTwin)
       {
-        grow = visitStamp_[t] != stamp_;
+        grow = !visited;
       }
-      else if (segment[e] == kNone && visitStamp_[t] != stamp_)
+      else if (segment[e] == kNone && !visited)
       {
-        const std::uint32_t* c = &corner[3 * t];
-        grow = inCircle(point(c[0]), point(c[1]), point(c[2]), p) > 0;
+        // The neighbour across a->b is (b, a, d): only d is new.
+        const std::uint32_t a = corner[e] & ~kCavityMark;
+        const std::uint32_t b = corner[nextEdge(e)] & ~kCavityMark;
+        const std::uint32_t d = corner[prevEdge(f)];
+        grow = inCircle(point(b), point(a), point(d), p) > 0;
       }
     }
     if (!grow)
@@ -249,10 +249,14 @@ void Triangulation::findCavity(const double* p, std::uint32_t start, std::uint32
       continue;
     }
     const std::uint32_t t = triangleOf(f);
-    visitStamp_[t] = stamp_;
+    corner[3 * t] |= kCavityMark;
     cavityTriangles.push_back(t);
     edgeStack_.push_back(prevEdge(f));
     edgeStack_.push_back(nextEdge(f));
+  }
+  for (const std::uint32_t t : cavityTriangles)
+  {
+    corner[3 * t] &= ~kCavityMark;
   }
 }
 

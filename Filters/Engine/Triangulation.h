@@ -24,6 +24,8 @@ constexpr std::uint32_t kNone = 0xffffffffu;
 // Segment id for constrained edges that are not input segments: the convex
 // hull in hull mode and the bounding square in box mode.
 constexpr std::uint32_t kBoundarySegment = 0xfffffffeu;
+// findCavity()'s mark on a triangle's first corner while it is in the cavity.
+constexpr std::uint32_t kCavityMark = 0x80000000u;
 
 inline std::uint32_t triangleOf(std::uint32_t e)
 {
@@ -133,9 +135,7 @@ private:
   void link(std::uint32_t e, std::uint32_t f); // make e and f twins (f may be kNone)
 
   mutable std::uint32_t randomState_ = 0x9e3779b9u; // xorshift state for locate()
-  std::vector<std::uint32_t> visitStamp_;           // per triangle, for findCavity()
   std::uint32_t slotCount_ = 0;
-  std::uint32_t stamp_ = 0;
   std::vector<std::uint32_t> edgeStack_;
   struct BoundaryEdge
   {
