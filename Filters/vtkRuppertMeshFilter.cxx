@@ -864,6 +864,12 @@ void fillInteriorStencils(const PlanarGraph& graph, const ruppert::MeshOptions& 
   triangulationOptions.refine = false;
   triangulationOptions.domain = ruppert::DomainMode::ConvexHull;
   triangulationOptions.segmentMode = ruppert::SegmentMode::Constrained;
+  // The mesh is done: this run must not move the progress bar back, only
+  // keep honouring an abort.
+  const ruppert::ProgressCallback& report = options.progress;
+  triangulationOptions.progress = [&report](double, const char*) {
+    return !report || report(1.0, "interpolating point data");
+  };
   ruppert::MeshOutput triangulation;
   try
   {
