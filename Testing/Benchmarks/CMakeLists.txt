@@ -8,7 +8,8 @@ find_package(CGAL REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 add_executable(ruppert-bench ruppert-bench.cxx)
-target_link_libraries(ruppert-bench PRIVATE RuppertEngine CGAL::CGAL)
+# CGAL::CGAL for <CGAL/version.h>; the mesher itself is Testing/CGAL's CgalReferenceMesher.
+target_link_libraries(ruppert-bench PRIVATE CgalReferenceMesher RuppertEngine CGAL::CGAL)
 if(TARGET RuppertMesh::RuppertMeshFilters)
   target_link_libraries(ruppert-bench PRIVATE
     RuppertMesh::RuppertMeshFilters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)

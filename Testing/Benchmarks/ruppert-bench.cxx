@@ -35,16 +35,10 @@
 // breadth-first search on CGAL's triangulation of the input). --write-poly
 // writes the input with the same seeds as hole points, for Triangle, which
 // finds holes from hole points only.
+#include "CgalReferenceMesher.h"
 #include "RuppertMesher.h"
 #include "TrianglePolyFile.h"
 
-#include <CGAL/Constrained_Delaunay_triangulation_2.h>
-#include <CGAL/Delaunay_mesh_face_base_2.h>
-#include <CGAL/Delaunay_mesh_size_criteria_2.h>
-#include <CGAL/Delaunay_mesh_vertex_base_2.h>
-#include <CGAL/Delaunay_mesher_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Handle_hash_function.h>
 #include <CGAL/version.h>
 
 #ifdef RUPPERT_BENCH_HAS_VTK
@@ -166,159 +160,22 @@ Result runOurs(const ruppert::MeshInput& input, const Case& c)
 
 // ---- CGAL ------------------------------------------------------------------
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Delaunay_mesh_vertex_base_2<Kernel>;
-using FaceBase = CGAL::Delaunay_mesh_face_base_2<Kernel>;
-using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
-// Exact_predicates_tag: inputs with crossing segments are split by CGAL at the
-// (rounded) crossing points.
-using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
-using SizeCriteria = CGAL::Delaunay_mesh_size_criteria_2<Cdt>;
-using Point = Cdt::Point;
-using FaceHandle = Cdt::Face_handle;
-
-void insertConstraints(Cdt& cdt, const ruppert::MeshInput& input)
-{
-  std::vector<Point> points;
-  points.reserve(input.points.size() / 2);
-  for (std::size_t i = 0; i + 1 < input.points.size(); i += 2)
-  {
-    points.emplace_back(input.points[i], input.points[i + 1]);
-  }
-  // CGAL merges repeated points but wants a constraint between two different
-  // vertices: zero-length segments are left out.
-  std::vector<std::pair<std::size_t, std::size_t>> constraints;
-  for (std::size_t s = 0; s + 1 < input.segments.size(); s += 2)
-  {
-    const std::size_t a = input.segments[s], b = input.segments[s + 1];
-    if (points[a] != points[b])
-    {
-      constraints.emplace_back(a, b);
-    }
-  }
-  cdt.insert_constraints(points.begin(), points.end(), constraints.begin(), constraints.end());
-}
-
-// The input's hole points plus one point inside every face of the PSLG at even
-// nesting depth >= 2 that holds no region seed (see the top of the file).
-std::vector<Point> holeSeeds(const Cdt& cdt, const ruppert::MeshInput& input)
-{
-  std::vector<Point> seeds;
-  for (std::size_t i = 0; i + 1 < input.holes.size(); i += 2)
-  {
-    seeds.emplace_back(input.holes[i], input.holes[i + 1]);
-  }
-
-  // 0-1 breadth-first search: a step across an unconstrained edge keeps the
-  // depth (front of the queue), across a constraint adds one (back).
-  std::unordered_map<FaceHandle, int, CGAL::Handle_hash_function> depth;
-  std::deque<FaceHandle> queue{ cdt.infinite_face() };
-  depth[cdt.infinite_face()] = 0;
-  while (!queue.empty())
-  {
-    const FaceHandle f = queue.front();
-    queue.pop_front();
-    const int d = depth[f];
-    for (int i = 0; i < 3; ++i)
-    {
-      const FaceHandle g = f->neighbor(i);
-      const bool crossesSegment = cdt.is_constrained(Cdt::Edge(f, i));
-      const int dg = d + (crossesSegment ? 1 : 0);
-      const auto it = depth.find(g);
-      if (it == depth.end() || dg < it->second)
-      {
-        depth[g] = dg;
-        if (crossesSegment)
-        {
-          queue.push_back(g);
-        }
-        else
-        {
-          queue.push_front(g);
-        }
-      }
-    }
-  }
-
-  // Faces of the PSLG: triangles joined across unconstrained edges. One seed
-  // per even-depth face, at the centroid of its first triangle.
-  std::unordered_map<FaceHandle, int, CGAL::Handle_hash_function> component;
-  std::vector<FaceHandle> firstTriangle;
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
-  {
-    if (component.count(f))
-    {
-      continue;
-    }
-    const int id = int(firstTriangle.size());
-    firstTriangle.push_back(f);
-    component[f] = id;
-    std::vector<FaceHandle> stack{ f };
-    while (!stack.empty())
-    {
-      const FaceHandle h = stack.back();
-      stack.pop_back();
-      for (int i = 0; i < 3; ++i)
-      {
-        const FaceHandle g = h->neighbor(i);
-        if (!cdt.is_infinite(g) && !cdt.is_constrained(Cdt::Edge(h, i)) && !component.count(g))
-        {
-          component[g] = id;
-          stack.push_back(g);
-        }
-      }
-    }
-  }
-  std::vector<bool> keptByRegionSeed(firstTriangle.size(), false);
-  for (const ruppert::RegionSeed& r : input.regions)
-  {
-    const FaceHandle f = cdt.locate(Point(r.x, r.y));
-    if (f != FaceHandle() && !cdt.is_infinite(f))
-    {
-      keptByRegionSeed[component[f]] = true;
-    }
-  }
-  for (std::size_t id = 0; id < firstTriangle.size(); ++id)
-  {
-    const FaceHandle f = firstTriangle[id];
-    const int d = depth[f];
-    if (d >= 2 && d % 2 == 0 && !keptByRegionSeed[id])
-    {
-      const Point& a = f->vertex(0)->point();
-      const Point& b = f->vertex(1)->point();
-      const Point& c = f->vertex(2)->point();
-      seeds.emplace_back((a.x() + b.x() + c.x()) / 3.0, (a.y() + b.y() + c.y()) / 3.0);
-    }
-  }
-  return seeds;
-}
-
+// CGAL's mesher as the CgalComparison test sets it up (Testing/CGAL/CgalReferenceMesher.h).
 Result runCgal(const ruppert::MeshInput& input, const Case& c)
 {
-  Cdt cdt;
-  const auto start = std::chrono::steady_clock::now();
-  insertConstraints(cdt, input);
-  const std::size_t inputVertices = cdt.number_of_vertices();
-  const std::vector<Point> seeds = holeSeeds(cdt, input);
-  const double sine = std::sin(c.angle * M_PI / 180.0);
-  CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), SizeCriteria(sine * sine, c.maxEdge));
+  const cgalref::CgalMesh mesh = cgalref::meshWithCgal(input, c.angle, c.maxEdge);
   Result r;
-  r.seconds = secondsSince(start);
-
-  r.vertices = cdt.number_of_vertices();
-  r.steinerPoints = r.vertices - inputVertices;
+  r.seconds = mesh.seconds;
+  r.vertices = mesh.points.size() / 2;
+  r.steinerPoints = r.vertices - mesh.inputVertices;
+  r.triangles = mesh.triangles.size() / 3;
   r.minAngle = 180.0;
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+  for (std::size_t t = 0; t < mesh.triangles.size(); t += 3)
   {
-    if (!f->is_in_domain())
-    {
-      continue;
-    }
-    ++r.triangles;
-    const Point& a = f->vertex(0)->point();
-    const Point& b = f->vertex(1)->point();
-    const Point& p = f->vertex(2)->point();
-    r.minAngle = std::min(r.minAngle, smallestAngle(a.x(), a.y(), b.x(), b.y(), p.x(), p.y()));
+    const double* a = &mesh.points[2 * mesh.triangles[t]];
+    const double* b = &mesh.points[2 * mesh.triangles[t + 1]];
+    const double* p = &mesh.points[2 * mesh.triangles[t + 2]];
+    r.minAngle = std::min(r.minAngle, smallestAngle(a[0], a[1], b[0], b[1], p[0], p[1]));
   }
   return r;
 }
@@ -326,15 +183,8 @@ Result runCgal(const ruppert::MeshInput& input, const Case& c)
 // The input with the hole seeds CGAL would get, for Triangle.
 void writePolyWithSeeds(const ruppert::MeshInput& input, const std::string& path)
 {
-  Cdt cdt;
-  insertConstraints(cdt, input);
   ruppert::MeshInput withSeeds = input;
-  withSeeds.holes.clear();
-  for (const Point& p : holeSeeds(cdt, input))
-  {
-    withSeeds.holes.push_back(p.x());
-    withSeeds.holes.push_back(p.y());
-  }
+  withSeeds.holes = cgalref::holeSeedsFor(input);
   ruppert::writePolyFile(path, withSeeds);
 }
 

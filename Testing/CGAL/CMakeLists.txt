@@ -3,16 +3,21 @@
 # count is held against CGAL's. The table is written to this build folder
 # (cgal-comparison.md and .csv).
 #
-# All CGAL code sits in TestCgalComparison.cxx: the mesher's templates are
-# slow to compile, so they are instantiated in one translation unit only.
+# All CGAL mesher code sits in CgalReferenceMesher.cxx: the mesher's templates
+# are slow to compile, so they are instantiated in one translation unit, in a
+# library the benchmark (Testing/Benchmarks) links too.
 find_package(CGAL REQUIRED)
+
+add_library(CgalReferenceMesher STATIC CgalReferenceMesher.cxx)
+target_include_directories(CgalReferenceMesher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(CgalReferenceMesher PUBLIC RuppertEngine PRIVATE CGAL::CGAL)
 
 add_executable(TestCgalComparison
   TestCgalComparison.cxx
   ${PROJECT_SOURCE_DIR}/Testing/Engine/EngineTestSupport.cxx
 )
 target_include_directories(TestCgalComparison PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Engine)
-target_link_libraries(TestCgalComparison PRIVATE RuppertEngine MeshVerifier GTest::gtest_main CGAL::CGAL)
+target_link_libraries(TestCgalComparison PRIVATE CgalReferenceMesher RuppertEngine MeshVerifier GTest::gtest_main)
 target_compile_definitions(TestCgalComparison PRIVATE
   RUPPERT_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
   RUPPERT_CGAL_TABLE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
