@@ -243,8 +243,10 @@ bool Refiner::isExemptSkinny(std::uint32_t t, std::uint32_t shortest) const
   // a triangle encroaches the segments and repeats the configuration one
   // shell further in, forever.
   const std::uint32_t u = mesh_.origin(shortest), w = mesh_.destination(shortest);
-  if (isInputLike(u) || isInputLike(w))
+  if (isInputLike(u) || isInputLike(w) || isInputLike(mesh_.apex(shortest)))
   {
+    // An input vertex opposite the short edge is not part of a shell cluster:
+    // splitting there does not cascade toward the apex.
     return false;
   }
   const std::uint32_t* eu = &pieceEnds_[2 * std::size_t(u)];
