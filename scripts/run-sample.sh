@@ -27,5 +27,5 @@ echo "Mesh written to $build/sample.vtu (open it in ParaView: paraview $build/sa
 # The picture: the mesh coloured by each triangle's smallest angle, rendered
 # by pvpython under a virtual X server (Debian's ParaView renders through X).
 echo
-xvfb-run -a -s "-screen 0 1280x1024x24" pvpython "$repo/scripts/render-mesh.py" \
+"$repo/Testing/xvfb-run-free.sh" -s "-screen 0 1280x1024x24" pvpython "$repo/scripts/render-mesh.py" \
   "$build/sample.vtu" "$build/sample.png"

@@ -6,13 +6,18 @@
 # as the README tells users.
 #
 # Every test that needs an X server takes RESOURCE_LOCK xvfb: one
-# `xvfb-run -a` at a time (several starting at once can race for a display).
+# X run at a time (Testing/xvfb-run-free.sh also lets Xvfb choose a free display).
 if(NOT TARGET RuppertMesh)
   return()
 endif()
 
 find_program(RUPPERT_PARAVIEW paraview)
-find_program(RUPPERT_XVFB_RUN xvfb-run)
+# xvfb-run-free.sh lets Xvfb pick a free display itself (-displayfd), so no
+# two X runs on the machine can collide on one display as `xvfb-run -a` can.
+find_program(RUPPERT_XVFB Xvfb)
+if(RUPPERT_XVFB)
+  set(RUPPERT_XVFB_RUN "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-free.sh")
+endif()
 if(NOT RUPPERT_PARAVIEW OR NOT RUPPERT_XVFB_RUN)
   message(WARNING "paraview or xvfb-run not found: the GUI tests are not added "
     "(scripts/setup.sh installs both)")

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# xvfb-run-free.sh — run a command under its own Xvfb, like `xvfb-run -a`, but
+# let the X server choose a free display itself (Xvfb -displayfd) instead of
+# probing for one: two runs starting at the same moment (parallel ctest, or
+# other users of the machine) cannot pick the same display.
+#
+#   xvfb-run-free.sh [-a] [-s "SERVER ARGS"] COMMAND [ARGS...]
+#
+# -a is accepted for compatibility (a free display is always chosen).
+set -euo pipefail
+
+server_args="-screen 0 1280x1024x24"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -a) shift ;;
+    -s) server_args="$2"; shift 2 ;;
+    --) shift; break ;;
+    *) break ;;
+  esac
+done
+[ $# -gt 0 ] || { echo "xvfb-run-free.sh: no command given" >&2; exit 2; }
+
+fifo_dir="$(mktemp -d)"
+trap 'kill "${xvfb_pid:-0}" 2>/dev/null || true; wait "${xvfb_pid:-0}" 2>/dev/null || true; rm -rf "$fifo_dir"' EXIT
+mkfifo "$fifo_dir/display"
+# shellcheck disable=SC2086  # the server arguments are words on purpose
+Xvfb -displayfd 3 -nolisten tcp $server_args 3>"$fifo_dir/display" 2>"$fifo_dir/xvfb.log" &
+xvfb_pid=$!
+if ! read -r -t 30 display < "$fifo_dir/display"; then
+  echo "xvfb-run-free.sh: Xvfb did not start: $(cat "$fifo_dir/xvfb.log")" >&2
+  exit 1
+fi
+export DISPLAY=":$display"
+"$@"
