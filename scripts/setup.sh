@@ -18,7 +18,9 @@ jobs="${RUPPERT_JOBS:-2}"
 # ParaView 5.11 with its own VTK 9.2 (headers and CMake targets in
 # paraview-dev), CGAL for the exact predicates, GoogleTest, the third-party
 # development packages ParaView's CMake package asks for, Qt's help tools for
-# the plugin's documentation, and the build tools.
+# the plugin's documentation, and the build tools; clang with its sanitizer
+# and libFuzzer runtimes (libclang-rt-14-dev) and valgrind for
+# scripts/run-sanitizers.sh.
 packages=(
   paraview paraview-dev python3-paraview
   libcgal-dev libgmp-dev libmpfr-dev
@@ -28,6 +30,7 @@ packages=(
   python3-dev python3
   qtbase5-dev qttools5-dev qtxmlpatterns5-dev-tools
   cmake ninja-build g++
+  clang libclang-rt-14-dev valgrind
 )
 
 as_root() {

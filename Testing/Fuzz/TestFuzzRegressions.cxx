@@ -1,0 +1,276 @@
+// TestFuzzRegressions.cxx — the fuzz targets' checks, replayed in every build.
+//
+// - Every file in Testing/Fuzz/regressions/ (an input the fuzzers once failed
+//   on, or a hand-made variant of one) goes through the check of its target:
+//   poly-* through FuzzPolyParser's (parse, then mesh), engine-* through
+//   FuzzEngine's (decode, mesh, verify). A new finding: drop the crash file
+//   there under that prefix.
+// - The seed corpora: the small Data/*.poly files through FuzzPolyParser's
+//   check, and their encodings (make-engine-seeds) through FuzzEngine's.
+// - A few hundred random byte strings from a fixed seed through FuzzEngine's
+//   check, so that the GCC build fuzzes a little too.
+#include "FuzzChecks.h"
+
+#include "TrianglePolyFile.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <dirent.h>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+namespace
+{
+
+std::vector<std::string> filesIn(const std::string& dir, const std::string& prefix, const std::string& suffix)
+{
+  std::vector<std::string> names;
+  if (DIR* d = opendir(dir.c_str()))
+  {
+    while (dirent* entry = readdir(d))
+    {
+      const std::string name = entry->d_name;
+      if (name.rfind(prefix, 0) == 0 && name.size() >= suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      {
+        names.push_back(dir + "/" + name);
+      }
+    }
+    closedir(d);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::vector<std::uint8_t> bytesOf(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The seed corpus keeps to the small inputs, as the fuzzers do: a seed of a
+// few kilobytes is mutated thousands of times per second, one of a megabyte
+// is not.
+std::vector<std::string> smallDataFiles()
+{
+  std::vector<std::string> small;
+  for (const std::string& path : filesIn(RUPPERT_DATA_DIR, "", ".poly"))
+  {
+    struct stat info;
+    if (stat(path.c_str(), &info) == 0 && info.st_size <= 16384)
+    {
+      small.push_back(path);
+    }
+  }
+  return small;
+}
+
+TEST(FuzzRegressions, EveryFindingPassesItsTargetsCheck)
+{
+  const auto poly = filesIn(RUPPERT_FUZZ_REGRESSIONS_DIR, "poly-", "");
+  const auto engine = filesIn(RUPPERT_FUZZ_REGRESSIONS_DIR, "engine-", "");
+  for (const std::string& path : poly)
+  {
+    const auto bytes = bytesOf(path);
+    const fuzzcheck::Verdict v = fuzzcheck::checkPolyThenMesh(bytes.data(), bytes.size());
+    EXPECT_TRUE(v.ok) << path << ": " << v.problem;
+  }
+  for (const std::string& path : engine)
+  {
+    const auto bytes = bytesOf(path);
+    const fuzzcheck::Verdict v = fuzzcheck::checkEngineBytes(bytes.data(), bytes.size());
+    EXPECT_TRUE(v.ok) << path << ": " << v.problem;
+  }
+  std::printf("replayed %zu poly and %zu engine findings\n", poly.size(), engine.size());
+}
+
+TEST(FuzzRegressions, PolySeedsParseAndMesh)
+{
+  const auto seeds = smallDataFiles();
+  ASSERT_GE(seeds.size(), 10u);
+  for (const std::string& path : seeds)
+  {
+    const auto bytes = bytesOf(path);
+    const fuzzcheck::Verdict v = fuzzcheck::checkPolyThenMesh(bytes.data(), bytes.size());
+    EXPECT_TRUE(v.ok) << path << ": " << v.problem;
+    EXPECT_FALSE(v.inputError) << path << ": a corpus file must parse";
+  }
+}
+
+TEST(FuzzRegressions, EngineSeedsDecodeToTheirInputAndMesh)
+{
+  int meshed = 0;
+  for (const std::string& path : smallDataFiles())
+  {
+    const ruppert::PolyFile file = ruppert::readPolyFile(path);
+    if (file.mesh.points.size() / 2 > 255)
+    {
+      continue;
+    }
+    const auto bytes = fuzzcheck::encodePslg(file.mesh, 28.0, 2000, 0);
+    const fuzzcheck::EngineCase decoded = fuzzcheck::decodePslg(bytes.data(), bytes.size());
+    // The encoding keeps the structure: counts, segment indices, holes.
+    EXPECT_EQ(decoded.input.points.size(), file.mesh.points.size()) << path;
+    EXPECT_EQ(decoded.input.segments, file.mesh.segments) << path;
+    EXPECT_EQ(decoded.input.holes.size(), file.mesh.holes.size()) << path;
+    EXPECT_DOUBLE_EQ(decoded.options.minAngleDegrees, 28.0);
+    EXPECT_EQ(decoded.options.maxSteinerPoints, 2000);
+    const fuzzcheck::Verdict v = fuzzcheck::checkEngineCase(decoded);
+    EXPECT_TRUE(v.ok) << path << ": " << v.problem;
+    meshed += v.meshed ? 1 : 0;
+  }
+  EXPECT_GE(meshed, 5);
+}
+
+TEST(FuzzRegressions, RandomBytesThroughTheEngineCheck)
+{
+  std::mt19937_64 random(20261214);
+  int meshed = 0, errors = 0, inconclusive = 0;
+  const int cases = 400;
+  for (int i = 0; i < cases; ++i)
+  {
+    std::vector<std::uint8_t> bytes(8 + random() % 200);
+    for (std::uint8_t& b : bytes)
+    {
+      b = std::uint8_t(random());
+    }
+    bytes[1] = std::uint8_t(random() % 137);        // angles 0..34 degrees
+    bytes[4] = std::uint8_t(3 + random() % 30);     // 3..32 points
+    bytes[5] = std::uint8_t(random() % 24);         // segments
+    bytes[6] = std::uint8_t(random() % 3);          // holes
+    const fuzzcheck::Verdict v = fuzzcheck::checkEngineBytes(bytes.data(), bytes.size());
+    EXPECT_TRUE(v.ok) << "case " << i << ": " << v.problem;
+    meshed += v.meshed ? 1 : 0;
+    errors += v.inputError ? 1 : 0;
+    inconclusive += v.segmentCheckInconclusive ? 1 : 0;
+  }
+  std::printf("%d random engine cases: %d meshed (%d with an inconclusive segment check), %d input errors\n", cases,
+    meshed, inconclusive, errors);
+  EXPECT_GT(meshed, cases / 2);
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------
+// Known engine bugs, found by the fuzzers and the property test, reduced to a
+// few points (Testing/Fuzz/regressions/known-engine-bugs/, each file's header
+// says what goes wrong). DISABLED_ until the engine is fixed, so that the
+// suite passes meanwhile: run them with --gtest_also_run_disabled_tests.
+// When one passes, enable it (drop DISABLED_) and move a fuzz finding up to
+// regressions/ so that the replay above keeps it.
+namespace
+{
+
+fuzzcheck::Verdict meshKnownBug(const std::string& file, double angle, ruppert::DomainMode domain, bool refine)
+{
+  fuzzcheck::EngineCase c;
+  c.input = ruppert::readPolyFile(std::string(RUPPERT_FUZZ_REGRESSIONS_DIR) + "/known-engine-bugs/" + file).mesh;
+  c.options.minAngleDegrees = angle;
+  c.options.domain = domain;
+  c.options.refine = refine;
+  return fuzzcheck::checkEngineCase(c);
+}
+
+} // namespace
+
+// Near (1e12, 1e12) the engine's resolution limit (2^-40 of the span) is far
+// below the spacing of doubles (2^-13): splits around vertex 0, where
+// segments meet at small angles, round onto each other and the mesh gets
+// crossing edges; the run also goes on to the internal limit (104k vertices;
+// shifted to the origin it converges with 165).
+TEST(KnownEngineBugs, DISABLED_TranslatedBy1e12SmallAngleApexGivesCrossingEdges)
+{
+  for (const double angle : { 20.0, 28.0, 33.0 })
+  {
+    const fuzzcheck::Verdict v = meshKnownBug("translated-1e12-apex.poly", angle, ruppert::DomainMode::Interior, true);
+    EXPECT_TRUE(v.ok) << angle << " degrees: " << v.problem;
+  }
+  const auto bytes = bytesOf(std::string(RUPPERT_FUZZ_REGRESSIONS_DIR) +
+    "/known-engine-bugs/engine-translated-1e12-crossing-edges-at-apex");
+  const fuzzcheck::Verdict v = fuzzcheck::checkEngineBytes(bytes.data(), bytes.size());
+  EXPECT_TRUE(v.ok) << "the original fuzz input: " << v.problem;
+}
+
+// Collinear overlapping chords with duplicate points: refinement (even at
+// 0 degrees, splitting only encroached subsegments) runs away and leaves
+// vertices strictly inside triangles.
+TEST(KnownEngineBugs, DISABLED_OverlappingChordsBreakRefinement)
+{
+  for (const double angle : { 0.0, 20.0, 30.0 })
+  {
+    const fuzzcheck::Verdict v =
+      meshKnownBug("overlapping-chords-refinement.poly", angle, ruppert::DomainMode::Interior, true);
+    EXPECT_TRUE(v.ok) << angle << " degrees: " << v.problem;
+  }
+}
+
+// A segment end lying (to rounding) on another segment: the crossing is
+// "moved to the nearby vertex" and the segment that starts there is lost.
+TEST(KnownEngineBugs, DISABLED_CrossingMovedToAVertexLosesASegment)
+{
+  const fuzzcheck::Verdict cdt =
+    meshKnownBug("crossing-moved-to-vertex-loses-segment.poly", 0.0, ruppert::DomainMode::ConvexHull, false);
+  EXPECT_TRUE(cdt.ok) << "without refinement: " << cdt.problem;
+  const fuzzcheck::Verdict refined =
+    meshKnownBug("crossing-moved-to-vertex-loses-segment.poly", 25.0, ruppert::DomainMode::ConvexHull, true);
+  EXPECT_TRUE(refined.ok) << "at 25 degrees: " << refined.problem;
+}
+
+// Two crossings on one segment: the second is taken for a crossing at a tiny
+// angle and "moved to the nearby vertex", the first crossing, 0.13 away from
+// the segment it should lie on. Likely the root of the case above and of
+// the random-chords cases the property test skips.
+TEST(KnownEngineBugs, DISABLED_CrossingSnappedToAFarVertex)
+{
+  for (const bool refine : { false, true })
+  {
+    const fuzzcheck::Verdict v =
+      meshKnownBug("crossing-snapped-to-far-vertex.poly", 20.0, ruppert::DomainMode::ConvexHull, refine);
+    EXPECT_TRUE(v.ok) << (refine ? "at 20 degrees: " : "without refinement: ") << v.problem;
+  }
+}
+
+// Nearly collinear overlapping segments (a rotated grid line): two mesh
+// vertices at identical coordinates and a segment that is no edge chain, in
+// both segment modes, with or without refinement.
+TEST(KnownEngineBugs, DISABLED_NearlyCollinearOverlapsGiveCoincidentVertices)
+{
+  for (const bool refine : { false, true })
+  {
+    fuzzcheck::EngineCase c;
+    c.input = ruppert::readPolyFile(std::string(RUPPERT_FUZZ_REGRESSIONS_DIR) +
+      "/known-engine-bugs/near-collinear-overlaps-coincident-vertices.poly").mesh;
+    c.options.minAngleDegrees = 34.0;
+    c.options.maxSteinerPoints = 78;
+    c.options.refine = refine;
+    for (const auto mode : { ruppert::SegmentMode::Constrained, ruppert::SegmentMode::Conforming })
+    {
+      c.options.segmentMode = mode;
+      const fuzzcheck::Verdict v = fuzzcheck::checkEngineCase(c);
+      EXPECT_TRUE(v.ok) << v.problem;
+    }
+  }
+  const auto bytes = bytesOf(std::string(RUPPERT_FUZZ_REGRESSIONS_DIR) +
+    "/known-engine-bugs/engine-near-collinear-overlaps-coincident-vertices");
+  const fuzzcheck::Verdict v = fuzzcheck::checkEngineBytes(bytes.data(), bytes.size());
+  EXPECT_TRUE(v.ok) << "the original fuzz input: " << v.problem;
+}
+
+// Every raw fuzz input kept in known-engine-bugs/ (engine-*, unreduced: the
+// long fuzz run's findings; most carry the "crossing was moved to the
+// nearby vertex" warning or lie near 1e12; engine-tiny-scale-segment-lost and
+// engine-segment-lost-no-warning, both near 1e-150, carry neither).
+TEST(KnownEngineBugs, DISABLED_EveryKeptFuzzFindingPasses)
+{
+  for (const std::string& path : filesIn(std::string(RUPPERT_FUZZ_REGRESSIONS_DIR) + "/known-engine-bugs", "engine-", ""))
+  {
+    const auto bytes = bytesOf(path);
+    const fuzzcheck::Verdict v = fuzzcheck::checkEngineBytes(bytes.data(), bytes.size());
+    EXPECT_TRUE(v.ok) << path << ": " << v.problem;
+  }
+}
