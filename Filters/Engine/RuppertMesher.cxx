@@ -403,7 +403,11 @@ RefinementSettings MeshingRun::refinementSettings()
   }
   settings.internalSteinerLimit = std::uint64_t(std::min(limit, 4e9));
   // Reserve storage from that estimate, so the arrays do not grow by copying
-  // during refinement.
+  // during refinement — never beyond what the Steiner budget allows.
+  if (settings.maxSteinerPoints >= 0)
+  {
+    expectedVertices = std::min(expectedVertices, double(settings.maxSteinerPoints));
+  }
   if (expectedVertices > 0.0 && expectedVertices < 2e9)
   {
     mesh_.reserve(mesh_.vertexCount() + std::size_t(expectedVertices));
@@ -427,7 +431,8 @@ void MeshingRun::refine()
   {
     out_.warnings.push_back("refinement stopped at the internal limit of " +
       std::to_string(settings.internalSteinerLimit) +
-      " Steiner points: the angle bound is probably unreachable for this input (above ~34 degrees)");
+      " Steiner points: the bounds are probably unreachable for this input (an angle bound above ~34 degrees,"
+      " or features near the resolution limit)");
   }
   else if (!refiner.converged)
   {
