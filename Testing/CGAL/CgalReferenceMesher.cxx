@@ -136,9 +136,10 @@ std::vector<Point> holeSeeds(const Cdt& cdt, const ruppert::MeshInput& input)
   return seeds;
 }
 
-} // namespace
-
-std::vector<double> holeSeedsFor(const ruppert::MeshInput& input)
+// The input's points and segments as CGAL constraints. CGAL merges repeated
+// points into one vertex but expects a constraint to join two different
+// vertices: zero-length segments are left out.
+void insertInput(Cdt& cdt, const ruppert::MeshInput& input)
 {
   std::vector<Point> points;
   for (std::size_t i = 0; i + 1 < input.points.size(); i += 2)
@@ -154,8 +155,15 @@ std::vector<double> holeSeedsFor(const ruppert::MeshInput& input)
       constraints.emplace_back(a, b);
     }
   }
-  Cdt cdt;
   cdt.insert_constraints(points.begin(), points.end(), constraints.begin(), constraints.end());
+}
+
+} // namespace
+
+std::vector<double> holeSeedsFor(const ruppert::MeshInput& input)
+{
+  Cdt cdt;
+  insertInput(cdt, input);
   std::vector<double> seeds;
   for (const Point& p : holeSeeds(cdt, input))
   {
@@ -167,27 +175,10 @@ std::vector<double> holeSeedsFor(const ruppert::MeshInput& input)
 
 CgalMesh meshWithCgal(const ruppert::MeshInput& input, double angleDegrees, double sizeBound)
 {
-  std::vector<Point> points;
-  for (std::size_t i = 0; i + 1 < input.points.size(); i += 2)
-  {
-    points.emplace_back(input.points[i], input.points[i + 1]);
-  }
-  // CGAL merges repeated points into one vertex but expects a constraint to
-  // join two different vertices: leave out zero-length segments.
-  std::vector<std::pair<std::size_t, std::size_t>> constraints;
-  for (std::size_t s = 0; s + 1 < input.segments.size(); s += 2)
-  {
-    const std::size_t a = input.segments[s], b = input.segments[s + 1];
-    if (points[a] != points[b])
-    {
-      constraints.emplace_back(a, b);
-    }
-  }
-
   CgalMesh mesh;
   Cdt cdt;
   auto start = std::chrono::steady_clock::now();
-  cdt.insert_constraints(points.begin(), points.end(), constraints.begin(), constraints.end());
+  insertInput(cdt, input);
   mesh.seconds = secondsSince(start);
   mesh.inputVertices = std::uint32_t(cdt.number_of_vertices());
 
