@@ -9,12 +9,7 @@ if(NOT TARGET RuppertMesh)
   return()
 endif()
 
-if(TARGET ParaView::pvpython)
-  set(ruppert_pvpython "$<TARGET_FILE:ParaView::pvpython>")
-else()
-  find_program(RUPPERT_PVPYTHON pvpython REQUIRED)
-  set(ruppert_pvpython "${RUPPERT_PVPYTHON}")
-endif()
+# ruppert_pvpython: set once in Testing/CMakeLists.txt.
 
 set(ruppert_plugin_tests
   TestPluginPolyFile        # .poly files via OpenDataFile -> Ruppert Mesh: angles, area, bounds

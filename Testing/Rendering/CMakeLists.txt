@@ -11,12 +11,7 @@ if(NOT TARGET RuppertMesh)
   return()
 endif()
 
-if(TARGET ParaView::pvpython)
-  set(ruppert_pvpython "$<TARGET_FILE:ParaView::pvpython>")
-else()
-  find_program(RUPPERT_PVPYTHON pvpython REQUIRED)
-  set(ruppert_pvpython "${RUPPERT_PVPYTHON}")
-endif()
+# ruppert_pvpython: set once in Testing/CMakeLists.txt.
 # xvfb-run-free.sh lets Xvfb pick a free display itself (-displayfd), so no
 # two X runs on the machine can collide on one display as `xvfb-run -a` can.
 find_program(RUPPERT_XVFB Xvfb)
