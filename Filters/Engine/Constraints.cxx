@@ -3,6 +3,7 @@
 
 #include "Predicates.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <sstream>
@@ -12,27 +13,43 @@ namespace ruppert
 
 void ConstraintInserter::insertSegment(std::uint32_t u, std::uint32_t w, std::uint32_t s)
 {
+  if (s < kBoundarySegment)
+  {
+    if (s >= segmentEnds_.size())
+    {
+      segmentEnds_.resize(std::size_t(s) + 1, VertexPair(kNone, kNone));
+    }
+    segmentEnds_[s] = VertexPair(u, w);
+  }
   work_.clear();
-  work_.emplace_back(u, w);
-  // Each pass either finishes a piece or splits it at a vertex strictly
-  // inside it; pieces get shorter, so this ends. The guard only protects
-  // against a broken invariant.
+  work_.push_back({ u, w, s, u, w });
+  // Each pass either finishes a piece or splits it (or the segment it
+  // crosses) at a vertex strictly inside it; pieces get shorter, so this
+  // ends. The guard only protects against a broken invariant.
   std::size_t guard = 0;
   while (!work_.empty() && guard++ < 100000000)
   {
-    const auto [a, b] = work_.back();
+    const Piece piece = work_.back();
     work_.pop_back();
+    const std::uint32_t a = piece.a, b = piece.b;
     if (a == b)
     {
       continue;
     }
-    const std::uint32_t reached = traceSegment(a, b);
+    const std::uint32_t reached = traceSegment(piece);
     if (reached == kNone)
     {
       // a->b crosses a constrained edge: split both at the crossing point.
-      const std::uint32_t x = insertCrossing(a, b, blockingEdge_);
-      work_.emplace_back(x, b);
-      work_.emplace_back(a, x);
+      insertCrossing(piece, blockingEdge_);
+      continue;
+    }
+    if (stoppedOffPiece_)
+    {
+      // A vertex exactly on the segment's line, an ulp beside this rounded
+      // piece: the segment goes through it. Trace both halves afresh.
+      work_.push_back({ reached, b, piece.s, piece.lineA, piece.lineB });
+      work_.push_back({ a, reached, piece.s, piece.lineA, piece.lineB });
+      ++pointsOnSegments;
       continue;
     }
     if (!crossings_.empty())
@@ -42,7 +59,7 @@ void ConstraintInserter::insertSegment(std::uint32_t u, std::uint32_t w, std::ui
     const std::uint32_t e = mesh_.findEdge(a, reached);
     if (e != kNone)
     {
-      mesh_.constrain(e, s);
+      mesh_.constrain(e, piece.s);
     }
     restoreDelaunay();
     if (reached != b)
@@ -51,17 +68,51 @@ void ConstraintInserter::insertSegment(std::uint32_t u, std::uint32_t w, std::ui
       {
         ++pointsOnSegments;
       }
-      work_.emplace_back(reached, b);
+      work_.push_back({ reached, b, piece.s, piece.lineA, piece.lineB });
     }
   }
 }
 
-std::uint32_t ConstraintInserter::traceSegment(std::uint32_t u, std::uint32_t w)
+ConstraintInserter::VertexPair ConstraintInserter::lineOf(std::uint32_t s, std::uint32_t x, std::uint32_t y) const
 {
+  if (s < segmentEnds_.size() && segmentEnds_[s].first != kNone)
+  {
+    return segmentEnds_[s];
+  }
+  return VertexPair(x, y); // a hull or box edge: its own line
+}
+
+std::uint32_t ConstraintInserter::traceSegment(const Piece& piece)
+{
+  const std::uint32_t u = piece.a, w = piece.b;
   crossings_.clear();
   blockingEdge_ = kNone;
+  stoppedOffPiece_ = false;
   const double* pu = mesh_.point(u);
   const double* pw = mesh_.point(w);
+  const double* pa = mesh_.point(piece.lineA);
+  const double* pb = mesh_.point(piece.lineB);
+  // A piece with a rounded end (a crossing) is not exactly on its segment's
+  // line; a vertex exactly on that line, strictly between u and w, still
+  // belongs to the segment even when the piece passes an ulp beside it.
+  // And a vertex within onSegmentDistance of the segment's line (64 ulps of
+  // the largest coordinate; measured from the input segment, not from the
+  // piece, so that nearly collinear vertices cannot walk the segment away
+  // step by step) is on it too: the segment bends by that much rather
+  // than leaving a sliver of angle 1e-17 between it and a point that the
+  // input meant to lie on it.
+  const bool roundedPiece = orientation(pa, pb, pu) != 0 || orientation(pa, pb, pw) != 0;
+  const double lineLength = std::hypot(pb[0] - pa[0], pb[1] - pa[1]);
+  const auto onLineBetween = [&](const double* pz) {
+    const double along = (pz[0] - pu[0]) * (pw[0] - pu[0]) + (pz[1] - pu[1]) * (pw[1] - pu[1]);
+    const double back = (pz[0] - pw[0]) * (pu[0] - pw[0]) + (pz[1] - pw[1]) * (pu[1] - pw[1]);
+    if (!(along > 0 && back > 0))
+    {
+      return false;
+    }
+    return std::fabs(signedArea2(pa, pb, pz)) <= onSegmentDistance * lineLength ||
+      (roundedPiece && orientation(pa, pb, pz) == 0);
+  };
 
   // Rotate around u to the wedge (u, x, y) that the ray u->w enters: x
   // strictly right of the ray, y strictly left. On the way, an edge u->x
@@ -81,6 +132,11 @@ std::uint32_t ConstraintInserter::traceSegment(std::uint32_t u, std::uint32_t w)
     if (ox == 0 && (px[0] - pu[0]) * (pw[0] - pu[0]) + (px[1] - pu[1]) * (pw[1] - pu[1]) > 0)
     {
       return x; // x lies on the open segment u->w
+    }
+    if (onLineBetween(px))
+    {
+      stoppedOffPiece_ = true;
+      return x;
     }
     const double* py = mesh_.point(mesh_.apex(h));
     if (ox < 0 && orientation(pu, pw, py) > 0)
@@ -111,10 +167,16 @@ std::uint32_t ConstraintInserter::traceSegment(std::uint32_t u, std::uint32_t w)
     {
       return w;
     }
-    const int oz = orientation(pu, pw, mesh_.point(z));
+    const double* pz = mesh_.point(z);
+    const int oz = orientation(pu, pw, pz);
     if (oz == 0)
     {
       return z; // z lies exactly on the segment, between u and w
+    }
+    if (onLineBetween(pz))
+    {
+      stoppedOffPiece_ = true;
+      return z;
     }
     cross = oz > 0 ? nextEdge(f) : prevEdge(f);
   }
@@ -190,45 +252,94 @@ void ConstraintInserter::restoreDelaunay()
   }
 }
 
-std::uint32_t ConstraintInserter::insertCrossing(std::uint32_t u, std::uint32_t w, std::uint32_t crossedEdge)
+void ConstraintInserter::insertCrossing(const Piece& piece, std::uint32_t crossedEdge)
 {
-  // The crossing of uw with the constrained edge xy, from the signed areas:
-  // X = u + t (w - u) with t = area(x, y, u) / (area(x, y, u) - area(x, y, w)).
+  const std::uint32_t a = piece.a, b = piece.b;
   const std::uint32_t x = mesh_.origin(crossedEdge), y = mesh_.destination(crossedEdge);
-  const double* pu = mesh_.point(u);
-  const double* pw = mesh_.point(w);
-  const double* px = mesh_.point(x);
-  const double* py = mesh_.point(y);
-  const double au = signedArea2(px, py, pu);
-  const double aw = signedArea2(px, py, pw);
-  const double t = au / (au - aw);
-  const double p[2] = { pu[0] + t * (pw[0] - pu[0]), pu[1] + t * (pw[1] - pu[1]) };
+  const std::uint32_t crossedSegment = mesh_.segment[crossedEdge];
+  const VertexPair crossedLine = lineOf(crossedSegment, x, y);
+  const double* pa = mesh_.point(a);
+  const double* pb = mesh_.point(b);
+  double p[2];
+  lineIntersection(pa, pb, mesh_.point(x), mesh_.point(y), p);
 
-  mesh_.findCavity(p, triangleOf(crossedEdge), crossedEdge);
-  if (std::isfinite(p[0]) && std::isfinite(p[1]) && mesh_.cavityFanIsValid(p))
+  // Rounded onto (or within a few ulps of) an end of either piece: the
+  // crossing is that vertex. An end of the crossed edge: the piece a->b
+  // passes through it. An end of a->b: the crossed edge is split there.
+  const double ulps = 8 * 2.220446049250313e-16 * std::max({ std::fabs(p[0]), std::fabs(p[1]), 1e-300 });
+  const auto near = [&](std::uint32_t v) {
+    const double* q = mesh_.point(v);
+    return std::fabs(q[0] - p[0]) <= ulps && std::fabs(q[1] - p[1]) <= ulps;
+  };
+  for (const std::uint32_t v : { x, y })
   {
-    const std::uint32_t v = mesh_.addVertex(p[0], p[1]);
+    if (near(v))
+    {
+      ++intersectionsAtVertices;
+      work_.push_back({ v, b, piece.s, piece.lineA, piece.lineB });
+      work_.push_back({ a, v, piece.s, piece.lineA, piece.lineB });
+      return;
+    }
+  }
+  for (const std::uint32_t v : { a, b })
+  {
+    if (near(v))
+    {
+      ++intersectionsAtVertices;
+      mesh_.segment[crossedEdge] = kNone;
+      mesh_.segment[mesh_.twin[crossedEdge]] = kNone;
+      work_.push_back(piece); // again, once the crossed segment goes through v
+      work_.push_back({ v, y, crossedSegment, crossedLine.first, crossedLine.second });
+      work_.push_back({ x, v, crossedSegment, crossedLine.first, crossedLine.second });
+      return;
+    }
+  }
+
+  std::uint32_t v = kNone;
+  mesh_.findCavity(p, triangleOf(crossedEdge), crossedEdge);
+  if (mesh_.cavityFanIsValid(p))
+  {
+    // The usual case: the crossing splits the constrained edge x-y, whose
+    // halves keep its segment id.
+    v = mesh_.addVertex(p[0], p[1]);
     kinds_.push_back(VertexKind::SegmentIntersection);
     mesh_.commitCavity(v);
     ++intersectionsInserted;
-    return v;
+    work_.push_back({ v, b, piece.s, piece.lineA, piece.lineB });
+    work_.push_back({ a, v, piece.s, piece.lineA, piece.lineB });
+    return;
   }
-  // The segments cross so obliquely that the rounded crossing point falls
-  // outside the two triangles at the crossed edge: route uw through the
-  // endpoint of xy nearest to the line of uw instead.
-  ++snappedIntersections;
-  const double dx = std::fabs(signedArea2(pu, pw, px));
-  const double dy = std::fabs(signedArea2(pu, pw, py));
-  const std::uint32_t snap = dx <= dy ? x : y;
-  if (snappedIntersections <= 10)
+
+  // The segments cross so obliquely, or so close to a third vertex, that the
+  // rounded crossing point lies off the edge x-y, outside the fan the
+  // split would make. Insert it where it lies (x-y unconstrained first), and
+  // re-insert both segments through it: x->v->y and a->v->b, each an ulp
+  // from its line.
+  ++offEdgeIntersections;
+  mesh_.segment[crossedEdge] = kNone;
+  mesh_.segment[mesh_.twin[crossedEdge]] = kNone;
+  const std::uint32_t before = mesh_.vertexCount();
+  v = mesh_.insertBySplitting(p, triangleOf(crossedEdge));
+  if (v == kNone)
   {
-    std::ostringstream msg;
-    msg.precision(17);
-    msg << "segments cross at a tiny angle near (" << p[0] * reportScale << ", " << p[1] * reportScale
-        << "); the crossing was moved to the nearby vertex";
-    warnings.push_back(msg.str());
+    // Outside the triangulation cannot happen for a point between four
+    // vertices of it; keep the crossed edge and route a->b through x.
+    mesh_.segment[crossedEdge] = crossedSegment;
+    mesh_.segment[mesh_.twin[crossedEdge]] = crossedSegment;
+    v = x;
   }
-  return snap;
+  else if (mesh_.vertexCount() > before)
+  {
+    kinds_.push_back(VertexKind::SegmentIntersection);
+    ++intersectionsInserted;
+  }
+  if (v != x)
+  {
+    work_.push_back({ v, y, crossedSegment, crossedLine.first, crossedLine.second });
+    work_.push_back({ x, v, crossedSegment, crossedLine.first, crossedLine.second });
+  }
+  work_.push_back({ v, b, piece.s, piece.lineA, piece.lineB });
+  work_.push_back({ a, v, piece.s, piece.lineA, piece.lineB });
 }
 
 } // namespace ruppert

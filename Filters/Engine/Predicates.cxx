@@ -6,6 +6,7 @@
 #include "Predicates.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
 
 namespace ruppert
 {
@@ -36,6 +37,21 @@ int inCircleExact(const double* a, const double* b, const double* c, const doubl
     Kernel().side_of_oriented_circle_2_object();
   return toSign(
     side(Point(a[0], a[1]), Point(b[0], b[1]), Point(c[0], c[1]), Point(d[0], d[1])));
+}
+
+void lineIntersectionExact(const double* u, const double* w, const double* x, const double* y, double* out)
+{
+  using Q = CGAL::Exact_rational;
+  auto area2 = [](const double* a, const double* b, const double* c) -> Q {
+    return (Q(a[0]) - Q(c[0])) * (Q(b[1]) - Q(c[1])) - (Q(a[1]) - Q(c[1])) * (Q(b[0]) - Q(c[0]));
+  };
+  const Q au = area2(x, y, u);
+  const Q aw = area2(x, y, w);
+  const Q t = au / (au - aw);
+  const Q px = Q(u[0]) + t * (Q(w[0]) - Q(u[0]));
+  const Q py = Q(u[1]) + t * (Q(w[1]) - Q(u[1]));
+  out[0] = CGAL::to_double(px);
+  out[1] = CGAL::to_double(py);
 }
 
 } // namespace detail

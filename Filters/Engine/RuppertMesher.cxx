@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cfloat>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -213,6 +214,7 @@ void MeshingRun::repairAndScale()
   center_[1] = scaled(0.5 * lo[1] + 0.5 * hi[1]);
   span_ = std::max(scaled(hi[0]) - scaled(lo[0]), scaled(hi[1]) - scaled(lo[1]));
   constraints_.reportScale = unscale_;
+  constraints_.onSegmentDistance = 64 * DBL_EPSILON * scaled(maxAbs);
 }
 
 void MeshingRun::triangulatePoints()
@@ -379,8 +381,12 @@ RefinementSettings MeshingRun::refinementSettings()
   settings.maxSteinerPoints = options_.maxSteinerPoints;
   settings.splitTriangles = refine;
   // Below 2^-40 of the input's span nothing is split: this bounds every
-  // cascade (an unreachable angle bound ends here instead of looping).
-  settings.resolutionLimit = std::ldexp(span_, -40);
+  // cascade (an unreachable angle bound ends here instead of looping). Nor
+  // below 2^6 ulps of the coordinates (scaled to magnitude below 1): an
+  // input far from the origin for its size (1e12 away, 1 across) would
+  // otherwise be split down to points an ulp apart, where rounded split
+  // points land on each other.
+  settings.resolutionLimit = std::max(std::ldexp(span_, -40), std::ldexp(1.0, -46));
   settings.regions = &domain_.regions;
   settings.progress = &options_.progress;
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <utility>
 
 namespace ruppert
 {
@@ -262,6 +263,15 @@ void Triangulation::findCavity(const double* p, std::uint32_t start, std::uint32
 
 bool Triangulation::cavityFanIsValid(const double* p) const
 {
+  // A cavity that is a triangulated disk without interior vertices has two
+  // triangles fewer than boundary edges (one fewer when the fan is open at a
+  // split boundary edge). More triangles mean the cavity swallowed a vertex
+  // (p an ulp from it): the fan would orphan it inside a new triangle.
+  const bool openFan = cavitySplitEdge != kNone && twin[cavitySplitEdge] == kNone;
+  if (cavityTriangles.size() + (openFan ? 1 : 2) != cavityBoundary.size())
+  {
+    return false;
+  }
   for (const std::uint32_t e : cavityBoundary)
   {
     if (orientation(point(corner[e]), point(corner[nextEdge(e)]), p) <= 0)
@@ -349,6 +359,96 @@ std::uint32_t Triangulation::insertPoint(double x, double y, std::uint32_t start
   findCavity(p, t);
   const std::uint32_t v = addVertex(x, y);
   commitCavity(v);
+  return v;
+}
+
+std::uint32_t Triangulation::insertBySplitting(const double* p, std::uint32_t start)
+{
+  const std::uint32_t t = locate(p, start);
+  if (t == kNone)
+  {
+    return kNone;
+  }
+  // Where p is in t: strictly inside, on one edge (one zero orientation), or
+  // at a corner (two zeros).
+  std::uint32_t onEdge = kNone;
+  int zeros = 0;
+  for (std::uint32_t e = 3 * t; e < 3 * t + 3; ++e)
+  {
+    if (orientation(point(corner[e]), point(corner[nextEdge(e)]), p) == 0)
+    {
+      ++zeros;
+      onEdge = e;
+    }
+  }
+  if (zeros >= 2)
+  {
+    for (std::uint32_t e = 3 * t; e < 3 * t + 3; ++e)
+    {
+      const double* q = point(corner[e]);
+      if (q[0] == p[0] && q[1] == p[1])
+      {
+        return corner[e];
+      }
+    }
+    return kNone; // not reached: two zero orientations meet at a corner
+  }
+  // The "cavity" is t alone, or t and its neighbour across the edge p is on,
+  // with the boundary listed counter-clockwise around p as findCavity() does.
+  cavityTriangles.clear();
+  cavityBoundary.clear();
+  cavitySplitEdge = kNone;
+  cavityTriangles.push_back(t);
+  if (onEdge == kNone)
+  {
+    cavityBoundary.insert(cavityBoundary.end(), { 3 * t, 3 * t + 1, 3 * t + 2 });
+  }
+  else
+  {
+    cavitySplitEdge = onEdge;
+    cavityBoundary.push_back(nextEdge(onEdge));
+    cavityBoundary.push_back(prevEdge(onEdge));
+    const std::uint32_t f = twin[onEdge];
+    if (f != kNone)
+    {
+      cavityTriangles.push_back(triangleOf(f));
+      cavityBoundary.push_back(nextEdge(f));
+      cavityBoundary.push_back(prevEdge(f));
+    }
+  }
+  const std::uint32_t v = addVertex(p[0], p[1]);
+  commitCavity(v);
+
+  // Lawson: the edge a->b opposite v in triangle (a, b, v) is flipped to v-d
+  // when d, the apex beyond it, lies inside the circle of (a, b, v) and the
+  // quadrilateral a, d, b, v is strictly convex; the two edges a->d and d->b
+  // now opposite v are checked in turn. Edges are kept as vertex pairs since
+  // flips reuse half-edge slots.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> opposite;
+  for (const std::uint32_t nt : newTriangles)
+  {
+    opposite.emplace_back(corner[3 * nt], corner[3 * nt + 1]);
+  }
+  while (!opposite.empty())
+  {
+    const auto [a, b] = opposite.back();
+    opposite.pop_back();
+    const std::uint32_t e = findEdge(a, b);
+    if (e == kNone || apex(e) != v || segment[e] != kNone || twin[e] == kNone)
+    {
+      continue;
+    }
+    const std::uint32_t d = apex(twin[e]);
+    const double* pv = point(v);
+    const double* pd = point(d);
+    if (inCircle(point(a), point(b), pv, pd) > 0 && orientation(pv, pd, point(a)) < 0 &&
+      orientation(pv, pd, point(b)) > 0)
+    {
+      flip(e);
+      opposite.emplace_back(a, d);
+      opposite.emplace_back(d, b);
+    }
+  }
   return v;
 }
 

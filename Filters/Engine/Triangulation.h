@@ -111,6 +111,16 @@ public:
   void commitCavity(std::uint32_t v);
   // Convenience: locate from `start`, find the cavity and commit it.
   std::uint32_t insertPoint(double x, double y, std::uint32_t start);
+  // Insert p by splitting the triangle that contains it into three (or the
+  // two triangles at the edge it lies on into four; a constrained edge's
+  // halves keep its segment id), then make every edge around the new vertex
+  // locally Delaunay again by Lawson flips, flipping only strictly convex
+  // quadrilaterals. The pieces are counter-clockwise by construction, so
+  // unlike the Bowyer-Watson cavity this needs no fan test and works in any
+  // valid triangulation: it is the fallback for the rare rounded point whose
+  // cavity fan fails. Returns the new vertex, the existing vertex when p is
+  // one, or kNone when p is outside the triangulation.
+  std::uint32_t insertBySplitting(const double* p, std::uint32_t start);
 
   std::vector<std::uint32_t> cavityTriangles;
   std::vector<std::uint32_t> cavityBoundary;

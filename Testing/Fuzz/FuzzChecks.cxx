@@ -249,9 +249,10 @@ bool segmentCheckInconclusive(const meshcheck::Report& report, const ruppert::Me
 
 // The engine lists the mesh edges it put on each input segment
 // (MeshOutput::segmentEdges). Each must be an edge of the mesh, and both its
-// ends must lie on that input segment to rounding: within 16 DBL_EPSILON of
-// the largest coordinate (a quarter of the verifier's smallest tolerance; a
-// split point or crossing rounds by about one ulp).
+// ends must lie on that input segment to rounding: within 64 DBL_EPSILON of
+// the largest input coordinate (the verifier's tolerance; a split point or a
+// crossing rounds by about an ulp, input points that close to a segment are
+// put on it).
 std::string claimedSegmentEdgeProblem(const ruppert::MeshInput& input, const ruppert::MeshOutput& out)
 {
   std::vector<std::uint64_t> edges;
@@ -264,12 +265,15 @@ std::string claimedSegmentEdgeProblem(const ruppert::MeshInput& input, const rup
     }
   }
   std::sort(edges.begin(), edges.end());
+  // The verifier's tolerance for "on a segment" (64 ulps of the largest input
+  // coordinate), which is also the engine's: it puts input points that close
+  // to a segment on it.
   double largest = 0.0;
-  for (const double v : out.points)
+  for (const double v : input.points)
   {
     largest = std::max(largest, std::fabs(v));
   }
-  const double tolerance = 16.0 * 2.220446049250313e-16 * largest;
+  const double tolerance = 64.0 * 2.220446049250313e-16 * largest;
   for (std::size_t k = 0; k < out.segmentEdgeInputSegment.size(); ++k)
   {
     const std::uint64_t a = out.segmentEdges[2 * k], b = out.segmentEdges[2 * k + 1];

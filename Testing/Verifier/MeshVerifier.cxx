@@ -787,11 +787,13 @@ CleanInput cleanInput(const Pslg& input, FailureLog& log)
   return clean;
 }
 
-double largestAbsCoordinate(const Mesh& mesh, const CleanInput& input)
+// Of the input points only: the tolerances below are about where input
+// segments and points are, and a mesher's notion of "within rounding of a
+// segment" can only be relative to its input (a bounding box around the
+// input must not widen it).
+double largestAbsCoordinate(const CleanInput& input)
 {
   double largest = 0;
-  for (const std::uint32_t v : mesh.usedIds)
-    largest = std::max({largest, std::fabs(mesh.points[v].x), std::fabs(mesh.points[v].y)});
   for (const Point& p : input.points)
     if (std::isfinite(p.x) && std::isfinite(p.y))
       largest = std::max({largest, std::fabs(p.x), std::fabs(p.y)});
@@ -802,8 +804,11 @@ double largestAbsCoordinate(const Mesh& mesh, const CleanInput& input)
 // 2. Segments as chains of mesh edges.
 //
 // A mesh vertex is on segment ab when its distance to the line ab is at most
-// tolerance = max(1e-9 * |ab|, 64 * DBL_EPSILON * largest |coordinate|) and its
-// position along ab is within [-tolerance, |ab| + tolerance]. The vertices on
+// tolerance = 64 * DBL_EPSILON * largest |input coordinate| (rounding: a
+// crossing point or a split point is an ulp or so off the exact line) and its
+// position along ab is within [-tolerance, |ab| + tolerance]. Nothing
+// relative to |ab|: a vertex 1e-10 |ab| off a segment is off it, and a mesh
+// that bends the segment through it is wrong. The vertices on
 // ab, sorted along it, cut ab into pieces; each piece must be a mesh edge. A
 // piece that lies outside the meshed area (its midpoint, and its end if that
 // end is not a mesh vertex, outside every triangle) is not required: that part
@@ -819,7 +824,7 @@ struct SegmentGeometry
   SegmentGeometry(const Point& from, const Point& to, double coordinateTolerance) : a(from), b(to)
   {
     length = std::hypot(b.x - a.x, b.y - a.y);
-    tolerance = std::max(1e-9 * length, coordinateTolerance);
+    tolerance = coordinateTolerance;
     dx = (b.x - a.x) / length;
     dy = (b.y - a.y) / length;
   }
@@ -1366,7 +1371,7 @@ Report verifyMesh(const std::vector<double>& points, const std::vector<std::uint
   checkOverlap(mesh, locator, vertexTree, log);
 
   const CleanInput clean = cleanInput(input, log);
-  const double coordinateTolerance = 64 * DBL_EPSILON * largestAbsCoordinate(mesh, clean);
+  const double coordinateTolerance = 64 * DBL_EPSILON * largestAbsCoordinate(clean);
   const std::vector<std::uint32_t> inputVertex =
       checkInputPoints(mesh, locator, vertexTree, clean, coordinateTolerance, report, log);
   const SegmentMembership membership =
