@@ -37,15 +37,6 @@ step() { echo; echo "== run-sanitizers: $* ($(date +%H:%M:%S))"; }
 # AddressSanitizer on Linux x86_64).
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-# Fuzz failures with the signature of a known engine bug (FuzzChecks.cxx,
-# knownEngineBug; reduced in Testing/Fuzz/regressions/known-engine-bugs/) do
-# not stop the fuzz runs here; set RUPPERT_FUZZ_TOLERATE_KNOWN_BUGS= (empty)
-# to stop on them too. Sanitizer reports and every other failure stop it.
-if [ -n "${RUPPERT_FUZZ_TOLERATE_KNOWN_BUGS-1}" ]; then
-  export RUPPERT_FUZZ_TOLERATE_KNOWN_BUGS=1
-else
-  unset RUPPERT_FUZZ_TOLERATE_KNOWN_BUGS
-fi
 
 step "configure $build (clang, ASan + UBSan, fuzzers)"
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"

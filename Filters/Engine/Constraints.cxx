@@ -102,11 +102,18 @@ std::uint32_t ConstraintInserter::traceSegment(const Piece& piece)
   // than leaving a sliver of angle 1e-17 between it and a point that the
   // input meant to lie on it.
   const bool roundedPiece = orientation(pa, pb, pu) != 0 || orientation(pa, pb, pw) != 0;
+  // "Between u and w" is measured along the input segment, not along the
+  // piece: a piece whose ends are both within rounding of the line may run
+  // across it, and the far end of the segment is then not "between" them.
   const double lineLength = std::hypot(pb[0] - pa[0], pb[1] - pa[1]);
+  const auto alongLine = [&](const double* q) {
+    return (q[0] - pa[0]) * (pb[0] - pa[0]) + (q[1] - pa[1]) * (pb[1] - pa[1]);
+  };
+  const double alongU = alongLine(pu), alongW = alongLine(pw);
+  const double lowest = std::min(alongU, alongW), highest = std::max(alongU, alongW);
   const auto onLineBetween = [&](const double* pz) {
-    const double along = (pz[0] - pu[0]) * (pw[0] - pu[0]) + (pz[1] - pu[1]) * (pw[1] - pu[1]);
-    const double back = (pz[0] - pw[0]) * (pu[0] - pw[0]) + (pz[1] - pw[1]) * (pu[1] - pw[1]);
-    if (!(along > 0 && back > 0))
+    const double along = alongLine(pz);
+    if (!(along > lowest && along < highest))
     {
       return false;
     }

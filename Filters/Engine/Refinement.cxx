@@ -306,8 +306,9 @@ void Refiner::assessTriangle(std::uint32_t t)
   int bucket = -1;
   if (skinnyRatio_ > 0.0)
   {
-    // (circumradius / shortest)^2 = l0 l1 l2 / (4 cross^2 lmin)
-    const double ratio = l[0] * l[1] * l[2] / (4.0 * cross * cross * l[shortest]);
+    // (circumradius / shortest)^2 = l0 l1 l2 / (4 cross^2 lmin): the product
+    // of the two longer edges over 4 cross^2 (no triple product to underflow).
+    const double ratio = (l[0] + l[1] + l[2] - l[shortest] - longest) * longest / (4.0 * cross * cross);
     if (ratio > skinnyRatio_ && !isExemptSkinny(t, 3 * t + shortest))
     {
       bucket = BadTriangleQueue::skinnyBucket(ratio / skinnyRatio_); // above every oversized one

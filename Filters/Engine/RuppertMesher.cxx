@@ -549,14 +549,16 @@ void MeshingRun::writeOutput()
       const double lmin = std::min(l[0], std::min(l[1], l[2]));
       const double lmax = std::max(l[0], std::max(l[1], l[2]));
       const double lmid = l[0] + l[1] + l[2] - lmin - lmax;
-      const double sin2 = lmin * cross * cross / (l[0] * l[1] * l[2]);
+      // lmin cross^2 / (l0 l1 l2), without the triple product that
+      // underflows for features 1e-100 of the input's size.
+      const double sin2 = cross * cross / (lmid * lmax);
       const double cosLargest = (lmin + lmid - lmax) / (2.0 * std::sqrt(lmin * lmid));
-      if (sin2 < smallestSin2)
+      if (sin2 < smallestSin2 || smallestAt == kNone)
       {
         smallestSin2 = sin2;
         smallestAt = t;
       }
-      if (cosLargest < largestCos)
+      if (cosLargest < largestCos || largestAt == kNone)
       {
         largestCos = cosLargest;
         largestAt = t;

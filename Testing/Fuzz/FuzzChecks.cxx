@@ -302,34 +302,6 @@ std::string claimedSegmentEdgeProblem(const ruppert::MeshInput& input, const rup
   return {};
 }
 
-// The signatures of the engine bugs in Testing/Fuzz/regressions/
-// known-engine-bugs/: a crossing snapped to a vertex off its segment (the
-// engine warns "the crossing was moved to the nearby vertex"), and an input
-// far from the origin for its size (its coordinates 2^24 times its span or
-// more, where refinement works below the spacing of doubles).
-bool knownEngineBug(const ruppert::MeshInput& input, const ruppert::MeshOutput& out)
-{
-  for (const std::string& w : out.warnings)
-  {
-    if (w.find("the crossing was moved to the nearby vertex") != std::string::npos)
-    {
-      return true;
-    }
-  }
-  double largest = 0.0, lo[2] = { HUGE_VAL, HUGE_VAL }, hi[2] = { -HUGE_VAL, -HUGE_VAL };
-  for (std::size_t i = 0; i + 1 < input.points.size(); i += 2)
-  {
-    for (int k = 0; k < 2; ++k)
-    {
-      largest = std::max(largest, std::fabs(input.points[i + k]));
-      lo[k] = std::min(lo[k], input.points[i + k]);
-      hi[k] = std::max(hi[k], input.points[i + k]);
-    }
-  }
-  const double span = std::max(hi[0] - lo[0], hi[1] - lo[1]);
-  return span > 0.0 && largest >= std::ldexp(span, 24);
-}
-
 } // namespace
 
 Verdict checkPolyText(const std::uint8_t* data, std::size_t size)
@@ -625,9 +597,7 @@ Verdict checkEngineCase(const EngineCase& c, ruppert::MeshOutput* output)
   verdict.meshed = true;
   auto fail = [&](const std::string& problem) {
     verdict.ok = false;
-    verdict.knownEngineBug = knownEngineBug(c.input, out);
-    verdict.problem = problem + " (" + describeCase(c) + ")" +
-      (verdict.knownEngineBug ? " [known engine bug]" : "");
+    verdict.problem = problem + " (" + describeCase(c) + ")";
     return verdict;
   };
   if (out.triangles.empty())

@@ -29,11 +29,6 @@ struct Verdict
   bool meshed = false;      // the engine returned a mesh (engine check only)
   bool inputError = false;  // an InputError was raised
   std::string errorMessage; // its message
-  // Not ok, with the signature of a known engine bug (see knownEngineBug in
-  // FuzzChecks.cxx): the fuzz targets tolerate these when
-  // RUPPERT_FUZZ_TOLERATE_KNOWN_BUGS is set (the CI smoke run), so that a
-  // known bug does not hide new ones.
-  bool knownEngineBug = false;
   ruppert::MeshInput parsed; // what checkPolyText parsed, when it did
   // The verifier's segment check could not decide: the mesh has edges shorter
   // than its segment tolerance (see segmentCheckInconclusive in the .cxx).

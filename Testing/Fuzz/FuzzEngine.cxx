@@ -13,10 +13,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   const fuzzcheck::Verdict verdict = fuzzcheck::checkEngineBytes(data, size);
-  if (!verdict.ok && verdict.knownEngineBug && std::getenv("RUPPERT_FUZZ_TOLERATE_KNOWN_BUGS"))
-  {
-    return 0; // tracked in Testing/Fuzz/regressions/known-engine-bugs/
-  }
   if (!verdict.ok)
   {
     std::fprintf(stderr, "FuzzEngine: %s\n", verdict.problem.c_str());

@@ -157,19 +157,17 @@ TEST(FuzzRegressions, RandomBytesThroughTheEngineCheck)
 } // namespace
 
 // ---------------------------------------------------------------------------
-// Known engine bugs, found by the fuzzers and the property test, reduced to a
-// few points (Testing/Fuzz/regressions/known-engine-bugs/, each file's header
-// says what goes wrong). DISABLED_ until the engine is fixed, so that the
-// suite passes meanwhile: run them with --gtest_also_run_disabled_tests.
-// When one passes, enable it (drop DISABLED_) and move a fuzz finding up to
-// regressions/ so that the replay above keeps it.
+// Engine bugs the fuzzers and the property test found, reduced to a few points
+// (Testing/Fuzz/regressions/reduced/, each file's header says what went
+// wrong; all fixed in commit 91f04ee). Their raw fuzz inputs are the engine-*
+// files replayed above.
 namespace
 {
 
-fuzzcheck::Verdict meshKnownBug(const std::string& file, double angle, ruppert::DomainMode domain, bool refine)
+fuzzcheck::Verdict meshReduced(const std::string& file, double angle, ruppert::DomainMode domain, bool refine)
 {
   fuzzcheck::EngineCase c;
-  c.input = ruppert::readPolyFile(std::string(RUPPERT_FUZZ_REGRESSIONS_DIR) + "/known-engine-bugs/" + file).mesh;
+  c.input = ruppert::readPolyFile(std::string(RUPPERT_FUZZ_REGRESSIONS_DIR) + "/reduced/" + file).mesh;
   c.options.minAngleDegrees = angle;
   c.options.domain = domain;
   c.options.refine = refine;
@@ -178,73 +176,69 @@ fuzzcheck::Verdict meshKnownBug(const std::string& file, double angle, ruppert::
 
 } // namespace
 
-// Near (1e12, 1e12) the engine's resolution limit (2^-40 of the span) is far
-// below the spacing of doubles (2^-13): splits around vertex 0, where
-// segments meet at small angles, round onto each other and the mesh gets
-// crossing edges; the run also goes on to the internal limit (104k vertices;
-// shifted to the origin it converges with 165).
-TEST(KnownEngineBugs, DISABLED_TranslatedBy1e12SmallAngleApexGivesCrossingEdges)
+// Near (1e12, 1e12) refinement used to split down to points an ulp apart
+// around vertex 0, where segments meet at small angles: rounded split points
+// fell on each other, cavities swallowed vertices and edges crossed. Now the
+// resolution limit is also 64 ulps of the coordinates and a cavity that
+// would orphan a vertex is refused.
+TEST(FixedEngineBugs, TranslatedBy1e12SmallAngleApexMeshesValidly)
 {
   for (const double angle : { 20.0, 28.0, 33.0 })
   {
-    const fuzzcheck::Verdict v = meshKnownBug("translated-1e12-apex.poly", angle, ruppert::DomainMode::Interior, true);
+    const fuzzcheck::Verdict v = meshReduced("translated-1e12-apex.poly", angle, ruppert::DomainMode::Interior, true);
     EXPECT_TRUE(v.ok) << angle << " degrees: " << v.problem;
   }
-  const auto bytes = bytesOf(std::string(RUPPERT_FUZZ_REGRESSIONS_DIR) +
-    "/known-engine-bugs/engine-translated-1e12-crossing-edges-at-apex");
-  const fuzzcheck::Verdict v = fuzzcheck::checkEngineBytes(bytes.data(), bytes.size());
-  EXPECT_TRUE(v.ok) << "the original fuzz input: " << v.problem;
 }
 
 // Collinear overlapping chords with duplicate points: refinement (even at
-// 0 degrees, splitting only encroached subsegments) runs away and leaves
+// 0 degrees, splitting only encroached subsegments) used to run away and leave
 // vertices strictly inside triangles.
-TEST(KnownEngineBugs, DISABLED_OverlappingChordsBreakRefinement)
+TEST(FixedEngineBugs, OverlappingChordsRefine)
 {
   for (const double angle : { 0.0, 20.0, 30.0 })
   {
     const fuzzcheck::Verdict v =
-      meshKnownBug("overlapping-chords-refinement.poly", angle, ruppert::DomainMode::Interior, true);
+      meshReduced("overlapping-chords-refinement.poly", angle, ruppert::DomainMode::Interior, true);
     EXPECT_TRUE(v.ok) << angle << " degrees: " << v.problem;
   }
 }
 
-// A segment end lying (to rounding) on another segment: the crossing is
-// "moved to the nearby vertex" and the segment that starts there is lost.
-TEST(KnownEngineBugs, DISABLED_CrossingMovedToAVertexLosesASegment)
+// A segment end lying (to rounding) on another segment: the crossing rounds
+// onto that end, which becomes the crossing vertex; the segment that starts
+// there used to be lost.
+TEST(FixedEngineBugs, CrossingAtASegmentEndKeepsBothSegments)
 {
   const fuzzcheck::Verdict cdt =
-    meshKnownBug("crossing-moved-to-vertex-loses-segment.poly", 0.0, ruppert::DomainMode::ConvexHull, false);
+    meshReduced("crossing-moved-to-vertex-loses-segment.poly", 0.0, ruppert::DomainMode::ConvexHull, false);
   EXPECT_TRUE(cdt.ok) << "without refinement: " << cdt.problem;
   const fuzzcheck::Verdict refined =
-    meshKnownBug("crossing-moved-to-vertex-loses-segment.poly", 25.0, ruppert::DomainMode::ConvexHull, true);
+    meshReduced("crossing-moved-to-vertex-loses-segment.poly", 25.0, ruppert::DomainMode::ConvexHull, true);
   EXPECT_TRUE(refined.ok) << "at 25 degrees: " << refined.problem;
 }
 
-// Two crossings on one segment: the second is taken for a crossing at a tiny
-// angle and "moved to the nearby vertex", the first crossing, 0.13 away from
-// the segment it should lie on. Likely the root of the case above and of
-// the random-chords cases the property test skips.
-TEST(KnownEngineBugs, DISABLED_CrossingSnappedToAFarVertex)
+// Two crossings on one segment that also passes exactly through an input
+// point: the second crossing's rounded point used to fail the fan check and
+// be "moved to the nearby vertex", 0.13 off the segment.
+TEST(FixedEngineBugs, SecondCrossingNextToAPointOnTheSegmentStaysOnIt)
 {
   for (const bool refine : { false, true })
   {
     const fuzzcheck::Verdict v =
-      meshKnownBug("crossing-snapped-to-far-vertex.poly", 20.0, ruppert::DomainMode::ConvexHull, refine);
+      meshReduced("crossing-snapped-to-far-vertex.poly", 20.0, ruppert::DomainMode::ConvexHull, refine);
     EXPECT_TRUE(v.ok) << (refine ? "at 20 degrees: " : "without refinement: ") << v.problem;
   }
 }
 
-// Nearly collinear overlapping segments (a rotated grid line): two mesh
-// vertices at identical coordinates and a segment that is no edge chain, in
-// both segment modes, with or without refinement.
-TEST(KnownEngineBugs, DISABLED_NearlyCollinearOverlapsGiveCoincidentVertices)
+// Nearly collinear overlapping segments (a rotated grid line): the mesh used
+// to get two vertices at identical coordinates and a segment that is no edge
+// chain, in both segment modes, with or without refinement.
+TEST(FixedEngineBugs, NearlyCollinearOverlapsGiveOneVertexPerPoint)
 {
   for (const bool refine : { false, true })
   {
     fuzzcheck::EngineCase c;
     c.input = ruppert::readPolyFile(std::string(RUPPERT_FUZZ_REGRESSIONS_DIR) +
-      "/known-engine-bugs/near-collinear-overlaps-coincident-vertices.poly").mesh;
+      "/reduced/near-collinear-overlaps-coincident-vertices.poly").mesh;
     c.options.minAngleDegrees = 34.0;
     c.options.maxSteinerPoints = 78;
     c.options.refine = refine;
@@ -254,23 +248,5 @@ TEST(KnownEngineBugs, DISABLED_NearlyCollinearOverlapsGiveCoincidentVertices)
       const fuzzcheck::Verdict v = fuzzcheck::checkEngineCase(c);
       EXPECT_TRUE(v.ok) << v.problem;
     }
-  }
-  const auto bytes = bytesOf(std::string(RUPPERT_FUZZ_REGRESSIONS_DIR) +
-    "/known-engine-bugs/engine-near-collinear-overlaps-coincident-vertices");
-  const fuzzcheck::Verdict v = fuzzcheck::checkEngineBytes(bytes.data(), bytes.size());
-  EXPECT_TRUE(v.ok) << "the original fuzz input: " << v.problem;
-}
-
-// Every raw fuzz input kept in known-engine-bugs/ (engine-*, unreduced: the
-// long fuzz run's findings; most carry the "crossing was moved to the
-// nearby vertex" warning or lie near 1e12; engine-tiny-scale-segment-lost and
-// engine-segment-lost-no-warning, both near 1e-150, carry neither).
-TEST(KnownEngineBugs, DISABLED_EveryKeptFuzzFindingPasses)
-{
-  for (const std::string& path : filesIn(std::string(RUPPERT_FUZZ_REGRESSIONS_DIR) + "/known-engine-bugs", "engine-", ""))
-  {
-    const auto bytes = bytesOf(path);
-    const fuzzcheck::Verdict v = fuzzcheck::checkEngineBytes(bytes.data(), bytes.size());
-    EXPECT_TRUE(v.ok) << path << ": " << v.problem;
   }
 }

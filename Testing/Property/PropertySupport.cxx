@@ -14,20 +14,9 @@ Outcome checkCase(const Case& c)
   ruppert::MeshOutput out;
   const fuzzcheck::Verdict verdict = fuzzcheck::checkEngineCase(c.run, &out);
   outcome.inconclusive = verdict.segmentCheckInconclusive;
-  auto knownBug = [&out] {
-    for (const std::string& w : out.warnings)
-    {
-      if (w.find(kKnownBugWarning) != std::string::npos)
-      {
-        return true;
-      }
-    }
-    return false;
-  };
   if (!verdict.ok)
   {
     outcome.ok = false;
-    outcome.knownEngineBug = verdict.meshed && knownBug();
     outcome.problem = c.name + ": " + verdict.problem;
     return outcome;
   }
@@ -76,7 +65,6 @@ Outcome checkCase(const Case& c)
   if (failed)
   {
     outcome.ok = false;
-    outcome.knownEngineBug = knownBug();
     outcome.problem = c.name + ": " + report.summary() + ": " + lines;
   }
   return outcome;

@@ -32,15 +32,7 @@ struct Outcome
   bool ok = true;
   std::string problem;
   bool meshed = false, rejected = false, converged = false, inconclusive = false;
-  // Failed with the signature of a known engine bug: the engine warned that
-  // "the crossing was moved to the nearby vertex" (see kKnownBugWarning).
-  bool knownEngineBug = false;
 };
-
-// The warning the engine gives where it snaps a crossing to a vertex; the
-// failures that come with it are known engine bugs (Testing/Fuzz/
-// regressions/known-engine-bugs/crossing-*.poly) until that is fixed.
-constexpr const char* kKnownBugWarning = "the crossing was moved to the nearby vertex";
 
 // fuzzcheck::checkEngineCase (one-line InputError or a verified mesh, with
 // the angle bound when the run converged), then the area, the holes and the

@@ -250,13 +250,11 @@ TEST(Abort, ACallbackThatThrowsPropagatesWithoutLeaks)
   EXPECT_EQ(liveAllocations.load() - before, 0);
 }
 
-// Known engine bug: the refinement reserves storage for the vertex count the
-// area bound calls for (RuppertMesher.cxx, refinementSettings) before it
-// looks at the Steiner budget, so a small maximum area asks for gigabytes
-// even when the budget allows 100 points; under a memory limit the run ends
-// in std::bad_alloc instead of a mesh. DISABLED_ until fixed (it allocates
-// about 1.3 GB of untouched memory while the bug is there).
-TEST(Abort, DISABLED_TheSteinerBudgetBoundsTheStorageReserved)
+// The refinement reserves storage from the vertex count the size bounds call
+// for, capped by the Steiner budget: a small maximum area with a budget of
+// 100 points must not reserve gigabytes (it once did: std::bad_alloc under
+// a memory limit instead of a mesh).
+TEST(Abort, TheSteinerBudgetBoundsTheStorageReserved)
 {
   MeshInput in;
   in.points = { 0, 0, 1, 0, 1, 1, 0, 1 };

@@ -448,13 +448,12 @@ int caseCount()
   return value ? std::max(1, std::atoi(value)) : 3000;
 }
 
-// Every case; failures with the signature of a known engine bug are counted
-// apart unless checkKnownBugs.
-void runRandomPslgs(bool checkKnownBugs)
+// Every case: a verified mesh or a one-line InputError where one is allowed.
+TEST(RandomPslgs, EveryOutputIsVerifiedOrAOneLineError)
 {
   const char* only = std::getenv("RUPPERT_PROPERTY_ONLY");
   const int count = caseCount();
-  int meshed = 0, rejected = 0, converged = 0, inconclusive = 0, failures = 0, knownBugs = 0;
+  int meshed = 0, rejected = 0, converged = 0, inconclusive = 0, failures = 0;
   for (int i = 0; i < count; ++i)
   {
     if (only && std::atoi(only) != i)
@@ -472,12 +471,6 @@ void runRandomPslgs(bool checkKnownBugs)
     rejected += o.rejected;
     converged += o.converged;
     inconclusive += o.inconclusive;
-    if (!o.ok && o.knownEngineBug && !checkKnownBugs)
-    {
-      // Tracked: see DISABLED_KnownEngineBugCases.
-      ++knownBugs;
-      continue;
-    }
     if (!o.ok)
     {
       ++failures;
@@ -490,26 +483,9 @@ void runRandomPslgs(bool checkKnownBugs)
     }
   }
   std::printf("random PSLGs: %d inputs, %d meshed (%d converged, %d with an inconclusive segment check), "
-              "%d rejected with a one-line InputError, %d failures, %d more failures of a known engine bug\n",
-    count, meshed, converged, inconclusive, rejected, failures, knownBugs);
+              "%d rejected with a one-line InputError, %d failures\n",
+    count, meshed, converged, inconclusive, rejected, failures);
   EXPECT_GT(meshed, (only ? 1 : count) * 8 / 10);
-  // The known bug must stay rare: a jump means something new.
-  EXPECT_LT(knownBugs, count / 50 + 1);
-}
-
-TEST(RandomPslgs, EveryOutputIsVerifiedOrAOneLineError)
-{
-  runRandomPslgs(false);
-}
-
-// The failures the test above counts apart: random chords where a crossing
-// is "moved to the nearby vertex" that is not on its segment (reduced in
-// Testing/Fuzz/regressions/known-engine-bugs/crossing-snapped-to-far-vertex.poly,
-// e.g. from case 1647). DISABLED_ until the engine is fixed; run with
-// --gtest_also_run_disabled_tests.
-TEST(RandomPslgs, DISABLED_KnownEngineBugCases)
-{
-  runRandomPslgs(true);
 }
 
 } // namespace
