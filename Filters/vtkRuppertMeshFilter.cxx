@@ -1275,6 +1275,8 @@ int vtkRuppertMeshFilter::RequestData(
   options.segmentMode =
     this->ConformingSegments ? ruppert::SegmentMode::Conforming : ruppert::SegmentMode::Constrained;
   options.refine = this->Refine;
+  options.placement =
+    this->OffCenters ? ruppert::SteinerPlacement::OffCenter : ruppert::SteinerPlacement::Circumcenter;
   options.progress = [this](double fraction, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(std::min(1.0, std::max(0.0, fraction)));
@@ -1331,6 +1333,7 @@ void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumSteinerPoints: " << this->MaximumSteinerPoints << "\n";
   os << indent << "Domain: " << this->GetDomainAsString() << "\n";
   os << indent << "ConformingSegments: " << (this->ConformingSegments ? "On" : "Off") << "\n";
+  os << indent << "OffCenters: " << (this->OffCenters ? "On" : "Off") << "\n";
   os << indent << "Refine: " << (this->Refine ? "On" : "Off") << "\n";
   os << indent << "Plane: " << this->GetPlaneAsString() << "\n";
   os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";

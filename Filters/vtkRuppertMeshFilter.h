@@ -232,6 +232,20 @@ public:
 
   ///@{
   /**
+   * On (default): a skinny triangle is split at its off-center (Üngör: on
+   * the bisector of its shortest edge, no farther than the apex of the
+   * triangle that just meets the angle bound) when that is nearer than its
+   * circumcenter: the same guarantees with far fewer triangles (about 3x
+   * fewer at 33 degrees). Off: always at the circumcenter, as in Ruppert's
+   * paper.
+   */
+  vtkSetMacro(OffCenters, bool);
+  vtkGetMacro(OffCenters, bool);
+  vtkBooleanMacro(OffCenters, bool);
+  ///@}
+
+  ///@{
+  /**
    * On (default): refine to the quality bounds. Off: output the
    * (constrained) Delaunay triangulation of the input, domain applied.
    */
@@ -270,6 +284,7 @@ protected:
   vtkIdType MaximumSteinerPoints = -1;
   int Domain = INTERIOR;
   bool ConformingSegments = false;
+  bool OffCenters = true;
   bool Refine = true;
   int Plane = AUTO_PLANE;
   double PlanarityTolerance = 1e-6;

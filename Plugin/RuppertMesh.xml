@@ -208,6 +208,22 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="OffCenters"
+                         label="Off Centers"
+                         command="SetOffCenters"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          On: a skinny triangle is split at its off-center (Üngör), a point on
+          the bisector of its shortest edge no farther out than needed for the
+          new triangle to meet the angle bound, when that is nearer than its
+          circumcenter: the same quality with far fewer triangles. Off: always
+          at the circumcenter, as in Ruppert's paper.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="Refine"
                          label="Refine"
                          command="SetRefine"

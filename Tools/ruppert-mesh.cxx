@@ -63,6 +63,8 @@ const char* const kUsage =
   "                          hull (convex hull) or box (bounding square, 3x the span)\n"
   "      --conforming        recover segments by splitting them (conforming Delaunay)\n"
   "                          instead of inserting them as constraints\n"
+  "      --circumcenters     split skinny triangles at circumcenters only (Ruppert's\n"
+  "                          paper) instead of at off-centers (default; fewer triangles)\n"
   "      --no-refine         output the (constrained) Delaunay triangulation only\n"
   "      --stats FILE.json   write the mesh statistics as JSON\n"
   "      --quiet             print neither statistics nor progress\n"
@@ -91,6 +93,7 @@ struct Options
   long long maxSteiner = -1;
   int domain = vtkRuppertMeshFilter::INTERIOR;
   bool conforming = false;
+  bool offCenters = true;
   bool refine = true;
   std::string statsFile;
   bool quiet = false;
@@ -236,6 +239,11 @@ Options parseArguments(int argc, char* argv[])
     {
       flag();
       options.conforming = true;
+    }
+    else if (argument == "--circumcenters")
+    {
+      flag();
+      options.offCenters = false;
     }
     else if (argument == "--no-refine")
     {
@@ -548,6 +556,7 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
               ? "interior"
               : (options.domain == vtkRuppertMeshFilter::CONVEX_HULL ? "hull" : "box"))
        << ", \"conforming\": " << (options.conforming ? "true" : "false")
+       << ", \"off_centers\": " << (options.offCenters ? "true" : "false")
        << ", \"refine\": " << (options.refine ? "true" : "false") << "},\n";
   json << "  \"warnings\": [";
   for (std::size_t i = 0; i < warnings.size(); ++i)
@@ -664,6 +673,7 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   mesher->SetMaximumSteinerPoints(static_cast<vtkIdType>(options.maxSteiner));
   mesher->SetDomain(options.domain);
   mesher->SetConformingSegments(options.conforming);
+  mesher->SetOffCenters(options.offCenters);
   mesher->SetRefine(options.refine);
 
   if (!options.quiet)

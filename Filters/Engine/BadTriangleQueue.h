@@ -1,17 +1,25 @@
-// BadTriangleQueue.h — worst-first order for triangles awaiting a split.
+// BadTriangleQueue.h — the order in which triangles awaiting a split are served.
 //
-// A binary heap over millions of entries spends its time in cache misses. The
-// refinement needs "worst first" only up to a fine quantisation of the key, so
-// entries go into buckets by key — skinny triangles by log2 of their
-// (circumradius / shortest edge)^2 excess, 32 buckets per doubling, above all
-// oversized ones, bucketed by log2 of their size excess, 8 per doubling — and
-// the highest non-empty bucket is served first, last in first out within a
-// bucket. LIFO matters: a triangle whose split gave way to subsegment splits
-// is pushed back and comes straight back once they are done (first in first
-// out let other triangles of its rank go first, placing their circumcenters
-// before the neighbourhood settled: 1.5x the triangles on the nested squares
-// at 33 degrees), and the newest triangles are the ones still in cache.
-// Push and pop are O(1); the order is deterministic.
+// Skinny triangles come before oversized ones, and among skinny triangles
+// the one with the shortest shortest edge comes first: refinement works from
+// the finest features outward, so each split is placed next to a
+// neighbourhood that is already graded. Serving the skinniest first instead
+// (the paper's "worst first") lets the off-centers and circumcenters of long
+// slivers land before the small features around them have settled; measured
+// with off-centers at 33 degrees, smallest-first makes 18 665 triangles on
+// Data/lake-like.poly against 53 268 worst-first (Triangle: 17 458), and 626
+// against 12 097 on the nested squares with d = 10^6 (Triangle: 1 987).
+// Oversized triangles are served largest excess first.
+//
+// A binary heap over millions of entries spends its time in cache misses, and
+// the order is needed only up to a fine quantisation of the key, so entries go
+// into buckets: skinny triangles by log2 of their shortest edge squared, 16 per
+// doubling, oversized ones by log2 of their size excess, 8 per doubling. The
+// highest non-empty bucket is served first, last in first out within a
+// bucket: a triangle whose split gave way to subsegment splits is pushed back
+// and comes straight back once they are done, and the newest triangles are
+// the ones still in cache. Push and pop are O(1) amortised; the order is
+// deterministic.
 #pragma once
 
 #include <cmath>
@@ -33,7 +41,9 @@ class BadTriangleQueue
 {
 public:
   static constexpr int kSizeBuckets = 64;
-  static constexpr int kSkinnyBuckets = 448;
+  // Shortest edges squared from 2^-100 to 2^12 in the engine's scaled units
+  // (coordinates below 1; the resolution limit keeps edges above 2^-46).
+  static constexpr int kSkinnyBuckets = 16 * 112;
   static constexpr int kBuckets = kSizeBuckets + kSkinnyBuckets;
 
   BadTriangleQueue()
@@ -52,12 +62,25 @@ public:
     return exponent + fraction;
   }
 
-  // excess > 1: how far the triangle is over its bound (ratio / allowed ratio).
-  static int skinnyBucket(double excess)
+  // A skinny triangle with shortest edge squared `shortestSquared`: the
+  // shorter, the higher the bucket.
+  static int skinnyBucketByShortestEdge(double shortestSquared)
   {
-    const int k = kSizeBuckets + int(32.0 * roughLog2(excess));
+    const double scaled = shortestSquared * 0x1p100;
+    const int k = scaled >= 1.0 ? int(16.0 * roughLog2(scaled)) : 0;
+    const int fromTop = k >= kSkinnyBuckets ? kSkinnyBuckets - 1 : k;
+    return kBuckets - 1 - fromTop;
+  }
+  // Worst first: a skinny triangle `excess` > 1 times over the allowed
+  // (circumradius / shortest edge)^2, 16 buckets per doubling. The better
+  // order for circumcenters alone (SteinerPlacement::Circumcenter: 61 397
+  // triangles on lake-like at 33 degrees against 70 917 shortest-first).
+  static int skinnyBucketByExcess(double excess)
+  {
+    const int k = kSizeBuckets + int(16.0 * roughLog2(excess));
     return k < kSizeBuckets ? kSizeBuckets : (k >= kBuckets ? kBuckets - 1 : k);
   }
+  // An oversized triangle, excess > 1 times over its area or edge bound.
   static int sizeBucket(double excess)
   {
     const int k = int(8.0 * roughLog2(excess));

@@ -44,6 +44,16 @@ Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const Refi
   {
     const double s = std::sin(settings_.minAngleDegrees * kPi / 180.0);
     skinnyRatio_ = 1.0 / (4.0 * s * s);
+    if (settings_.offCenters)
+    {
+      // The apex x of the isosceles triangle on the shortest edge pq whose
+      // apex angle is alpha lies (|pq| / 2) cot(alpha / 2) from pq's
+      // midpoint; the new triangle pqx then meets the bound exactly. A
+      // little nearer (0.95) keeps pqx safely above it after rounding and
+      // after the Delaunay cavity reshapes the neighbourhood.
+      const double half = 0.5 * settings_.minAngleDegrees * kPi / 180.0;
+      offCenterReach_ = 0.95 * 0.5 / std::tan(half);
+    }
   }
   pieceEnds_.reserve(2 * std::max<std::size_t>(kinds_.capacity(), mesh_.vertexCount()));
   pieceEnds_.assign(2 * std::size_t(mesh_.vertexCount()), kNone);
@@ -166,7 +176,7 @@ void Refiner::run()
     {
       continue; // the triangle is gone; its slot holds another one now
     }
-    if (splitTriangle(top.triangle) == TriangleOutcome::Deferred)
+    if (splitTriangle(top.triangle, bucket >= BadTriangleQueue::kSizeBuckets) == TriangleOutcome::Deferred)
     {
       // Each deferral normally comes with a subsegment split that changes the
       // neighbourhood; a triangle deferred again and again is stuck behind
@@ -311,7 +321,10 @@ void Refiner::assessTriangle(std::uint32_t t)
     const double ratio = (l[0] + l[1] + l[2] - l[shortest] - longest) * longest / (4.0 * cross * cross);
     if (ratio > skinnyRatio_ && !isExemptSkinny(t, 3 * t + shortest))
     {
-      bucket = BadTriangleQueue::skinnyBucket(ratio / skinnyRatio_); // above every oversized one
+      // Above every oversized one; finest first with off-centers, worst first
+      // with circumcenters (see BadTriangleQueue.h).
+      bucket = settings_.offCenters ? BadTriangleQueue::skinnyBucketByShortestEdge(l[shortest])
+                                    : BadTriangleQueue::skinnyBucketByExcess(ratio / skinnyRatio_);
     }
   }
   if (bucket < 0)
@@ -423,7 +436,7 @@ bool Refiner::splitSegment(std::uint32_t e)
   return true;
 }
 
-Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t)
+Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t, bool skinny)
 {
   const std::uint32_t* c = &mesh_.corner[3 * std::size_t(t)];
   const double* p0 = mesh_.point(c[0]);
@@ -436,6 +449,29 @@ Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t)
   {
     ++unsplittable;
     return TriangleOutcome::Dropped;
+  }
+  if (skinny && offCenterReach_ > 0.0)
+  {
+    // Off-center: the circumcenter lies on the bisector of the shortest edge
+    // pq, (|pq| / 2) cot(theta) from its midpoint m, theta the triangle's
+    // smallest angle. When that is beyond the apex of the triangle on pq that
+    // just meets the bound, insert that apex instead: the triangle it makes
+    // with pq is good, and the point stays near the short edge, where the
+    // mesh needs it, instead of far out in a region that is already fine.
+    const double* ends[3] = { p0, p1, p2 };
+    const double l[3] = { squaredDistance(p0, p1), squaredDistance(p1, p2), squaredDistance(p2, p0) };
+    const int i = l[0] <= l[1] ? (l[0] <= l[2] ? 0 : 2) : (l[1] <= l[2] ? 1 : 2);
+    const double* p = ends[i];
+    const double* q = ends[(i + 1) % 3];
+    const double m[2] = { 0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]) };
+    const double toCenter = std::sqrt(squaredDistance(center, m));
+    const double reach = offCenterReach_ * std::sqrt(l[i]);
+    if (reach < toCenter)
+    {
+      const double f = reach / toCenter;
+      center[0] = m[0] + f * (center[0] - m[0]);
+      center[1] = m[1] + f * (center[1] - m[1]);
+    }
   }
 
   // Subsegments to split instead of inserting the circumcenter: the one that

@@ -9,9 +9,10 @@
 //   * bad triangles, worst first: skinny ones (circumradius / shortest edge
 //     above 1 / (2 sin alpha), i.e. minimum angle below alpha) before
 //     oversized ones (area or longest edge above the bound). A bad triangle
-//     is split at its circumcenter, unless the circumcenter is hidden behind
-//     a subsegment or would encroach subsegments: then those are split
-//     instead and the triangle waits for its turn again.
+//     is split at its circumcenter (a skinny one at its off-center when that
+//     is nearer), unless that point is hidden behind a subsegment or would
+//     encroach subsegments: then those are split instead and the triangle
+//     waits for its turn again.
 // Skinny triangles whose small angle is made by the input are left alone:
 // the angle between two segments meeting at an input vertex cannot grow, and
 // a short edge joining two segments on the same shell around a small input
@@ -41,6 +42,7 @@ struct RefinementSettings
   // ~34 degrees). Reaching it is reported, never silent.
   std::uint64_t internalSteinerLimit = 0; // 0: none
   bool splitTriangles = true;  // false: only split encroached subsegments (conforming recovery)
+  bool offCenters = true;      // skinny triangles split at off-centers (else circumcenters)
   double resolutionLimit = 0.0; // subsegments and circumradii below this are not split
   const std::vector<RegionInfo>* regions = nullptr;
   const ProgressCallback* progress = nullptr;
@@ -81,7 +83,9 @@ private:
     Deferred, // subsegments queued instead
     Dropped,
   };
-  TriangleOutcome splitTriangle(std::uint32_t t);
+  // Split bad triangle t: at its circumcenter, or, if it is skinny and
+  // off-centers are on, at its off-center when that is nearer.
+  TriangleOutcome splitTriangle(std::uint32_t t, bool skinny);
   void afterInsertion();
   bool budgetReached();
   void reportProgress();
@@ -90,6 +94,9 @@ private:
   std::vector<VertexKind>& kinds_;
   RefinementSettings settings_;
   double skinnyRatio_ = 0.0; // (circumradius / shortest edge)^2 above which a triangle is skinny
+  // Off-center distance from the shortest edge's midpoint, per unit of that
+  // edge's length (0: circumcenters only).
+  double offCenterReach_ = 0.0;
   BadTriangleQueue bad_;
   std::vector<EncroachedSegment> encroached_;
   std::vector<std::uint32_t> pieceEnds_; // per vertex: the input-like vertices ending its segment piece

@@ -60,9 +60,22 @@ enum class VertexKind : std::uint8_t
 {
   Input = 0,               // an input point (after merging duplicates)
   SegmentSplit = 1,        // a Steiner point inserted on a subsegment
-  TriangleSplit = 2,       // a Steiner point at a triangle's circumcenter
+  TriangleSplit = 2,       // a Steiner point splitting a triangle (off-center or circumcenter)
   SegmentIntersection = 3, // where two input segments cross
   BoundingBoxCorner = 4,   // a corner of the bounding square (DomainMode::BoundingBox)
+};
+
+// Where a skinny triangle is split.
+enum class SteinerPlacement : std::uint8_t
+{
+  // Üngör's off-center (A. Üngör, "Off-centers: A new type of Steiner points
+  // for computing size-optimal quality-guaranteed Delaunay triangulations",
+  // LATIN 2004 / CGTA 2009): on the bisector of the shortest edge, no farther
+  // from it than the apex of the triangle that meets the angle bound, the
+  // circumcenter when that is nearer. Same guarantees, far fewer points.
+  OffCenter = 0,
+  // The paper's choice: always the circumcenter.
+  Circumcenter = 1,
 };
 
 // A seed point marking the face of the PSLG it lies in as a region with an
@@ -97,6 +110,7 @@ struct MeshOptions
   DomainMode domain = DomainMode::Interior;
   SegmentMode segmentMode = SegmentMode::Constrained;
   bool refine = true;              // false: stop after the (constrained) Delaunay triangulation
+  SteinerPlacement placement = SteinerPlacement::OffCenter; // for skinny triangles
   ProgressCallback progress;       // may be empty
 };
 

@@ -33,7 +33,7 @@ failures.check(menu is not None and menu.GetAttribute("category") == "Mesh Gener
                "the filter is in the 'Mesh Generation' menu category")
 
 properties = ["MinimumAngle", "MaximumArea", "MaximumEdgeLength", "MaximumSteinerPoints",
-              "Domain", "ConformingSegments", "Refine", "Plane", "PlanarityTolerance"]
+              "Domain", "ConformingSegments", "OffCenters", "Refine", "Plane", "PlanarityTolerance"]
 inputs = ["Input", "Seeds"]
 failures.check(sorted(mesher.ListProperties()) == sorted(properties + inputs),
                "the filter has exactly the properties %s (got %s)" %
@@ -57,7 +57,7 @@ failures.check(mesher.GetProperty("Domain").Available ==
                "Domain enumerates Interior, Convex hull, Bounding box")
 failures.check(proxy.GetProperty("MaximumSteinerPoints").IsA("vtkSMIdTypeVectorProperty"),
                "MaximumSteinerPoints is an IdTypeVectorProperty")
-for name in ("ConformingSegments", "Refine"):
+for name in ("ConformingSegments", "OffCenters", "Refine"):
     failures.check(proxy.GetProperty(name).GetDomain("bool") is not None,
                    "%s is a checkbox (BooleanDomain)" % name)
 
@@ -84,7 +84,7 @@ def vtk_settings():
 
 values = {"MinimumAngle": (27.5, "27.5"), "MaximumArea": (0.25, "0.25"),
           "MaximumEdgeLength": (0.75, "0.75"), "MaximumSteinerPoints": (123, "123"),
-          "Domain": (2, "box"), "ConformingSegments": (1, "On"), "Refine": (0, "Off"),
+          "Domain": (2, "box"), "ConformingSegments": (1, "On"), "OffCenters": (0, "Off"), "Refine": (0, "Off"),
           "Plane": (3, "XZ"), "PlanarityTolerance": (0.001, "0.001")}
 before = vtk_settings()
 for name, (value, _) in values.items():
@@ -100,13 +100,13 @@ for name in values:
 proxy.UpdateVTKObjects()
 documented = {"MinimumAngle": "20", "MaximumArea": "0", "MaximumEdgeLength": "0",
               "MaximumSteinerPoints": "-1", "Domain": "interior", "ConformingSegments": "Off",
-              "Refine": "On", "Plane": "Auto", "PlanarityTolerance": "1e-06"}
+              "OffCenters": "On", "Refine": "On", "Plane": "Auto", "PlanarityTolerance": "1e-06"}
 reset = {name: value for name, value in vtk_settings().items() if name in values}
 failures.check(reset == documented,
                "the XML defaults are the documented VTK defaults %s (got %s)" % (documented, reset))
 defaults = {"MinimumAngle": 20.0, "MaximumArea": 0.0, "MaximumEdgeLength": 0.0,
             "MaximumSteinerPoints": -1, "Domain": "Interior", "ConformingSegments": 0,
-            "Refine": 1}
+            "OffCenters": 1, "Refine": 1}
 
 # --- What each property does to the mesh of letter-a.poly --------------------
 pslg = support.fetch(reader)
@@ -198,6 +198,15 @@ mesh, geometry = mesh_with(ConformingSegments=1, MinimumAngle=25)
 failures.check(geometry and min(min(angles) for _, angles in geometry) >= 25 - 1e-9 and
                abs(total_area(geometry) - domain_area) <= 1e-9 * domain_area,
                "ConformingSegments on: the bound still holds over the same domain")
+
+mesh_off, geometry_off = mesh_with(MinimumAngle=30)
+mesh_circ, geometry_circ = mesh_with(OffCenters=0, MinimumAngle=30)
+failures.check(geometry_circ and min(min(angles) for _, angles in geometry_circ) >= 30 - 1e-9 and
+               abs(total_area(geometry_circ) - domain_area) <= 1e-9 * domain_area and
+               mesh_circ.GetNumberOfCells() != mesh_off.GetNumberOfCells(),
+               "OffCenters off: circumcenters give another mesh (%d triangles, off-centers %d) "
+               "meeting the same bound over the same domain" %
+               (mesh_circ.GetNumberOfCells(), mesh_off.GetNumberOfCells()))
 
 Delete(mesher)
 Delete(reader)

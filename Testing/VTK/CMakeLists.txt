@@ -27,6 +27,7 @@ gtest_discover_tests(TestTrianglePolyReader DISCOVERY_MODE PRE_TEST)
 set(ruppert_cli_cases
   stats-poly            # Data/letter-a.poly -> .vtu with --stats, JSON checked
   stats-lake            # Data/lake-like.poly -> .vtk, area bound
+  circumcenters         # --circumcenters against the default off-centers
   input-vtp             # a hand-written .vtp polyline square
   input-legacy-vtk      # a hand-written legacy .vtk polygon
   help                  # --help: usage on stdout, exit 0

@@ -224,6 +224,31 @@ elseif(CASE STREQUAL "stats-lake")
   expect_min_angle(19.999999999)
   expect_legacy_vtk("${WORK_DIR}/mesh.vtk")
 
+elseif(CASE STREQUAL "circumcenters")
+  # --circumcenters: Ruppert's circumcenters only; on lake-like at 30 degrees
+  # they make more triangles than the default off-centers (21 861 against
+  # 12 864 when written), both meeting the bound.
+  set(lake "${DATA_DIR}/lake-like.poly")
+  run("${lake}" off.vtu -q 30 --stats off.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/off.json")
+  expect_min_angle(16)
+  set(off_triangles ${json_triangles})
+  string(JSON off_flag GET "${stats_text}" options off_centers)
+  run("${lake}" circ.vtu -q 30 --circumcenters --stats circ.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/circ.json")
+  expect_min_angle(16)
+  string(JSON circ_flag GET "${stats_text}" options off_centers)
+  if(NOT off_flag STREQUAL "ON" OR NOT circ_flag STREQUAL "OFF")
+    fail("stats JSON: options.off_centers should be true by default and false with --circumcenters, "
+      "is ${off_flag} and ${circ_flag}")
+  endif()
+  if(NOT json_triangles GREATER off_triangles)
+    fail("--circumcenters should make more triangles than off-centers on lake-like at 30 degrees: "
+      "${json_triangles} against ${off_triangles}")
+  endif()
+
 elseif(CASE STREQUAL "input-vtp")
   file(WRITE "${WORK_DIR}/square.vtp" "${square_vtp}")
   run(square.vtp mesh.vtu --conforming -a 0.05 --stats stats.json)
@@ -260,7 +285,7 @@ elseif(CASE STREQUAL "help")
     fail("--help should exit 0 and print nothing on stderr")
   endif()
   foreach(word "usage: ruppert-mesh INPUT OUTPUT" "-q" "-a" "--max-edge" "-S" "--domain"
-      "--conforming" "--stats" "--quiet")
+      "--conforming" "--circumcenters" "--stats" "--quiet")
     string(FIND "${out}" "${word}" at)
     if(at LESS 0)
       fail("--help does not mention ${word}")
