@@ -1,4 +1,4 @@
-// TestDataInputs.cxx — every Data/ input at 20, 25, 30 and 33 degrees, with
+// TestDataInputs.cxx — every Data/ input at 20, 25, 30, 33 and 34 degrees, with
 // and without an area bound, meshed and checked by the independent verifier;
 // with Ruppert's circumcenters as well as the default off-centers.
 #include "EngineTestSupport.h"
@@ -27,7 +27,7 @@ std::vector<Case> allCases()
   std::vector<Case> cases;
   for (const std::string& f : testsupport::dataFileNames())
   {
-    for (const double angle : { 20.0, 25.0, 30.0, 33.0 })
+    for (const double angle : { 20.0, 25.0, 30.0, 33.0, 34.0 })
     {
       cases.push_back({ f, angle, false });
       cases.push_back({ f, angle, true });
