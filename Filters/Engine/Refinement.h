@@ -2,13 +2,16 @@
 //
 // Two queues drive the work:
 //   * encroached subsegments: a vertex strictly inside a subsegment's
-//     diametral circle (seen from the subsegment) encroaches it; these are
+//     diametral lens (it sees the subsegment under more than 180 - 2 alpha
+//     degrees; the diametral circle, 90 degrees, in conforming mode, where
+//     every subsegment must end up a Delaunay edge) encroaches it; these are
 //     split first, at the midpoint, or — once an endpoint is an input vertex —
 //     on the concentric shell of radius 2^k around it nearest the midpoint
 //     (the paper's Section 5 remedy for small input angles);
-//   * bad triangles, worst first: skinny ones (circumradius / shortest edge
-//     above 1 / (2 sin alpha), i.e. minimum angle below alpha) before
-//     oversized ones (area or longest edge above the bound). A bad triangle
+//   * bad triangles: skinny ones (circumradius / shortest edge above
+//     1 / (2 sin alpha), i.e. minimum angle below alpha) before oversized
+//     ones (area or longest edge above the bound), in the order of
+//     BadTriangleQueue.h. A bad triangle
 //     is split at its circumcenter (a skinny one at its off-center when that
 //     is nearer), unless that point is hidden behind a subsegment or would
 //     encroach subsegments: then those are split instead and the triangle
@@ -43,6 +46,7 @@ struct RefinementSettings
   std::uint64_t internalSteinerLimit = 0; // 0: none
   bool splitTriangles = true;  // false: only split encroached subsegments (conforming recovery)
   bool offCenters = true;      // skinny triangles split at off-centers (else circumcenters)
+  bool diametralLenses = true; // encroachment by lenses (false: circles, needed for conforming Delaunay)
   double resolutionLimit = 0.0; // subsegments and circumradii below this are not split
   const std::vector<RegionInfo>* regions = nullptr;
   const ProgressCallback* progress = nullptr;
@@ -75,6 +79,9 @@ private:
   bool isExemptSkinny(std::uint32_t t, std::uint32_t shortestEdge) const;
   void checkSubsegmentsOf(std::uint32_t t);
   bool encroachedByApex(std::uint32_t e) const;
+  // c encroaches subsegment ab: inside its diametral circle, or, with
+  // diametral lenses, inside its lens (ab seen under more than 180 - 2 alpha).
+  bool encroaches(const double* a, const double* b, const double* c) const;
   bool splitPoint(std::uint32_t e, double* out) const;
   bool splitSegment(std::uint32_t e);
   enum class TriangleOutcome
@@ -97,6 +104,9 @@ private:
   // Off-center distance from the shortest edge's midpoint, per unit of that
   // edge's length (0: circumcenters only).
   double offCenterReach_ = 0.0;
+  // cos^2 of the angle above which a point seeing a subsegment encroaches it
+  // (0: 90 degrees, the diametral circle).
+  double encroachCos2_ = 0.0;
   BadTriangleQueue bad_;
   std::vector<EncroachedSegment> encroached_;
   std::vector<std::uint32_t> pieceEnds_; // per vertex: the input-like vertices ending its segment piece

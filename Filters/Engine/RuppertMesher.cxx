@@ -381,6 +381,7 @@ RefinementSettings MeshingRun::refinementSettings()
   settings.maxSteinerPoints = options_.maxSteinerPoints;
   settings.splitTriangles = refine;
   settings.offCenters = options_.placement == SteinerPlacement::OffCenter;
+  settings.diametralLenses = options_.segmentMode == SegmentMode::Constrained;
   // Below 2^-40 of the input's span nothing is split: this bounds every
   // cascade (an unreachable angle bound ends here instead of looping). Nor
   // below 2^6 ulps of the coordinates (scaled to magnitude below 1): an

@@ -16,6 +16,8 @@
 // the Data header says); CGAL's mesh is a valid mesh of the same domain (its
 // area agrees with ours to 1e-9 relative); our triangle count is at most
 // kMaxTriangleRatio x CGAL's unless the case is listed in kKnownLosses.
+// Asserted per angle: the geometric mean of our triangle count over CGAL's is
+// at most kMaxMeanTriangleRatio.
 //
 // CGAL runs in a forked child with an alarm, so a CGAL crash or a refinement
 // that does not finish (CGAL's termination is only proven up to 20.7 degrees)
@@ -54,6 +56,12 @@ namespace
 // not a known loss.
 constexpr double kMaxTriangleRatio = 1.15;
 
+// ... and on average (geometric mean over the cases of one angle) at most
+// this: off-centers, diametral lenses and finest-first order made it
+// 0.75 / 0.73 / 0.69 at 20.7 / 25 / 28 degrees (Ruppert's circumcenters
+// alone: about 0.9).
+constexpr double kMaxMeanTriangleRatio = 0.8;
+
 // Minimum angles compared. 20.7 degrees is CGAL's default (B = 0.125), the
 // largest angle for which its refinement is proven to terminate.
 constexpr double kAngles[] = { 20.7, 25.0, 28.0 };
@@ -78,11 +86,13 @@ struct KnownLoss
   double measuredRatio; // ours / CGAL triangles when the entry was made
   const char* reason;
 };
-// None at present. The four former entries (spokes at 20.7/25/28 degrees,
-// 1.26-1.30; fig24-small-angle at 20.7, 1.20) became wins (0.74-0.80, 0.60)
-// once segments at an acute input vertex were split on its concentric shells
-// from their first split. An entry with a null file keeps the array non-empty.
+// The four former entries (spokes at 20.7/25/28 degrees, 1.26-1.30;
+// fig24-small-angle at 20.7, 1.20) became wins (0.74-0.80, 0.60) once
+// segments at an acute input vertex were split on its concentric shells from
+// their first split. An entry with a null file keeps the array non-empty.
 constexpr KnownLoss kKnownLosses[] = {
+  { "letter-r.poly", 28.0, false, 1.157,
+    "a 200-triangle mesh: 236 against 204, the split order at the serif corners (with S: 0.98)" },
   { nullptr, 0.0, false, 0.0, "" },
 };
 
@@ -290,7 +300,8 @@ void writeTables(const std::vector<Row>& rows, const std::vector<std::string>& s
      << " bounds the longest edge (\"-\": no size bound). Ratios are ours / CGAL (below 1: we use fewer"
      << " triangles / less time). CGAL time: constraint insertion + refinement; ours: generateMesh; each the fastest of "
      << kTimedRuns << " runs.\n"
-     << "Bar: ours <= " << kMaxTriangleRatio << " x CGAL's triangles.\n\n"
+     << "Bar: ours <= " << kMaxTriangleRatio << " x CGAL's triangles on every case (known losses listed), and <= "
+     << kMaxMeanTriangleRatio << " x on average (geometric mean per angle).\n\n"
      << summary << "\n\n"
      << "| input | angle | S | CGAL triangles | CGAL min angle | ours triangles | ours min angle | triangle ratio"
      << " | CGAL s | ours s | time ratio | note |\n"
@@ -565,6 +576,21 @@ TEST(CgalComparison, EveryClosedDataInput)
     }
   }
   EXPECT_FALSE(rows.empty());
+  for (const double angle : kAngles)
+  {
+    double logSum = 0.0;
+    int n = 0;
+    for (const Row& r : rows)
+    {
+      if (r.angle == angle && r.cgalOk && r.oursOk && r.triangleRatio > 0.0)
+      {
+        logSum += std::log(r.triangleRatio);
+        ++n;
+      }
+    }
+    ASSERT_GT(n, 0) << angle << " degrees: no case where both meshed";
+    EXPECT_LE(std::exp(logSum / n), kMaxMeanTriangleRatio) << angle << " degrees, " << n << " cases";
+  }
   const std::string summary = summarize(rows);
   writeTables(rows, skipped, summary);
   std::printf("%s\n", summary.c_str());
