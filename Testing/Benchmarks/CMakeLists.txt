@@ -29,3 +29,14 @@ add_test(NAME Benchmark.Smoke
 # The script exits non-zero unless every mesher gave a mesh on every smoke
 # case and the table was written.
 set_tests_properties(Benchmark.Smoke PROPERTIES TIMEOUT 300)
+
+# grading.py (the nested-squares grading benchmark, README "Grading") must keep
+# running against the tool: system Python, so no Triangle and no PNG here; the
+# assertions about vertex counts are the Grading.* engine tests.
+if(TARGET ruppert-mesh)
+  add_test(NAME Benchmark.GradingScript
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/grading.py --binary $<TARGET_FILE:ruppert-mesh>
+      --no-triangle --no-png)
+  set_tests_properties(Benchmark.GradingScript PROPERTIES TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "\\| 1e\\+06 \\| 6\\.00 \\| [0-9]+ \\| [0-9]+ \\|")
+endif()

@@ -1,6 +1,6 @@
 # Engine tests: predicates, triangulation, constraints, repair, domains,
-# refinement on every Data/ input. Every mesh is checked by the independent
-# verifier (Testing/Verifier).
+# refinement on every Data/ input, the grading benchmark (nested squares).
+# Every mesh is checked by the independent verifier (Testing/Verifier).
 find_package(CGAL REQUIRED)
 
 add_executable(TestEngine
@@ -10,6 +10,7 @@ add_executable(TestEngine
   TestDomains.cxx
   TestRefinement.cxx
   TestDataInputs.cxx
+  TestGrading.cxx
   EngineTestSupport.cxx
 )
 target_link_libraries(TestEngine PRIVATE RuppertEngine MeshVerifier GTest::gtest_main CGAL::CGAL)
