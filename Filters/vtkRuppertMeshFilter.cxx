@@ -627,6 +627,7 @@ void addStatistics(vtkFieldData* fieldData, const ruppert::MeshStats& stats)
   addReal(fieldData, "MaxAngleReached", stats.maxAngleDegrees);
   addCount(fieldData, "TrianglesBelowBoundAtSmallInputAngles",
     stats.trianglesBelowBoundAtSmallInputAngles);
+  addCount(fieldData, "PointsRefusedAtProtectedSegments", stats.pointsRefusedAtProtectedSegments);
   auto converged = vtkSmartPointer<vtkIntArray>::New();
   converged->SetName("Converged");
   converged->InsertNextValue(stats.converged ? 1 : 0);
@@ -1277,6 +1278,7 @@ int vtkRuppertMeshFilter::RequestData(
   options.refine = this->Refine;
   options.placement =
     this->OffCenters ? ruppert::SteinerPlacement::OffCenter : ruppert::SteinerPlacement::Circumcenter;
+  options.splitting = static_cast<ruppert::SegmentSplitting>(this->SegmentSplitting);
   options.progress = [this](double fraction, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(std::min(1.0, std::max(0.0, fraction)));
@@ -1334,6 +1336,11 @@ void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Domain: " << this->GetDomainAsString() << "\n";
   os << indent << "ConformingSegments: " << (this->ConformingSegments ? "On" : "Off") << "\n";
   os << indent << "OffCenters: " << (this->OffCenters ? "On" : "Off") << "\n";
+  os << indent << "SegmentSplitting: "
+     << (this->SegmentSplitting == SPLIT_SEGMENTS
+           ? "Allowed"
+           : (this->SegmentSplitting == NO_BOUNDARY_STEINER_POINTS ? "NoBoundary" : "NoSegment"))
+     << "\n";
   os << indent << "Refine: " << (this->Refine ? "On" : "Off") << "\n";
   os << indent << "Plane: " << this->GetPlaneAsString() << "\n";
   os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";

@@ -246,6 +246,28 @@ public:
 
   ///@{
   /**
+   * Which segments refinement may put Steiner points on (Triangle's -Y and
+   * -YY): SPLIT_SEGMENTS (default) any; NO_BOUNDARY_STEINER_POINTS none on
+   * the boundary of the meshed domain (outer boundary and hole boundaries),
+   * so that two meshes can share it vertex for vertex; NO_SEGMENT_STEINER_POINTS
+   * none on any segment. Points that would encroach or hide behind such a
+   * segment are not inserted, so triangles next to it may stay below the
+   * bounds: the field arrays MinAngleReached, TrianglesBelowBoundAtSmallInputAngles
+   * and PointsRefusedAtProtectedSegments report the cost. Not with
+   * ConformingSegments (an error).
+   */
+  enum SegmentSplittingModes
+  {
+    SPLIT_SEGMENTS = 0,
+    NO_BOUNDARY_STEINER_POINTS = 1,
+    NO_SEGMENT_STEINER_POINTS = 2,
+  };
+  vtkSetClampMacro(SegmentSplitting, int, SPLIT_SEGMENTS, NO_SEGMENT_STEINER_POINTS);
+  vtkGetMacro(SegmentSplitting, int);
+  ///@}
+
+  ///@{
+  /**
    * On (default): refine to the quality bounds. Off: output the
    * (constrained) Delaunay triangulation of the input, domain applied.
    */
@@ -285,6 +307,7 @@ protected:
   int Domain = INTERIOR;
   bool ConformingSegments = false;
   bool OffCenters = true;
+  int SegmentSplitting = SPLIT_SEGMENTS;
   bool Refine = true;
   int Plane = AUTO_PLANE;
   double PlanarityTolerance = 1e-6;

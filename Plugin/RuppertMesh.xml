@@ -224,6 +224,28 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="SegmentSplitting"
+                         label="Segment Splitting"
+                         command="SetSegmentSplitting"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Allowed"/>
+          <Entry value="1" text="No Steiner points on the boundary"/>
+          <Entry value="2" text="No Steiner points on segments"/>
+        </EnumerationDomain>
+        <Documentation>
+          Where refinement may put Steiner points. Allowed: on any segment. No
+          Steiner points on the boundary: the boundary of the meshed domain
+          (outer boundary and holes) keeps exactly the input's vertices, so
+          two meshes can share it. No Steiner points on segments: no segment
+          gets new vertices. Triangles next to such segments may then stay
+          below the bounds (see the field arrays MinAngleReached and
+          PointsRefusedAtProtectedSegments). Not with Conforming Segments.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="Refine"
                          label="Refine"
                          command="SetRefine"

@@ -63,6 +63,9 @@ const char* const kUsage =
   "                          hull (convex hull) or box (bounding square, 3x the span)\n"
   "      --conforming        recover segments by splitting them (conforming Delaunay)\n"
   "                          instead of inserting them as constraints\n"
+  "      --no-boundary-steiner  no Steiner points on the domain's boundary (outer\n"
+  "                          boundary and holes keep the input's vertices)\n"
+  "      --no-segment-steiner   no Steiner points on any segment\n"
   "      --circumcenters     split skinny triangles at circumcenters only (Ruppert's\n"
   "                          paper) instead of at off-centers (default; fewer triangles)\n"
   "      --no-refine         output the (constrained) Delaunay triangulation only\n"
@@ -94,6 +97,7 @@ struct Options
   int domain = vtkRuppertMeshFilter::INTERIOR;
   bool conforming = false;
   bool offCenters = true;
+  int segmentSplitting = vtkRuppertMeshFilter::SPLIT_SEGMENTS;
   bool refine = true;
   std::string statsFile;
   bool quiet = false;
@@ -239,6 +243,16 @@ Options parseArguments(int argc, char* argv[])
     {
       flag();
       options.conforming = true;
+    }
+    else if (argument == "--no-boundary-steiner")
+    {
+      flag();
+      options.segmentSplitting = vtkRuppertMeshFilter::NO_BOUNDARY_STEINER_POINTS;
+    }
+    else if (argument == "--no-segment-steiner")
+    {
+      flag();
+      options.segmentSplitting = vtkRuppertMeshFilter::NO_SEGMENT_STEINER_POINTS;
     }
     else if (argument == "--circumcenters")
     {
@@ -458,6 +472,7 @@ const StatisticField kStatistics[] = {
   { "min_angle", "MinAngleReached" },
   { "max_angle", "MaxAngleReached" },
   { "triangles_below_bound_at_small_input_angles", "TrianglesBelowBoundAtSmallInputAngles" },
+  { "points_refused_at_protected_segments", "PointsRefusedAtProtectedSegments" },
   { "converged", "Converged" },
   { "seconds", "Seconds" },
 };
@@ -557,6 +572,11 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
               : (options.domain == vtkRuppertMeshFilter::CONVEX_HULL ? "hull" : "box"))
        << ", \"conforming\": " << (options.conforming ? "true" : "false")
        << ", \"off_centers\": " << (options.offCenters ? "true" : "false")
+       << ", \"segment_steiner_points\": "
+       << jsonString(options.segmentSplitting == vtkRuppertMeshFilter::SPLIT_SEGMENTS
+              ? "allowed"
+              : (options.segmentSplitting == vtkRuppertMeshFilter::NO_BOUNDARY_STEINER_POINTS ? "not-on-boundary"
+                                                                                            : "not-on-segments"))
        << ", \"refine\": " << (options.refine ? "true" : "false") << "},\n";
   json << "  \"warnings\": [";
   for (std::size_t i = 0; i < warnings.size(); ++i)
@@ -674,6 +694,7 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   mesher->SetDomain(options.domain);
   mesher->SetConformingSegments(options.conforming);
   mesher->SetOffCenters(options.offCenters);
+  mesher->SetSegmentSplitting(options.segmentSplitting);
   mesher->SetRefine(options.refine);
 
   if (!options.quiet)

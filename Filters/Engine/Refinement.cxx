@@ -240,6 +240,19 @@ bool Refiner::encroaches(const double* a, const double* b, const double* c) cons
   return dot * dot > encroachCos2_ * (ax * ax + ay * ay) * (bx * bx + by * by);
 }
 
+bool Refiner::maySplit(std::uint32_t e) const
+{
+  switch (settings_.splitting)
+  {
+    case SegmentSplitting::NoSegmentSplits:
+      return false;
+    case SegmentSplitting::NoBoundarySplits:
+      return mesh_.twin[e] != kNone; // the mesh on both sides: not boundary
+    default:
+      return true;
+  }
+}
+
 bool Refiner::encroachedByApex(std::uint32_t e) const
 {
   // The apex c encroaches subsegment ab when it lies strictly inside the
@@ -257,7 +270,7 @@ void Refiner::checkSubsegmentsOf(std::uint32_t t)
   for (std::uint32_t i = 0; i < 3; ++i)
   {
     const std::uint32_t e = 3 * t + i;
-    if (mesh_.isConstrained(e) && encroachedByApex(e))
+    if (mesh_.isConstrained(e) && maySplit(e) && encroachedByApex(e))
     {
       encroached_.push_back({ mesh_.origin(e), mesh_.destination(e), false });
     }
@@ -391,7 +404,7 @@ bool Refiner::splitPoint(std::uint32_t e, double* out) const
   const double* pa = mesh_.point(a);
   const double* pb = mesh_.point(b);
   const double length = std::sqrt(squaredDistance(pa, pb));
-  if (!(length > settings_.resolutionLimit))
+  if (!(length > settings_.resolutionLimit) || !maySplit(e))
   {
     return false;
   }
@@ -516,6 +529,11 @@ Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t, bool skinny)
   const Triangulation::WalkResult walk = mesh_.walkToward(center, t);
   if (walk.blockingEdge != kNone)
   {
+    if (!maySplit(walk.blockingEdge))
+    {
+      ++refusedNextToProtected; // hidden behind a subsegment that keeps its vertices
+      return TriangleOutcome::Dropped;
+    }
     if (deferTo(walk.blockingEdge))
     {
       return TriangleOutcome::Deferred;
@@ -538,6 +556,16 @@ Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t, bool skinny)
     }
     const double* a = mesh_.point(mesh_.origin(e));
     const double* b = mesh_.point(mesh_.destination(e));
+    if (!maySplit(e) && encroaches(a, b, center))
+    {
+      // A protected subsegment cannot give way. Inside its lens the point
+      // would see it under more than 180 - 2 alpha degrees, so the triangle
+      // it makes with the subsegment would be below the bound anyway (and
+      // inserting it anyway measured worse: letter-a at 30 degrees kept a
+      // 1.9 degree sliver, against 11.5 degrees when the point is dropped).
+      ++refusedNextToProtected;
+      return TriangleOutcome::Dropped;
+    }
     if (encroaches(a, b, center))
     {
       encroachesAny = true;

@@ -47,6 +47,7 @@ struct RefinementSettings
   bool splitTriangles = true;  // false: only split encroached subsegments (conforming recovery)
   bool offCenters = true;      // skinny triangles split at off-centers (else circumcenters)
   bool diametralLenses = true; // encroachment by lenses (false: circles, needed for conforming Delaunay)
+  SegmentSplitting splitting = SegmentSplitting::Allowed; // which subsegments may be split
   double resolutionLimit = 0.0; // subsegments and circumradii below this are not split
   const std::vector<RegionInfo>* regions = nullptr;
   const ProgressCallback* progress = nullptr;
@@ -63,6 +64,7 @@ public:
   std::uint64_t segmentSplits = 0;
   std::uint64_t triangleSplits = 0;
   std::uint64_t unsplittable = 0; // refusals at the resolution limit or for thin fans
+  std::uint64_t refusedNextToProtected = 0; // points dropped because a protected subsegment hides them
   bool converged = true;
   bool stoppedAtInternalLimit = false;
 
@@ -79,6 +81,8 @@ private:
   bool isExemptSkinny(std::uint32_t t, std::uint32_t shortestEdge) const;
   void checkSubsegmentsOf(std::uint32_t t);
   bool encroachedByApex(std::uint32_t e) const;
+  // Subsegment e may get Steiner points (SegmentSplitting).
+  bool maySplit(std::uint32_t e) const;
   // c encroaches subsegment ab: inside its diametral circle, or, with
   // diametral lenses, inside its lens (ab seen under more than 180 - 2 alpha).
   bool encroaches(const double* a, const double* b, const double* c) const;

@@ -65,6 +65,11 @@ void checkOptions(const MeshOptions& o)
   {
     throw InputError("maximum area and maximum edge length must be numbers");
   }
+  if (o.splitting != SegmentSplitting::Allowed && o.segmentMode == SegmentMode::Conforming)
+  {
+    throw InputError("conforming segments are recovered by splitting them; they cannot be combined with a ban on "
+                     "Steiner points on segments or on the boundary");
+  }
 }
 
 // Position of (x, y) in [0, 2^16)^2 along a Hilbert curve: consecutive points
@@ -382,6 +387,7 @@ RefinementSettings MeshingRun::refinementSettings()
   settings.splitTriangles = refine;
   settings.offCenters = options_.placement == SteinerPlacement::OffCenter;
   settings.diametralLenses = options_.segmentMode == SegmentMode::Constrained;
+  settings.splitting = options_.splitting;
   // Below 2^-40 of the input's span nothing is split: this bounds every
   // cascade (an unreachable angle bound ends here instead of looping). Nor
   // below 2^6 ulps of the coordinates (scaled to magnitude below 1): an
@@ -447,6 +453,13 @@ void MeshingRun::refine()
     out_.warnings.push_back("refinement stopped at the Steiner point budget of " +
       std::to_string(options_.maxSteinerPoints) + " points");
   }
+  if (refiner.refusedNextToProtected > 0)
+  {
+    out_.warnings.push_back(std::to_string(refiner.refusedNextToProtected) +
+      " Steiner points were not inserted because a segment that may not be split hides them; triangles next to"
+      " those segments may miss the bounds");
+  }
+  stats_.pointsRefusedAtProtectedSegments = refiner.refusedNextToProtected;
   if (refiner.unsplittable > 0)
   {
     out_.warnings.push_back(std::to_string(refiner.unsplittable) +

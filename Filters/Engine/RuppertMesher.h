@@ -78,6 +78,22 @@ enum class SteinerPlacement : std::uint8_t
   Circumcenter = 1,
 };
 
+// Which segments refinement may split (Triangle's -Y and -YY). Protected
+// subsegments keep exactly the vertices the input gives them (its points and
+// crossings), so two meshes can share a boundary vertex for vertex. A point
+// that would encroach a protected subsegment (or is hidden behind one) is not
+// inserted, so triangles next to protected subsegments may stay below the
+// bounds: the cost is reported (MeshStats, warnings).
+enum class SegmentSplitting : std::uint8_t
+{
+  Allowed = 0,
+  // No Steiner point on the domain's boundary: subsegments with the mesh on
+  // one side only (the outer boundary and the boundaries of holes).
+  NoBoundarySplits = 1,
+  // No Steiner point on any segment.
+  NoSegmentSplits = 2,
+};
+
 // A seed point marking the face of the PSLG it lies in as a region with an
 // attribute and, optionally, its own maximum triangle area.
 struct RegionSeed
@@ -111,6 +127,7 @@ struct MeshOptions
   SegmentMode segmentMode = SegmentMode::Constrained;
   bool refine = true;              // false: stop after the (constrained) Delaunay triangulation
   SteinerPlacement placement = SteinerPlacement::OffCenter; // for skinny triangles
+  SegmentSplitting splitting = SegmentSplitting::Allowed; // not with SegmentMode::Conforming
   ProgressCallback progress;       // may be empty
 };
 
@@ -138,8 +155,11 @@ struct MeshStats
   double minAngleDegrees = 0.0;    // over all output triangles
   double maxAngleDegrees = 0.0;
   // Triangles left below the angle bound because their small angle is fixed
-  // by the input (two segments meeting at a small input angle).
+  // by the input (two segments meeting at a small input angle) or, with
+  // SegmentSplitting other than Allowed, by segments that may not be split.
   std::uint32_t trianglesBelowBoundAtSmallInputAngles = 0;
+  // SegmentSplitting: Steiner points dropped because such a segment hid them.
+  std::uint64_t pointsRefusedAtProtectedSegments = 0;
   bool converged = true; // false: refinement stopped at the Steiner budget
   double seconds = 0.0;
 };

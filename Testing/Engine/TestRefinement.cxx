@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <map>
+#include <utility>
 
 using namespace ruppert;
 
@@ -202,4 +205,62 @@ TEST(Refinement, OutputTrianglesAreCounterClockwiseAndKindsAreCounted)
     EXPECT_EQ(out.points[2 * v], d.mesh.points[2 * i]);
     EXPECT_EQ(out.points[2 * v + 1], d.mesh.points[2 * i + 1]);
   }
+}
+
+// SegmentSplitting: with no Steiner points on the boundary, every mesh edge
+// on the domain's boundary joins two vertices the input gave (its points or
+// crossings); with none on any segment, no segment is split at all. The mesh
+// is still refined inside, valid, covering the same domain; its angles next
+// to the protected segments are the quality cost, reported, not asserted.
+TEST(Refinement, ProtectedSegmentsKeepTheirVertices)
+{
+  for (const char* file : { "letter-a.poly", "square-with-holes.poly", "lake-like.poly", "dangling-and-isolated.poly" })
+  {
+    const testsupport::DataInput d = testsupport::loadDataInput(file);
+    MeshOptions o;
+    o.minAngleDegrees = 30.0;
+    const MeshOutput unrestricted = generateMesh(d.mesh, o);
+    for (const SegmentSplitting mode : { SegmentSplitting::NoBoundarySplits, SegmentSplitting::NoSegmentSplits })
+    {
+      o.splitting = mode;
+      const MeshOutput out = generateMesh(d.mesh, o);
+      MeshOptions structural = o;
+      structural.minAngleDegrees = 0.0; // the bound may be missed next to protected segments
+      const meshcheck::Report r = testsupport::verify(out, d.mesh, structural, d.area, !d.closed);
+      EXPECT_TRUE(r.ok) << file << ": " << r.summary();
+      EXPECT_GT(out.stats.triangleSplitVertices, 0u) << file << ": refined inside";
+      if (mode == SegmentSplitting::NoSegmentSplits)
+      {
+        EXPECT_EQ(out.stats.segmentSplitVertices, 0u) << file;
+      }
+      // Boundary edges: the edges of exactly one triangle.
+      std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+      for (std::size_t t = 0; t < out.triangles.size(); t += 3)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          const std::uint32_t a = out.triangles[t + i], b = out.triangles[t + (i + 1) % 3];
+          ++uses[{ std::min(a, b), std::max(a, b) }];
+        }
+      }
+      for (const auto& [edge, count] : uses)
+      {
+        if (count == 1)
+        {
+          EXPECT_NE(out.vertexKinds[edge.first], VertexKind::SegmentSplit) << file << ": a boundary vertex was added";
+          EXPECT_NE(out.vertexKinds[edge.second], VertexKind::SegmentSplit) << file << ": a boundary vertex was added";
+        }
+      }
+      std::printf("[ protected ] %-28s %s: %u triangles (free %u), min angle %.2f (free %.2f), %u below 30 degrees "
+                  "(free %u), %llu points refused\n",
+        file, mode == SegmentSplitting::NoBoundarySplits ? "no boundary splits" : "no segment splits ",
+        out.stats.triangles, unrestricted.stats.triangles, out.stats.minAngleDegrees, unrestricted.stats.minAngleDegrees,
+        out.stats.trianglesBelowBoundAtSmallInputAngles, unrestricted.stats.trianglesBelowBoundAtSmallInputAngles,
+        (unsigned long long)out.stats.pointsRefusedAtProtectedSegments);
+    }
+  }
+  MeshOptions conforming;
+  conforming.segmentMode = SegmentMode::Conforming;
+  conforming.splitting = SegmentSplitting::NoBoundarySplits;
+  EXPECT_THROW(generateMesh(testsupport::loadDataInput("letter-a.poly").mesh, conforming), InputError);
 }

@@ -33,7 +33,8 @@ failures.check(menu is not None and menu.GetAttribute("category") == "Mesh Gener
                "the filter is in the 'Mesh Generation' menu category")
 
 properties = ["MinimumAngle", "MaximumArea", "MaximumEdgeLength", "MaximumSteinerPoints",
-              "Domain", "ConformingSegments", "OffCenters", "Refine", "Plane", "PlanarityTolerance"]
+              "Domain", "ConformingSegments", "OffCenters", "SegmentSplitting", "Refine", "Plane",
+              "PlanarityTolerance"]
 inputs = ["Input", "Seeds"]
 failures.check(sorted(mesher.ListProperties()) == sorted(properties + inputs),
                "the filter has exactly the properties %s (got %s)" %
@@ -84,7 +85,7 @@ def vtk_settings():
 
 values = {"MinimumAngle": (27.5, "27.5"), "MaximumArea": (0.25, "0.25"),
           "MaximumEdgeLength": (0.75, "0.75"), "MaximumSteinerPoints": (123, "123"),
-          "Domain": (2, "box"), "ConformingSegments": (1, "On"), "OffCenters": (0, "Off"), "Refine": (0, "Off"),
+          "Domain": (2, "box"), "ConformingSegments": (1, "On"), "OffCenters": (0, "Off"), "SegmentSplitting": (1, "NoBoundary"), "Refine": (0, "Off"),
           "Plane": (3, "XZ"), "PlanarityTolerance": (0.001, "0.001")}
 before = vtk_settings()
 for name, (value, _) in values.items():
@@ -100,13 +101,13 @@ for name in values:
 proxy.UpdateVTKObjects()
 documented = {"MinimumAngle": "20", "MaximumArea": "0", "MaximumEdgeLength": "0",
               "MaximumSteinerPoints": "-1", "Domain": "interior", "ConformingSegments": "Off",
-              "OffCenters": "On", "Refine": "On", "Plane": "Auto", "PlanarityTolerance": "1e-06"}
+              "OffCenters": "On", "SegmentSplitting": "Allowed", "Refine": "On", "Plane": "Auto", "PlanarityTolerance": "1e-06"}
 reset = {name: value for name, value in vtk_settings().items() if name in values}
 failures.check(reset == documented,
                "the XML defaults are the documented VTK defaults %s (got %s)" % (documented, reset))
 defaults = {"MinimumAngle": 20.0, "MaximumArea": 0.0, "MaximumEdgeLength": 0.0,
             "MaximumSteinerPoints": -1, "Domain": "Interior", "ConformingSegments": 0,
-            "OffCenters": 1, "Refine": 1}
+            "OffCenters": 1, "SegmentSplitting": "Allowed", "Refine": 1}
 
 # --- What each property does to the mesh of letter-a.poly --------------------
 pslg = support.fetch(reader)
@@ -207,6 +208,17 @@ failures.check(geometry_circ and min(min(angles) for _, angles in geometry_circ)
                "OffCenters off: circumcenters give another mesh (%d triangles, off-centers %d) "
                "meeting the same bound over the same domain" %
                (mesh_circ.GetNumberOfCells(), mesh_off.GetNumberOfCells()))
+
+failures.check(mesher.GetProperty("SegmentSplitting").Available ==
+               ["Allowed", "No Steiner points on the boundary", "No Steiner points on segments"],
+               "SegmentSplitting enumerates Allowed and the two bans")
+mesh_kept, geometry_kept = mesh_with(SegmentSplitting="No Steiner points on the boundary", MinimumAngle=30)
+failures.check(geometry_kept and mesh_kept.GetNumberOfPoints() > pslg.GetNumberOfPoints() and
+               support.field_value(mesh_kept, "SegmentSplitVertices") == 0 and
+               abs(total_area(geometry_kept) - domain_area) <= 1e-9 * domain_area,
+               "SegmentSplitting 'No Steiner points on the boundary': refined inside, no segment split, same domain "
+               "(%d points, %d segment splits)" %
+               (mesh_kept.GetNumberOfPoints(), support.field_value(mesh_kept, "SegmentSplitVertices")))
 
 Delete(mesher)
 Delete(reader)

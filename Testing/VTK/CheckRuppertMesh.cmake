@@ -90,7 +90,8 @@ macro(read_stats file)
       dropped_repeated_segments segment_intersections points_splitting_segments
       closed_loop_faces holes_from_nesting holes_from_seeds output_vertices triangles
       segment_split_vertices triangle_split_vertices intersection_vertices steiner_points
-      min_angle max_angle triangles_below_bound_at_small_input_angles converged seconds)
+      min_angle max_angle triangles_below_bound_at_small_input_angles points_refused_at_protected_segments
+      converged seconds)
     string(JSON json_type ERROR_VARIABLE json_error TYPE "${stats_text}" ${key})
     if(json_error)
       fail("stats JSON: ${json_error}")
@@ -249,6 +250,25 @@ elseif(CASE STREQUAL "circumcenters")
       "${json_triangles} against ${off_triangles}")
   endif()
 
+elseif(CASE STREQUAL "no-boundary-steiner")
+  # --no-boundary-steiner: letter-a's boundary keeps its 19 input vertices;
+  # the inside is still refined; the cost is in the stats.
+  run("${letter_a}" mesh.vtu -q 30 --no-boundary-steiner --stats stats.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/stats.json")
+  string(JSON mode GET "${stats_text}" options segment_steiner_points)
+  if(NOT mode STREQUAL "not-on-boundary")
+    fail("stats JSON: options.segment_steiner_points should be not-on-boundary, is ${mode}")
+  endif()
+  if(NOT json_segment_split_vertices EQUAL 0 OR json_triangle_split_vertices EQUAL 0)
+    fail("--no-boundary-steiner on letter-a (all segments on the boundary): ${json_segment_split_vertices} "
+      "segment splits (want 0), ${json_triangle_split_vertices} interior Steiner points (want some)")
+  endif()
+  if(json_points_refused_at_protected_segments EQUAL 0)
+    fail("at 30 degrees some points must have been refused next to letter-a's boundary")
+  endif()
+  expect_vtu("${WORK_DIR}/mesh.vtu")
+
 elseif(CASE STREQUAL "input-vtp")
   file(WRITE "${WORK_DIR}/square.vtp" "${square_vtp}")
   run(square.vtp mesh.vtu --conforming -a 0.05 --stats stats.json)
@@ -285,7 +305,7 @@ elseif(CASE STREQUAL "help")
     fail("--help should exit 0 and print nothing on stderr")
   endif()
   foreach(word "usage: ruppert-mesh INPUT OUTPUT" "-q" "-a" "--max-edge" "-S" "--domain"
-      "--conforming" "--circumcenters" "--stats" "--quiet")
+      "--conforming" "--circumcenters" "--no-boundary-steiner" "--no-segment-steiner" "--stats" "--quiet")
     string(FIND "${out}" "${word}" at)
     if(at LESS 0)
       fail("--help does not mention ${word}")
