@@ -12,6 +12,17 @@
 // before the neighbourhood settled: 1.5x the triangles on the nested squares
 // at 33 degrees), and the newest triangles are the ones still in cache.
 // Push and pop are O(1); the order is deterministic.
+//
+// Locality: served strictly worst first, the last few size levels would each
+// be a sweep over the whole mesh (at a million triangles, tens of sweeps over
+// ~75 MB: most of the run waiting for memory). So once a triangle is within
+// kTiledSizeLevels of the bound (area under 16x the bound), its size bucket
+// is also keyed by a tile: the domain is cut into a grid of tiles small
+// enough for their triangles to stay in cache, taken in Hilbert order, and
+// all of one tile's remaining size levels are served, worst first, before
+// the next tile's. Skinny triangles and the coarse size levels above stay
+// global. The mesh reaches the same bounds; only the order of the last
+// splits is regional.
 #pragma once
 
 #include <cmath>
@@ -32,14 +43,20 @@ struct BadTriangle
 class BadTriangleQueue
 {
 public:
-  static constexpr int kSizeBuckets = 64;
-  static constexpr int kSkinnyBuckets = 448;
-  static constexpr int kBuckets = kSizeBuckets + kSkinnyBuckets;
+  static constexpr int kSizeLevels = 64;        // 8 per doubling of the size excess
+  static constexpr int kTiledSizeLevels = 32;   // size excess below 16: served tile by tile
+  static constexpr int kSkinnyLevels = 448;     // 32 per doubling of the (R / lmin)^2 excess
 
-  BadTriangleQueue()
-    : buckets_(kBuckets)
+  // tileGridOrder k: a 2^k x 2^k grid of tiles (k = 0: one tile, the plain
+  // worst-first order).
+  explicit BadTriangleQueue(int tileGridOrder = 0)
+    : tileGridOrder_(tileGridOrder)
+    , tileCount_(1 << (2 * tileGridOrder))
+    , buckets_(std::size_t(tileCount_) * kTiledSizeLevels + (kSizeLevels - kTiledSizeLevels) + kSkinnyLevels)
   {
   }
+
+  int tileGridOrder() const { return tileGridOrder_; }
 
   // log2(x) for x >= 1, to within 0.09, monotone: the exponent plus the
   // mantissa's fraction read straight from the bits (no libm call).
@@ -52,16 +69,51 @@ public:
     return exponent + fraction;
   }
 
-  // excess > 1: how far the triangle is over its bound (ratio / allowed ratio).
-  static int skinnyBucket(double excess)
+  // Position of grid cell (x, y), both below 2^order, along a Hilbert curve
+  // (consecutive tiles share an edge, so the triangles on their common border
+  // are still in cache when the next tile starts).
+  static std::uint32_t hilbertCell(std::uint32_t x, std::uint32_t y, int order)
   {
-    const int k = kSizeBuckets + int(32.0 * roughLog2(excess));
-    return k < kSizeBuckets ? kSizeBuckets : (k >= kBuckets ? kBuckets - 1 : k);
+    std::uint32_t d = 0;
+    for (std::uint32_t s = order > 0 ? 1u << (order - 1) : 0u; s > 0; s >>= 1)
+    {
+      const std::uint32_t rx = (x & s) ? 1u : 0u;
+      const std::uint32_t ry = (y & s) ? 1u : 0u;
+      d += s * s * ((3u * rx) ^ ry);
+      if (ry == 0)
+      {
+        if (rx == 1)
+        {
+          x = s - 1 - (x & (s - 1)) + (x & ~(s - 1));
+          y = s - 1 - (y & (s - 1)) + (y & ~(s - 1));
+        }
+        const std::uint32_t swap = x;
+        x = y;
+        y = swap;
+      }
+    }
+    return d;
   }
-  static int sizeBucket(double excess)
+
+  // excess > 1: how far the triangle is over its bound (ratio / allowed ratio).
+  // Skinny buckets rank above every size bucket.
+  int skinnyBucket(double excess) const
   {
-    const int k = int(8.0 * roughLog2(excess));
-    return k < 0 ? 0 : (k >= kSizeBuckets ? kSizeBuckets - 1 : k);
+    const int first = tileCount_ * kTiledSizeLevels + (kSizeLevels - kTiledSizeLevels);
+    const int k = int(32.0 * roughLog2(excess));
+    return first + (k < 0 ? 0 : (k >= kSkinnyLevels ? kSkinnyLevels - 1 : k));
+  }
+  // tile: the Hilbert position of the triangle's tile, below 4^tileGridOrder.
+  // The first tile in the order ranks highest.
+  int sizeBucket(double excess, std::uint32_t tile) const
+  {
+    int k = int(8.0 * roughLog2(excess));
+    k = k < 0 ? 0 : (k >= kSizeLevels ? kSizeLevels - 1 : k);
+    if (k >= kTiledSizeLevels)
+    {
+      return tileCount_ * kTiledSizeLevels + (k - kTiledSizeLevels);
+    }
+    return (tileCount_ - 1 - int(tile)) * kTiledSizeLevels + k;
   }
 
   void push(int bucket, const BadTriangle& t)
@@ -93,6 +145,8 @@ public:
   }
 
 private:
+  int tileGridOrder_;
+  int tileCount_;
   std::vector<std::vector<BadTriangle>> buckets_;
   std::size_t size_ = 0;
   int top_ = 0;

@@ -45,6 +45,31 @@ Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const Refi
     const double s = std::sin(settings_.minAngleDegrees * kPi / 180.0);
     skinnyRatio_ = 1.0 / (4.0 * s * s);
   }
+  // Tiles for the order of the last size levels (BadTriangleQueue.h): about
+  // kVerticesPerTile of the expected vertices each, over the bounding box of
+  // the vertices (0-2, the enclosing triangle's, are no longer in the mesh).
+  double lo[2] = { HUGE_VAL, HUGE_VAL }, hi[2] = { -HUGE_VAL, -HUGE_VAL };
+  for (std::uint32_t v = 3; v < mesh_.vertexCount(); ++v)
+  {
+    const double* p = mesh_.point(v);
+    lo[0] = std::min(lo[0], p[0]);
+    lo[1] = std::min(lo[1], p[1]);
+    hi[0] = std::max(hi[0], p[0]);
+    hi[1] = std::max(hi[1], p[1]);
+  }
+  int order = 0;
+  while (order < 10 && std::ldexp(1.0, 2 * order) * kVerticesPerTile < settings_.expectedVertices)
+  {
+    ++order;
+  }
+  const double span = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+  if (order > 0 && span > 0.0)
+  {
+    bad_ = BadTriangleQueue(order);
+    tileOrigin_[0] = lo[0];
+    tileOrigin_[1] = lo[1];
+    tilesPerUnit_ = std::ldexp(1.0, order) / span;
+  }
   pieceEnds_.reserve(2 * std::max<std::size_t>(kinds_.capacity(), mesh_.vertexCount()));
   pieceEnds_.assign(2 * std::size_t(mesh_.vertexCount()), kNone);
   findAcuteApexes();
@@ -282,6 +307,20 @@ bool Refiner::isExemptSkinny(std::uint32_t t, std::uint32_t shortest) const
   return false;
 }
 
+std::uint32_t Refiner::tileOf(const double* a, const double* b, const double* c) const
+{
+  const int order = bad_.tileGridOrder();
+  if (order == 0)
+  {
+    return 0;
+  }
+  const double last = std::ldexp(1.0, order) - 1.0;
+  const double x = ((a[0] + b[0] + c[0]) * (1.0 / 3.0) - tileOrigin_[0]) * tilesPerUnit_;
+  const double y = ((a[1] + b[1] + c[1]) * (1.0 / 3.0) - tileOrigin_[1]) * tilesPerUnit_;
+  return BadTriangleQueue::hilbertCell(
+    std::uint32_t(std::min(last, std::max(0.0, x))), std::uint32_t(std::min(last, std::max(0.0, y))), order);
+}
+
 void Refiner::assessTriangle(std::uint32_t t)
 {
   const std::uint32_t* c = &mesh_.corner[3 * std::size_t(t)];
@@ -310,7 +349,7 @@ void Refiner::assessTriangle(std::uint32_t t)
     const double ratio = l[0] * l[1] * l[2] / (4.0 * cross * cross * l[shortest]);
     if (ratio > skinnyRatio_ && !isExemptSkinny(t, 3 * t + shortest))
     {
-      bucket = BadTriangleQueue::skinnyBucket(ratio / skinnyRatio_); // above every oversized one
+      bucket = bad_.skinnyBucket(ratio / skinnyRatio_); // above every oversized one
     }
   }
   if (bucket < 0)
@@ -335,7 +374,7 @@ void Refiner::assessTriangle(std::uint32_t t)
     }
     if (sizeExcess > 0.0)
     {
-      bucket = BadTriangleQueue::sizeBucket(sizeExcess);
+      bucket = bad_.sizeBucket(sizeExcess, tileOf(p0, p1, p2));
     }
   }
   if (bucket >= 0)

@@ -42,6 +42,7 @@ struct RefinementSettings
   std::uint64_t internalSteinerLimit = 0; // 0: none
   bool splitTriangles = true;  // false: only split encroached subsegments (conforming recovery)
   double resolutionLimit = 0.0; // subsegments and circumradii below this are not split
+  double expectedVertices = 0.0; // from the size bounds (0: none): sizes the queue's tiles
   const std::vector<RegionInfo>* regions = nullptr;
   const ProgressCallback* progress = nullptr;
 };
@@ -70,6 +71,7 @@ private:
   bool isInputLike(std::uint32_t v) const { return kinds_[v] != VertexKind::SegmentSplit; }
   void findAcuteApexes();
   void assessTriangle(std::uint32_t t);
+  std::uint32_t tileOf(const double* a, const double* b, const double* c) const;
   bool isExemptSkinny(std::uint32_t t, std::uint32_t shortestEdge) const;
   void checkSubsegmentsOf(std::uint32_t t);
   bool encroachedByApex(std::uint32_t e) const;
@@ -90,7 +92,14 @@ private:
   std::vector<VertexKind>& kinds_;
   RefinementSettings settings_;
   double skinnyRatio_ = 0.0; // (circumradius / shortest edge)^2 above which a triangle is skinny
+  // At most this many of the expected vertices per tile of the queue (a
+  // quarter to all of it): a tile's triangles and vertices, ~1 MB, stay in
+  // cache while it is refined. Measured on the square with a hole at 1 M
+  // triangles: 4096 and 65536 were slower, 1024 much slower.
+  static constexpr double kVerticesPerTile = 16384.0;
   BadTriangleQueue bad_;
+  double tileOrigin_[2] = { 0.0, 0.0 };
+  double tilesPerUnit_ = 0.0;
   std::vector<EncroachedSegment> encroached_;
   std::vector<std::uint32_t> pieceEnds_; // per vertex: the input-like vertices ending its segment piece
   std::vector<char> acuteApex_;          // per vertex: two subsegments meet there at less than 90 degrees

@@ -408,6 +408,7 @@ RefinementSettings MeshingRun::refinementSettings()
   {
     expectedVertices = std::min(expectedVertices, double(settings.maxSteinerPoints));
   }
+  settings.expectedVertices = expectedVertices;
   if (expectedVertices > 0.0 && expectedVertices < 2e9)
   {
     mesh_.reserve(mesh_.vertexCount() + std::size_t(expectedVertices));
