@@ -34,6 +34,8 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -1034,9 +1036,60 @@ void addVector(vtkFieldData* fieldData, const char* name, const std::array<doubl
   fieldData->AddArray(array);
 }
 
+template <typename T>
+void release(std::vector<T>& v)
+{
+  std::vector<T>().swap(v);
+}
+
+// The triangles as a vtkCellArray: 32-bit offsets and connectivity when the
+// ids fit (half the memory of vtkIdType's), 64-bit otherwise.
+template <typename IdArray>
+vtkSmartPointer<vtkCellArray> triangleCells(const std::vector<std::uint32_t>& triangles)
+{
+  using Id = typename IdArray::ValueType;
+  const vtkIdType count = static_cast<vtkIdType>(triangles.size() / 3);
+  auto offsets = vtkSmartPointer<IdArray>::New();
+  offsets->SetNumberOfValues(count + 1);
+  Id* offset = offsets->GetPointer(0);
+  for (vtkIdType t = 0; t <= count; ++t)
+  {
+    offset[t] = static_cast<Id>(3 * t);
+  }
+  auto connectivity = vtkSmartPointer<IdArray>::New();
+  connectivity->SetNumberOfValues(3 * count);
+  std::copy(triangles.begin(), triangles.end(), connectivity->GetPointer(0));
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, connectivity);
+  return cells;
+}
+
+// The per-triangle arrays, reading the corners from the cell array just made.
+template <typename IdArray>
+void measureTriangles(vtkCellArray* cells, const std::vector<double>& points, vtkDoubleArray* minAngle,
+  vtkDoubleArray* maxAngle, vtkDoubleArray* area, vtkDoubleArray* radiusEdge)
+{
+  const auto* corner = IdArray::FastDownCast(cells->GetConnectivityArray())->GetPointer(0);
+  const vtkIdType count = cells->GetNumberOfCells();
+  for (vtkIdType t = 0; t < count; ++t)
+  {
+    const double* p[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = &points[2 * static_cast<std::size_t>(corner[3 * t + k])];
+    }
+    const TriangleQuality quality = measureTriangle(p[0], p[1], p[2]);
+    minAngle->SetValue(t, quality.minAngle);
+    maxAngle->SetValue(t, quality.maxAngle);
+    area->SetValue(t, quality.area);
+    radiusEdge->SetValue(t, quality.radiusEdgeRatio);
+  }
+}
+
 // Step 4: the mesh as a vtkUnstructuredGrid of triangles with its arrays,
-// back in the input's plane in 3D.
-void fillGrid(const ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkPolyData* input,
+// back in the input's plane in 3D. The engine's arrays are released as soon
+// as they are copied, so the grid does not come on top of the whole output.
+void fillGrid(ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkPolyData* input,
   const ruppert::MeshOptions& options, vtkUnstructuredGrid* grid)
 {
   const vtkIdType vertexCount = static_cast<vtkIdType>(mesh.points.size() / 2);
@@ -1064,14 +1117,10 @@ void fillGrid(const ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkPoly
   }
   grid->SetPoints(points);
 
-  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
-  connectivity->SetNumberOfValues(3 * triangleCount);
-  for (vtkIdType i = 0; i < 3 * triangleCount; ++i)
-  {
-    connectivity->SetValue(i, static_cast<vtkIdType>(mesh.triangles[i]));
-  }
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
-  cells->SetData(3, connectivity);
+  const bool ids32 = 3 * triangleCount < static_cast<vtkIdType>(std::numeric_limits<std::int32_t>::max());
+  vtkSmartPointer<vtkCellArray> cells =
+    ids32 ? triangleCells<vtkTypeInt32Array>(mesh.triangles) : triangleCells<vtkTypeInt64Array>(mesh.triangles);
+  release(mesh.triangles);
   grid->SetCells(VTK_TRIANGLE, cells);
 
   // Measured in the plane coordinates, which the orthonormal frame makes the
@@ -1080,22 +1129,21 @@ void fillGrid(const ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkPoly
   auto maxAngle = namedDoubleArray("MaxAngle", triangleCount);
   auto area = namedDoubleArray("Area", triangleCount);
   auto radiusEdge = namedDoubleArray("RadiusEdgeRatio", triangleCount);
+  if (ids32)
+  {
+    measureTriangles<vtkTypeInt32Array>(cells, mesh.points, minAngle, maxAngle, area, radiusEdge);
+  }
+  else
+  {
+    measureTriangles<vtkTypeInt64Array>(cells, mesh.points, minAngle, maxAngle, area, radiusEdge);
+  }
   auto region = namedDoubleArray("Region", triangleCount);
   for (vtkIdType t = 0; t < triangleCount; ++t)
   {
-    const double* p[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      p[k] = &mesh.points[2 * static_cast<std::size_t>(mesh.triangles[3 * t + k])];
-    }
-    const TriangleQuality quality = measureTriangle(p[0], p[1], p[2]);
-    minAngle->SetValue(t, quality.minAngle);
-    maxAngle->SetValue(t, quality.maxAngle);
-    area->SetValue(t, quality.area);
-    radiusEdge->SetValue(t, quality.radiusEdgeRatio);
     region->SetValue(t,
       static_cast<std::size_t>(t) < mesh.triangleRegion.size() ? mesh.triangleRegion[t] : 0.0);
   }
+  release(mesh.triangleRegion);
   grid->GetCellData()->AddArray(minAngle);
   grid->GetCellData()->AddArray(maxAngle);
   grid->GetCellData()->AddArray(area);
@@ -1117,6 +1165,8 @@ void fillGrid(const ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkPoly
         : static_cast<unsigned char>(ruppert::VertexKind::Input));
   }
   grid->GetPointData()->AddArray(kinds);
+  release(mesh.points);
+  release(mesh.vertexKinds);
 
   // Merged duplicates map to one vertex; it records the first input point.
   auto inputIds = vtkSmartPointer<vtkIdTypeArray>::New();

@@ -139,12 +139,21 @@ public:
     }
     bucket = top_;
     --size_;
-    const BadTriangle t = buckets_[top_].back();
-    buckets_[top_].pop_back();
+    std::vector<BadTriangle>& entries = buckets_[top_];
+    const BadTriangle t = entries.back();
+    entries.pop_back();
+    if (entries.empty() && entries.capacity() > kKeptCapacity)
+    {
+      // Thousands of tile buckets each fill up and drain once: without this
+      // their high-water capacities add up (~35 bytes per output triangle at
+      // 10 M, several times the queue's largest size).
+      std::vector<BadTriangle>().swap(entries);
+    }
     return t;
   }
 
 private:
+  static constexpr std::size_t kKeptCapacity = 16; // entries an empty bucket may keep
   int tileGridOrder_;
   int tileCount_;
   std::vector<std::vector<BadTriangle>> buckets_;

@@ -447,24 +447,33 @@ void MeshingRun::refine()
   }
 }
 
+template <typename T>
+void release(std::vector<T>& v)
+{
+  std::vector<T>().swap(v);
+}
+
 void MeshingRun::writeOutput()
 {
-  // Short local names for the members this stage reads.
+  // The triangulation is not needed after this stage: each of its arrays is
+  // released as soon as the output no longer reads it, so that the output
+  // does not come on top of the whole triangulation (at 10 M triangles the
+  // triangulation is ~50 bytes per triangle and the output ~30).
   MeshOutput& out = out_;
   MeshStats& stats = stats_;
-  const Triangulation& mesh = mesh_;
+  Triangulation& mesh = mesh_;
   const std::vector<VertexKind>& kinds = kinds_;
   const RepairedInput& repaired = repaired_;
   const DomainResult& domain = domain_;
   const MeshOptions& options = options_;
   const double unscale = unscale_;
   const std::uint32_t inputFirst = inputFirst_;
+  const std::uint32_t slots = mesh.triangleSlots();
+  const std::size_t triangleCount = mesh.liveTriangleCount();
 
   // Output: live triangles, their vertices renumbered in creation order.
   std::vector<std::uint32_t> outputId(mesh.vertexCount(), kNoVertex);
-  out.points.reserve(2 * std::size_t(mesh.vertexCount()));
-  out.vertexKinds.reserve(mesh.vertexCount());
-  for (std::uint32_t t = 0; t < mesh.triangleSlots(); ++t)
+  for (std::uint32_t t = 0; t < slots; ++t)
   {
     if (mesh.isAlive(t))
     {
@@ -474,29 +483,12 @@ void MeshingRun::writeOutput()
       }
     }
   }
+  std::uint32_t outputVertices = 0;
   for (std::uint32_t v = 0; v < mesh.vertexCount(); ++v)
   {
-    if (outputId[v] == kNoVertex)
+    if (outputId[v] != kNoVertex)
     {
-      continue;
-    }
-    outputId[v] = std::uint32_t(out.points.size() / 2);
-    out.points.push_back(mesh.xy[2 * v] * unscale);
-    out.points.push_back(mesh.xy[2 * v + 1] * unscale);
-    out.vertexKinds.push_back(kinds[v]);
-    switch (kinds[v])
-    {
-      case VertexKind::SegmentSplit:
-        ++stats.segmentSplitVertices;
-        break;
-      case VertexKind::TriangleSplit:
-        ++stats.triangleSplitVertices;
-        break;
-      case VertexKind::SegmentIntersection:
-        ++stats.intersectionVertices;
-        break;
-      default:
-        break;
+      outputId[v] = outputVertices++;
     }
   }
   // Input points keep their coordinates bit for bit: scaling by a power of two and back is exact.
@@ -505,61 +497,14 @@ void MeshingRun::writeOutput()
   {
     out.inputPointToVertex[i] = outputId[inputFirst + repaired.inputToUnique[i]];
   }
-  // Angle statistics without trigonometry per triangle: the smallest angle
-  // is opposite the shortest edge and sin^2 of it, lmin^2 cross^2 / (l0 l1 l2),
-  // grows with it up to 60 degrees; the largest is opposite the longest edge
-  // and its cosine, (la + lb - lc) / (2 sqrt(la lb)), falls as it grows. Only
-  // the two extreme triangles get their angles measured.
-  const double minAngleBound = options.refine ? options.minAngleDegrees : 0.0;
-  const double sinBound = std::sin(minAngleBound * kPi / 180.0);
-  const double sin2Bound = sinBound * sinBound;
-  double smallestSin2 = HUGE_VAL, largestCos = HUGE_VAL;
-  std::uint32_t smallestAt = kNone, largestAt = kNone;
-  out.triangles.reserve(3 * std::size_t(mesh.liveTriangleCount()));
-  out.triangleRegion.reserve(mesh.liveTriangleCount());
-  for (std::uint32_t t = 0; t < mesh.triangleSlots(); ++t)
+
+  // Mesh edges on input segments, once each (from the half-edge with the
+  // larger id, or the only one).
+  for (std::uint32_t t = 0; t < slots; ++t)
   {
     if (!mesh.isAlive(t))
     {
       continue;
-    }
-    const std::uint32_t* c = &mesh.corner[3 * t];
-    for (int i = 0; i < 3; ++i)
-    {
-      out.triangles.push_back(outputId[c[i]]);
-    }
-    out.triangleRegion.push_back(domain.regions[mesh.region[t]].attribute);
-    {
-      const double* p0 = mesh.point(c[0]);
-      const double* p1 = mesh.point(c[1]);
-      const double* p2 = mesh.point(c[2]);
-      double l[3];
-      for (int i = 0; i < 3; ++i)
-      {
-        const double* a = mesh.point(c[i]);
-        const double* b = mesh.point(c[(i + 1) % 3]);
-        l[i] = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]);
-      }
-      const double cross = signedArea2(p0, p1, p2);
-      const double lmin = std::min(l[0], std::min(l[1], l[2]));
-      const double lmax = std::max(l[0], std::max(l[1], l[2]));
-      const double lmid = l[0] + l[1] + l[2] - lmin - lmax;
-      const double sin2 = lmin * cross * cross / (l[0] * l[1] * l[2]);
-      const double cosLargest = (lmin + lmid - lmax) / (2.0 * std::sqrt(lmin * lmid));
-      if (sin2 < smallestSin2)
-      {
-        smallestSin2 = sin2;
-        smallestAt = t;
-      }
-      if (cosLargest < largestCos)
-      {
-        largestCos = cosLargest;
-        largestAt = t;
-      }
-      if (sin2 < sin2Bound)
-      {
-        ++stats.trianglesBelowBoundAtSmallInputAngles;
-      }
     }
     for (std::uint32_t i = 0; i < 3; ++i)
     {
@@ -575,6 +520,63 @@ void MeshingRun::writeOutput()
       out.segmentEdgeInputSegment.push_back(s);
     }
   }
+  release(mesh.twin);
+  release(mesh.segment);
+  release(mesh.vertexEdge);
+  release(mesh.freeTriangles);
+
+  // Angle statistics without trigonometry per triangle: the smallest angle
+  // is opposite the shortest edge and sin^2 of it, lmin^2 cross^2 / (l0 l1 l2),
+  // grows with it up to 60 degrees; the largest is opposite the longest edge
+  // and its cosine, (la + lb - lc) / (2 sqrt(la lb)), falls as it grows. Only
+  // the two extreme triangles get their angles measured.
+  const double minAngleBound = options.refine ? options.minAngleDegrees : 0.0;
+  const double sinBound = std::sin(minAngleBound * kPi / 180.0);
+  const double sin2Bound = sinBound * sinBound;
+  double smallestSin2 = HUGE_VAL, largestCos = HUGE_VAL;
+  std::uint32_t smallestAt = kNone, largestAt = kNone;
+  out.triangles.resize(3 * triangleCount);
+  out.triangleRegion.resize(triangleCount);
+  std::size_t k = 0;
+  for (std::uint32_t t = 0; t < slots; ++t)
+  {
+    if (!mesh.isAlive(t))
+    {
+      continue;
+    }
+    const std::uint32_t* c = &mesh.corner[3 * t];
+    out.triangles[3 * k] = outputId[c[0]];
+    out.triangles[3 * k + 1] = outputId[c[1]];
+    out.triangles[3 * k + 2] = outputId[c[2]];
+    out.triangleRegion[k] = domain.regions[mesh.region[t]].attribute;
+    ++k;
+    const double* p0 = mesh.point(c[0]);
+    const double* p1 = mesh.point(c[1]);
+    const double* p2 = mesh.point(c[2]);
+    const double l[3] = { (p0[0] - p1[0]) * (p0[0] - p1[0]) + (p0[1] - p1[1]) * (p0[1] - p1[1]),
+      (p1[0] - p2[0]) * (p1[0] - p2[0]) + (p1[1] - p2[1]) * (p1[1] - p2[1]),
+      (p2[0] - p0[0]) * (p2[0] - p0[0]) + (p2[1] - p0[1]) * (p2[1] - p0[1]) };
+    const double cross = signedArea2(p0, p1, p2);
+    const double lmin = std::min(l[0], std::min(l[1], l[2]));
+    const double lmax = std::max(l[0], std::max(l[1], l[2]));
+    const double lmid = l[0] + l[1] + l[2] - lmin - lmax;
+    const double sin2 = lmin * cross * cross / (l[0] * l[1] * l[2]);
+    const double cosLargest = (lmin + lmid - lmax) / (2.0 * std::sqrt(lmin * lmid));
+    if (sin2 < smallestSin2)
+    {
+      smallestSin2 = sin2;
+      smallestAt = t;
+    }
+    if (cosLargest < largestCos)
+    {
+      largestCos = cosLargest;
+      largestAt = t;
+    }
+    if (sin2 < sin2Bound)
+    {
+      ++stats.trianglesBelowBoundAtSmallInputAngles;
+    }
+  }
   {
     double lo = 0.0, hi = 0.0;
     const std::uint32_t* c = &mesh.corner[3 * std::size_t(smallestAt)];
@@ -584,8 +586,39 @@ void MeshingRun::writeOutput()
     triangleAngles(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]), lo, hi);
     stats.maxAngleDegrees = hi;
   }
-  stats.outputVertices = std::uint32_t(out.points.size() / 2);
-  stats.triangles = std::uint32_t(out.triangles.size() / 3);
+  release(mesh.corner);
+  release(mesh.region);
+
+  out.points.resize(2 * std::size_t(outputVertices));
+  out.vertexKinds.resize(outputVertices);
+  for (std::uint32_t v = 0; v < mesh.vertexCount(); ++v)
+  {
+    const std::uint32_t id = outputId[v];
+    if (id == kNoVertex)
+    {
+      continue;
+    }
+    out.points[2 * std::size_t(id)] = mesh.xy[2 * std::size_t(v)] * unscale;
+    out.points[2 * std::size_t(id) + 1] = mesh.xy[2 * std::size_t(v) + 1] * unscale;
+    out.vertexKinds[id] = kinds[v];
+    switch (kinds[v])
+    {
+      case VertexKind::SegmentSplit:
+        ++stats.segmentSplitVertices;
+        break;
+      case VertexKind::TriangleSplit:
+        ++stats.triangleSplitVertices;
+        break;
+      case VertexKind::SegmentIntersection:
+        ++stats.intersectionVertices;
+        break;
+      default:
+        break;
+    }
+  }
+  release(mesh.xy);
+  stats.outputVertices = outputVertices;
+  stats.triangles = std::uint32_t(triangleCount);
   stats.steinerPoints = stats.segmentSplitVertices + stats.triangleSplitVertices;
 }
 
