@@ -44,6 +44,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -552,7 +553,7 @@ struct TriangleQuality
   double radiusEdgeRatio;
 };
 
-TriangleQuality measureTriangle(const double* a, const double* b, const double* c)
+TriangleQuality measureTriangleAnyScale(const double* a, const double* b, const double* c)
 {
   const double* corner[3] = { a, b, c };
   double angle[3];
@@ -580,6 +581,53 @@ TriangleQuality measureTriangle(const double* a, const double* b, const double* 
   quality.radiusEdgeRatio = (twiceArea > 0.0 && shortest > 0.0)
     ? circumradius / shortest
     : std::numeric_limits<double>::infinity();
+  return quality;
+}
+
+// The same measures with two atan2 calls instead of three and no hypot: the
+// smallest angle is the one opposite the shortest edge, the largest the one
+// opposite the longest, and R / shortest edge = (product of the two other
+// edges) / (2 |u x v|). Squared edge lengths are used directly while they can
+// neither overflow nor underflow; other triangles take the hypot path above.
+TriangleQuality measureTriangle(const double* a, const double* b, const double* c)
+{
+  const double* corner[3] = { a, b, c };
+  double lengthSquared[3]; // opposite corner i
+  for (int i = 0; i < 3; ++i)
+  {
+    const double* q = corner[(i + 1) % 3];
+    const double* r = corner[(i + 2) % 3];
+    lengthSquared[i] = (r[0] - q[0]) * (r[0] - q[0]) + (r[1] - q[1]) * (r[1] - q[1]);
+  }
+  int shortest = 0, longest = 0;
+  for (int i = 1; i < 3; ++i)
+  {
+    shortest = lengthSquared[i] < lengthSquared[shortest] ? i : shortest;
+    longest = lengthSquared[i] > lengthSquared[longest] ? i : longest;
+  }
+  if (!(lengthSquared[shortest] > 1e-280) || !(lengthSquared[longest] < 1e280))
+  {
+    return measureTriangleAnyScale(a, b, c);
+  }
+  double twiceArea = 0.0;
+  auto angleAt = [&](int i) {
+    const double* p = corner[i];
+    const double* q = corner[(i + 1) % 3];
+    const double* r = corner[(i + 2) % 3];
+    const double ux = q[0] - p[0], uy = q[1] - p[1];
+    const double vx = r[0] - p[0], vy = r[1] - p[1];
+    const double cross = std::abs(ux * vy - uy * vx);
+    twiceArea = std::max(twiceArea, cross);
+    return std::atan2(cross, ux * vx + uy * vy) * (180.0 / 3.14159265358979323846);
+  };
+  TriangleQuality quality;
+  quality.minAngle = angleAt(shortest);
+  quality.maxAngle = longest == shortest ? quality.minAngle : angleAt(longest);
+  quality.area = 0.5 * twiceArea;
+  const double others =
+    std::sqrt(lengthSquared[(shortest + 1) % 3]) * std::sqrt(lengthSquared[(shortest + 2) % 3]);
+  quality.radiusEdgeRatio =
+    twiceArea > 0.0 ? others / (2.0 * twiceArea) : std::numeric_limits<double>::infinity();
   return quality;
 }
 
@@ -856,144 +904,154 @@ private:
 // the first two rules give. An input whose points are all on a line has no
 // such triangulation (only the bounding box domain meshes it): the nearest
 // input point then.
-void fillInteriorStencils(const PlanarGraph& graph, const ruppert::MeshOptions& options,
-  const ruppert::MeshOutput& mesh, std::vector<Stencil>& stencils)
+//
+// One vertex at a time (find()), so that no stencil is stored per output
+// vertex: at 10 M triangles those (two small vectors each) cost more memory
+// than the whole grid.
+class InteriorStencils
 {
-  ruppert::MeshInput unseeded = graph.input;
-  unseeded.holes.clear();
-  unseeded.regions.clear();
-  ruppert::MeshOptions triangulationOptions = options;
-  triangulationOptions.refine = false;
-  triangulationOptions.domain = ruppert::DomainMode::ConvexHull;
-  triangulationOptions.segmentMode = ruppert::SegmentMode::Constrained;
-  // The mesh is done: this run must not move the progress bar back, only
-  // keep honouring an abort.
-  const ruppert::ProgressCallback& report = options.progress;
-  triangulationOptions.progress = [&report](double, const char*) {
-    return !report || report(1.0, "interpolating point data");
-  };
-  ruppert::MeshOutput triangulation;
-  try
+public:
+  InteriorStencils(const PlanarGraph& graph, const ruppert::MeshOptions& options)
+    : Graph(graph)
   {
-    triangulation = ruppert::generateMesh(unseeded, triangulationOptions);
-  }
-  catch (const ruppert::InputError&)
-  {
-    triangulation = ruppert::MeshOutput();
-  }
-  std::vector<Stencil> cornerStencils;
-  std::vector<std::size_t> outside;
-  if (!triangulation.triangles.empty())
-  {
-    cornerStencils =
-      directStencils(triangulation, graph, inputIdsOfVertices(triangulation, graph));
-    const TriangleBuckets buckets(triangulation.points, triangulation.triangles);
-    for (std::size_t v = 0; v < stencils.size(); ++v)
+    ruppert::MeshInput unseeded = graph.input;
+    unseeded.holes.clear();
+    unseeded.regions.clear();
+    ruppert::MeshOptions triangulationOptions = options;
+    triangulationOptions.refine = false;
+    triangulationOptions.domain = ruppert::DomainMode::ConvexHull;
+    triangulationOptions.segmentMode = ruppert::SegmentMode::Constrained;
+    // The mesh is done: this run must not move the progress bar back, only
+    // keep honouring an abort.
+    const ruppert::ProgressCallback& report = options.progress;
+    triangulationOptions.progress = [&report](double, const char*) {
+      return !report || report(1.0, "interpolating point data");
+    };
+    try
     {
-      if (!stencils[v].ids.empty())
-      {
-        continue;
-      }
+      this->Triangulation = ruppert::generateMesh(unseeded, triangulationOptions);
+    }
+    catch (const ruppert::InputError&)
+    {
+      this->Triangulation = ruppert::MeshOutput();
+    }
+    if (!this->Triangulation.triangles.empty())
+    {
+      this->CornerStencils = directStencils(
+        this->Triangulation, graph, inputIdsOfVertices(this->Triangulation, graph));
+      this->Buckets.reset(new TriangleBuckets(this->Triangulation.points, this->Triangulation.triangles));
+    }
+  }
+
+  // Appends the stencil of the vertex at (x, y) to `stencil` (empty on entry);
+  // leaves it empty when nothing is found.
+  void find(double x, double y, Stencil& stencil)
+  {
+    if (this->Buckets)
+    {
       double weights[3];
-      const std::int64_t t = buckets.locate(mesh.points[2 * v], mesh.points[2 * v + 1], weights);
-      if (t < 0)
+      const std::int64_t t = this->Buckets->locate(x, y, weights);
+      if (t >= 0)
       {
-        outside.push_back(v);
-        continue;
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        const Stencil& corner = cornerStencils[triangulation.triangles[3 * t + k]];
-        for (std::size_t j = 0; j < corner.ids.size(); ++j)
+        for (int k = 0; k < 3; ++k)
         {
-          stencils[v].ids.push_back(corner.ids[j]);
-          stencils[v].weights.push_back(weights[k] * corner.weights[j]);
+          append(this->CornerStencils[this->Triangulation.triangles[3 * t + k]], weights[k], stencil);
         }
+        return;
       }
     }
+    this->findClosest(x, y, stencil);
   }
-  else
+
+private:
+  static void append(const Stencil& corner, double weight, Stencil& stencil)
   {
-    for (std::size_t v = 0; v < stencils.size(); ++v)
+    for (std::size_t j = 0; j < corner.ids.size(); ++j)
     {
-      if (stencils[v].ids.empty())
-      {
-        outside.push_back(v);
-      }
+      stencil.ids.push_back(corner.ids[j]);
+      stencil.weights.push_back(weight * corner.weights[j]);
     }
-  }
-  if (outside.empty())
-  {
-    return;
   }
 
   // Points outside: the closest point of the triangulation (or the nearest
-  // input point), found with a VTK cell locator over the same cells.
-  auto support = vtkSmartPointer<vtkPolyData>::New();
-  auto supportPoints = vtkSmartPointer<vtkPoints>::New();
-  supportPoints->SetDataTypeToDouble();
-  auto supportCells = vtkSmartPointer<vtkCellArray>::New();
-  std::vector<Stencil> supportStencils;
-  if (!triangulation.triangles.empty())
+  // input point), found with a VTK cell locator over the same cells, built
+  // when the first such point comes.
+  void findClosest(double x, double y, Stencil& stencil)
   {
-    for (std::size_t v = 0; v < triangulation.points.size() / 2; ++v)
+    if (!this->Locator)
     {
-      supportPoints->InsertNextPoint(
-        triangulation.points[2 * v], triangulation.points[2 * v + 1], 0.0);
+      this->buildLocator();
     }
-    for (std::size_t t = 0; t < triangulation.triangles.size(); t += 3)
-    {
-      const vtkIdType corners[3] = { triangulation.triangles[t], triangulation.triangles[t + 1],
-        triangulation.triangles[t + 2] };
-      supportCells->InsertNextCell(3, corners);
-    }
-    support->SetPolys(supportCells);
-    supportStencils = std::move(cornerStencils);
-  }
-  else
-  {
-    for (std::size_t p = 0; p < graph.engineToPointId.size(); ++p)
-    {
-      const vtkIdType id = supportPoints->InsertNextPoint(
-        graph.input.points[2 * p], graph.input.points[2 * p + 1], 0.0);
-      supportCells->InsertNextCell(1, &id);
-      supportStencils.push_back(Stencil{ { graph.engineToPointId[p] }, { 1.0 } });
-    }
-    support->SetVerts(supportCells);
-  }
-  support->SetPoints(supportPoints);
-
-  auto locator = vtkSmartPointer<vtkStaticCellLocator>::New();
-  locator->SetDataSet(support);
-  locator->BuildLocator();
-  auto cell = vtkSmartPointer<vtkGenericCell>::New();
-  for (std::size_t v : outside)
-  {
-    const double x[3] = { mesh.points[2 * v], mesh.points[2 * v + 1], 0.0 };
+    const double position[3] = { x, y, 0.0 };
     double closest[3], onCell[3], pcoords[3], weights[8], distance2;
     int subId = 0;
     vtkIdType cellId = -1;
-    locator->FindClosestPoint(x, closest, cell, cellId, subId, distance2);
+    this->Locator->FindClosestPoint(position, closest, this->Cell, cellId, subId, distance2);
     if (cellId < 0)
     {
-      continue;
+      return;
     }
-    cell->EvaluatePosition(closest, onCell, subId, pcoords, distance2, weights);
-    for (vtkIdType k = 0; k < cell->GetNumberOfPoints(); ++k)
+    this->Cell->EvaluatePosition(closest, onCell, subId, pcoords, distance2, weights);
+    for (vtkIdType k = 0; k < this->Cell->GetNumberOfPoints(); ++k)
     {
-      const Stencil& corner = supportStencils[static_cast<std::size_t>(cell->GetPointId(k))];
-      for (std::size_t j = 0; j < corner.ids.size(); ++j)
-      {
-        stencils[v].ids.push_back(corner.ids[j]);
-        stencils[v].weights.push_back(weights[k] * corner.weights[j]);
-      }
+      append(this->SupportStencils[static_cast<std::size_t>(this->Cell->GetPointId(k))], weights[k], stencil);
     }
   }
-}
 
-// Step 4b: the input's point data on the mesh vertices, by the three rules
-// above. Input vertices are copied, not interpolated, so they keep their
-// values bit for bit (integer arrays too).
+  void buildLocator()
+  {
+    const ruppert::MeshOutput& triangulation = this->Triangulation;
+    auto support = vtkSmartPointer<vtkPolyData>::New();
+    auto supportPoints = vtkSmartPointer<vtkPoints>::New();
+    supportPoints->SetDataTypeToDouble();
+    auto supportCells = vtkSmartPointer<vtkCellArray>::New();
+    if (!triangulation.triangles.empty())
+    {
+      for (std::size_t v = 0; v < triangulation.points.size() / 2; ++v)
+      {
+        supportPoints->InsertNextPoint(
+          triangulation.points[2 * v], triangulation.points[2 * v + 1], 0.0);
+      }
+      for (std::size_t t = 0; t < triangulation.triangles.size(); t += 3)
+      {
+        const vtkIdType corners[3] = { triangulation.triangles[t], triangulation.triangles[t + 1],
+          triangulation.triangles[t + 2] };
+        supportCells->InsertNextCell(3, corners);
+      }
+      support->SetPolys(supportCells);
+      this->SupportStencils = this->CornerStencils;
+    }
+    else
+    {
+      for (std::size_t p = 0; p < this->Graph.engineToPointId.size(); ++p)
+      {
+        const vtkIdType id = supportPoints->InsertNextPoint(
+          this->Graph.input.points[2 * p], this->Graph.input.points[2 * p + 1], 0.0);
+        supportCells->InsertNextCell(1, &id);
+        this->SupportStencils.push_back(Stencil{ { this->Graph.engineToPointId[p] }, { 1.0 } });
+      }
+      support->SetVerts(supportCells);
+    }
+    support->SetPoints(supportPoints);
+    this->Support = support;
+    this->Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+    this->Locator->SetDataSet(support);
+    this->Locator->BuildLocator();
+    this->Cell = vtkSmartPointer<vtkGenericCell>::New();
+  }
+
+  const PlanarGraph& Graph;
+  ruppert::MeshOutput Triangulation;
+  std::vector<Stencil> CornerStencils; // per vertex of Triangulation
+  std::unique_ptr<TriangleBuckets> Buckets;
+  vtkSmartPointer<vtkPolyData> Support;
+  vtkSmartPointer<vtkStaticCellLocator> Locator;
+  vtkSmartPointer<vtkGenericCell> Cell;
+  std::vector<Stencil> SupportStencils; // per point of Support
+};
+
+// The mesh's point data: every input array interpolated with the three rules,
+// one vertex at a time.
 void transferPointData(vtkPointData* inputData, const PlanarGraph& graph,
   const ruppert::MeshOptions& options, const ruppert::MeshOutput& mesh,
   const std::vector<vtkIdType>& vertexInputIds, vtkPointData* outputData)
@@ -1002,28 +1060,78 @@ void transferPointData(vtkPointData* inputData, const PlanarGraph& graph,
   {
     return;
   }
-  std::vector<Stencil> stencils = directStencils(mesh, graph, vertexInputIds);
-  if (std::any_of(stencils.begin(), stencils.end(), [](const Stencil& s) { return s.ids.empty(); }))
+  const vtkIdType vertexCount = static_cast<vtkIdType>(vertexInputIds.size());
+  // For the second rule: the first mesh edge on an input segment ending at
+  // each vertex (the same edge directStencils() takes).
+  std::vector<std::uint32_t> segmentEdgeOf(vertexInputIds.size(), ruppert::kNoVertex);
+  const std::size_t edgeCount =
+    std::min(mesh.segmentEdgeInputSegment.size(), mesh.segmentEdges.size() / 2);
+  for (std::size_t e = 0; e < edgeCount; ++e)
   {
-    fillInteriorStencils(graph, options, mesh, stencils);
+    for (int end = 0; end < 2; ++end)
+    {
+      const std::uint32_t v = mesh.segmentEdges[2 * e + end];
+      if (v < segmentEdgeOf.size() && segmentEdgeOf[v] == ruppert::kNoVertex && vertexInputIds[v] < 0)
+      {
+        const std::size_t segment = mesh.segmentEdgeInputSegment[e];
+        if (2 * segment + 1 >= graph.input.segments.size())
+        {
+          continue;
+        }
+        const std::uint32_t a = graph.input.segments[2 * segment];
+        const std::uint32_t b = graph.input.segments[2 * segment + 1];
+        const double dx = graph.input.points[2 * b] - graph.input.points[2 * a];
+        const double dy = graph.input.points[2 * b + 1] - graph.input.points[2 * a + 1];
+        if (dx * dx + dy * dy > 0.0)
+        {
+          segmentEdgeOf[v] = static_cast<std::uint32_t>(e);
+        }
+      }
+    }
   }
-  const vtkIdType vertexCount = static_cast<vtkIdType>(stencils.size());
+
+  std::unique_ptr<InteriorStencils> interior;
   outputData->InterpolateAllocate(inputData, vertexCount);
   auto ids = vtkSmartPointer<vtkIdList>::New();
+  Stencil stencil;
+  const std::vector<double>& planar = graph.input.points;
   for (vtkIdType v = 0; v < vertexCount; ++v)
   {
-    const Stencil& stencil = stencils[static_cast<std::size_t>(v)];
-    if (vertexInputIds[static_cast<std::size_t>(v)] >= 0)
+    const std::size_t vertex = static_cast<std::size_t>(v);
+    if (vertexInputIds[vertex] >= 0)
     {
-      outputData->CopyData(inputData, vertexInputIds[static_cast<std::size_t>(v)], v);
+      outputData->CopyData(inputData, vertexInputIds[vertex], v);
       continue;
+    }
+    stencil.ids.clear();
+    stencil.weights.clear();
+    const double px = mesh.points[2 * vertex], py = mesh.points[2 * vertex + 1];
+    if (segmentEdgeOf[vertex] != ruppert::kNoVertex)
+    {
+      const std::size_t segment = mesh.segmentEdgeInputSegment[segmentEdgeOf[vertex]];
+      const std::uint32_t a = graph.input.segments[2 * segment];
+      const std::uint32_t b = graph.input.segments[2 * segment + 1];
+      const double ax = planar[2 * a], ay = planar[2 * a + 1];
+      const double dx = planar[2 * b] - ax, dy = planar[2 * b + 1] - ay;
+      const double t =
+        std::min(1.0, std::max(0.0, ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy)));
+      stencil.ids = { graph.engineToPointId[a], graph.engineToPointId[b] };
+      stencil.weights = { 1.0 - t, t };
+    }
+    else
+    {
+      if (!interior)
+      {
+        interior.reset(new InteriorStencils(graph, options));
+      }
+      interior->find(px, py, stencil);
     }
     ids->SetNumberOfIds(static_cast<vtkIdType>(stencil.ids.size()));
     for (std::size_t j = 0; j < stencil.ids.size(); ++j)
     {
       ids->SetId(static_cast<vtkIdType>(j), stencil.ids[j]);
     }
-    outputData->InterpolatePoint(inputData, v, ids, const_cast<double*>(stencil.weights.data()));
+    outputData->InterpolatePoint(inputData, v, ids, stencil.weights.data());
   }
 }
 
