@@ -15,16 +15,19 @@
 //
 // Locality: served strictly worst first, the last few size levels would each
 // be a sweep over the whole mesh (at a million triangles, tens of sweeps over
-// ~75 MB: most of the run waiting for memory). So once a triangle is within
-// kTiledSizeLevels of the bound (area under 16x the bound), its size bucket
-// is also keyed by a tile: the domain is cut into a grid of tiles small
-// enough for their triangles to stay in cache, taken in Hilbert order, and
-// all of one tile's remaining size levels are served, worst first, before
-// the next tile's. Skinny triangles and the coarse size levels above stay
-// global. The mesh reaches the same bounds; only the order of the last
+// ~75 MB: most of the run waiting for memory). So size buckets are also keyed
+// by a tile: the domain is cut into a grid of tiles small enough for their
+// triangles to stay in cache, taken in Hilbert order, and all of one tile's
+// levels of a band are served, worst first, before the next tile's. Two
+// bands of kTiledSizeLevels levels each: size excess below 16 on the fine
+// grid, then excess 16 to 256 (16x fewer triangles) on a grid 4x coarser
+// each way; the coarse band ranks above the fine one, so it is done
+// everywhere before the fine band starts. Skinny triangles stay global,
+// above everything. The mesh reaches the same bounds; only the order of the
 // splits is regional.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <cstdint>
@@ -43,16 +46,20 @@ struct BadTriangle
 class BadTriangleQueue
 {
 public:
-  static constexpr int kSizeLevels = 64;        // 8 per doubling of the size excess
-  static constexpr int kTiledSizeLevels = 32;   // size excess below 16: served tile by tile
-  static constexpr int kSkinnyLevels = 448;     // 32 per doubling of the (R / lmin)^2 excess
+  static constexpr int kSizeLevels = 64;      // 8 per doubling of the size excess
+  static constexpr int kTiledSizeLevels = 32; // levels per band: 16x in size excess
+  static constexpr int kSkinnyLevels = 448;   // 32 per doubling of the (R / lmin)^2 excess
 
-  // tileGridOrder k: a 2^k x 2^k grid of tiles (k = 0: one tile, the plain
-  // worst-first order).
+  // tileGridOrder k: the fine band's grid is 2^k x 2^k tiles, the coarse
+  // band's 2^(k-2) x 2^(k-2) (k = 0: one tile, the plain worst-first order).
   explicit BadTriangleQueue(int tileGridOrder = 0)
     : tileGridOrder_(tileGridOrder)
-    , tileCount_(1 << (2 * tileGridOrder))
-    , buckets_(std::size_t(tileCount_) * kTiledSizeLevels + (kSizeLevels - kTiledSizeLevels) + kSkinnyLevels)
+    , coarseGridOrder_(tileGridOrder > 2 ? tileGridOrder - 2 : 0)
+    , fineTiles_(1 << (2 * tileGridOrder_))
+    , coarseTiles_(1 << (2 * coarseGridOrder_))
+    , buckets_(std::size_t(fineTiles_ + coarseTiles_) * kTiledSizeLevels + kSkinnyLevels)
+    , nonEmpty_((buckets_.size() + 63) / 64, 0)
+    , nonEmptyWords_((nonEmpty_.size() + 63) / 64, 0)
   {
   }
 
@@ -99,66 +106,105 @@ public:
   // Skinny buckets rank above every size bucket.
   int skinnyBucket(double excess) const
   {
-    const int first = tileCount_ * kTiledSizeLevels + (kSizeLevels - kTiledSizeLevels);
+    const int first = (fineTiles_ + coarseTiles_) * kTiledSizeLevels;
     const int k = int(32.0 * roughLog2(excess));
     return first + (k < 0 ? 0 : (k >= kSkinnyLevels ? kSkinnyLevels - 1 : k));
   }
-  // tile: the Hilbert position of the triangle's tile, below 4^tileGridOrder.
-  // The first tile in the order ranks highest.
-  int sizeBucket(double excess, std::uint32_t tile) const
+  // (x, y): the triangle's cell of the fine grid (each below 2^tileGridOrder).
+  // In each band the first tile in Hilbert order ranks highest.
+  int sizeBucket(double excess, std::uint32_t x, std::uint32_t y) const
   {
     int k = int(8.0 * roughLog2(excess));
     k = k < 0 ? 0 : (k >= kSizeLevels ? kSizeLevels - 1 : k);
-    if (k >= kTiledSizeLevels)
+    if (k < kTiledSizeLevels)
     {
-      return tileCount_ * kTiledSizeLevels + (k - kTiledSizeLevels);
+      const int tile = int(hilbertCell(x, y, tileGridOrder_));
+      return (fineTiles_ - 1 - tile) * kTiledSizeLevels + k;
     }
-    return (tileCount_ - 1 - int(tile)) * kTiledSizeLevels + k;
+    const int shift = tileGridOrder_ - coarseGridOrder_;
+    const int tile = int(hilbertCell(x >> shift, y >> shift, coarseGridOrder_));
+    return (fineTiles_ + coarseTiles_ - 1 - tile) * kTiledSizeLevels + (k - kTiledSizeLevels);
   }
 
   void push(int bucket, const BadTriangle& t)
   {
-    buckets_[bucket].push_back(t);
-    ++size_;
-    if (bucket > top_)
+    std::vector<BadTriangle>& entries = buckets_[bucket];
+    if (entries.empty())
     {
-      top_ = bucket;
+      const std::size_t word = std::size_t(bucket) / 64;
+      nonEmpty_[word] |= std::uint64_t(1) << (bucket % 64);
+      nonEmptyWords_[word / 64] |= std::uint64_t(1) << (word % 64);
+      topSummary_ = std::max(topSummary_, word / 64);
     }
+    entries.push_back(t);
+    ++size_;
   }
 
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
 
   // Remove and return the newest entry of the highest non-empty bucket,
-  // reporting its bucket (to push it back at the same rank).
+  // reporting its bucket (to push it back at the same rank). Not empty().
   BadTriangle pop(int& bucket)
   {
-    while (buckets_[top_].empty())
+    // The highest non-empty bucket from two levels of bits (one per bucket,
+    // one per 64 buckets): a skinny triangle ranks tens of thousands of
+    // buckets above the tile being refined, and stepping down through the
+    // empty ones after each was half the run at 33 degrees and 10 M.
+    while (nonEmptyWords_[topSummary_] == 0)
     {
-      --top_;
+      --topSummary_;
     }
-    bucket = top_;
+    const std::size_t word = topSummary_ * 64 + highestBit(nonEmptyWords_[topSummary_]);
+    bucket = int(word * 64 + highestBit(nonEmpty_[word]));
     --size_;
-    std::vector<BadTriangle>& entries = buckets_[top_];
+    std::vector<BadTriangle>& entries = buckets_[bucket];
     const BadTriangle t = entries.back();
     entries.pop_back();
-    if (entries.empty() && entries.capacity() > kKeptCapacity)
+    if (entries.empty())
     {
-      // Thousands of tile buckets each fill up and drain once: without this
-      // their high-water capacities add up (~35 bytes per output triangle at
-      // 10 M, several times the queue's largest size).
-      std::vector<BadTriangle>().swap(entries);
+      nonEmpty_[word] &= ~(std::uint64_t(1) << (bucket % 64));
+      if (nonEmpty_[word] == 0)
+      {
+        nonEmptyWords_[word / 64] &= ~(std::uint64_t(1) << (word % 64));
+      }
+      if (entries.capacity() > kKeptCapacity)
+      {
+        // Thousands of tile buckets each fill up and drain once: without
+        // this their high-water capacities add up (~35 bytes per output
+        // triangle at 10 M, several times the queue's largest size).
+        std::vector<BadTriangle>().swap(entries);
+      }
     }
     return t;
   }
 
 private:
   static constexpr std::size_t kKeptCapacity = 16; // entries an empty bucket may keep
+
+  static std::size_t highestBit(std::uint64_t bits) // bits != 0
+  {
+#if defined(__GNUC__) || defined(__clang__)
+    return 63 - std::size_t(__builtin_clzll(bits));
+#else
+    std::size_t i = 63;
+    while (!(bits >> i))
+    {
+      --i;
+    }
+    return i;
+#endif
+  }
+
   int tileGridOrder_;
-  int tileCount_;
+  int coarseGridOrder_;
+  int fineTiles_;
+  int coarseTiles_;
   std::vector<std::vector<BadTriangle>> buckets_;
+  std::vector<std::uint64_t> nonEmpty_;      // bit b % 64 of word b / 64: bucket b has entries
+  std::vector<std::uint64_t> nonEmptyWords_; // bit w % 64 of word w / 64: nonEmpty_[w] != 0
+  std::size_t topSummary_ = 0;               // no nonEmptyWords_ word above this is non-zero
   std::size_t size_ = 0;
-  int top_ = 0;
 };
 
 } // namespace ruppert

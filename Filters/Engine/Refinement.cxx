@@ -307,18 +307,15 @@ bool Refiner::isExemptSkinny(std::uint32_t t, std::uint32_t shortest) const
   return false;
 }
 
-std::uint32_t Refiner::tileOf(const double* a, const double* b, const double* c) const
+void Refiner::tileCell(const double* a, const double* b, const double* c, std::uint32_t* cell) const
 {
-  const int order = bad_.tileGridOrder();
-  if (order == 0)
+  // The centroid's cell in the queue's fine tile grid.
+  const double last = std::ldexp(1.0, bad_.tileGridOrder()) - 1.0;
+  for (int k = 0; k < 2; ++k)
   {
-    return 0;
+    const double x = ((a[k] + b[k] + c[k]) * (1.0 / 3.0) - tileOrigin_[k]) * tilesPerUnit_;
+    cell[k] = std::uint32_t(std::min(last, std::max(0.0, x)));
   }
-  const double last = std::ldexp(1.0, order) - 1.0;
-  const double x = ((a[0] + b[0] + c[0]) * (1.0 / 3.0) - tileOrigin_[0]) * tilesPerUnit_;
-  const double y = ((a[1] + b[1] + c[1]) * (1.0 / 3.0) - tileOrigin_[1]) * tilesPerUnit_;
-  return BadTriangleQueue::hilbertCell(
-    std::uint32_t(std::min(last, std::max(0.0, x))), std::uint32_t(std::min(last, std::max(0.0, y))), order);
 }
 
 void Refiner::assessTriangle(std::uint32_t t)
@@ -374,7 +371,9 @@ void Refiner::assessTriangle(std::uint32_t t)
     }
     if (sizeExcess > 0.0)
     {
-      bucket = bad_.sizeBucket(sizeExcess, tileOf(p0, p1, p2));
+      std::uint32_t cell[2];
+      tileCell(p0, p1, p2, cell);
+      bucket = bad_.sizeBucket(sizeExcess, cell[0], cell[1]);
     }
   }
   if (bucket >= 0)

@@ -403,12 +403,16 @@ RefinementSettings MeshingRun::refinementSettings()
   }
   settings.internalSteinerLimit = std::uint64_t(std::min(limit, 4e9));
   // Reserve storage from that estimate, so the arrays do not grow by copying
-  // during refinement — never beyond what the Steiner budget allows.
+  // during refinement — never beyond what the Steiner budget allows. A
+  // quarter more than the estimate (at 33 degrees the mesh has ~0.93 vertices
+  // per maxArea): reserved capacity that is never written costs address
+  // space, not memory, whereas growing past it copies every array.
+  expectedVertices *= 1.25;
   if (settings.maxSteinerPoints >= 0)
   {
     expectedVertices = std::min(expectedVertices, double(settings.maxSteinerPoints));
   }
-  settings.expectedVertices = expectedVertices;
+  settings.expectedVertices = expectedVertices / 1.25;
   if (expectedVertices > 0.0 && expectedVertices < 2e9)
   {
     mesh_.reserve(mesh_.vertexCount() + std::size_t(expectedVertices));

@@ -39,14 +39,15 @@ std::uint32_t Triangulation::allocateTriangle()
   const std::uint32_t t = slotCount_++;
   if (3 * std::size_t(slotCount_) > corner.size())
   {
-    // Grow all per-triangle arrays together, by half again, not per triangle;
-    // but not past the capacity reserve() made while it lasts: growing past
-    // it copies every array (and holds both copies at once).
+    // Grow all per-triangle arrays together, not per triangle: by half again
+    // past the capacity reserve() made (which copies every array), and inside
+    // it by a sixteenth only, since the new slots are written (kNone) and so
+    // become resident memory before they are used.
     std::size_t slots = std::max<std::size_t>(64, slotCount_ + slotCount_ / 2);
     const std::size_t reserved = std::min(corner.capacity() / 3, region.capacity());
-    if (slotCount_ <= reserved)
+    if (slotCount_ < reserved)
     {
-      slots = std::min(slots, reserved);
+      slots = std::min(reserved, slotCount_ + std::max<std::size_t>(4096, slotCount_ / 16));
     }
     corner.resize(3 * slots, kNone);
     twin.resize(3 * slots, kNone);
