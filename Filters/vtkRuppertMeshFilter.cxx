@@ -1206,12 +1206,13 @@ void fillGrid(ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkPolyData* 
 
   // Input vertices are the input's points themselves (no round trip through
   // the plane coordinates); Steiner points are lifted from the plane.
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(vertexCount);
+  auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(vertexCount);
+  double* xyz = coordinates->GetPointer(0);
   for (vtkIdType v = 0; v < vertexCount; ++v)
   {
-    double p[3];
+    double* p = xyz + 3 * v;
     const vtkIdType inputId = vertexInputIds[static_cast<std::size_t>(v)];
     if (inputId >= 0)
     {
@@ -1221,8 +1222,9 @@ void fillGrid(ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkPolyData* 
     {
       graph.frame.lift(mesh.points[2 * v], mesh.points[2 * v + 1], p);
     }
-    points->SetPoint(v, p);
   }
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(coordinates);
   grid->SetPoints(points);
 
   const bool ids32 = 3 * triangleCount < static_cast<vtkIdType>(std::numeric_limits<std::int32_t>::max());
