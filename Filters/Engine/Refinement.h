@@ -92,11 +92,13 @@ private:
   std::vector<VertexKind>& kinds_;
   RefinementSettings settings_;
   double skinnyRatio_ = 0.0; // (circumradius / shortest edge)^2 above which a triangle is skinny
-  // At most this many of the expected vertices per tile of the queue (a
-  // quarter to all of it): a tile's triangles and vertices, ~1 MB, stay in
-  // cache while it is refined. Measured on the square with a hole at 1 M
-  // triangles: 4096 and 65536 were slower, 1024 much slower.
-  static constexpr double kVerticesPerTile = 16384.0;
+  // At most this many of the expected vertices per tile of the queue's fine
+  // band (a quarter to all of it): a tile's triangles and vertices, well
+  // under 1 MB, stay in cache while it is refined. Measured on the square
+  // with a hole at 1 M triangles (q30 / q33 seconds): 2048: 0.92 / 1.02,
+  // 4096 and 8192 (256 tiles): 0.81-0.83 / 0.95-1.02, 16384 (64 tiles):
+  // 0.89 / 1.10, 65536: 1.08 / 1.14.
+  static constexpr double kVerticesPerTile = 8192.0;
   BadTriangleQueue bad_;
   double tileOrigin_[2] = { 0.0, 0.0 };
   double tilesPerUnit_ = 0.0;
