@@ -584,7 +584,7 @@ TriangleQuality measureTriangleAnyScale(const double* a, const double* b, const 
   return quality;
 }
 
-// The same measures with two atan2 calls instead of three and no hypot: the
+// The same measures with two arctangents instead of three and no hypot: the
 // smallest angle is the one opposite the shortest edge, the largest the one
 // opposite the longest, and R / shortest edge = (product of the two other
 // edges) / (2 |u x v|). Squared edge lengths are used directly while they can
@@ -617,8 +617,13 @@ TriangleQuality measureTriangle(const double* a, const double* b, const double* 
     const double ux = q[0] - p[0], uy = q[1] - p[1];
     const double vx = r[0] - p[0], vy = r[1] - p[1];
     const double cross = std::abs(ux * vy - uy * vx);
+    const double dot = ux * vx + uy * vy;
     twiceArea = std::max(twiceArea, cross);
-    return std::atan2(cross, ux * vx + uy * vy) * (180.0 / 3.14159265358979323846);
+    // atan2(cross, dot), as atan of the ratio (half atan2's time in glibc).
+    constexpr double kPi = 3.14159265358979323846;
+    const double radians = dot > 0.0 ? std::atan(cross / dot)
+      : (dot < 0.0 ? kPi - std::atan(cross / -dot) : std::atan2(cross, dot));
+    return radians * (180.0 / kPi);
   };
   TriangleQuality quality;
   quality.minAngle = angleAt(shortest);
