@@ -1,30 +1,39 @@
-// BadTriangleQueue.h — worst-first order for triangles awaiting a split.
+// BadTriangleQueue.h — the order in which triangles awaiting a split are served.
 //
-// A binary heap over millions of entries spends its time in cache misses. The
-// refinement needs "worst first" only up to a fine quantisation of the key, so
-// entries go into buckets by key — skinny triangles by log2 of their
-// (circumradius / shortest edge)^2 excess, 32 buckets per doubling, above all
-// oversized ones, bucketed by log2 of their size excess, 8 per doubling — and
-// the highest non-empty bucket is served first, last in first out within a
-// bucket. LIFO matters: a triangle whose split gave way to subsegment splits
-// is pushed back and comes straight back once they are done (first in first
-// out let other triangles of its rank go first, placing their circumcenters
-// before the neighbourhood settled: 1.5x the triangles on the nested squares
-// at 33 degrees), and the newest triangles are the ones still in cache.
-// Push and pop are O(1); the order is deterministic.
+// Skinny triangles come before oversized ones, and among skinny triangles
+// the one with the shortest shortest edge comes first: refinement works from
+// the finest features outward, so each split is placed next to a
+// neighbourhood that is already graded. Serving the skinniest first instead
+// (the paper's "worst first") lets the off-centers and circumcenters of long
+// slivers land before the small features around them have settled; measured
+// with off-centers at 33 degrees, smallest-first makes 18 665 triangles on
+// Data/lake-like.poly against 53 268 worst-first (Triangle: 17 458), and 626
+// against 12 097 on the nested squares with d = 10^6 (Triangle: 1 987).
+// Oversized triangles are served largest excess first.
 //
-// Locality: served strictly worst first, the last few size levels would each
-// be a sweep over the whole mesh (at a million triangles, tens of sweeps over
-// ~75 MB: most of the run waiting for memory). So size buckets are also keyed
-// by a tile: the domain is cut into a grid of tiles small enough for their
-// triangles to stay in cache, taken in Hilbert order, and all of one tile's
-// levels of a band are served, worst first, before the next tile's. Two
-// bands of kTiledSizeLevels levels each: size excess below 16 on the fine
-// grid, then excess 16 to 256 (16x fewer triangles) on a grid 4x coarser
-// each way; the coarse band ranks above the fine one, so it is done
-// everywhere before the fine band starts. Skinny triangles stay global,
+// A binary heap over millions of entries spends its time in cache misses, and
+// the order is needed only up to a fine quantisation of the key, so entries go
+// into buckets: skinny triangles by log2 of their shortest edge squared, 16 per
+// doubling, oversized ones by log2 of their size excess, 8 per doubling. The
+// highest non-empty bucket is served first, last in first out within a
+// bucket: a triangle whose split gave way to subsegment splits is pushed back
+// and comes straight back once they are done, and the newest triangles are
+// the ones still in cache. Push and pop are O(1) amortised (the highest
+// non-empty bucket comes from two levels of bits); the order is
+// deterministic.
+//
+// Locality: served strictly largest excess first, the last few size levels
+// would each be a sweep over the whole mesh (at a million triangles, tens of
+// sweeps over ~75 MB: most of the run waiting for memory). So size buckets
+// are also keyed by a tile: the domain is cut into a grid of tiles small
+// enough for their triangles to stay in cache, taken in Hilbert order, and
+// all of one tile's levels of a band are served, largest first, before the
+// next tile's. Two bands of kTiledSizeLevels levels each: size excess below
+// 16 on the fine grid, then excess 16 to 256 (16x fewer triangles) on a grid
+// 4x coarser each way; the coarse band ranks above the fine one, so it is
+// done everywhere before the fine band starts. Skinny triangles stay global,
 // above everything. The mesh reaches the same bounds; only the order of the
-// splits is regional.
+// size splits is regional.
 #pragma once
 
 #include <algorithm>
@@ -48,22 +57,26 @@ class BadTriangleQueue
 public:
   static constexpr int kSizeLevels = 64;      // 8 per doubling of the size excess
   static constexpr int kTiledSizeLevels = 32; // levels per band: 16x in size excess
-  static constexpr int kSkinnyLevels = 448;   // 32 per doubling of the (R / lmin)^2 excess
+  // Shortest edges squared from 2^-100 to 2^12 in the engine's scaled units
+  // (coordinates below 1; the resolution limit keeps edges above 2^-46).
+  static constexpr int kSkinnyLevels = 16 * 112;
 
   // tileGridOrder k: the fine band's grid is 2^k x 2^k tiles, the coarse
-  // band's 2^(k-2) x 2^(k-2) (k = 0: one tile, the plain worst-first order).
+  // band's 2^(k-2) x 2^(k-2) (k = 0: one tile, the plain largest-first order).
   explicit BadTriangleQueue(int tileGridOrder = 0)
     : tileGridOrder_(tileGridOrder)
     , coarseGridOrder_(tileGridOrder > 2 ? tileGridOrder - 2 : 0)
     , fineTiles_(1 << (2 * tileGridOrder_))
     , coarseTiles_(1 << (2 * coarseGridOrder_))
-    , buckets_(std::size_t(fineTiles_ + coarseTiles_) * kTiledSizeLevels + kSkinnyLevels)
+    , firstSkinny_((fineTiles_ + coarseTiles_) * kTiledSizeLevels)
+    , buckets_(std::size_t(firstSkinny_) + kSkinnyLevels)
     , nonEmpty_((buckets_.size() + 63) / 64, 0)
     , nonEmptyWords_((nonEmpty_.size() + 63) / 64, 0)
   {
   }
 
   int tileGridOrder() const { return tileGridOrder_; }
+  bool isSkinnyBucket(int bucket) const { return bucket >= firstSkinny_; }
 
   // log2(x) for x >= 1, to within 0.09, monotone: the exponent plus the
   // mantissa's fraction read straight from the bits (no libm call).
@@ -102,16 +115,28 @@ public:
     return d;
   }
 
-  // excess > 1: how far the triangle is over its bound (ratio / allowed ratio).
   // Skinny buckets rank above every size bucket.
-  int skinnyBucket(double excess) const
+  // A skinny triangle with shortest edge squared `shortestSquared`: the
+  // shorter, the higher the bucket.
+  int skinnyBucketByShortestEdge(double shortestSquared) const
   {
-    const int first = (fineTiles_ + coarseTiles_) * kTiledSizeLevels;
-    const int k = int(32.0 * roughLog2(excess));
-    return first + (k < 0 ? 0 : (k >= kSkinnyLevels ? kSkinnyLevels - 1 : k));
+    const double scaled = shortestSquared * 0x1p100;
+    const int k = scaled >= 1.0 ? int(16.0 * roughLog2(scaled)) : 0;
+    const int fromTop = k >= kSkinnyLevels ? kSkinnyLevels - 1 : k;
+    return firstSkinny_ + kSkinnyLevels - 1 - fromTop;
   }
-  // (x, y): the triangle's cell of the fine grid (each below 2^tileGridOrder).
-  // In each band the first tile in Hilbert order ranks highest.
+  // Worst first: a skinny triangle `excess` > 1 times over the allowed
+  // (circumradius / shortest edge)^2, 16 buckets per doubling. The better
+  // order for circumcenters alone (SteinerPlacement::Circumcenter: 61 397
+  // triangles on lake-like at 33 degrees against 70 917 shortest-first).
+  int skinnyBucketByExcess(double excess) const
+  {
+    const int k = int(16.0 * roughLog2(excess));
+    return firstSkinny_ + (k < 0 ? 0 : (k >= kSkinnyLevels ? kSkinnyLevels - 1 : k));
+  }
+  // An oversized triangle, excess > 1 times over its area or edge bound;
+  // (x, y): its cell of the fine grid (each below 2^tileGridOrder). In each
+  // band the first tile in Hilbert order ranks highest.
   int sizeBucket(double excess, std::uint32_t x, std::uint32_t y) const
   {
     int k = int(8.0 * roughLog2(excess));
@@ -200,6 +225,7 @@ private:
   int coarseGridOrder_;
   int fineTiles_;
   int coarseTiles_;
+  int firstSkinny_; // buckets below are size buckets
   std::vector<std::vector<BadTriangle>> buckets_;
   std::vector<std::uint64_t> nonEmpty_;      // bit b % 64 of word b / 64: bucket b has entries
   std::vector<std::uint64_t> nonEmptyWords_; // bit w % 64 of word w / 64: nonEmpty_[w] != 0

@@ -44,6 +44,16 @@ Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const Refi
   {
     const double s = std::sin(settings_.minAngleDegrees * kPi / 180.0);
     skinnyRatio_ = 1.0 / (4.0 * s * s);
+    if (settings_.offCenters)
+    {
+      // The apex x of the isosceles triangle on the shortest edge pq whose
+      // apex angle is alpha lies (|pq| / 2) cot(alpha / 2) from pq's
+      // midpoint; the new triangle pqx then meets the bound exactly. A
+      // little nearer (0.95) keeps pqx safely above it after rounding and
+      // after the Delaunay cavity reshapes the neighbourhood.
+      const double half = 0.5 * settings_.minAngleDegrees * kPi / 180.0;
+      offCenterReach_ = 0.95 * 0.5 / std::tan(half);
+    }
   }
   // Tiles for the order of the last size levels (BadTriangleQueue.h): about
   // kVerticesPerTile of the expected vertices each, over the bounding box of
@@ -191,7 +201,7 @@ void Refiner::run()
     {
       continue; // the triangle is gone; its slot holds another one now
     }
-    if (splitTriangle(top.triangle) == TriangleOutcome::Deferred)
+    if (splitTriangle(top.triangle, bad_.isSkinnyBucket(bucket)) == TriangleOutcome::Deferred)
     {
       // Each deferral normally comes with a subsegment split that changes the
       // neighbourhood; a triangle deferred again and again is stuck behind
@@ -342,11 +352,15 @@ void Refiner::assessTriangle(std::uint32_t t)
   int bucket = -1;
   if (skinnyRatio_ > 0.0)
   {
-    // (circumradius / shortest)^2 = l0 l1 l2 / (4 cross^2 lmin)
-    const double ratio = l[0] * l[1] * l[2] / (4.0 * cross * cross * l[shortest]);
+    // (circumradius / shortest)^2 = l0 l1 l2 / (4 cross^2 lmin): the product
+    // of the two longer edges over 4 cross^2 (no triple product to underflow).
+    const double ratio = (l[0] + l[1] + l[2] - l[shortest] - longest) * longest / (4.0 * cross * cross);
     if (ratio > skinnyRatio_ && !isExemptSkinny(t, 3 * t + shortest))
     {
-      bucket = bad_.skinnyBucket(ratio / skinnyRatio_); // above every oversized one
+      // Above every oversized one; finest first with off-centers, worst first
+      // with circumcenters (see BadTriangleQueue.h).
+      bucket = settings_.offCenters ? bad_.skinnyBucketByShortestEdge(l[shortest])
+                                    : bad_.skinnyBucketByExcess(ratio / skinnyRatio_);
     }
   }
   if (bucket < 0)
@@ -460,7 +474,7 @@ bool Refiner::splitSegment(std::uint32_t e)
   return true;
 }
 
-Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t)
+Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t, bool skinny)
 {
   const std::uint32_t* c = &mesh_.corner[3 * std::size_t(t)];
   const double* p0 = mesh_.point(c[0]);
@@ -473,6 +487,29 @@ Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t)
   {
     ++unsplittable;
     return TriangleOutcome::Dropped;
+  }
+  if (skinny && offCenterReach_ > 0.0)
+  {
+    // Off-center: the circumcenter lies on the bisector of the shortest edge
+    // pq, (|pq| / 2) cot(theta) from its midpoint m, theta the triangle's
+    // smallest angle. When that is beyond the apex of the triangle on pq that
+    // just meets the bound, insert that apex instead: the triangle it makes
+    // with pq is good, and the point stays near the short edge, where the
+    // mesh needs it, instead of far out in a region that is already fine.
+    const double* ends[3] = { p0, p1, p2 };
+    const double l[3] = { squaredDistance(p0, p1), squaredDistance(p1, p2), squaredDistance(p2, p0) };
+    const int i = l[0] <= l[1] ? (l[0] <= l[2] ? 0 : 2) : (l[1] <= l[2] ? 1 : 2);
+    const double* p = ends[i];
+    const double* q = ends[(i + 1) % 3];
+    const double m[2] = { 0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]) };
+    const double toCenter = std::sqrt(squaredDistance(center, m));
+    const double reach = offCenterReach_ * std::sqrt(l[i]);
+    if (reach < toCenter)
+    {
+      const double f = reach / toCenter;
+      center[0] = m[0] + f * (center[0] - m[0]);
+      center[1] = m[1] + f * (center[1] - m[1]);
+    }
   }
 
   // Subsegments to split instead of inserting the circumcenter: the one that

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cfloat>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -213,6 +214,7 @@ void MeshingRun::repairAndScale()
   center_[1] = scaled(0.5 * lo[1] + 0.5 * hi[1]);
   span_ = std::max(scaled(hi[0]) - scaled(lo[0]), scaled(hi[1]) - scaled(lo[1]));
   constraints_.reportScale = unscale_;
+  constraints_.onSegmentDistance = 64 * DBL_EPSILON * scaled(maxAbs);
 }
 
 void MeshingRun::triangulatePoints()
@@ -378,9 +380,14 @@ RefinementSettings MeshingRun::refinementSettings()
   settings.maxEdgeLength = refine && options_.maxEdgeLength > 0.0 ? std::ldexp(options_.maxEdgeLength, scaleExponent_) : 0.0;
   settings.maxSteinerPoints = options_.maxSteinerPoints;
   settings.splitTriangles = refine;
+  settings.offCenters = options_.placement == SteinerPlacement::OffCenter;
   // Below 2^-40 of the input's span nothing is split: this bounds every
-  // cascade (an unreachable angle bound ends here instead of looping).
-  settings.resolutionLimit = std::ldexp(span_, -40);
+  // cascade (an unreachable angle bound ends here instead of looping). Nor
+  // below 2^6 ulps of the coordinates (scaled to magnitude below 1): an
+  // input far from the origin for its size (1e12 away, 1 across) would
+  // otherwise be split down to points an ulp apart, where rounded split
+  // points land on each other.
+  settings.resolutionLimit = std::max(std::ldexp(span_, -40), std::ldexp(1.0, -46));
   settings.regions = &domain_.regions;
   settings.progress = &options_.progress;
 
@@ -564,14 +571,16 @@ void MeshingRun::writeOutput()
     const double lmin = std::min(l[0], std::min(l[1], l[2]));
     const double lmax = std::max(l[0], std::max(l[1], l[2]));
     const double lmid = l[0] + l[1] + l[2] - lmin - lmax;
-    const double sin2 = lmin * cross * cross / (l[0] * l[1] * l[2]);
+    // lmin cross^2 / (l0 l1 l2), without the triple product that
+    // underflows for features 1e-100 of the input's size.
+    const double sin2 = cross * cross / (lmid * lmax);
     const double cosLargest = (lmin + lmid - lmax) / (2.0 * std::sqrt(lmin * lmid));
-    if (sin2 < smallestSin2)
+    if (sin2 < smallestSin2 || smallestAt == kNone)
     {
       smallestSin2 = sin2;
       smallestAt = t;
     }
-    if (cosLargest < largestCos)
+    if (cosLargest < largestCos || largestAt == kNone)
     {
       largestCos = cosLargest;
       largestAt = t;

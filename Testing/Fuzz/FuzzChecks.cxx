@@ -249,9 +249,10 @@ bool segmentCheckInconclusive(const meshcheck::Report& report, const ruppert::Me
 
 // The engine lists the mesh edges it put on each input segment
 // (MeshOutput::segmentEdges). Each must be an edge of the mesh, and both its
-// ends must lie on that input segment to rounding: within 16 DBL_EPSILON of
-// the largest coordinate (a quarter of the verifier's smallest tolerance; a
-// split point or crossing rounds by about one ulp).
+// ends must lie on that input segment to rounding: within 64 DBL_EPSILON of
+// the largest input coordinate (the verifier's tolerance; a split point or a
+// crossing rounds by about an ulp, input points that close to a segment are
+// put on it).
 std::string claimedSegmentEdgeProblem(const ruppert::MeshInput& input, const ruppert::MeshOutput& out)
 {
   std::vector<std::uint64_t> edges;
@@ -264,12 +265,15 @@ std::string claimedSegmentEdgeProblem(const ruppert::MeshInput& input, const rup
     }
   }
   std::sort(edges.begin(), edges.end());
+  // The verifier's tolerance for "on a segment" (64 ulps of the largest input
+  // coordinate), which is also the engine's: it puts input points that close
+  // to a segment on it.
   double largest = 0.0;
-  for (const double v : out.points)
+  for (const double v : input.points)
   {
     largest = std::max(largest, std::fabs(v));
   }
-  const double tolerance = 16.0 * 2.220446049250313e-16 * largest;
+  const double tolerance = 64.0 * 2.220446049250313e-16 * largest;
   for (std::size_t k = 0; k < out.segmentEdgeInputSegment.size(); ++k)
   {
     const std::uint64_t a = out.segmentEdges[2 * k], b = out.segmentEdges[2 * k + 1];
@@ -296,34 +300,6 @@ std::string claimedSegmentEdgeProblem(const ruppert::MeshInput& input, const rup
     }
   }
   return {};
-}
-
-// The signatures of the engine bugs in Testing/Fuzz/regressions/
-// known-engine-bugs/: a crossing snapped to a vertex off its segment (the
-// engine warns "the crossing was moved to the nearby vertex"), and an input
-// far from the origin for its size (its coordinates 2^24 times its span or
-// more, where refinement works below the spacing of doubles).
-bool knownEngineBug(const ruppert::MeshInput& input, const ruppert::MeshOutput& out)
-{
-  for (const std::string& w : out.warnings)
-  {
-    if (w.find("the crossing was moved to the nearby vertex") != std::string::npos)
-    {
-      return true;
-    }
-  }
-  double largest = 0.0, lo[2] = { HUGE_VAL, HUGE_VAL }, hi[2] = { -HUGE_VAL, -HUGE_VAL };
-  for (std::size_t i = 0; i + 1 < input.points.size(); i += 2)
-  {
-    for (int k = 0; k < 2; ++k)
-    {
-      largest = std::max(largest, std::fabs(input.points[i + k]));
-      lo[k] = std::min(lo[k], input.points[i + k]);
-      hi[k] = std::max(hi[k], input.points[i + k]);
-    }
-  }
-  const double span = std::max(hi[0] - lo[0], hi[1] - lo[1]);
-  return span > 0.0 && largest >= std::ldexp(span, 24);
 }
 
 } // namespace
@@ -621,9 +597,7 @@ Verdict checkEngineCase(const EngineCase& c, ruppert::MeshOutput* output)
   verdict.meshed = true;
   auto fail = [&](const std::string& problem) {
     verdict.ok = false;
-    verdict.knownEngineBug = knownEngineBug(c.input, out);
-    verdict.problem = problem + " (" + describeCase(c) + ")" +
-      (verdict.knownEngineBug ? " [known engine bug]" : "");
+    verdict.problem = problem + " (" + describeCase(c) + ")";
     return verdict;
   };
   if (out.triangles.empty())
