@@ -18,10 +18,25 @@
 // highest non-empty bucket is served first, last in first out within a
 // bucket: a triangle whose split gave way to subsegment splits is pushed back
 // and comes straight back once they are done, and the newest triangles are
-// the ones still in cache. Push and pop are O(1) amortised; the order is
+// the ones still in cache. Push and pop are O(1) amortised (the highest
+// non-empty bucket comes from two levels of bits); the order is
 // deterministic.
+//
+// Locality: served strictly largest excess first, the last few size levels
+// would each be a sweep over the whole mesh (at a million triangles, tens of
+// sweeps over ~75 MB: most of the run waiting for memory). So size buckets
+// are also keyed by a tile: the domain is cut into a grid of tiles small
+// enough for their triangles to stay in cache, taken in Hilbert order, and
+// all of one tile's levels of a band are served, largest first, before the
+// next tile's. Two bands of kTiledSizeLevels levels each: size excess below
+// 16 on the fine grid, then excess 16 to 256 (16x fewer triangles) on a grid
+// 4x coarser each way; the coarse band ranks above the fine one, so it is
+// done everywhere before the fine band starts. Skinny triangles stay global,
+// above everything. The mesh reaches the same bounds; only the order of the
+// size splits is regional.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <cstdint>
@@ -40,16 +55,28 @@ struct BadTriangle
 class BadTriangleQueue
 {
 public:
-  static constexpr int kSizeBuckets = 64;
+  static constexpr int kSizeLevels = 64;      // 8 per doubling of the size excess
+  static constexpr int kTiledSizeLevels = 32; // levels per band: 16x in size excess
   // Shortest edges squared from 2^-100 to 2^12 in the engine's scaled units
   // (coordinates below 1; the resolution limit keeps edges above 2^-46).
-  static constexpr int kSkinnyBuckets = 16 * 112;
-  static constexpr int kBuckets = kSizeBuckets + kSkinnyBuckets;
+  static constexpr int kSkinnyLevels = 16 * 112;
 
-  BadTriangleQueue()
-    : buckets_(kBuckets)
+  // tileGridOrder k: the fine band's grid is 2^k x 2^k tiles, the coarse
+  // band's 2^(k-2) x 2^(k-2) (k = 0: one tile, the plain largest-first order).
+  explicit BadTriangleQueue(int tileGridOrder = 0)
+    : tileGridOrder_(tileGridOrder)
+    , coarseGridOrder_(tileGridOrder > 2 ? tileGridOrder - 2 : 0)
+    , fineTiles_(1 << (2 * tileGridOrder_))
+    , coarseTiles_(1 << (2 * coarseGridOrder_))
+    , firstSkinny_((fineTiles_ + coarseTiles_) * kTiledSizeLevels)
+    , buckets_(std::size_t(firstSkinny_) + kSkinnyLevels)
+    , nonEmpty_((buckets_.size() + 63) / 64, 0)
+    , nonEmptyWords_((nonEmpty_.size() + 63) / 64, 0)
   {
   }
+
+  int tileGridOrder() const { return tileGridOrder_; }
+  bool isSkinnyBucket(int bucket) const { return bucket >= firstSkinny_; }
 
   // log2(x) for x >= 1, to within 0.09, monotone: the exponent plus the
   // mantissa's fraction read straight from the bits (no libm call).
@@ -62,63 +89,148 @@ public:
     return exponent + fraction;
   }
 
+  // Position of grid cell (x, y), both below 2^order, along a Hilbert curve
+  // (consecutive tiles share an edge, so the triangles on their common border
+  // are still in cache when the next tile starts).
+  static std::uint32_t hilbertCell(std::uint32_t x, std::uint32_t y, int order)
+  {
+    std::uint32_t d = 0;
+    for (std::uint32_t s = order > 0 ? 1u << (order - 1) : 0u; s > 0; s >>= 1)
+    {
+      const std::uint32_t rx = (x & s) ? 1u : 0u;
+      const std::uint32_t ry = (y & s) ? 1u : 0u;
+      d += s * s * ((3u * rx) ^ ry);
+      if (ry == 0)
+      {
+        if (rx == 1)
+        {
+          x = s - 1 - (x & (s - 1)) + (x & ~(s - 1));
+          y = s - 1 - (y & (s - 1)) + (y & ~(s - 1));
+        }
+        const std::uint32_t swap = x;
+        x = y;
+        y = swap;
+      }
+    }
+    return d;
+  }
+
+  // Skinny buckets rank above every size bucket.
   // A skinny triangle with shortest edge squared `shortestSquared`: the
   // shorter, the higher the bucket.
-  static int skinnyBucketByShortestEdge(double shortestSquared)
+  int skinnyBucketByShortestEdge(double shortestSquared) const
   {
     const double scaled = shortestSquared * 0x1p100;
     const int k = scaled >= 1.0 ? int(16.0 * roughLog2(scaled)) : 0;
-    const int fromTop = k >= kSkinnyBuckets ? kSkinnyBuckets - 1 : k;
-    return kBuckets - 1 - fromTop;
+    const int fromTop = k >= kSkinnyLevels ? kSkinnyLevels - 1 : k;
+    return firstSkinny_ + kSkinnyLevels - 1 - fromTop;
   }
   // Worst first: a skinny triangle `excess` > 1 times over the allowed
   // (circumradius / shortest edge)^2, 16 buckets per doubling. The better
   // order for circumcenters alone (SteinerPlacement::Circumcenter: 61 397
   // triangles on lake-like at 33 degrees against 70 917 shortest-first).
-  static int skinnyBucketByExcess(double excess)
+  int skinnyBucketByExcess(double excess) const
   {
-    const int k = kSizeBuckets + int(16.0 * roughLog2(excess));
-    return k < kSizeBuckets ? kSizeBuckets : (k >= kBuckets ? kBuckets - 1 : k);
+    const int k = int(16.0 * roughLog2(excess));
+    return firstSkinny_ + (k < 0 ? 0 : (k >= kSkinnyLevels ? kSkinnyLevels - 1 : k));
   }
-  // An oversized triangle, excess > 1 times over its area or edge bound.
-  static int sizeBucket(double excess)
+  // An oversized triangle, excess > 1 times over its area or edge bound;
+  // (x, y): its cell of the fine grid (each below 2^tileGridOrder). In each
+  // band the first tile in Hilbert order ranks highest.
+  int sizeBucket(double excess, std::uint32_t x, std::uint32_t y) const
   {
-    const int k = int(8.0 * roughLog2(excess));
-    return k < 0 ? 0 : (k >= kSizeBuckets ? kSizeBuckets - 1 : k);
+    int k = int(8.0 * roughLog2(excess));
+    k = k < 0 ? 0 : (k >= kSizeLevels ? kSizeLevels - 1 : k);
+    if (k < kTiledSizeLevels)
+    {
+      const int tile = int(hilbertCell(x, y, tileGridOrder_));
+      return (fineTiles_ - 1 - tile) * kTiledSizeLevels + k;
+    }
+    const int shift = tileGridOrder_ - coarseGridOrder_;
+    const int tile = int(hilbertCell(x >> shift, y >> shift, coarseGridOrder_));
+    return (fineTiles_ + coarseTiles_ - 1 - tile) * kTiledSizeLevels + (k - kTiledSizeLevels);
   }
 
   void push(int bucket, const BadTriangle& t)
   {
-    buckets_[bucket].push_back(t);
-    ++size_;
-    if (bucket > top_)
+    std::vector<BadTriangle>& entries = buckets_[bucket];
+    if (entries.empty())
     {
-      top_ = bucket;
+      const std::size_t word = std::size_t(bucket) / 64;
+      nonEmpty_[word] |= std::uint64_t(1) << (bucket % 64);
+      nonEmptyWords_[word / 64] |= std::uint64_t(1) << (word % 64);
+      topSummary_ = std::max(topSummary_, word / 64);
     }
+    entries.push_back(t);
+    ++size_;
   }
 
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
 
   // Remove and return the newest entry of the highest non-empty bucket,
-  // reporting its bucket (to push it back at the same rank).
+  // reporting its bucket (to push it back at the same rank). Not empty().
   BadTriangle pop(int& bucket)
   {
-    while (buckets_[top_].empty())
+    // The highest non-empty bucket from two levels of bits (one per bucket,
+    // one per 64 buckets): a skinny triangle ranks tens of thousands of
+    // buckets above the tile being refined, and stepping down through the
+    // empty ones after each was half the run at 33 degrees and 10 M.
+    while (nonEmptyWords_[topSummary_] == 0)
     {
-      --top_;
+      --topSummary_;
     }
-    bucket = top_;
+    const std::size_t word = topSummary_ * 64 + highestBit(nonEmptyWords_[topSummary_]);
+    bucket = int(word * 64 + highestBit(nonEmpty_[word]));
     --size_;
-    const BadTriangle t = buckets_[top_].back();
-    buckets_[top_].pop_back();
+    std::vector<BadTriangle>& entries = buckets_[bucket];
+    const BadTriangle t = entries.back();
+    entries.pop_back();
+    if (entries.empty())
+    {
+      nonEmpty_[word] &= ~(std::uint64_t(1) << (bucket % 64));
+      if (nonEmpty_[word] == 0)
+      {
+        nonEmptyWords_[word / 64] &= ~(std::uint64_t(1) << (word % 64));
+      }
+      if (entries.capacity() > kKeptCapacity)
+      {
+        // Thousands of tile buckets each fill up and drain once: without
+        // this their high-water capacities add up (~35 bytes per output
+        // triangle at 10 M, several times the queue's largest size).
+        std::vector<BadTriangle>().swap(entries);
+      }
+    }
     return t;
   }
 
 private:
+  static constexpr std::size_t kKeptCapacity = 16; // entries an empty bucket may keep
+
+  static std::size_t highestBit(std::uint64_t bits) // bits != 0
+  {
+#if defined(__GNUC__) || defined(__clang__)
+    return 63 - std::size_t(__builtin_clzll(bits));
+#else
+    std::size_t i = 63;
+    while (!(bits >> i))
+    {
+      --i;
+    }
+    return i;
+#endif
+  }
+
+  int tileGridOrder_;
+  int coarseGridOrder_;
+  int fineTiles_;
+  int coarseTiles_;
+  int firstSkinny_; // buckets below are size buckets
   std::vector<std::vector<BadTriangle>> buckets_;
+  std::vector<std::uint64_t> nonEmpty_;      // bit b % 64 of word b / 64: bucket b has entries
+  std::vector<std::uint64_t> nonEmptyWords_; // bit w % 64 of word w / 64: nonEmpty_[w] != 0
+  std::size_t topSummary_ = 0;               // no nonEmptyWords_ word above this is non-zero
   std::size_t size_ = 0;
-  int top_ = 0;
 };
 
 } // namespace ruppert

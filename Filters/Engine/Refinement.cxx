@@ -70,6 +70,31 @@ Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const Refi
       offCenterReach_ = 0.95 * 0.5 / std::tan(half);
     }
   }
+  // Tiles for the order of the last size levels (BadTriangleQueue.h): about
+  // kVerticesPerTile of the expected vertices each, over the bounding box of
+  // the vertices (0-2, the enclosing triangle's, are no longer in the mesh).
+  double lo[2] = { HUGE_VAL, HUGE_VAL }, hi[2] = { -HUGE_VAL, -HUGE_VAL };
+  for (std::uint32_t v = 3; v < mesh_.vertexCount(); ++v)
+  {
+    const double* p = mesh_.point(v);
+    lo[0] = std::min(lo[0], p[0]);
+    lo[1] = std::min(lo[1], p[1]);
+    hi[0] = std::max(hi[0], p[0]);
+    hi[1] = std::max(hi[1], p[1]);
+  }
+  int order = 0;
+  while (order < 10 && std::ldexp(1.0, 2 * order) * kVerticesPerTile < settings_.expectedVertices)
+  {
+    ++order;
+  }
+  const double span = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+  if (order > 0 && span > 0.0)
+  {
+    bad_ = BadTriangleQueue(order);
+    tileOrigin_[0] = lo[0];
+    tileOrigin_[1] = lo[1];
+    tilesPerUnit_ = std::ldexp(1.0, order) / span;
+  }
   pieceEnds_.reserve(2 * std::max<std::size_t>(kinds_.capacity(), mesh_.vertexCount()));
   pieceEnds_.assign(2 * std::size_t(mesh_.vertexCount()), kNone);
   findAcuteApexes();
@@ -191,7 +216,7 @@ void Refiner::run()
     {
       continue; // the triangle is gone; its slot holds another one now
     }
-    if (splitTriangle(top.triangle, bucket >= BadTriangleQueue::kSizeBuckets) == TriangleOutcome::Deferred)
+    if (splitTriangle(top.triangle, bad_.isSkinnyBucket(bucket)) == TriangleOutcome::Deferred)
     {
       // Each deferral normally comes with a subsegment split that changes the
       // neighbourhood; a triangle deferred again and again is stuck behind
@@ -332,6 +357,17 @@ bool Refiner::isExemptSkinny(std::uint32_t t, std::uint32_t shortest) const
   return false;
 }
 
+void Refiner::tileCell(const double* a, const double* b, const double* c, std::uint32_t* cell) const
+{
+  // The centroid's cell in the queue's fine tile grid.
+  const double last = std::ldexp(1.0, bad_.tileGridOrder()) - 1.0;
+  for (int k = 0; k < 2; ++k)
+  {
+    const double x = ((a[k] + b[k] + c[k]) * (1.0 / 3.0) - tileOrigin_[k]) * tilesPerUnit_;
+    cell[k] = std::uint32_t(std::min(last, std::max(0.0, x)));
+  }
+}
+
 void Refiner::assessTriangle(std::uint32_t t)
 {
   const std::uint32_t* c = &mesh_.corner[3 * std::size_t(t)];
@@ -363,8 +399,8 @@ void Refiner::assessTriangle(std::uint32_t t)
     {
       // Above every oversized one; finest first with off-centers, worst first
       // with circumcenters (see BadTriangleQueue.h).
-      bucket = settings_.offCenters ? BadTriangleQueue::skinnyBucketByShortestEdge(l[shortest])
-                                    : BadTriangleQueue::skinnyBucketByExcess(ratio / skinnyRatio_);
+      bucket = settings_.offCenters ? bad_.skinnyBucketByShortestEdge(l[shortest])
+                                    : bad_.skinnyBucketByExcess(ratio / skinnyRatio_);
     }
   }
   if (bucket < 0)
@@ -389,7 +425,9 @@ void Refiner::assessTriangle(std::uint32_t t)
     }
     if (sizeExcess > 0.0)
     {
-      bucket = BadTriangleQueue::sizeBucket(sizeExcess);
+      std::uint32_t cell[2];
+      tileCell(p0, p1, p2, cell);
+      bucket = bad_.sizeBucket(sizeExcess, cell[0], cell[1]);
     }
   }
   if (bucket >= 0)
