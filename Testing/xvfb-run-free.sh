@@ -22,13 +22,35 @@ done
 
 fifo_dir="$(mktemp -d)"
 trap 'kill "${xvfb_pid:-0}" 2>/dev/null || true; wait "${xvfb_pid:-0}" 2>/dev/null || true; rm -rf "$fifo_dir"' EXIT
-mkfifo "$fifo_dir/display"
-# shellcheck disable=SC2086  # the server arguments are words on purpose
-Xvfb -displayfd 3 -nolisten tcp $server_args 3>"$fifo_dir/display" 2>"$fifo_dir/xvfb.log" &
-xvfb_pid=$!
-if ! read -r -t 30 display < "$fifo_dir/display"; then
-  echo "xvfb-run-free.sh: Xvfb did not start: $(cat "$fifo_dir/xvfb.log")" >&2
-  exit 1
+
+start_xvfb() {
+  rm -f "$fifo_dir/display"
+  mkfifo "$fifo_dir/display"
+  # shellcheck disable=SC2086  # the server arguments are words on purpose
+  Xvfb -displayfd 3 -nolisten tcp $server_args 3>"$fifo_dir/display" 2>"$fifo_dir/xvfb.log" &
+  xvfb_pid=$!
+  if ! read -r -t 30 display < "$fifo_dir/display"; then
+    echo "xvfb-run-free.sh: Xvfb did not start: $(cat "$fifo_dir/xvfb.log")" >&2
+    exit 1
+  fi
+  export DISPLAY=":$display"
+}
+
+# The command runs with its stderr copied aside. When it dies on "bad X
+# server connection" (seen on this shared machine while other sessions' X
+# servers come and go), the server is started afresh and the command run once
+# more; any other failure is the command's own.
+start_xvfb
+set +e
+"$@" 2> >(tee "$fifo_dir/stderr" >&2)
+status=$?
+set -e
+if [ "$status" -ne 0 ] && grep -q "bad X server connection" "$fifo_dir/stderr" 2>/dev/null; then
+  echo "xvfb-run-free.sh: lost the X server on $DISPLAY; starting a new one and running again" >&2
+  kill "$xvfb_pid" 2>/dev/null || true
+  wait "$xvfb_pid" 2>/dev/null || true
+  start_xvfb
+  "$@"
+  exit $?
 fi
-export DISPLAY=":$display"
-"$@"
+exit "$status"
