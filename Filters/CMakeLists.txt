@@ -5,5 +5,11 @@
 vtk_module_add_module(RuppertMesh::RuppertMeshFilters
   CLASSES
     vtkRuppertMeshFilter
-    vtkTrianglePolyReader)
+    vtkTrianglePolyReader
+  # The QuadraticTriangles conversion: a plain function, not a VTK class, so
+  # its header is private (neither installed nor wrapped).
+  SOURCES
+    vtkRuppertQuadraticTriangles.cxx
+  PRIVATE_HEADERS
+    vtkRuppertQuadraticTriangles.h)
 vtk_module_link(RuppertMesh::RuppertMeshFilters PRIVATE RuppertEngine)

@@ -12,6 +12,7 @@
 #include "vtkRuppertMeshFilter.h"
 
 #include "RuppertMesher.h"
+#include "vtkRuppertQuadraticTriangles.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -1320,6 +1321,11 @@ int vtkRuppertMeshFilter::RequestData(
     output->Initialize();
     return 1;
   }
+  if (this->QuadraticTriangles && vtkRuppertQuadraticTriangles::Convert(output) < 0)
+  {
+    vtkErrorMacro("internal error: the mesh has a cell that is not a triangle");
+    output->Initialize();
+  }
   this->SetProgressText(nullptr);
   return 1;
 }
@@ -1335,6 +1341,7 @@ void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConformingSegments: " << (this->ConformingSegments ? "On" : "Off") << "\n";
   os << indent << "OffCenters: " << (this->OffCenters ? "On" : "Off") << "\n";
   os << indent << "Refine: " << (this->Refine ? "On" : "Off") << "\n";
+  os << indent << "QuadraticTriangles: " << (this->QuadraticTriangles ? "On" : "Off") << "\n";
   os << indent << "Plane: " << this->GetPlaneAsString() << "\n";
   os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
 }

@@ -73,7 +73,9 @@
 //   input values around the point. Integer arrays are rounded by VTK.
 //
 // Output (vtkUnstructuredGrid): VTK_TRIANGLE cells over double-precision
-// points in the input's plane (input points come through exactly);
+// points in the input's plane (input points come through exactly), or with
+// QuadraticTriangles on VTK_QUADRATIC_TRIANGLE cells (mid-edge nodes at the
+// edge midpoints, VertexKind 5, InputPointId -1; see the property);
 //   * the input's point data, as above;
 //   * cell data `MinAngle`, `MaxAngle` (degrees), `Area`, `RadiusEdgeRatio`
 //     (circumradius / shortest edge) and `Region` (region attribute);
@@ -246,6 +248,22 @@ public:
 
   ///@{
   /**
+   * Off (default): VTK_TRIANGLE cells. On: VTK_QUADRATIC_TRIANGLE cells, the
+   * same triangles with one node at the midpoint of every mesh edge, shared
+   * by the two triangles on it (the mesh stays straight-sided). The first
+   * OutputVertices points are the linear mesh's vertices, in the same order
+   * (so InputPointId and SegmentEdges keep their meaning); the mid-edge
+   * nodes follow. Point arrays are interpolated halfway along the edge,
+   * except VertexKind (5 at a mid-edge node) and InputPointId (-1); cell and
+   * field data are those of the linear mesh. See vtkRuppertQuadraticTriangles.h.
+   */
+  vtkSetMacro(QuadraticTriangles, bool);
+  vtkGetMacro(QuadraticTriangles, bool);
+  vtkBooleanMacro(QuadraticTriangles, bool);
+  ///@}
+
+  ///@{
+  /**
    * On (default): refine to the quality bounds. Off: output the
    * (constrained) Delaunay triangulation of the input, domain applied.
    */
@@ -286,6 +304,7 @@ protected:
   bool ConformingSegments = false;
   bool OffCenters = true;
   bool Refine = true;
+  bool QuadraticTriangles = false;
   int Plane = AUTO_PLANE;
   double PlanarityTolerance = 1e-6;
 

@@ -237,6 +237,23 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="QuadraticTriangles"
+                         label="Quadratic Triangles"
+                         command="SetQuadraticTriangles"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Off: linear triangles (VTK_TRIANGLE). On: quadratic triangles
+          (VTK_QUADRATIC_TRIANGLE), the same triangles with a node at the
+          midpoint of every edge, shared by the two triangles on it; the mesh
+          stays straight-sided. Point arrays are interpolated halfway along
+          the edge, except VertexKind (5 at a mid-edge node) and InputPointId
+          (-1); cell and field data are unchanged.
+        </Documentation>
+      </IntVectorProperty>
+
       <Hints>
         <ShowInMenu category="Mesh Generation"/>
       </Hints>

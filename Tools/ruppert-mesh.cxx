@@ -66,6 +66,8 @@ const char* const kUsage =
   "      --circumcenters     split skinny triangles at circumcenters only (Ruppert's\n"
   "                          paper) instead of at off-centers (default; fewer triangles)\n"
   "      --no-refine         output the (constrained) Delaunay triangulation only\n"
+  "      --quadratic         write quadratic triangles (VTK_QUADRATIC_TRIANGLE): the\n"
+  "                          same mesh with a shared node at every edge's midpoint\n"
   "      --stats FILE.json   write the mesh statistics as JSON\n"
   "      --quiet             print neither statistics nor progress\n"
   "  -h, --help              print this help\n"
@@ -95,6 +97,7 @@ struct Options
   bool conforming = false;
   bool offCenters = true;
   bool refine = true;
+  bool quadratic = false;
   std::string statsFile;
   bool quiet = false;
   bool help = false;
@@ -249,6 +252,11 @@ Options parseArguments(int argc, char* argv[])
     {
       flag();
       options.refine = false;
+    }
+    else if (argument == "--quadratic")
+    {
+      flag();
+      options.quadratic = true;
     }
     else if (argument == "--stats")
     {
@@ -557,7 +565,8 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
               : (options.domain == vtkRuppertMeshFilter::CONVEX_HULL ? "hull" : "box"))
        << ", \"conforming\": " << (options.conforming ? "true" : "false")
        << ", \"off_centers\": " << (options.offCenters ? "true" : "false")
-       << ", \"refine\": " << (options.refine ? "true" : "false") << "},\n";
+       << ", \"refine\": " << (options.refine ? "true" : "false")
+       << ", \"quadratic\": " << (options.quadratic ? "true" : "false") << "},\n";
   json << "  \"warnings\": [";
   for (std::size_t i = 0; i < warnings.size(); ++i)
   {
@@ -574,8 +583,9 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
   }
 }
 
-void printSummary(const Options& options, vtkFieldData* fieldData)
+void printSummary(const Options& options, vtkUnstructuredGrid* mesh)
 {
+  vtkFieldData* fieldData = mesh->GetFieldData();
   auto count = [&](const char* name) {
     return static_cast<long long>(statistic(fieldData, name));
   };
@@ -605,7 +615,13 @@ void printSummary(const Options& options, vtkFieldData* fieldData)
        << count("SegmentIntersections") << " crossings and " << count("PointsSplittingSegments")
        << " points on segments split. Domain: " << count("ClosedLoopFaces")
        << " closed-loop faces, " << count("HolesFromNesting") << " holes from nesting, "
-       << count("HolesFromSeeds") << " from hole points. Written to " << options.output << ".";
+       << count("HolesFromSeeds") << " from hole points. Written to " << options.output;
+  if (options.quadratic)
+  {
+    text << " as quadratic triangles on " << mesh->GetNumberOfPoints() << " nodes ("
+         << mesh->GetNumberOfPoints() - count("OutputVertices") << " at edge midpoints)";
+  }
+  text << ".";
   std::cout << text.str() << std::endl;
 }
 
@@ -675,6 +691,7 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   mesher->SetConformingSegments(options.conforming);
   mesher->SetOffCenters(options.offCenters);
   mesher->SetRefine(options.refine);
+  mesher->SetQuadraticTriangles(options.quadratic);
 
   if (!options.quiet)
   {
@@ -737,7 +754,7 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
     {
       std::cerr << "ruppert-mesh: warning: " << warning << "\n";
     }
-    printSummary(options, mesh->GetFieldData());
+    printSummary(options, mesh);
   }
   return 0;
 }

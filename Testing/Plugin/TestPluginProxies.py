@@ -33,7 +33,8 @@ failures.check(menu is not None and menu.GetAttribute("category") == "Mesh Gener
                "the filter is in the 'Mesh Generation' menu category")
 
 properties = ["MinimumAngle", "MaximumArea", "MaximumEdgeLength", "MaximumSteinerPoints",
-              "Domain", "ConformingSegments", "OffCenters", "Refine", "Plane", "PlanarityTolerance"]
+              "Domain", "ConformingSegments", "OffCenters", "Refine", "QuadraticTriangles", "Plane",
+              "PlanarityTolerance"]
 inputs = ["Input", "Seeds"]
 failures.check(sorted(mesher.ListProperties()) == sorted(properties + inputs),
                "the filter has exactly the properties %s (got %s)" %
@@ -57,9 +58,11 @@ failures.check(mesher.GetProperty("Domain").Available ==
                "Domain enumerates Interior, Convex hull, Bounding box")
 failures.check(proxy.GetProperty("MaximumSteinerPoints").IsA("vtkSMIdTypeVectorProperty"),
                "MaximumSteinerPoints is an IdTypeVectorProperty")
-for name in ("ConformingSegments", "OffCenters", "Refine"):
+for name in ("ConformingSegments", "OffCenters", "Refine", "QuadraticTriangles"):
     failures.check(proxy.GetProperty(name).GetDomain("bool") is not None,
                    "%s is a checkbox (BooleanDomain)" % name)
+failures.check(proxy.GetProperty("QuadraticTriangles").GetPanelVisibility() == "advanced",
+               "QuadraticTriangles is an advanced property")
 
 input_types = proxy.GetProperty("Input").GetDomain("input_type")
 wavelet, sphere = Wavelet(), Sphere()
@@ -85,7 +88,7 @@ def vtk_settings():
 values = {"MinimumAngle": (27.5, "27.5"), "MaximumArea": (0.25, "0.25"),
           "MaximumEdgeLength": (0.75, "0.75"), "MaximumSteinerPoints": (123, "123"),
           "Domain": (2, "box"), "ConformingSegments": (1, "On"), "OffCenters": (0, "Off"), "Refine": (0, "Off"),
-          "Plane": (3, "XZ"), "PlanarityTolerance": (0.001, "0.001")}
+          "QuadraticTriangles": (1, "On"), "Plane": (3, "XZ"), "PlanarityTolerance": (0.001, "0.001")}
 before = vtk_settings()
 for name, (value, _) in values.items():
     proxy.GetProperty(name).SetElement(0, value)
@@ -100,13 +103,14 @@ for name in values:
 proxy.UpdateVTKObjects()
 documented = {"MinimumAngle": "20", "MaximumArea": "0", "MaximumEdgeLength": "0",
               "MaximumSteinerPoints": "-1", "Domain": "interior", "ConformingSegments": "Off",
-              "OffCenters": "On", "Refine": "On", "Plane": "Auto", "PlanarityTolerance": "1e-06"}
+              "OffCenters": "On", "Refine": "On", "QuadraticTriangles": "Off", "Plane": "Auto",
+              "PlanarityTolerance": "1e-06"}
 reset = {name: value for name, value in vtk_settings().items() if name in values}
 failures.check(reset == documented,
                "the XML defaults are the documented VTK defaults %s (got %s)" % (documented, reset))
 defaults = {"MinimumAngle": 20.0, "MaximumArea": 0.0, "MaximumEdgeLength": 0.0,
             "MaximumSteinerPoints": -1, "Domain": "Interior", "ConformingSegments": 0,
-            "OffCenters": 1, "Refine": 1}
+            "OffCenters": 1, "Refine": 1, "QuadraticTriangles": 0}
 
 # --- What each property does to the mesh of letter-a.poly --------------------
 pslg = support.fetch(reader)
@@ -207,6 +211,31 @@ failures.check(geometry_circ and min(min(angles) for _, angles in geometry_circ)
                "OffCenters off: circumcenters give another mesh (%d triangles, off-centers %d) "
                "meeting the same bound over the same domain" %
                (mesh_circ.GetNumberOfCells(), mesh_off.GetNumberOfCells()))
+
+# QuadraticTriangles on: the default mesh again, as VTK_QUADRATIC_TRIANGLE
+# cells with one shared node per edge of the linear mesh.
+VTK_QUADRATIC_TRIANGLE = 22
+for name, value in defaults.items():
+    setattr(mesher, name, value)
+mesher.QuadraticTriangles = 1
+quadratic = support.fetch(mesher)
+mesher.QuadraticTriangles = 0
+linear_edges = set()
+for c in range(reference.GetNumberOfCells()):
+    ids = [reference.GetCell(c).GetPointId(k) for k in range(3)]
+    linear_edges.update(tuple(sorted((ids[k], ids[(k + 1) % 3]))) for k in range(3))
+kinds = quadratic.GetPointData().GetArray("VertexKind")
+corners = reference.GetNumberOfPoints()
+failures.check(quadratic.GetNumberOfCells() == reference.GetNumberOfCells() and
+               all(quadratic.GetCellType(c) == VTK_QUADRATIC_TRIANGLE
+                   for c in range(quadratic.GetNumberOfCells())) and
+               quadratic.GetNumberOfPoints() == corners + len(linear_edges) and
+               kinds is not None and
+               all(kinds.GetValue(p) == 5 for p in range(corners, quadratic.GetNumberOfPoints())),
+               "QuadraticTriangles on: %d quadratic triangles (linear %d) on %d nodes "
+               "(linear %d vertices + %d edges), mid-edge VertexKind 5" %
+               (quadratic.GetNumberOfCells(), reference.GetNumberOfCells(),
+                quadratic.GetNumberOfPoints(), corners, len(linear_edges)))
 
 Delete(mesher)
 Delete(reader)

@@ -12,6 +12,16 @@ target_link_libraries(TestRuppertMeshFilter PRIVATE
 target_compile_definitions(TestRuppertMeshFilter PRIVATE ${ruppert_vtk_test_definitions})
 gtest_discover_tests(TestRuppertMeshFilter DISCOVERY_MODE PRE_TEST)
 
+# QuadraticTriangles: the filter's option and the conversion behind it (whose
+# private header, Filters/vtkRuppertQuadraticTriangles.h, the test includes).
+add_executable(TestQuadraticTriangles TestQuadraticTriangles.cxx)
+target_link_libraries(TestQuadraticTriangles PRIVATE
+  RuppertMesh::RuppertMeshFilters
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  GTest::gtest_main)
+target_compile_definitions(TestQuadraticTriangles PRIVATE ${ruppert_vtk_test_definitions})
+gtest_discover_tests(TestQuadraticTriangles DISCOVERY_MODE PRE_TEST)
+
 # The reader test compares against the engine's own parser, so it links the
 # engine directly too.
 add_executable(TestTrianglePolyReader TestTrianglePolyReader.cxx)
@@ -28,6 +38,7 @@ set(ruppert_cli_cases
   stats-poly            # Data/letter-a.poly -> .vtu with --stats, JSON checked
   stats-lake            # Data/lake-like.poly -> .vtk, area bound
   circumcenters         # --circumcenters against the default off-centers
+  quadratic             # --quadratic: .vtu and .vtk of quadratic triangles
   input-vtp             # a hand-written .vtp polyline square
   input-legacy-vtk      # a hand-written legacy .vtk polygon
   help                  # --help: usage on stdout, exit 0
