@@ -69,6 +69,8 @@ const char* const kUsage =
   "      --circumcenters     split skinny triangles at circumcenters only (Ruppert's\n"
   "                          paper) instead of at off-centers (default; fewer triangles)\n"
   "      --no-refine         output the (constrained) Delaunay triangulation only\n"
+  "      --quadratic         write quadratic triangles (VTK_QUADRATIC_TRIANGLE): the\n"
+  "                          same mesh with a shared node at every edge's midpoint\n"
   "      --stats FILE.json   write the mesh statistics as JSON\n"
   "      --quiet             print neither statistics nor progress\n"
   "  -h, --help              print this help\n"
@@ -99,6 +101,7 @@ struct Options
   bool offCenters = true;
   int segmentSplitting = vtkRuppertMeshFilter::SPLIT_SEGMENTS;
   bool refine = true;
+  bool quadratic = false;
   std::string statsFile;
   bool quiet = false;
   bool help = false;
@@ -263,6 +266,11 @@ Options parseArguments(int argc, char* argv[])
     {
       flag();
       options.refine = false;
+    }
+    else if (argument == "--quadratic")
+    {
+      flag();
+      options.quadratic = true;
     }
     else if (argument == "--stats")
     {
@@ -577,7 +585,8 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
               ? "allowed"
               : (options.segmentSplitting == vtkRuppertMeshFilter::NO_BOUNDARY_STEINER_POINTS ? "not-on-boundary"
                                                                                             : "not-on-segments"))
-       << ", \"refine\": " << (options.refine ? "true" : "false") << "},\n";
+       << ", \"refine\": " << (options.refine ? "true" : "false")
+       << ", \"quadratic\": " << (options.quadratic ? "true" : "false") << "},\n";
   json << "  \"warnings\": [";
   for (std::size_t i = 0; i < warnings.size(); ++i)
   {
@@ -594,8 +603,9 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
   }
 }
 
-void printSummary(const Options& options, vtkFieldData* fieldData)
+void printSummary(const Options& options, vtkUnstructuredGrid* mesh)
 {
+  vtkFieldData* fieldData = mesh->GetFieldData();
   auto count = [&](const char* name) {
     return static_cast<long long>(statistic(fieldData, name));
   };
@@ -625,7 +635,13 @@ void printSummary(const Options& options, vtkFieldData* fieldData)
        << count("SegmentIntersections") << " crossings and " << count("PointsSplittingSegments")
        << " points on segments split. Domain: " << count("ClosedLoopFaces")
        << " closed-loop faces, " << count("HolesFromNesting") << " holes from nesting, "
-       << count("HolesFromSeeds") << " from hole points. Written to " << options.output << ".";
+       << count("HolesFromSeeds") << " from hole points. Written to " << options.output;
+  if (options.quadratic)
+  {
+    text << " as quadratic triangles on " << mesh->GetNumberOfPoints() << " nodes ("
+         << mesh->GetNumberOfPoints() - count("OutputVertices") << " at edge midpoints)";
+  }
+  text << ".";
   std::cout << text.str() << std::endl;
 }
 
@@ -696,6 +712,7 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   mesher->SetOffCenters(options.offCenters);
   mesher->SetSegmentSplitting(options.segmentSplitting);
   mesher->SetRefine(options.refine);
+  mesher->SetQuadraticTriangles(options.quadratic);
 
   if (!options.quiet)
   {
@@ -758,7 +775,7 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
     {
       std::cerr << "ruppert-mesh: warning: " << warning << "\n";
     }
-    printSummary(options, mesh->GetFieldData());
+    printSummary(options, mesh);
   }
   return 0;
 }
