@@ -259,6 +259,68 @@ void ConstraintInserter::restoreDelaunay()
   }
 }
 
+void ConstraintInserter::putOnNearbySegments(std::uint32_t v, std::uint32_t s1, std::uint32_t s2)
+{
+  // Where three segments cross nearly at one point, the crossing of two of
+  // them can lie within rounding of the third, which is already in the mesh
+  // and passes an ulp beside it. By the rule of traceSegment() the vertex is
+  // on that segment too: the edge opposite v is unconstrained and its
+  // segment re-inserted through v.
+  const double* pv = mesh_.point(v);
+  const std::uint32_t first = mesh_.vertexEdge[v];
+  std::vector<std::uint32_t> opposite;
+  std::uint32_t h = first;
+  do
+  {
+    opposite.push_back(nextEdge(h));
+    h = mesh_.twin[prevEdge(h)];
+  } while (h != kNone && h != first);
+  if (h == kNone)
+  {
+    // v is on the triangulation's boundary: the rest of its star clockwise.
+    for (std::uint32_t g = first; mesh_.twin[g] != kNone;)
+    {
+      g = nextEdge(mesh_.twin[g]);
+      if (g == first)
+      {
+        break;
+      }
+      opposite.push_back(nextEdge(g));
+    }
+  }
+  for (const std::uint32_t e : opposite)
+  {
+    const std::uint32_t s3 = mesh_.segment[e];
+    if (s3 == kNone || s3 == s1 || s3 == s2 || s3 >= kBoundarySegment || s3 >= segmentEnds_.size())
+    {
+      continue;
+    }
+    const std::uint32_t x = mesh_.origin(e), y = mesh_.destination(e);
+    const double* pa = mesh_.point(segmentEnds_[s3].first);
+    const double* pb = mesh_.point(segmentEnds_[s3].second);
+    const double* px = mesh_.point(x);
+    const double* py = mesh_.point(y);
+    const double lineLength = std::hypot(pb[0] - pa[0], pb[1] - pa[1]);
+    const auto along = [&](const double* q) {
+      return (q[0] - pa[0]) * (pb[0] - pa[0]) + (q[1] - pa[1]) * (pb[1] - pa[1]);
+    };
+    const double ax = along(px), ay = along(py), av = along(pv);
+    if (!(av > std::min(ax, ay) && av < std::max(ax, ay)) ||
+      !(std::fabs(signedArea2(pa, pb, pv)) <= onSegmentDistance * lineLength))
+    {
+      continue;
+    }
+    mesh_.segment[e] = kNone;
+    if (mesh_.twin[e] != kNone)
+    {
+      mesh_.segment[mesh_.twin[e]] = kNone;
+    }
+    ++pointsOnSegments;
+    work_.push_back({ v, y, s3, segmentEnds_[s3].first, segmentEnds_[s3].second });
+    work_.push_back({ x, v, s3, segmentEnds_[s3].first, segmentEnds_[s3].second });
+  }
+}
+
 void ConstraintInserter::insertCrossing(const Piece& piece, std::uint32_t crossedEdge)
 {
   const std::uint32_t a = piece.a, b = piece.b;
@@ -312,6 +374,7 @@ void ConstraintInserter::insertCrossing(const Piece& piece, std::uint32_t crosse
     kinds_.push_back(VertexKind::SegmentIntersection);
     mesh_.commitCavity(v);
     ++intersectionsInserted;
+    putOnNearbySegments(v, piece.s, crossedSegment);
     work_.push_back({ v, b, piece.s, piece.lineA, piece.lineB });
     work_.push_back({ a, v, piece.s, piece.lineA, piece.lineB });
     return;
@@ -339,6 +402,7 @@ void ConstraintInserter::insertCrossing(const Piece& piece, std::uint32_t crosse
   {
     kinds_.push_back(VertexKind::SegmentIntersection);
     ++intersectionsInserted;
+    putOnNearbySegments(v, piece.s, crossedSegment);
   }
   if (v != x)
   {

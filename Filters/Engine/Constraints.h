@@ -76,6 +76,9 @@ private:
   // Split the piece and the constrained edge it crosses at their crossing,
   // pushing the pieces still to insert onto work_.
   void insertCrossing(const Piece& piece, std::uint32_t crossedEdge);
+  // Re-insert through vertex v every constrained edge of v's star that v
+  // lies on to rounding (segments other than s1 and s2, which v is on).
+  void putOnNearbySegments(std::uint32_t v, std::uint32_t s1, std::uint32_t s2);
   // The input segment's end vertices (for pieces of a crossed segment).
   VertexPair lineOf(std::uint32_t s, std::uint32_t x, std::uint32_t y) const;
 

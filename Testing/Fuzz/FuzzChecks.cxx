@@ -191,7 +191,9 @@ std::string outputBookkeepingProblem(const ruppert::MeshInput& input, const rupp
     {
       return "input point " + std::to_string(i) + " maps to vertex " + std::to_string(v) + ", out of range";
     }
-    if (std::memcmp(&out.points[2 * v], &input.points[2 * i], 2 * sizeof(double)) != 0)
+    // By value: -0.0 and 0.0 are one point (merged as duplicates, the vertex
+    // keeps one of the two signs); everything else must match bit for bit.
+    if (out.points[2 * v] != input.points[2 * i] || out.points[2 * v + 1] != input.points[2 * i + 1])
     {
       return "input point " + std::to_string(i) + " did not come through bit for bit";
     }
@@ -199,16 +201,15 @@ std::string outputBookkeepingProblem(const ruppert::MeshInput& input, const rupp
   return {};
 }
 
-// The verifier counts a vertex as on segment ab when it is within
-// max(1e-9 |ab|, 64 DBL_EPSILON x the largest coordinate) of it
-// (MeshVerifier.cxx, section 2). Far from the origin (coordinates of 1e12
-// spanning 100), or next to a feature a billionth of a segment's length,
-// refinement rightly places vertices closer than that to segments they are
-// not on; the segment check then reports missing edges between vertices it
-// cannot tell apart. When the only failures are such segment lines and the
-// mesh has an edge shorter than four times the tolerance of the longest
-// input segment, the check is inconclusive rather than failed (the exact
-// structural checks still ran and passed).
+// The verifier counts a vertex as on segment ab when it is within 64
+// DBL_EPSILON x the largest input coordinate of it (MeshVerifier.cxx, section
+// 2). Far from the origin (coordinates of 1e12 spanning 100), or with one
+// point 1e40 away from the rest, refinement rightly places vertices closer
+// than that to segments they are not on; the segment check then reports
+// missing edges between vertices it cannot tell apart. When the only
+// failures are such segment lines and the mesh has an edge shorter than four
+// times that tolerance, the check is inconclusive rather than failed (the
+// exact structural checks still ran and passed).
 bool segmentCheckInconclusive(const meshcheck::Report& report, const ruppert::MeshInput& input,
   const ruppert::MeshOutput& out)
 {
@@ -220,18 +221,11 @@ bool segmentCheckInconclusive(const meshcheck::Report& report, const ruppert::Me
     }
   }
   double largest = 0.0;
-  for (const double c : out.points)
+  for (const double c : input.points)
   {
     largest = std::max(largest, std::fabs(c));
   }
-  double longestSegment = 0.0;
-  for (std::size_t s = 0; s + 1 < input.segments.size(); s += 2)
-  {
-    const double* a = &input.points[2 * std::size_t(input.segments[s])];
-    const double* b = &input.points[2 * std::size_t(input.segments[s + 1])];
-    longestSegment = std::max(longestSegment, std::hypot(a[0] - b[0], a[1] - b[1]));
-  }
-  const double tolerance = std::max(1e-9 * longestSegment, 64.0 * 2.220446049250313e-16 * largest);
+  const double tolerance = 1.125 * 64.0 * 2.220446049250313e-16 * largest;
   for (std::size_t t = 0; t < out.triangles.size(); t += 3)
   {
     for (int i = 0; i < 3; ++i)
@@ -249,10 +243,10 @@ bool segmentCheckInconclusive(const meshcheck::Report& report, const ruppert::Me
 
 // The engine lists the mesh edges it put on each input segment
 // (MeshOutput::segmentEdges). Each must be an edge of the mesh, and both its
-// ends must lie on that input segment to rounding: within 64 DBL_EPSILON of
-// the largest input coordinate (the verifier's tolerance; a split point or a
-// crossing rounds by about an ulp, input points that close to a segment are
-// put on it).
+// ends must lie on that input segment to rounding: within 72 DBL_EPSILON of
+// the largest input coordinate (the verifier's band: input points within 64
+// are put on segments, and a split point between two of them rounds by an
+// ulp or so more).
 std::string claimedSegmentEdgeProblem(const ruppert::MeshInput& input, const ruppert::MeshOutput& out)
 {
   std::vector<std::uint64_t> edges;
@@ -273,7 +267,7 @@ std::string claimedSegmentEdgeProblem(const ruppert::MeshInput& input, const rup
   {
     largest = std::max(largest, std::fabs(v));
   }
-  const double tolerance = 64.0 * 2.220446049250313e-16 * largest;
+  const double tolerance = 1.125 * 64.0 * 2.220446049250313e-16 * largest; // the verifier's band
   for (std::size_t k = 0; k < out.segmentEdgeInputSegment.size(); ++k)
   {
     const std::uint64_t a = out.segmentEdges[2 * k], b = out.segmentEdges[2 * k + 1];

@@ -808,7 +808,8 @@ double largestAbsCoordinate(const CleanInput& input)
 // crossing point or a split point is an ulp or so off the exact line) and its
 // position along ab is within [-tolerance, |ab| + tolerance]. Nothing
 // relative to |ab|: a vertex 1e-10 |ab| off a segment is off it, and a mesh
-// that bends the segment through it is wrong. The vertices on
+// that bends the segment through it is wrong. Vertices in the band up to
+// 1.125 x the tolerance may be on the chain between two vertices that must. The vertices on
 // ab, sorted along it, cut ab into pieces; each piece must be a mesh edge. A
 // piece that lies outside the meshed area (its midpoint, and its end if that
 // end is not a mesh vertex, outside every triangle) is not required: that part
@@ -920,6 +921,16 @@ SegmentMembership checkSegments(const Mesh& mesh, const TriangleLocator& locator
     const SegmentGeometry seg(a, b, coordinateTolerance);
     ++report.segmentsChecked;
     const auto onSegment = verticesOnSegment(mesh, vertexTree, seg);
+    // A vertex a little beyond the tolerance (by an eighth: a few ulps) may
+    // still be on the chain without being required to: a split point between
+    // two vertices at the tolerance rounds by an ulp or so.
+    const SegmentGeometry band(a, b, 1.125 * coordinateTolerance);
+    std::vector<std::pair<double, std::uint32_t>> inBandOnly;
+    for (const auto& entry : verticesOnSegment(mesh, vertexTree, band))
+    {
+      if (!seg.holds(mesh.points[entry.second]))
+        inBandOnly.push_back(entry);
+    }
     for (const auto& [position, v] : onSegment)
       membership.vertexSegment.push_back({v, s});
     if (!criteria.requireAllSegments)
@@ -950,6 +961,22 @@ SegmentMembership checkSegments(const Mesh& mesh, const TriangleLocator& locator
       const Node &p = chain[i], &q = chain[i + 1];
       if (p.vertex != kNone && q.vertex != kNone && mesh.hasEdge(p.vertex, q.vertex))
         continue;
+      if (p.vertex != kNone && q.vertex != kNone && !inBandOnly.empty())
+      {
+        // Through band vertices between p and q, in order along the segment.
+        const double from = seg.along(p.p), to = seg.along(q.p);
+        std::uint32_t at = p.vertex;
+        for (const auto& [position, v] : inBandOnly)
+        {
+          if (position > from && position < to && mesh.hasEdge(at, v))
+          {
+            at = v;
+            membership.vertexSegment.push_back({v, s});
+          }
+        }
+        if (at != p.vertex && mesh.hasEdge(at, q.vertex))
+          continue;
+      }
       const Point middle{0.5 * (p.p.x + q.p.x), 0.5 * (p.p.y + q.p.y)};
       const bool covered = locator.closedTriangleAt(middle) != kNone ||
                            (p.vertex == kNone && locator.closedTriangleAt(p.p) != kNone) ||
