@@ -423,6 +423,18 @@ void Refiner::assessTriangle(std::uint32_t t)
     {
       sizeExcess = std::max(sizeExcess, std::sqrt(longest) / settings_.maxEdgeLength);
     }
+    if (settings_.sizeField)
+    {
+      // The size field at the centroid, kept above the resolution limit so a
+      // field that asks for nothing cannot run refinement away.
+      const double wanted = settings_.sizeField(
+        (p0[0] + p1[0] + p2[0]) * (1.0 / 3.0), (p0[1] + p1[1] + p2[1]) * (1.0 / 3.0));
+      if (wanted > 0.0 && longest > wanted * wanted)
+      {
+        const double h = std::max(wanted, 64.0 * settings_.resolutionLimit);
+        sizeExcess = std::max(sizeExcess, std::sqrt(longest) / h);
+      }
+    }
     if (sizeExcess > 0.0)
     {
       std::uint32_t cell[2];

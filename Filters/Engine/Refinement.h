@@ -28,6 +28,7 @@
 #include "Triangulation.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,9 @@ struct RefinementSettings
   double minAngleDegrees = 20.0;
   double maxArea = 0.0;       // in the triangulation's (scaled) units; <= 0 off
   double maxEdgeLength = 0.0; // idem
+  // Longest edge wanted at a point, both in the triangulation's scaled units;
+  // null: none (MeshOptions::sizeField, scaled by MeshingRun).
+  std::function<double(double, double)> sizeField;
   std::int64_t maxSteinerPoints = -1;
   // When no budget is given: a safety stop far above any mesh the bounds can
   // ask for, reached only when the angle bound is unreachable (e.g. above

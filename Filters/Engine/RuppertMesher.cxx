@@ -397,6 +397,17 @@ RefinementSettings MeshingRun::refinementSettings()
   settings.resolutionLimit = std::max(std::ldexp(span_, -40), std::ldexp(1.0, -46));
   settings.regions = &domain_.regions;
   settings.progress = &options_.progress;
+  if (refine && options_.sizeField)
+  {
+    // In the engine's units: positions unscaled for the caller, the size it
+    // returns scaled (both by powers of two, exactly).
+    const int exponent = scaleExponent_;
+    const std::function<double(double, double)>& field = options_.sizeField;
+    settings.sizeField = [&field, exponent](double x, double y) {
+      const double h = field(std::ldexp(x, -exponent), std::ldexp(y, -exponent));
+      return h > 0.0 ? std::ldexp(h, exponent) : 0.0;
+    };
+  }
 
   // The internal safety stop: 10^5 + 200 per input vertex, plus four times
   // the count the size bounds alone call for.
@@ -414,6 +425,30 @@ RefinementSettings MeshingRun::refinementSettings()
   {
     limit += 4.0 * area / (0.4 * settings.maxEdgeLength * settings.maxEdgeLength);
     expectedVertices = std::max(expectedVertices, 0.8 * area / (0.433 * settings.maxEdgeLength * settings.maxEdgeLength));
+  }
+  if (settings.sizeField)
+  {
+    // The size field sampled at the centroid of each triangle before
+    // refinement: a rough count of what it asks for.
+    double fieldVertices = 0.0;
+    for (std::uint32_t t = 0; t < mesh_.triangleSlots(); ++t)
+    {
+      if (!mesh_.isAlive(t))
+      {
+        continue;
+      }
+      const std::uint32_t* c = &mesh_.corner[3 * t];
+      const double* p0 = mesh_.point(c[0]);
+      const double* p1 = mesh_.point(c[1]);
+      const double* p2 = mesh_.point(c[2]);
+      const double h = settings.sizeField((p0[0] + p1[0] + p2[0]) / 3.0, (p0[1] + p1[1] + p2[1]) / 3.0);
+      if (h > 0.0)
+      {
+        fieldVertices += 0.5 * signedArea2(p0, p1, p2) / (0.433 * h * h);
+      }
+    }
+    limit += 4.0 * fieldVertices / 0.8;
+    expectedVertices = std::max(expectedVertices, fieldVertices);
   }
   settings.internalSteinerLimit = std::uint64_t(std::min(limit, 4e9));
   // Reserve storage from that estimate, so the arrays do not grow by copying

@@ -128,6 +128,12 @@ struct MeshOptions
   bool refine = true;              // false: stop after the (constrained) Delaunay triangulation
   SteinerPlacement placement = SteinerPlacement::OffCenter; // for skinny triangles
   SegmentSplitting splitting = SegmentSplitting::Allowed; // not with SegmentMode::Conforming
+  // A size field: the longest edge wanted for a triangle whose centroid is at
+  // (x, y) (input coordinates); <= 0 or NaN there: no bound. Applied with the
+  // other bounds (a triangle is oversized when its longest edge exceeds it);
+  // the angle bound grades the mesh smoothly between regions of different
+  // size. Empty: none.
+  std::function<double(double x, double y)> sizeField;
   ProgressCallback progress;       // may be empty
 };
 

@@ -264,3 +264,46 @@ TEST(Refinement, ProtectedSegmentsKeepTheirVertices)
   conforming.splitting = SegmentSplitting::NoBoundarySplits;
   EXPECT_THROW(generateMesh(testsupport::loadDataInput("letter-a.poly").mesh, conforming), InputError);
 }
+
+// A size field: every triangle's longest edge is at most the field at its
+// centroid, the angle bound still holds, and the mesh grades with the field
+// (the fine half of the square holds most of the triangles).
+TEST(Refinement, SizeFieldIsHonouredAndGrades)
+{
+  MeshInput in;
+  testsupport::addSquare(in, 0.0, 0.0, 1.0);
+  auto field = [](double x, double /*y*/) { return 0.01 + 0.2 * x; };
+  MeshOptions o;
+  o.minAngleDegrees = 30.0;
+  o.sizeField = field;
+  const MeshOutput out = generateMesh(in, o);
+  EXPECT_TRUE(out.stats.converged);
+  const meshcheck::Report r = testsupport::verify(out, in, o, 1.0);
+  EXPECT_TRUE(r.ok) << r.summary();
+  std::size_t fineHalf = 0, tooLong = 0;
+  const std::size_t triangles = out.triangles.size() / 3;
+  for (std::size_t t = 0; t < triangles; ++t)
+  {
+    const double* p[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      p[i] = &out.points[2 * std::size_t(out.triangles[3 * t + i])];
+    }
+    const double cx = (p[0][0] + p[1][0] + p[2][0]) / 3.0, cy = (p[0][1] + p[1][1] + p[2][1]) / 3.0;
+    double longest = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      longest = std::max(longest, std::hypot(p[i][0] - p[(i + 1) % 3][0], p[i][1] - p[(i + 1) % 3][1]));
+    }
+    tooLong += longest > field(cx, cy) * (1.0 + 1e-12) ? 1 : 0;
+    fineHalf += cx < 0.5 ? 1 : 0;
+  }
+  EXPECT_EQ(tooLong, 0u) << "triangles longer than the field asks at their centroid";
+  EXPECT_GT(double(fineHalf), 0.8 * double(triangles)) << fineHalf << " of " << triangles << " in the fine half";
+  // A uniform field of the finest size makes many more triangles.
+  MeshOptions uniform = o;
+  uniform.sizeField = [](double, double) { return 0.01; };
+  EXPECT_GT(generateMesh(in, uniform).stats.triangles, 3 * out.stats.triangles);
+  std::printf("size field 0.01 + 0.2 x on the unit square at 30 degrees: %zu triangles, %zu in x < 0.5\n", triangles,
+    fineHalf);
+}
