@@ -44,6 +44,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkRuppertMeshFilter);
@@ -632,6 +633,32 @@ void addStatistics(vtkFieldData* fieldData, const ruppert::MeshStats& stats)
   converged->InsertNextValue(stats.converged ? 1 : 0);
   fieldData->AddArray(converged);
   addReal(fieldData, "Seconds", stats.seconds);
+  if (stats.smoothingSweeps > 0)
+  {
+    addCount(fieldData, "SmoothingFreeVertices", stats.smoothingFreeVertices);
+    addCount(fieldData, "SmoothedVertices", stats.smoothedVertices);
+    addCount(fieldData, "SmoothingMoves", stats.smoothingMoves);
+    addCount(fieldData, "SmoothingSweeps", stats.smoothingSweeps);
+    addReal(fieldData, "SmoothingSeconds", stats.smoothingSeconds);
+    addReal(fieldData, "MinAngleBeforeSmoothing", stats.anglesBeforeSmoothing.minAngleDegrees);
+    addReal(fieldData, "MinAngleAfterSmoothing", stats.anglesAfterSmoothing.minAngleDegrees);
+    addReal(fieldData, "MeanMinAngleBeforeSmoothing", stats.anglesBeforeSmoothing.meanMinAngleDegrees);
+    addReal(fieldData, "MeanMinAngleAfterSmoothing", stats.anglesAfterSmoothing.meanMinAngleDegrees);
+    for (const auto& [name, distribution] :
+      { std::pair<const char*, const ruppert::AngleDistribution*>{ "MinAngleHistogramBeforeSmoothing",
+          &stats.anglesBeforeSmoothing },
+        { "MinAngleHistogramAfterSmoothing", &stats.anglesAfterSmoothing } })
+    {
+      // One tuple per 5-degree bin: [0, 5), [5, 10), ..., [55, 60].
+      auto histogram = vtkSmartPointer<vtkIdTypeArray>::New();
+      histogram->SetName(name);
+      for (const std::uint32_t count : distribution->histogram)
+      {
+        histogram->InsertNextValue(static_cast<vtkIdType>(count));
+      }
+      fieldData->AddArray(histogram);
+    }
+  }
 }
 
 // For every output vertex, the input point it came from (the first one when
@@ -1275,6 +1302,7 @@ int vtkRuppertMeshFilter::RequestData(
   options.segmentMode =
     this->ConformingSegments ? ruppert::SegmentMode::Conforming : ruppert::SegmentMode::Constrained;
   options.refine = this->Refine;
+  options.smoothingIterations = this->SmoothingIterations;
   options.placement =
     this->OffCenters ? ruppert::SteinerPlacement::OffCenter : ruppert::SteinerPlacement::Circumcenter;
   options.progress = [this](double fraction, const char* phase) {
@@ -1335,6 +1363,7 @@ void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConformingSegments: " << (this->ConformingSegments ? "On" : "Off") << "\n";
   os << indent << "OffCenters: " << (this->OffCenters ? "On" : "Off") << "\n";
   os << indent << "Refine: " << (this->Refine ? "On" : "Off") << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "Plane: " << this->GetPlaneAsString() << "\n";
   os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
 }

@@ -88,7 +88,13 @@
 //     `HolesFromNesting`, `HolesFromSeeds`, `OutputVertices`, `Triangles`,
 //     `SegmentSplitVertices`, `TriangleSplitVertices`, `IntersectionVertices`,
 //     `SteinerPoints`, `MinAngleReached`, `MaxAngleReached`,
-//     `TrianglesBelowBoundAtSmallInputAngles`, `Converged`, `Seconds`) and
+//     `TrianglesBelowBoundAtSmallInputAngles`, `Converged`, `Seconds`;
+//     with SmoothingIterations > 0 also `SmoothingFreeVertices`,
+//     `SmoothedVertices`, `SmoothingMoves`, `SmoothingSweeps`,
+//     `SmoothingSeconds`, `MinAngleBeforeSmoothing`, `MinAngleAfterSmoothing`,
+//     `MeanMinAngleBeforeSmoothing`, `MeanMinAngleAfterSmoothing`, and the
+//     12-tuple histograms of the triangles' minimum angles in 5-degree bins
+//     `MinAngleHistogramBeforeSmoothing`, `MinAngleHistogramAfterSmoothing`) and
 //     `SegmentEdges` (2 components: the output vertex ids of every mesh edge
 //     lying on an input segment), and the plane used: `PlaneOrigin`,
 //     `PlaneAxisU`, `PlaneAxisV`, `PlaneNormal` (one 3-component tuple each).
@@ -256,6 +262,19 @@ public:
 
   ///@{
   /**
+   * Sweeps of smoothing after refinement, 0 (default) to 100; 0 is off.
+   * Free Steiner points (never input points nor points on segments) move
+   * toward their optimal-Delaunay position when that keeps every triangle
+   * valid, does not lower the smallest angle of the triangles around them
+   * and keeps the size bounds. Same triangles and connectivity; the mesh may
+   * no longer be exactly Delaunay.
+   */
+  vtkSetClampMacro(SmoothingIterations, int, 0, 100);
+  vtkGetMacro(SmoothingIterations, int);
+  ///@}
+
+  ///@{
+  /**
    * The output mesh. The output port holds a vtkUnstructuredGrid, which the
    * vtkPolyDataAlgorithm::GetOutput() of the base class would not return.
    */
@@ -286,6 +305,7 @@ protected:
   bool ConformingSegments = false;
   bool OffCenters = true;
   bool Refine = true;
+  int SmoothingIterations = 0;
   int Plane = AUTO_PLANE;
   double PlanarityTolerance = 1e-6;
 

@@ -237,6 +237,23 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="SmoothingIterations"
+                         label="Smoothing Iterations"
+                         command="SetSmoothingIterations"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>
+          Sweeps of smoothing after refinement; 0 (default) is off. Free
+          Steiner points move toward their optimal-Delaunay position, never
+          input points nor points on segments, and a move is kept only if it
+          does not lower the smallest angle around the point and keeps the
+          area and edge length bounds. Same triangles, rounder angles; the
+          field data reports the angle distribution before and after.
+        </Documentation>
+      </IntVectorProperty>
+
       <Hints>
         <ShowInMenu category="Mesh Generation"/>
       </Hints>

@@ -66,6 +66,11 @@ const char* const kUsage =
   "      --circumcenters     split skinny triangles at circumcenters only (Ruppert's\n"
   "                          paper) instead of at off-centers (default; fewer triangles)\n"
   "      --no-refine         output the (constrained) Delaunay triangulation only\n"
+  "      --smooth N          N sweeps (0..100, default 0: off) of smoothing after\n"
+  "                          refinement: free Steiner points move toward their\n"
+  "                          optimal-Delaunay position, never lowering the smallest\n"
+  "                          angle nor breaking a bound; input points and points on\n"
+  "                          segments stay put\n"
   "      --stats FILE.json   write the mesh statistics as JSON\n"
   "      --quiet             print neither statistics nor progress\n"
   "  -h, --help              print this help\n"
@@ -95,6 +100,7 @@ struct Options
   bool conforming = false;
   bool offCenters = true;
   bool refine = true;
+  int smooth = 0;
   std::string statsFile;
   bool quiet = false;
   bool help = false;
@@ -249,6 +255,15 @@ Options parseArguments(int argc, char* argv[])
     {
       flag();
       options.refine = false;
+    }
+    else if (argument == "--smooth")
+    {
+      const long long sweeps = parseCount(argument, value());
+      if (sweeps > 100)
+      {
+        throw Failure{ argument + ": " + std::to_string(sweeps) + " is out of range [0, 100]", kExitUsage };
+      }
+      options.smooth = static_cast<int>(sweeps);
     }
     else if (argument == "--stats")
     {
@@ -557,7 +572,33 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
               : (options.domain == vtkRuppertMeshFilter::CONVEX_HULL ? "hull" : "box"))
        << ", \"conforming\": " << (options.conforming ? "true" : "false")
        << ", \"off_centers\": " << (options.offCenters ? "true" : "false")
-       << ", \"refine\": " << (options.refine ? "true" : "false") << "},\n";
+       << ", \"refine\": " << (options.refine ? "true" : "false")
+       << ", \"smooth\": " << options.smooth << "},\n";
+  if (fieldData->GetArray("SmoothingSweeps"))
+  {
+    // The angle distribution before and after smoothing: per-triangle
+    // minimum angles, histograms in 5-degree bins [0, 5), ..., [55, 60].
+    auto histogram = [&](const char* name) {
+      std::ostringstream list;
+      vtkDataArray* array = fieldData->GetArray(name);
+      for (vtkIdType i = 0; array && i < array->GetNumberOfTuples(); ++i)
+      {
+        list << (i ? ", " : "") << static_cast<long long>(array->GetComponent(i, 0));
+      }
+      return "[" + list.str() + "]";
+    };
+    json << "  \"smoothing\": {\"free_vertices\": " << jsonNumber(fieldData->GetArray("SmoothingFreeVertices"))
+         << ", \"moved_vertices\": " << jsonNumber(fieldData->GetArray("SmoothedVertices"))
+         << ", \"moves\": " << jsonNumber(fieldData->GetArray("SmoothingMoves"))
+         << ", \"sweeps\": " << jsonNumber(fieldData->GetArray("SmoothingSweeps"))
+         << ", \"seconds\": " << jsonNumber(fieldData->GetArray("SmoothingSeconds"))
+         << ",\n    \"before\": {\"min_angle\": " << jsonNumber(fieldData->GetArray("MinAngleBeforeSmoothing"))
+         << ", \"mean_min_angle\": " << jsonNumber(fieldData->GetArray("MeanMinAngleBeforeSmoothing"))
+         << ", \"min_angle_histogram_5deg\": " << histogram("MinAngleHistogramBeforeSmoothing") << "}"
+         << ",\n    \"after\": {\"min_angle\": " << jsonNumber(fieldData->GetArray("MinAngleAfterSmoothing"))
+         << ", \"mean_min_angle\": " << jsonNumber(fieldData->GetArray("MeanMinAngleAfterSmoothing"))
+         << ", \"min_angle_histogram_5deg\": " << histogram("MinAngleHistogramAfterSmoothing") << "}},\n";
+  }
   json << "  \"warnings\": [";
   for (std::size_t i = 0; i < warnings.size(); ++i)
   {
@@ -599,6 +640,15 @@ void printSummary(const Options& options, vtkFieldData* fieldData)
   text << "; " << (count("Converged") ? "converged" : "stopped at the Steiner point budget");
   text.precision(3);
   text << " in " << statistic(fieldData, "Seconds") << " s. ";
+  if (fieldData->GetArray("SmoothingSweeps"))
+  {
+    text.precision(2);
+    text << "Smoothing (" << count("SmoothingSweeps") << " sweeps) moved " << count("SmoothedVertices")
+         << " of " << count("SmoothingFreeVertices") << " free vertices: min angle "
+         << statistic(fieldData, "MinAngleBeforeSmoothing") << " -> " << statistic(fieldData, "MinAngleAfterSmoothing")
+         << ", mean min angle " << statistic(fieldData, "MeanMinAngleBeforeSmoothing") << " -> "
+         << statistic(fieldData, "MeanMinAngleAfterSmoothing") << ". ";
+  }
   text << "Input repair: " << count("MergedDuplicatePoints") << " duplicate points merged, "
        << count("DroppedZeroLengthSegments") << " zero-length and "
        << count("DroppedRepeatedSegments") << " repeated segments dropped, "
@@ -675,6 +725,7 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   mesher->SetConformingSegments(options.conforming);
   mesher->SetOffCenters(options.offCenters);
   mesher->SetRefine(options.refine);
+  mesher->SetSmoothingIterations(options.smooth);
 
   if (!options.quiet)
   {

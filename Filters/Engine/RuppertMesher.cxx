@@ -7,6 +7,7 @@
 #include "InputRepair.h"
 #include "Predicates.h"
 #include "Refinement.h"
+#include "Smoothing.h"
 #include "Triangulation.h"
 
 #include <algorithm>
@@ -64,6 +65,10 @@ void checkOptions(const MeshOptions& o)
   if (std::isnan(o.maxArea) || std::isnan(o.maxEdgeLength))
   {
     throw InputError("maximum area and maximum edge length must be numbers");
+  }
+  if (o.smoothingIterations < 0)
+  {
+    throw InputError("smoothing iterations must be 0 or more, got " + std::to_string(o.smoothingIterations));
   }
 }
 
@@ -147,6 +152,7 @@ public:
   void insertSegments();
   void carveDomain();
   void refine();
+  void smooth();
   void writeOutput();
 
 private:
@@ -179,6 +185,8 @@ private:
   std::uint32_t inputFirst_ = 0;
   ConstraintInserter constraints_;
   DomainResult domain_;
+  RefinementSettings refined_; // what refine() ran with (smooth() keeps its bounds)
+  bool refinedRan_ = false;
 };
 
 void MeshingRun::repairAndScale()
@@ -432,6 +440,8 @@ void MeshingRun::refine()
     return;
   }
   const RefinementSettings settings = refinementSettings();
+  refined_ = settings;
+  refinedRan_ = true;
   Refiner refiner(mesh_, kinds_, settings);
   refiner.run();
   stats_.converged = refiner.converged;
@@ -452,6 +462,31 @@ void MeshingRun::refine()
     out_.warnings.push_back(std::to_string(refiner.unsplittable) +
       " splits were refused at the resolution limit; some triangles may miss the bounds");
   }
+}
+
+// Optional smoothing of the free Steiner points (Smoothing.h), with the
+// bounds refinement ran with, in the same scaled units.
+void MeshingRun::smooth()
+{
+  if (options_.smoothingIterations <= 0 || !refinedRan_ || !options_.refine)
+  {
+    return;
+  }
+  const Clock clock;
+  SmoothingSettings settings;
+  settings.iterations = options_.smoothingIterations;
+  settings.minAngleDegrees = refined_.minAngleDegrees;
+  settings.maxArea = refined_.maxArea;
+  settings.maxEdgeLength = refined_.maxEdgeLength;
+  settings.regions = &domain_.regions;
+  stats_.anglesBeforeSmoothing = measureAngles(mesh_);
+  const SmoothingResult result = smoothFreeVertices(mesh_, kinds_, settings);
+  stats_.anglesAfterSmoothing = measureAngles(mesh_);
+  stats_.smoothingFreeVertices = result.freeVertices;
+  stats_.smoothedVertices = result.movedVertices;
+  stats_.smoothingMoves = result.moves;
+  stats_.smoothingSweeps = result.sweeps;
+  stats_.smoothingSeconds = clock.seconds();
 }
 
 void MeshingRun::writeOutput()
@@ -611,6 +646,7 @@ MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
   run.insertSegments();
   run.carveDomain();
   run.refine();
+  run.smooth();
   run.writeOutput();
   out.stats.seconds = clock.seconds();
   if (options.progress && !options.progress(1.0, "done"))

@@ -21,6 +21,7 @@
 // ruppert::InputError with a one-line message naming the point or segment.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -111,7 +112,37 @@ struct MeshOptions
   SegmentMode segmentMode = SegmentMode::Constrained;
   bool refine = true;              // false: stop after the (constrained) Delaunay triangulation
   SteinerPlacement placement = SteinerPlacement::OffCenter; // for skinny triangles
+  // Sweeps of smoothing after refinement (0: off). Only free Steiner points
+  // (VertexKind::TriangleSplit, no constrained edge at them) move, toward
+  // their optimal-Delaunay (ODT) position or their neighbours' centroid, and
+  // a move is kept only if it raises the smallest angle around the point,
+  // does not lower the sum of its triangles' minimum angles, and keeps the
+  // bounds: the minimum and the mean minimum angle never go down. Same
+  // triangles; the mesh may no longer be exactly Delaunay. See Smoothing.h.
+  int smoothingIterations = 0;
   ProgressCallback progress;       // may be empty
+};
+
+// The minimum angle of each triangle, summarised.
+struct AngleDistribution
+{
+  // Triangles by their minimum angle in 5-degree bins: [0, 5), [5, 10), ...,
+  // [55, 60].
+  static constexpr int kBins = 12;
+  static constexpr double kBinDegrees = 5.0;
+  std::array<std::uint32_t, kBins> histogram{};
+  double minAngleDegrees = 0.0;     // smallest angle of the mesh
+  double meanMinAngleDegrees = 0.0; // mean over triangles of their smallest angle
+  // Triangles whose minimum angle is below `degrees` (a multiple of 5).
+  std::uint32_t trianglesBelow(double degrees) const
+  {
+    std::uint32_t n = 0;
+    for (int i = 0; i < kBins && (i + 1) * kBinDegrees <= degrees; ++i)
+    {
+      n += histogram[i];
+    }
+    return n;
+  }
 };
 
 struct MeshStats
@@ -142,6 +173,15 @@ struct MeshStats
   std::uint32_t trianglesBelowBoundAtSmallInputAngles = 0;
   bool converged = true; // false: refinement stopped at the Steiner budget
   double seconds = 0.0;
+
+  // Smoothing (MeshOptions::smoothingIterations > 0; all zero otherwise).
+  AngleDistribution anglesBeforeSmoothing; // the refined mesh
+  AngleDistribution anglesAfterSmoothing;  // the output mesh
+  std::uint32_t smoothingFreeVertices = 0; // vertices allowed to move
+  std::uint32_t smoothedVertices = 0;      // of those, moved at least once
+  std::uint64_t smoothingMoves = 0;        // moves accepted over all sweeps
+  std::uint32_t smoothingSweeps = 0;       // sweeps run (stops early when nothing moves)
+  double smoothingSeconds = 0.0;
 };
 
 struct MeshOutput

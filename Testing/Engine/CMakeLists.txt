@@ -11,6 +11,7 @@ add_executable(TestEngine
   TestRefinement.cxx
   TestDataInputs.cxx
   TestGrading.cxx
+  TestSmoothing.cxx
   EngineTestSupport.cxx
 )
 target_link_libraries(TestEngine PRIVATE RuppertEngine MeshVerifier GTest::gtest_main CGAL::CGAL)

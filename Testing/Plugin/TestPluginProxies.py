@@ -33,7 +33,8 @@ failures.check(menu is not None and menu.GetAttribute("category") == "Mesh Gener
                "the filter is in the 'Mesh Generation' menu category")
 
 properties = ["MinimumAngle", "MaximumArea", "MaximumEdgeLength", "MaximumSteinerPoints",
-              "Domain", "ConformingSegments", "OffCenters", "Refine", "Plane", "PlanarityTolerance"]
+              "Domain", "ConformingSegments", "OffCenters", "Refine", "SmoothingIterations", "Plane",
+              "PlanarityTolerance"]
 inputs = ["Input", "Seeds"]
 failures.check(sorted(mesher.ListProperties()) == sorted(properties + inputs),
                "the filter has exactly the properties %s (got %s)" %
@@ -57,6 +58,11 @@ failures.check(mesher.GetProperty("Domain").Available ==
                "Domain enumerates Interior, Convex hull, Bounding box")
 failures.check(proxy.GetProperty("MaximumSteinerPoints").IsA("vtkSMIdTypeVectorProperty"),
                "MaximumSteinerPoints is an IdTypeVectorProperty")
+smoothing_range = proxy.GetProperty("SmoothingIterations").GetDomain("range")
+failures.check(smoothing_range is not None and smoothing_range.GetMinimumExists(0) and
+               smoothing_range.GetMaximumExists(0) and smoothing_range.GetMinimum(0) == 0 and
+               smoothing_range.GetMaximum(0) == 100,
+               "SmoothingIterations has an IntRangeDomain 0..100")
 for name in ("ConformingSegments", "OffCenters", "Refine"):
     failures.check(proxy.GetProperty(name).GetDomain("bool") is not None,
                    "%s is a checkbox (BooleanDomain)" % name)
@@ -85,6 +91,7 @@ def vtk_settings():
 values = {"MinimumAngle": (27.5, "27.5"), "MaximumArea": (0.25, "0.25"),
           "MaximumEdgeLength": (0.75, "0.75"), "MaximumSteinerPoints": (123, "123"),
           "Domain": (2, "box"), "ConformingSegments": (1, "On"), "OffCenters": (0, "Off"), "Refine": (0, "Off"),
+          "SmoothingIterations": (7, "7"),
           "Plane": (3, "XZ"), "PlanarityTolerance": (0.001, "0.001")}
 before = vtk_settings()
 for name, (value, _) in values.items():
@@ -100,13 +107,13 @@ for name in values:
 proxy.UpdateVTKObjects()
 documented = {"MinimumAngle": "20", "MaximumArea": "0", "MaximumEdgeLength": "0",
               "MaximumSteinerPoints": "-1", "Domain": "interior", "ConformingSegments": "Off",
-              "OffCenters": "On", "Refine": "On", "Plane": "Auto", "PlanarityTolerance": "1e-06"}
+              "OffCenters": "On", "Refine": "On", "SmoothingIterations": "0", "Plane": "Auto", "PlanarityTolerance": "1e-06"}
 reset = {name: value for name, value in vtk_settings().items() if name in values}
 failures.check(reset == documented,
                "the XML defaults are the documented VTK defaults %s (got %s)" % (documented, reset))
 defaults = {"MinimumAngle": 20.0, "MaximumArea": 0.0, "MaximumEdgeLength": 0.0,
             "MaximumSteinerPoints": -1, "Domain": "Interior", "ConformingSegments": 0,
-            "OffCenters": 1, "Refine": 1}
+            "OffCenters": 1, "Refine": 1, "SmoothingIterations": 0}
 
 # --- What each property does to the mesh of letter-a.poly --------------------
 pslg = support.fetch(reader)
@@ -207,6 +214,20 @@ failures.check(geometry_circ and min(min(angles) for _, angles in geometry_circ)
                "OffCenters off: circumcenters give another mesh (%d triangles, off-centers %d) "
                "meeting the same bound over the same domain" %
                (mesh_circ.GetNumberOfCells(), mesh_off.GetNumberOfCells()))
+
+mesh_plain, geometry_plain = mesh_with(MinimumAngle=30)
+mesh_smooth, geometry_smooth = mesh_with(MinimumAngle=30, SmoothingIterations=5)
+moved = support.field_value(mesh_smooth, "SmoothedVertices") or 0
+mean_before = support.field_value(mesh_smooth, "MeanMinAngleBeforeSmoothing") or 0.0
+mean_after = support.field_value(mesh_smooth, "MeanMinAngleAfterSmoothing") or 0.0
+failures.check(geometry_smooth and mesh_smooth.GetNumberOfCells() == mesh_plain.GetNumberOfCells() and
+               min(min(angles) for _, angles in geometry_smooth) >=
+               min(min(angles) for _, angles in geometry_plain) - 1e-9 and
+               abs(total_area(geometry_smooth) - domain_area) <= 1e-9 * domain_area and
+               moved > 0 and mean_after > mean_before,
+               "SmoothingIterations 5: same triangle count, minimum angle not lower, vertices moved, "
+               "mean minimum angle up (moved %s, mean %s -> %s)" %
+               (moved, mean_before, mean_after))
 
 Delete(mesher)
 Delete(reader)

@@ -28,6 +28,7 @@ set(ruppert_cli_cases
   stats-poly            # Data/letter-a.poly -> .vtu with --stats, JSON checked
   stats-lake            # Data/lake-like.poly -> .vtk, area bound
   circumcenters         # --circumcenters against the default off-centers
+  smooth                # --smooth 5 against no smoothing on lake-like at 30 degrees
   input-vtp             # a hand-written .vtp polyline square
   input-legacy-vtk      # a hand-written legacy .vtk polygon
   help                  # --help: usage on stdout, exit 0

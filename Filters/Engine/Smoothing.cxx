@@ -1,0 +1,360 @@
+// Smoothing.cxx — see Smoothing.h for what moves, where to, and why a kept
+// move never lowers the minimum angle nor breaks a bound.
+#include "Smoothing.h"
+
+#include "Predicates.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ruppert
+{
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+// A triangle within this much of the angle bound may not decrease at all.
+constexpr double kAngleMarginDegrees = 1e-6;
+// Size bounds are enforced this much tighter, relatively.
+constexpr double kSizeMargin = 1e-9;
+// Fractions of the ODT move tried in turn.
+constexpr double kSteps[] = { 1.0, 0.5, 0.25 };
+
+// The free vertices and their stars in compressed rows: star i of vertex
+// vertices[i] is the counter-clockwise ring ring[start[i] .. start[i+1]),
+// triangle j of it being (v, ring[j], ring[j+1 mod k]), mesh triangle tris[j].
+struct Stars
+{
+  std::vector<std::uint32_t> vertices;
+  std::vector<std::uint32_t> start{ 0 };
+  std::vector<std::uint32_t> ring;
+  std::vector<std::uint32_t> tris;
+};
+
+Stars findFreeStars(const Triangulation& mesh, const std::vector<VertexKind>& kinds)
+{
+  // A half-edge leaving each vertex, from the live triangles (vertexEdge may
+  // name a slot that carving deleted).
+  std::vector<std::uint32_t> outgoing(mesh.vertexCount(), kNone);
+  for (std::uint32_t t = 0; t < mesh.triangleSlots(); ++t)
+  {
+    if (mesh.isAlive(t))
+    {
+      for (std::uint32_t i = 0; i < 3; ++i)
+      {
+        outgoing[mesh.corner[3 * t + i]] = 3 * t + i;
+      }
+    }
+  }
+  Stars stars;
+  for (std::uint32_t v = 0; v < mesh.vertexCount(); ++v)
+  {
+    if (v >= kinds.size() || kinds[v] != VertexKind::TriangleSplit || outgoing[v] == kNone)
+    {
+      continue;
+    }
+    // Rotate counter-clockwise around v (as Triangulation::findEdge does):
+    // the edge after e is the twin of the edge of e's triangle entering v.
+    const std::size_t mark = stars.ring.size();
+    const std::uint32_t first = outgoing[v];
+    std::uint32_t e = first;
+    bool free = true;
+    do
+    {
+      if (mesh.segment[e] != kNone || mesh.twin[e] == kNone || mesh.corner[e] != v)
+      {
+        free = false; // a constrained edge at v, or v on the boundary
+        break;
+      }
+      stars.ring.push_back(mesh.destination(e));
+      stars.tris.push_back(triangleOf(e));
+      e = mesh.twin[prevEdge(e)];
+    } while (e != kNone && e != first && stars.ring.size() - mark <= 64);
+    if (!free || e != first || stars.ring.size() - mark < 3)
+    {
+      stars.ring.resize(mark);
+      stars.tris.resize(mark);
+      continue;
+    }
+    stars.vertices.push_back(v);
+    stars.start.push_back(std::uint32_t(stars.ring.size()));
+  }
+  return stars;
+}
+
+double squared(double x)
+{
+  return x * x;
+}
+
+} // namespace
+
+double triangleMinAngleDegrees(const double* a, const double* b, const double* c)
+{
+  const double* p[3] = { a, b, c };
+  double smallest = 180.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double* o = p[i];
+    const double* u = p[(i + 1) % 3];
+    const double* w = p[(i + 2) % 3];
+    const double ux = u[0] - o[0], uy = u[1] - o[1], wx = w[0] - o[0], wy = w[1] - o[1];
+    smallest = std::min(smallest, std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy) * 180.0 / kPi);
+  }
+  return smallest;
+}
+
+AngleDistribution measureAngles(const Triangulation& mesh)
+{
+  AngleDistribution d;
+  double sum = 0.0;
+  std::uint64_t count = 0;
+  d.minAngleDegrees = 180.0;
+  for (std::uint32_t t = 0; t < mesh.triangleSlots(); ++t)
+  {
+    if (!mesh.isAlive(t))
+    {
+      continue;
+    }
+    const std::uint32_t* c = &mesh.corner[3 * std::size_t(t)];
+    const double angle = triangleMinAngleDegrees(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]));
+    const int bin = std::min(AngleDistribution::kBins - 1, std::max(0, int(angle / AngleDistribution::kBinDegrees)));
+    ++d.histogram[bin];
+    d.minAngleDegrees = std::min(d.minAngleDegrees, angle);
+    sum += angle;
+    ++count;
+  }
+  d.meanMinAngleDegrees = count > 0 ? sum / double(count) : 0.0;
+  if (count == 0)
+  {
+    d.minAngleDegrees = 0.0;
+  }
+  return d;
+}
+
+namespace
+{
+// sin^2 of the smallest angle of abc: cross^2 / (product of the two longer
+// squared edges). Increases with the angle on [0, 90], so it orders
+// triangles by their minimum angle like the angle itself, without
+// trigonometry.
+double minAngleSin2(const double* a, const double* b, const double* c)
+{
+  const double l0 = squared(a[0] - b[0]) + squared(a[1] - b[1]);
+  const double l1 = squared(b[0] - c[0]) + squared(b[1] - c[1]);
+  const double l2 = squared(c[0] - a[0]) + squared(c[1] - a[1]);
+  const double lmin = std::min(l0, std::min(l1, l2));
+  const double cross = signedArea2(a, b, c);
+  return cross * cross / ((l0 + l1 + l2 - lmin - std::max(l0, std::max(l1, l2))) * std::max(l0, std::max(l1, l2)));
+}
+} // namespace
+
+SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<VertexKind>& kinds,
+  const SmoothingSettings& settings)
+{
+  SmoothingResult result;
+  if (settings.iterations <= 0)
+  {
+    return result;
+  }
+  const Stars stars = findFreeStars(mesh, kinds);
+  result.freeVertices = std::uint32_t(stars.vertices.size());
+  std::vector<char> moved(stars.vertices.size(), 0);
+  // A vertex whose star has not changed since it last failed to move would
+  // fail again: only vertices next to a move (or that moved) are retried.
+  std::vector<char> dirty(stars.vertices.size(), 1);
+  std::vector<std::uint32_t> freeIndex(mesh.vertexCount(), kNone);
+  for (std::size_t i = 0; i < stars.vertices.size(); ++i)
+  {
+    freeIndex[stars.vertices[i]] = std::uint32_t(i);
+  }
+  const double guardSin = settings.minAngleDegrees > 0.0
+    ? std::sin((settings.minAngleDegrees + kAngleMarginDegrees) * kPi / 180.0)
+    : 0.0;
+  const double guardSin2 = guardSin * guardSin;
+  const double edgeLimit2 =
+    settings.maxEdgeLength > 0.0 ? squared(settings.maxEdgeLength) * (1.0 - 2.0 * kSizeMargin) : 0.0;
+  // Per star triangle: its area bound (0: none), its quality and area now.
+  std::vector<double> areaLimit, oldSin2, oldArea;
+
+  for (int sweep = 0; sweep < settings.iterations; ++sweep)
+  {
+    std::uint64_t movesThisSweep = 0;
+    for (std::size_t i = 0; i < stars.vertices.size(); ++i)
+    {
+      if (!dirty[i])
+      {
+        continue;
+      }
+      dirty[i] = 0;
+      const std::uint32_t v = stars.vertices[i];
+      const std::uint32_t* ring = &stars.ring[stars.start[i]];
+      const std::uint32_t* tris = &stars.tris[stars.start[i]];
+      const std::uint32_t k = stars.start[i + 1] - stars.start[i];
+      const double p[2] = { mesh.xy[2 * std::size_t(v)], mesh.xy[2 * std::size_t(v) + 1] };
+
+      // The ODT target relative to p: sum |T| c_T / sum |T|, where for T =
+      // (p, a, b) with a, b relative to p, |T| (c_T - p) =
+      // (by |a|^2 - ay |b|^2, ax |b|^2 - bx |a|^2) / 4 and |T| = cross / 2.
+      double sx = 0.0, sy = 0.0, area = 0.0, cx = 0.0, cy = 0.0;
+      double oldMinSin2 = HUGE_VAL, oldSum = 0.0;
+      areaLimit.assign(k, 0.0);
+      oldSin2.assign(k, 0.0);
+      oldArea.assign(k, 0.0);
+      for (std::uint32_t j = 0; j < k; ++j)
+      {
+        const double* a = mesh.point(ring[j]);
+        const double* b = mesh.point(ring[(j + 1) % k]);
+        const double ax = a[0] - p[0], ay = a[1] - p[1], bx = b[0] - p[0], by = b[1] - p[1];
+        const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
+        const double cross = ax * by - ay * bx;
+        sx += 0.25 * (by * a2 - ay * b2);
+        sy += 0.25 * (ax * b2 - bx * a2);
+        cx += ax / double(k);
+        cy += ay / double(k);
+        area += 0.5 * cross;
+        oldArea[j] = 0.5 * signedArea2(p, a, b);
+        oldSin2[j] = minAngleSin2(p, a, b);
+        oldMinSin2 = std::min(oldMinSin2, oldSin2[j]);
+        oldSum += std::asin(std::sqrt(std::min(1.0, oldSin2[j])));
+        double limit = settings.maxArea;
+        if (settings.regions != nullptr)
+        {
+          const double regionArea = (*settings.regions)[mesh.region[tris[j]]].maxArea;
+          if (regionArea > 0.0 && (limit <= 0.0 || regionArea < limit))
+          {
+            limit = regionArea;
+          }
+        }
+        areaLimit[j] = limit > 0.0 ? limit * (1.0 - kSizeMargin) : 0.0;
+      }
+      if (!(area > 0.0))
+      {
+        continue;
+      }
+      const double directions[2][2] = { { sx / area, sy / area }, { cx, cy } };
+      // The candidate whose star has the largest smallest angle wins; it
+      // must beat the star as it is.
+      double bestMin = oldMinSin2, best[2] = { p[0], p[1] };
+      bool found = false;
+      for (const auto& d : directions)
+      {
+        if (!std::isfinite(d[0]) || !std::isfinite(d[1]))
+        {
+          continue;
+        }
+        for (const double step : kSteps)
+        {
+          const double q[2] = { p[0] + step * d[0], p[1] + step * d[1] };
+          if (q[0] == p[0] && q[1] == p[1])
+          {
+            break;
+          }
+          bool ok = true;
+          double newMin = HUGE_VAL;
+          for (std::uint32_t j = 0; j < k && ok; ++j)
+          {
+            const double* a = mesh.point(ring[j]);
+            const double* b = mesh.point(ring[(j + 1) % k]);
+            if (orientation(q, a, b) <= 0)
+            {
+              ok = false;
+              break;
+            }
+            const double sin2 = minAngleSin2(q, a, b);
+            if (sin2 <= bestMin)
+            {
+              ok = false; // cannot beat the best so far (nor the star as it is)
+              break;
+            }
+            // No triangle at or above the bound (with its margin) may end
+            // below it, and none below it may get worse.
+            if (sin2 < oldSin2[j] && sin2 < guardSin2)
+            {
+              ok = false;
+              break;
+            }
+            newMin = std::min(newMin, sin2);
+            const double newArea = 0.5 * signedArea2(q, a, b);
+            if (areaLimit[j] > 0.0 && newArea > areaLimit[j] && newArea > oldArea[j])
+            {
+              ok = false;
+              break;
+            }
+            if (edgeLimit2 > 0.0)
+            {
+              // Only the edges at the vertex change length.
+              const double now2 = squared(a[0] - q[0]) + squared(a[1] - q[1]);
+              const double before2 = squared(a[0] - p[0]) + squared(a[1] - p[1]);
+              if (now2 > edgeLimit2 && now2 > before2)
+              {
+                ok = false;
+              }
+            }
+          }
+          if (ok)
+          {
+            // Nor may the star's sum of minimum angles fall, so the mean
+            // minimum angle of the mesh never goes down either.
+            double newSum = 0.0;
+            for (std::uint32_t j = 0; j < k; ++j)
+            {
+              newSum += std::asin(std::sqrt(std::min(1.0,
+                minAngleSin2(q, mesh.point(ring[j]), mesh.point(ring[(j + 1) % k])))));
+            }
+            ok = newSum >= oldSum;
+          }
+          if (ok)
+          {
+            bestMin = newMin;
+            best[0] = q[0];
+            best[1] = q[1];
+            found = true;
+          }
+        }
+      }
+      if (!found)
+      {
+        continue;
+      }
+      // The decisive check in the measure the statistics use (atan2 angles):
+      // the star's smallest angle must not decrease in it either, so a
+      // rounding disagreement between the two measures cannot lower the
+      // reported minimum.
+      double oldDegrees = 180.0, newDegrees = 180.0;
+      for (std::uint32_t j = 0; j < k; ++j)
+      {
+        const double* a = mesh.point(ring[j]);
+        const double* b = mesh.point(ring[(j + 1) % k]);
+        oldDegrees = std::min(oldDegrees, triangleMinAngleDegrees(p, a, b));
+        newDegrees = std::min(newDegrees, triangleMinAngleDegrees(best, a, b));
+      }
+      if (newDegrees < oldDegrees)
+      {
+        continue;
+      }
+      mesh.xy[2 * std::size_t(v)] = best[0];
+      mesh.xy[2 * std::size_t(v) + 1] = best[1];
+      moved[i] = 1;
+      dirty[i] = 1;
+      for (std::uint32_t j = 0; j < k; ++j)
+      {
+        if (freeIndex[ring[j]] != kNone)
+        {
+          dirty[freeIndex[ring[j]]] = 1;
+        }
+      }
+      ++movesThisSweep;
+    }
+    ++result.sweeps;
+    result.moves += movesThisSweep;
+    if (movesThisSweep == 0)
+    {
+      break;
+    }
+  }
+  result.movedVertices = std::uint32_t(std::count(moved.begin(), moved.end(), 1));
+  return result;
+}
+
+} // namespace ruppert
