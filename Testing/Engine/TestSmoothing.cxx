@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <ostream>
 
 using namespace ruppert;
@@ -310,4 +311,62 @@ TEST(SmoothingOptions, RegionAreaBoundsHold)
   }
   const meshcheck::Report r = testsupport::verify(out, in, o, 4.0);
   EXPECT_TRUE(r.ok) << r.summary();
+}
+
+// The other options smoothing must live with: an edge-length bound, the
+// conforming variant (every segment piece a Delaunay edge before smoothing),
+// the convex hull and the bounding box, circumcenters.
+TEST(SmoothingOptions, OtherModesStayValid)
+{
+  struct Variant
+  {
+    const char* what;
+    void (*apply)(MeshOptions&, const testsupport::DataInput&);
+  };
+  const Variant variants[] = {
+    { "edge length", [](MeshOptions& o, const testsupport::DataInput& d) { o.maxEdgeLength = std::sqrt(d.area) / 30.0; } },
+    { "conforming", [](MeshOptions& o, const testsupport::DataInput&) { o.segmentMode = SegmentMode::Conforming; } },
+    { "hull", [](MeshOptions& o, const testsupport::DataInput&) { o.domain = DomainMode::ConvexHull; } },
+    { "box", [](MeshOptions& o, const testsupport::DataInput&) { o.domain = DomainMode::BoundingBox; } },
+    { "circumcenters", [](MeshOptions& o, const testsupport::DataInput&) { o.placement = SteinerPlacement::Circumcenter; } },
+  };
+  std::uint64_t moved[std::size(variants)] = {};
+  for (const char* file : { "letter-a.poly", "lake-like.poly", "spokes.poly", "square-with-holes.poly" })
+  {
+    const testsupport::DataInput d = testsupport::loadDataInput(file);
+    for (std::size_t k = 0; k < std::size(variants); ++k)
+    {
+      const Variant& variant = variants[k];
+      MeshOptions o;
+      o.minAngleDegrees = 28.0;
+      variant.apply(o, d);
+      const MeshOutput plain = generateMesh(d.mesh, o);
+      o.smoothingIterations = 5;
+      const MeshOutput smooth = generateMesh(d.mesh, o);
+      ASSERT_TRUE(smooth.stats.converged) << file << " " << variant.what;
+      const bool interior = o.domain == DomainMode::Interior;
+      // In hull mode (and for an open input) the hull is the boundary, and
+      // its corners with segments are input angles.
+      const meshcheck::Report r = testsupport::verify(smooth, d.mesh, o, interior ? d.area : std::nan(""),
+        o.domain == DomainMode::ConvexHull || (interior && !d.closed));
+      EXPECT_TRUE(r.ok) << file << " " << variant.what << ": " << r.summary();
+      EXPECT_EQ(r.trianglesBelowAngleBound, r.exemptTriangles) << file << " " << variant.what;
+      EXPECT_EQ(smooth.triangles, plain.triangles) << file << " " << variant.what;
+      moved[k] += smooth.stats.smoothedVertices;
+      EXPECT_GE(smooth.stats.anglesAfterSmoothing.minAngleDegrees, smooth.stats.anglesBeforeSmoothing.minAngleDegrees)
+        << file << " " << variant.what;
+      for (std::size_t v = 0; v < plain.vertexKinds.size(); ++v)
+      {
+        if (plain.vertexKinds[v] != VertexKind::TriangleSplit)
+        {
+          ASSERT_EQ(smooth.points[2 * v], plain.points[2 * v]) << file << " " << variant.what << " vertex " << v;
+          ASSERT_EQ(smooth.points[2 * v + 1], plain.points[2 * v + 1]) << file << " " << variant.what << " vertex " << v;
+        }
+      }
+    }
+  }
+  for (std::size_t k = 0; k < std::size(variants); ++k)
+  {
+    EXPECT_GT(moved[k], 0u) << variants[k].what;
+  }
 }

@@ -666,6 +666,50 @@ TEST(RuppertMeshFilter, SteinerBudgetIsHonoured)
   EXPECT_EQ(fieldValue(filter->GetOutput(), "Converged"), 0.0);
 }
 
+// SmoothingIterations: clamped to 0..100, printed, passed to the engine;
+// the smoothing statistics appear in the field data only when it ran.
+TEST(RuppertMeshFilter, SmoothingIterationsReachTheEngine)
+{
+  vtkNew<vtkRuppertMeshFilter> filter;
+  EXPECT_EQ(filter->GetSmoothingIterations(), 0);
+  filter->SetSmoothingIterations(200);
+  EXPECT_EQ(filter->GetSmoothingIterations(), 100);
+  filter->SetSmoothingIterations(-3);
+  EXPECT_EQ(filter->GetSmoothingIterations(), 0);
+  PolyBuilder input;
+  buildSquareWithHole(input);
+  filter->SetInputData(input.polyData);
+  filter->SetMinimumAngle(30.0);
+  filter->SetMaximumArea(0.01);
+  filter->Update();
+  vtkNew<vtkUnstructuredGrid> plain;
+  plain->DeepCopy(filter->GetOutput());
+  EXPECT_EQ(plain->GetFieldData()->GetArray("SmoothedVertices"), nullptr);
+
+  filter->SetSmoothingIterations(5);
+  std::ostringstream printed;
+  filter->Print(printed);
+  EXPECT_NE(printed.str().find("SmoothingIterations: 5"), std::string::npos) << printed.str();
+  filter->Update();
+  vtkUnstructuredGrid* smooth = filter->GetOutput();
+  EXPECT_EQ(smooth->GetNumberOfCells(), plain->GetNumberOfCells());
+  EXPECT_EQ(smooth->GetNumberOfPoints(), plain->GetNumberOfPoints());
+  EXPECT_GT(fieldValue(smooth, "SmoothedVertices"), 0.0);
+  EXPECT_LE(fieldValue(smooth, "SmoothedVertices"), fieldValue(smooth, "SmoothingFreeVertices"));
+  EXPECT_GE(fieldValue(smooth, "MinAngleAfterSmoothing"), fieldValue(smooth, "MinAngleBeforeSmoothing"));
+  EXPECT_GT(fieldValue(smooth, "MeanMinAngleAfterSmoothing"), fieldValue(smooth, "MeanMinAngleBeforeSmoothing"));
+  EXPECT_GE(arrayMinimum(smooth->GetCellData()->GetArray("MinAngle")),
+    arrayMinimum(plain->GetCellData()->GetArray("MinAngle")) - 1e-9);
+  EXPECT_NEAR(polygonArea(smooth), polygonArea(plain), 1e-9 * polygonArea(plain));
+  for (const char* name : { "MinAngleHistogramBeforeSmoothing", "MinAngleHistogramAfterSmoothing" })
+  {
+    vtkDataArray* histogram = smooth->GetFieldData()->GetArray(name);
+    ASSERT_NE(histogram, nullptr) << name;
+    EXPECT_EQ(histogram->GetNumberOfTuples(), 12) << name;
+    EXPECT_EQ(arraySum(histogram), double(smooth->GetNumberOfCells())) << name;
+  }
+}
+
 TEST(RuppertMeshFilter, PropertiesAreClampedAndPrinted)
 {
   vtkNew<vtkRuppertMeshFilter> filter;
