@@ -479,6 +479,7 @@ void MeshingRun::smooth()
   settings.maxArea = refined_.maxArea;
   settings.maxEdgeLength = refined_.maxEdgeLength;
   settings.regions = &domain_.regions;
+  settings.progress = &options_.progress;
   stats_.anglesBeforeSmoothing = measureAngles(mesh_);
   const SmoothingResult result = smoothFreeVertices(mesh_, kinds_, settings);
   stats_.anglesAfterSmoothing = measureAngles(mesh_);

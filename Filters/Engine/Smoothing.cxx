@@ -348,6 +348,10 @@ SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<Vertex
     }
     ++result.sweeps;
     result.moves += movesThisSweep;
+    if (settings.progress != nullptr && *settings.progress && !(*settings.progress)(1.0, "smoothing"))
+    {
+      throw Aborted("meshing aborted during smoothing");
+    }
     if (movesThisSweep == 0)
     {
       break;

@@ -48,7 +48,9 @@
 // Moves are greedy and in vertex order (deterministic). Lawson flips could
 // make the smoothed mesh Delaunay again but would change the topology (and
 // the angle guarantee with it), so they are not done: the output is a valid
-// quality triangulation that may not be exactly Delaunay.
+// quality triangulation that may not be exactly Delaunay (in conforming
+// mode: the segments are still chains of mesh edges, but those edges may no
+// longer be Delaunay edges).
 #pragma once
 
 #include "Domain.h"
@@ -68,6 +70,8 @@ struct SmoothingSettings
   double maxArea = 0.0;         // scaled units, as in RefinementSettings; <= 0 off
   double maxEdgeLength = 0.0;   // idem
   const std::vector<RegionInfo>* regions = nullptr; // per-region area bounds
+  // Asked after every sweep (fraction 1: refinement is done); false throws Aborted.
+  const ProgressCallback* progress = nullptr;
 };
 
 struct SmoothingResult

@@ -370,3 +370,23 @@ TEST(SmoothingOptions, OtherModesStayValid)
     EXPECT_GT(moved[k], 0u) << variants[k].what;
   }
 }
+
+// The progress callback is asked after every sweep and can stop smoothing.
+TEST(SmoothingOptions, ProgressCanAbortSmoothing)
+{
+  const MeshInput in = testsupport::loadDataInput("lake-like.poly").mesh;
+  MeshOptions o;
+  o.minAngleDegrees = 30.0;
+  o.smoothingIterations = 5;
+  int sweepsSeen = 0;
+  o.progress = [&sweepsSeen](double, const char* phase) {
+    if (std::string(phase) == "smoothing")
+    {
+      ++sweepsSeen;
+      return false;
+    }
+    return true;
+  };
+  EXPECT_THROW(generateMesh(in, o), Aborted);
+  EXPECT_EQ(sweepsSeen, 1);
+}
