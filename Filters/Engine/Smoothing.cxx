@@ -91,17 +91,26 @@ double squared(double x)
 
 double triangleMinAngleDegrees(const double* a, const double* b, const double* c)
 {
+  // The angle at the corner opposite the shortest edge, one atan2.
   const double* p[3] = { a, b, c };
-  double smallest = 180.0;
+  int opposite = 0; // corner i is opposite the edge p[i+1] p[i+2]
+  double shortest = HUGE_VAL;
   for (int i = 0; i < 3; ++i)
   {
-    const double* o = p[i];
     const double* u = p[(i + 1) % 3];
     const double* w = p[(i + 2) % 3];
-    const double ux = u[0] - o[0], uy = u[1] - o[1], wx = w[0] - o[0], wy = w[1] - o[1];
-    smallest = std::min(smallest, std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy) * 180.0 / kPi);
+    const double l = squared(u[0] - w[0]) + squared(u[1] - w[1]);
+    if (l < shortest)
+    {
+      shortest = l;
+      opposite = i;
+    }
   }
-  return smallest;
+  const double* o = p[opposite];
+  const double* u = p[(opposite + 1) % 3];
+  const double* w = p[(opposite + 2) % 3];
+  const double ux = u[0] - o[0], uy = u[1] - o[1], wx = w[0] - o[0], wy = w[1] - o[1];
+  return std::atan2(std::fabs(ux * wy - uy * wx), ux * wx + uy * wy) * 180.0 / kPi;
 }
 
 AngleDistribution measureAngles(const Triangulation& mesh)
@@ -197,7 +206,7 @@ SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<Vertex
       // (p, a, b) with a, b relative to p, |T| (c_T - p) =
       // (by |a|^2 - ay |b|^2, ax |b|^2 - bx |a|^2) / 4 and |T| = cross / 2.
       double sx = 0.0, sy = 0.0, area = 0.0, cx = 0.0, cy = 0.0;
-      double oldMinSin2 = HUGE_VAL, oldSum = 0.0;
+      double oldMinSin2 = HUGE_VAL, oldSum = -1.0; // the sum: computed when first needed
       areaLimit.assign(k, 0.0);
       oldSin2.assign(k, 0.0);
       oldArea.assign(k, 0.0);
@@ -216,7 +225,6 @@ SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<Vertex
         oldArea[j] = 0.5 * signedArea2(p, a, b);
         oldSin2[j] = minAngleSin2(p, a, b);
         oldMinSin2 = std::min(oldMinSin2, oldSin2[j]);
-        oldSum += std::asin(std::sqrt(std::min(1.0, oldSin2[j])));
         double limit = settings.maxArea;
         if (settings.regions != nullptr)
         {
@@ -296,6 +304,14 @@ SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<Vertex
           {
             // Nor may the star's sum of minimum angles fall, so the mean
             // minimum angle of the mesh never goes down either.
+            if (oldSum < 0.0)
+            {
+              oldSum = 0.0;
+              for (std::uint32_t j = 0; j < k; ++j)
+              {
+                oldSum += std::asin(std::sqrt(std::min(1.0, oldSin2[j])));
+              }
+            }
             double newSum = 0.0;
             for (std::uint32_t j = 0; j < k; ++j)
             {
@@ -320,9 +336,11 @@ SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<Vertex
       // The decisive check in the measure the statistics use (atan2 angles):
       // the star's smallest angle must not decrease in it either, so a
       // rounding disagreement between the two measures cannot lower the
-      // reported minimum.
+      // reported minimum. Needed only near a tie: with sin^2 up by more than
+      // 1e-9 relatively, far beyond the few ulps either measure is off by,
+      // the angles cannot disagree.
       double oldDegrees = 180.0, newDegrees = 180.0;
-      for (std::uint32_t j = 0; j < k; ++j)
+      for (std::uint32_t j = 0; j < k && !(bestMin > oldMinSin2 * (1.0 + 1e-9)); ++j)
       {
         const double* a = mesh.point(ring[j]);
         const double* b = mesh.point(ring[(j + 1) % k]);

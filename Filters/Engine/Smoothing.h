@@ -82,8 +82,8 @@ struct SmoothingResult
   std::uint32_t sweeps = 0;
 };
 
-// Smallest angle of triangle abc in degrees (atan2 of cross and dot at each
-// corner, accurate for tiny angles).
+// Smallest angle of triangle abc in degrees: atan2 of cross and dot at the
+// corner opposite the shortest edge (accurate for tiny angles).
 double triangleMinAngleDegrees(const double* a, const double* b, const double* c);
 
 // The distribution of the live triangles' minimum angles.
