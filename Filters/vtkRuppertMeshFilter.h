@@ -73,7 +73,9 @@
 //   input values around the point. Integer arrays are rounded by VTK.
 //
 // Output (vtkUnstructuredGrid): VTK_TRIANGLE cells over double-precision
-// points in the input's plane (input points come through exactly);
+// points in the input's plane (input points come through exactly), or with
+// QuadraticTriangles on VTK_QUADRATIC_TRIANGLE cells (mid-edge nodes at the
+// edge midpoints, VertexKind 5, InputPointId -1; see the property);
 //   * the input's point data, as above;
 //   * cell data `MinAngle`, `MaxAngle` (degrees), `Area`, `RadiusEdgeRatio`
 //     (circumradius / shortest edge) and `Region` (region attribute);
@@ -252,6 +254,44 @@ public:
 
   ///@{
   /**
+   * Which segments refinement may put Steiner points on (Triangle's -Y and
+   * -YY): SPLIT_SEGMENTS (default) any; NO_BOUNDARY_STEINER_POINTS none on
+   * the boundary of the meshed domain (outer boundary and hole boundaries),
+   * so that two meshes can share it vertex for vertex; NO_SEGMENT_STEINER_POINTS
+   * none on any segment. Points that would encroach or hide behind such a
+   * segment are not inserted, so triangles next to it may stay below the
+   * bounds: the field arrays MinAngleReached, TrianglesBelowBoundAtSmallInputAngles
+   * and PointsRefusedAtProtectedSegments report the cost. Not with
+   * ConformingSegments (an error).
+   */
+  enum SegmentSplittingModes
+  {
+    SPLIT_SEGMENTS = 0,
+    NO_BOUNDARY_STEINER_POINTS = 1,
+    NO_SEGMENT_STEINER_POINTS = 2,
+  };
+  vtkSetClampMacro(SegmentSplitting, int, SPLIT_SEGMENTS, NO_SEGMENT_STEINER_POINTS);
+  vtkGetMacro(SegmentSplitting, int);
+  ///@}
+
+  ///@{
+  /**
+   * Off (default): VTK_TRIANGLE cells. On: VTK_QUADRATIC_TRIANGLE cells, the
+   * same triangles with one node at the midpoint of every mesh edge, shared
+   * by the two triangles on it (the mesh stays straight-sided). The first
+   * OutputVertices points are the linear mesh's vertices, in the same order
+   * (so InputPointId and SegmentEdges keep their meaning); the mid-edge
+   * nodes follow. Point arrays are interpolated halfway along the edge,
+   * except VertexKind (5 at a mid-edge node) and InputPointId (-1); cell and
+   * field data are those of the linear mesh. See vtkRuppertQuadraticTriangles.h.
+   */
+  vtkSetMacro(QuadraticTriangles, bool);
+  vtkGetMacro(QuadraticTriangles, bool);
+  vtkBooleanMacro(QuadraticTriangles, bool);
+  ///@}
+
+  ///@{
+  /**
    * On (default): refine to the quality bounds. Off: output the
    * (constrained) Delaunay triangulation of the input, domain applied.
    */
@@ -304,8 +344,10 @@ protected:
   int Domain = INTERIOR;
   bool ConformingSegments = false;
   bool OffCenters = true;
+  int SegmentSplitting = SPLIT_SEGMENTS;
   bool Refine = true;
   int SmoothingIterations = 0;
+  bool QuadraticTriangles = false;
   int Plane = AUTO_PLANE;
   double PlanarityTolerance = 1e-6;
 

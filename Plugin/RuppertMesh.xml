@@ -224,6 +224,28 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="SegmentSplitting"
+                         label="Segment Splitting"
+                         command="SetSegmentSplitting"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Allowed"/>
+          <Entry value="1" text="No Steiner points on the boundary"/>
+          <Entry value="2" text="No Steiner points on segments"/>
+        </EnumerationDomain>
+        <Documentation>
+          Where refinement may put Steiner points. Allowed: on any segment. No
+          Steiner points on the boundary: the boundary of the meshed domain
+          (outer boundary and holes) keeps exactly the input's vertices, so
+          two meshes can share it. No Steiner points on segments: no segment
+          gets new vertices. Triangles next to such segments may then stay
+          below the bounds (see the field arrays MinAngleReached and
+          PointsRefusedAtProtectedSegments). Not with Conforming Segments.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="Refine"
                          label="Refine"
                          command="SetRefine"
@@ -251,6 +273,23 @@
           does not lower the smallest angle around the point and keeps the
           area and edge length bounds. Same triangles, rounder angles; the
           field data reports the angle distribution before and after.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="QuadraticTriangles"
+                         label="Quadratic Triangles"
+                         command="SetQuadraticTriangles"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Off: linear triangles (VTK_TRIANGLE). On: quadratic triangles
+          (VTK_QUADRATIC_TRIANGLE), the same triangles with a node at the
+          midpoint of every edge, shared by the two triangles on it; the mesh
+          stays straight-sided. Point arrays are interpolated halfway along
+          the edge, except VertexKind (5 at a mid-edge node) and InputPointId
+          (-1); cell and field data are unchanged.
         </Documentation>
       </IntVectorProperty>
 

@@ -63,6 +63,9 @@ const char* const kUsage =
   "                          hull (convex hull) or box (bounding square, 3x the span)\n"
   "      --conforming        recover segments by splitting them (conforming Delaunay)\n"
   "                          instead of inserting them as constraints\n"
+  "      --no-boundary-steiner  no Steiner points on the domain's boundary (outer\n"
+  "                          boundary and holes keep the input's vertices)\n"
+  "      --no-segment-steiner   no Steiner points on any segment\n"
   "      --circumcenters     split skinny triangles at circumcenters only (Ruppert's\n"
   "                          paper) instead of at off-centers (default; fewer triangles)\n"
   "      --no-refine         output the (constrained) Delaunay triangulation only\n"
@@ -71,6 +74,8 @@ const char* const kUsage =
   "                          optimal-Delaunay position, never lowering the smallest\n"
   "                          angle nor breaking a bound; input points and points on\n"
   "                          segments stay put\n"
+  "      --quadratic         write quadratic triangles (VTK_QUADRATIC_TRIANGLE): the\n"
+  "                          same mesh with a shared node at every edge's midpoint\n"
   "      --stats FILE.json   write the mesh statistics as JSON\n"
   "      --quiet             print neither statistics nor progress\n"
   "  -h, --help              print this help\n"
@@ -99,8 +104,10 @@ struct Options
   int domain = vtkRuppertMeshFilter::INTERIOR;
   bool conforming = false;
   bool offCenters = true;
+  int segmentSplitting = vtkRuppertMeshFilter::SPLIT_SEGMENTS;
   bool refine = true;
   int smooth = 0;
+  bool quadratic = false;
   std::string statsFile;
   bool quiet = false;
   bool help = false;
@@ -246,6 +253,16 @@ Options parseArguments(int argc, char* argv[])
       flag();
       options.conforming = true;
     }
+    else if (argument == "--no-boundary-steiner")
+    {
+      flag();
+      options.segmentSplitting = vtkRuppertMeshFilter::NO_BOUNDARY_STEINER_POINTS;
+    }
+    else if (argument == "--no-segment-steiner")
+    {
+      flag();
+      options.segmentSplitting = vtkRuppertMeshFilter::NO_SEGMENT_STEINER_POINTS;
+    }
     else if (argument == "--circumcenters")
     {
       flag();
@@ -264,6 +281,11 @@ Options parseArguments(int argc, char* argv[])
         throw Failure{ argument + ": " + std::to_string(sweeps) + " is out of range [0, 100]", kExitUsage };
       }
       options.smooth = static_cast<int>(sweeps);
+    }
+    else if (argument == "--quadratic")
+    {
+      flag();
+      options.quadratic = true;
     }
     else if (argument == "--stats")
     {
@@ -473,6 +495,7 @@ const StatisticField kStatistics[] = {
   { "min_angle", "MinAngleReached" },
   { "max_angle", "MaxAngleReached" },
   { "triangles_below_bound_at_small_input_angles", "TrianglesBelowBoundAtSmallInputAngles" },
+  { "points_refused_at_protected_segments", "PointsRefusedAtProtectedSegments" },
   { "converged", "Converged" },
   { "seconds", "Seconds" },
 };
@@ -572,7 +595,13 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
               : (options.domain == vtkRuppertMeshFilter::CONVEX_HULL ? "hull" : "box"))
        << ", \"conforming\": " << (options.conforming ? "true" : "false")
        << ", \"off_centers\": " << (options.offCenters ? "true" : "false")
+       << ", \"segment_steiner_points\": "
+       << jsonString(options.segmentSplitting == vtkRuppertMeshFilter::SPLIT_SEGMENTS
+              ? "allowed"
+              : (options.segmentSplitting == vtkRuppertMeshFilter::NO_BOUNDARY_STEINER_POINTS ? "not-on-boundary"
+                                                                                            : "not-on-segments"))
        << ", \"refine\": " << (options.refine ? "true" : "false")
+       << ", \"quadratic\": " << (options.quadratic ? "true" : "false")
        << ", \"smooth\": " << options.smooth << "},\n";
   if (fieldData->GetArray("SmoothingSweeps"))
   {
@@ -615,8 +644,9 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
   }
 }
 
-void printSummary(const Options& options, vtkFieldData* fieldData)
+void printSummary(const Options& options, vtkUnstructuredGrid* mesh)
 {
+  vtkFieldData* fieldData = mesh->GetFieldData();
   auto count = [&](const char* name) {
     return static_cast<long long>(statistic(fieldData, name));
   };
@@ -655,7 +685,13 @@ void printSummary(const Options& options, vtkFieldData* fieldData)
        << count("SegmentIntersections") << " crossings and " << count("PointsSplittingSegments")
        << " points on segments split. Domain: " << count("ClosedLoopFaces")
        << " closed-loop faces, " << count("HolesFromNesting") << " holes from nesting, "
-       << count("HolesFromSeeds") << " from hole points. Written to " << options.output << ".";
+       << count("HolesFromSeeds") << " from hole points. Written to " << options.output;
+  if (options.quadratic)
+  {
+    text << " as quadratic triangles on " << mesh->GetNumberOfPoints() << " nodes ("
+         << mesh->GetNumberOfPoints() - count("OutputVertices") << " at edge midpoints)";
+  }
+  text << ".";
   std::cout << text.str() << std::endl;
 }
 
@@ -724,8 +760,10 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   mesher->SetDomain(options.domain);
   mesher->SetConformingSegments(options.conforming);
   mesher->SetOffCenters(options.offCenters);
+  mesher->SetSegmentSplitting(options.segmentSplitting);
   mesher->SetRefine(options.refine);
   mesher->SetSmoothingIterations(options.smooth);
+  mesher->SetQuadraticTriangles(options.quadratic);
 
   if (!options.quiet)
   {
@@ -788,7 +826,7 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
     {
       std::cerr << "ruppert-mesh: warning: " << warning << "\n";
     }
-    printSummary(options, mesh->GetFieldData());
+    printSummary(options, mesh);
   }
   return 0;
 }

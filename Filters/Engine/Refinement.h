@@ -47,7 +47,9 @@ struct RefinementSettings
   bool splitTriangles = true;  // false: only split encroached subsegments (conforming recovery)
   bool offCenters = true;      // skinny triangles split at off-centers (else circumcenters)
   bool diametralLenses = true; // encroachment by lenses (false: circles, needed for conforming Delaunay)
+  SegmentSplitting splitting = SegmentSplitting::Allowed; // which subsegments may be split
   double resolutionLimit = 0.0; // subsegments and circumradii below this are not split
+  double expectedVertices = 0.0; // from the size bounds (0: none): sizes the queue's tiles
   const std::vector<RegionInfo>* regions = nullptr;
   const ProgressCallback* progress = nullptr;
 };
@@ -63,6 +65,7 @@ public:
   std::uint64_t segmentSplits = 0;
   std::uint64_t triangleSplits = 0;
   std::uint64_t unsplittable = 0; // refusals at the resolution limit or for thin fans
+  std::uint64_t refusedNextToProtected = 0; // points dropped because a protected subsegment hides them
   bool converged = true;
   bool stoppedAtInternalLimit = false;
 
@@ -76,9 +79,12 @@ private:
   bool isInputLike(std::uint32_t v) const { return kinds_[v] != VertexKind::SegmentSplit; }
   void findAcuteApexes();
   void assessTriangle(std::uint32_t t);
+  void tileCell(const double* a, const double* b, const double* c, std::uint32_t* cell) const;
   bool isExemptSkinny(std::uint32_t t, std::uint32_t shortestEdge) const;
   void checkSubsegmentsOf(std::uint32_t t);
   bool encroachedByApex(std::uint32_t e) const;
+  // Subsegment e may get Steiner points (SegmentSplitting).
+  bool maySplit(std::uint32_t e) const;
   // c encroaches subsegment ab: inside its diametral circle, or, with
   // diametral lenses, inside its lens (ab seen under more than 180 - 2 alpha).
   bool encroaches(const double* a, const double* b, const double* c) const;
@@ -107,7 +113,16 @@ private:
   // cos^2 of the angle above which a point seeing a subsegment encroaches it
   // (0: 90 degrees, the diametral circle).
   double encroachCos2_ = 0.0;
+  // At most this many of the expected vertices per tile of the queue's fine
+  // band (a quarter to all of it): a tile's triangles and vertices, well
+  // under 1 MB, stay in cache while it is refined. Measured on the square
+  // with a hole at 1 M triangles (q30 / q33 seconds): 2048: 0.92 / 1.02,
+  // 4096 and 8192 (256 tiles): 0.81-0.83 / 0.95-1.02, 16384 (64 tiles):
+  // 0.89 / 1.10, 65536: 1.08 / 1.14.
+  static constexpr double kVerticesPerTile = 8192.0;
   BadTriangleQueue bad_;
+  double tileOrigin_[2] = { 0.0, 0.0 };
+  double tilesPerUnit_ = 0.0;
   std::vector<EncroachedSegment> encroached_;
   std::vector<std::uint32_t> pieceEnds_; // per vertex: the input-like vertices ending its segment piece
   std::vector<char> acuteApex_;          // per vertex: two subsegments meet there at less than 90 degrees

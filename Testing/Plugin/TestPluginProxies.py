@@ -33,7 +33,8 @@ failures.check(menu is not None and menu.GetAttribute("category") == "Mesh Gener
                "the filter is in the 'Mesh Generation' menu category")
 
 properties = ["MinimumAngle", "MaximumArea", "MaximumEdgeLength", "MaximumSteinerPoints",
-              "Domain", "ConformingSegments", "OffCenters", "Refine", "SmoothingIterations", "Plane",
+              "Domain", "ConformingSegments", "OffCenters", "SegmentSplitting", "Refine",
+              "QuadraticTriangles", "SmoothingIterations", "Plane",
               "PlanarityTolerance"]
 inputs = ["Input", "Seeds"]
 failures.check(sorted(mesher.ListProperties()) == sorted(properties + inputs),
@@ -63,9 +64,11 @@ failures.check(smoothing_range is not None and smoothing_range.GetMinimumExists(
                smoothing_range.GetMaximumExists(0) and smoothing_range.GetMinimum(0) == 0 and
                smoothing_range.GetMaximum(0) == 100,
                "SmoothingIterations has an IntRangeDomain 0..100")
-for name in ("ConformingSegments", "OffCenters", "Refine"):
+for name in ("ConformingSegments", "OffCenters", "Refine", "QuadraticTriangles"):
     failures.check(proxy.GetProperty(name).GetDomain("bool") is not None,
                    "%s is a checkbox (BooleanDomain)" % name)
+failures.check(proxy.GetProperty("QuadraticTriangles").GetPanelVisibility() == "advanced",
+               "QuadraticTriangles is an advanced property")
 
 input_types = proxy.GetProperty("Input").GetDomain("input_type")
 wavelet, sphere = Wavelet(), Sphere()
@@ -90,8 +93,9 @@ def vtk_settings():
 
 values = {"MinimumAngle": (27.5, "27.5"), "MaximumArea": (0.25, "0.25"),
           "MaximumEdgeLength": (0.75, "0.75"), "MaximumSteinerPoints": (123, "123"),
-          "Domain": (2, "box"), "ConformingSegments": (1, "On"), "OffCenters": (0, "Off"), "Refine": (0, "Off"),
-          "SmoothingIterations": (7, "7"),
+          "Domain": (2, "box"), "ConformingSegments": (1, "On"), "OffCenters": (0, "Off"),
+          "SegmentSplitting": (1, "NoBoundary"), "Refine": (0, "Off"),
+          "QuadraticTriangles": (1, "On"), "SmoothingIterations": (7, "7"),
           "Plane": (3, "XZ"), "PlanarityTolerance": (0.001, "0.001")}
 before = vtk_settings()
 for name, (value, _) in values.items():
@@ -107,13 +111,16 @@ for name in values:
 proxy.UpdateVTKObjects()
 documented = {"MinimumAngle": "20", "MaximumArea": "0", "MaximumEdgeLength": "0",
               "MaximumSteinerPoints": "-1", "Domain": "interior", "ConformingSegments": "Off",
-              "OffCenters": "On", "Refine": "On", "SmoothingIterations": "0", "Plane": "Auto", "PlanarityTolerance": "1e-06"}
+              "OffCenters": "On", "SegmentSplitting": "Allowed", "Refine": "On", "QuadraticTriangles": "Off",
+              "SmoothingIterations": "0",
+              "Plane": "Auto", "PlanarityTolerance": "1e-06"}
 reset = {name: value for name, value in vtk_settings().items() if name in values}
 failures.check(reset == documented,
                "the XML defaults are the documented VTK defaults %s (got %s)" % (documented, reset))
 defaults = {"MinimumAngle": 20.0, "MaximumArea": 0.0, "MaximumEdgeLength": 0.0,
             "MaximumSteinerPoints": -1, "Domain": "Interior", "ConformingSegments": 0,
-            "OffCenters": 1, "Refine": 1, "SmoothingIterations": 0}
+            "OffCenters": 1, "SegmentSplitting": "Allowed", "Refine": 1, "QuadraticTriangles": 0,
+            "SmoothingIterations": 0}
 
 # --- What each property does to the mesh of letter-a.poly --------------------
 pslg = support.fetch(reader)
@@ -228,6 +235,40 @@ failures.check(geometry_smooth and mesh_smooth.GetNumberOfCells() == mesh_plain.
                "SmoothingIterations 5: same triangle count, minimum angle not lower, vertices moved, "
                "mean minimum angle up (moved %s, mean %s -> %s)" %
                (moved, mean_before, mean_after))
+failures.check(mesher.GetProperty("SegmentSplitting").Available ==
+               ["Allowed", "No Steiner points on the boundary", "No Steiner points on segments"],
+               "SegmentSplitting enumerates Allowed and the two bans")
+mesh_kept, geometry_kept = mesh_with(SegmentSplitting="No Steiner points on the boundary", MinimumAngle=30)
+failures.check(geometry_kept and mesh_kept.GetNumberOfPoints() > pslg.GetNumberOfPoints() and
+               support.field_value(mesh_kept, "SegmentSplitVertices") == 0 and
+               abs(total_area(geometry_kept) - domain_area) <= 1e-9 * domain_area,
+               "SegmentSplitting 'No Steiner points on the boundary': refined inside, no segment split, same domain "
+               "(%d points, %d segment splits)" %
+               (mesh_kept.GetNumberOfPoints(), support.field_value(mesh_kept, "SegmentSplitVertices")))
+# QuadraticTriangles on: the default mesh again, as VTK_QUADRATIC_TRIANGLE
+# cells with one shared node per edge of the linear mesh.
+VTK_QUADRATIC_TRIANGLE = 22
+for name, value in defaults.items():
+    setattr(mesher, name, value)
+mesher.QuadraticTriangles = 1
+quadratic = support.fetch(mesher)
+mesher.QuadraticTriangles = 0
+linear_edges = set()
+for c in range(reference.GetNumberOfCells()):
+    ids = [reference.GetCell(c).GetPointId(k) for k in range(3)]
+    linear_edges.update(tuple(sorted((ids[k], ids[(k + 1) % 3]))) for k in range(3))
+kinds = quadratic.GetPointData().GetArray("VertexKind")
+corners = reference.GetNumberOfPoints()
+failures.check(quadratic.GetNumberOfCells() == reference.GetNumberOfCells() and
+               all(quadratic.GetCellType(c) == VTK_QUADRATIC_TRIANGLE
+                   for c in range(quadratic.GetNumberOfCells())) and
+               quadratic.GetNumberOfPoints() == corners + len(linear_edges) and
+               kinds is not None and
+               all(kinds.GetValue(p) == 5 for p in range(corners, quadratic.GetNumberOfPoints())),
+               "QuadraticTriangles on: %d quadratic triangles (linear %d) on %d nodes "
+               "(linear %d vertices + %d edges), mid-edge VertexKind 5" %
+               (quadratic.GetNumberOfCells(), reference.GetNumberOfCells(),
+                quadratic.GetNumberOfPoints(), corners, len(linear_edges)))
 
 Delete(mesher)
 Delete(reader)

@@ -90,7 +90,8 @@ macro(read_stats file)
       dropped_repeated_segments segment_intersections points_splitting_segments
       closed_loop_faces holes_from_nesting holes_from_seeds output_vertices triangles
       segment_split_vertices triangle_split_vertices intersection_vertices steiner_points
-      min_angle max_angle triangles_below_bound_at_small_input_angles converged seconds)
+      min_angle max_angle triangles_below_bound_at_small_input_angles points_refused_at_protected_segments
+      converged seconds)
     string(JSON json_type ERROR_VARIABLE json_error TYPE "${stats_text}" ${key})
     if(json_error)
       fail("stats JSON: ${json_error}")
@@ -291,6 +292,92 @@ elseif(CASE STREQUAL "smooth")
   run("${lake}" bad.vtu --smooth 101)
   expect_one_line_failure("--smooth: 101 is out of range")
 
+elseif(CASE STREQUAL "no-boundary-steiner")
+  # --no-boundary-steiner: letter-a's boundary keeps its 19 input vertices;
+  # the inside is still refined; the cost is in the stats.
+  run("${letter_a}" mesh.vtu -q 30 --no-boundary-steiner --stats stats.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/stats.json")
+  string(JSON mode GET "${stats_text}" options segment_steiner_points)
+  if(NOT mode STREQUAL "not-on-boundary")
+    fail("stats JSON: options.segment_steiner_points should be not-on-boundary, is ${mode}")
+  endif()
+  if(NOT json_segment_split_vertices EQUAL 0 OR json_triangle_split_vertices EQUAL 0)
+    fail("--no-boundary-steiner on letter-a (all segments on the boundary): ${json_segment_split_vertices} "
+      "segment splits (want 0), ${json_triangle_split_vertices} interior Steiner points (want some)")
+  endif()
+  if(json_points_refused_at_protected_segments EQUAL 0)
+    fail("at 30 degrees some points must have been refused next to letter-a's boundary")
+  endif()
+  expect_vtu("${WORK_DIR}/mesh.vtu")
+elseif(CASE STREQUAL "quadratic")
+  # --quadratic: the same mesh as without (same statistics), written as
+  # VTK_QUADRATIC_TRIANGLE (type 22) cells with one node per edge. letter-a's
+  # mesh is one piece with one hole (its counter), so Euler's formula
+  # V - E + (T + 2) = 2 gives E = V + T edges and 2V + T nodes.
+  run("${letter_a}" linear.vtu -q 25 --stats linear.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/linear.json")
+  set(linear_triangles ${json_triangles})
+  set(linear_vertices ${json_output_vertices})
+  string(JSON linear_flag GET "${stats_text}" options quadratic)
+  expect_vtu("${WORK_DIR}/linear.vtu")
+  run("${letter_a}" quadratic.vtu -q 25 --quadratic --stats quadratic.json)
+  expect_success(FALSE)
+  read_stats("${WORK_DIR}/quadratic.json")
+  string(JSON quadratic_flag GET "${stats_text}" options quadratic)
+  if(NOT linear_flag STREQUAL "OFF" OR NOT quadratic_flag STREQUAL "ON")
+    fail("stats JSON: options.quadratic should be false by default and true with --quadratic, "
+      "is ${linear_flag} and ${quadratic_flag}")
+  endif()
+  if(NOT json_triangles EQUAL linear_triangles OR NOT json_output_vertices EQUAL linear_vertices)
+    fail("--quadratic should not change the mesh: ${json_triangles} triangles on "
+      "${json_output_vertices} vertices against ${linear_triangles} on ${linear_vertices}")
+  endif()
+  math(EXPR nodes "2 * ${json_output_vertices} + ${json_triangles}")
+  math(EXPR midpoints "${nodes} - ${json_output_vertices}")
+  if(NOT out MATCHES "as quadratic triangles on ${nodes} nodes \\(${midpoints} at edge midpoints\\)")
+    fail("the summary should say 'as quadratic triangles on ${nodes} nodes (${midpoints} at edge midpoints)'")
+  endif()
+  file(STRINGS "${WORK_DIR}/quadratic.vtu" header REGEX "<Piece " LIMIT_COUNT 1)
+  if(NOT header MATCHES "NumberOfPoints=\"${nodes}\" +NumberOfCells=\"${json_triangles}\"")
+    fail("quadratic.vtu: the piece header should give ${nodes} points and ${json_triangles} cells: "
+      "${header}")
+  endif()
+
+  # The legacy writer (binary): its text headers give the counts, and the
+  # CELL_TYPES section is one big-endian int32 per cell, all 22.
+  run("${letter_a}" quadratic.vtk -q 25 --quadratic --quiet)
+  expect_success(TRUE)
+  expect_legacy_vtk("${WORK_DIR}/quadratic.vtk")
+  file(READ "${WORK_DIR}/quadratic.vtk" bytes HEX)
+  string(HEX "POINTS ${nodes} double\n" points_header)
+  string(FIND "${bytes}" "${points_header}" at)
+  if(at LESS 0)
+    fail("quadratic.vtk has no 'POINTS ${nodes} double' line")
+  endif()
+  string(HEX "\nCELL_TYPES ${json_triangles}\n" types_header)
+  string(FIND "${bytes}" "${types_header}" at)
+  if(at LESS 0)
+    fail("quadratic.vtk has no 'CELL_TYPES ${json_triangles}' line")
+  endif()
+  string(LENGTH "${types_header}" header_length)
+  math(EXPR at "${at} + ${header_length}")
+  math(EXPR type_length "8 * ${json_triangles}")
+  string(SUBSTRING "${bytes}" ${at} ${type_length} types)
+  string(REPEAT "00000016" ${json_triangles} expected_types)
+  if(NOT types STREQUAL expected_types)
+    fail("quadratic.vtk: every cell type should be 22 (VTK_QUADRATIC_TRIANGLE)")
+  endif()
+  # 6 connectivity entries per cell (legacy format 5.1: OFFSETS, CONNECTIVITY).
+  math(EXPR offsets "${json_triangles} + 1")
+  math(EXPR connectivity "6 * ${json_triangles}")
+  string(HEX "CELLS ${offsets} ${connectivity}\n" cells_header)
+  string(FIND "${bytes}" "${cells_header}" at)
+  if(at LESS 0)
+    fail("quadratic.vtk has no 'CELLS ${offsets} ${connectivity}' line (6 nodes per cell)")
+  endif()
+
 elseif(CASE STREQUAL "input-vtp")
   file(WRITE "${WORK_DIR}/square.vtp" "${square_vtp}")
   run(square.vtp mesh.vtu --conforming -a 0.05 --stats stats.json)
@@ -327,7 +414,8 @@ elseif(CASE STREQUAL "help")
     fail("--help should exit 0 and print nothing on stderr")
   endif()
   foreach(word "usage: ruppert-mesh INPUT OUTPUT" "-q" "-a" "--max-edge" "-S" "--domain"
-      "--conforming" "--circumcenters" "--smooth" "--stats" "--quiet")
+      "--conforming" "--circumcenters" "--no-boundary-steiner" "--no-segment-steiner" "--quadratic" "--smooth"
+      "--stats" "--quiet")
     string(FIND "${out}" "${word}" at)
     if(at LESS 0)
       fail("--help does not mention ${word}")
