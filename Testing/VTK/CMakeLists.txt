@@ -38,6 +38,7 @@ set(ruppert_cli_cases
   stats-poly            # Data/letter-a.poly -> .vtu with --stats, JSON checked
   stats-lake            # Data/lake-like.poly -> .vtk, area bound
   circumcenters         # --circumcenters against the default off-centers
+  smooth                # --smooth 5 against no smoothing on lake-like at 30 degrees
   no-boundary-steiner   # --no-boundary-steiner: the boundary keeps the input vertices
   quadratic             # --quadratic: .vtu and .vtk of quadratic triangles
   input-vtp             # a hand-written .vtp polyline square
