@@ -10,6 +10,8 @@ vtk_module_add_module(RuppertMesh::RuppertMeshFilters
   # its header is private (neither installed nor wrapped).
   SOURCES
     vtkRuppertQuadraticTriangles.cxx
+    vtkRuppertSizeField.cxx
   PRIVATE_HEADERS
-    vtkRuppertQuadraticTriangles.h)
+    vtkRuppertQuadraticTriangles.h
+    vtkRuppertSizeField.h)
 vtk_module_link(RuppertMesh::RuppertMeshFilters PRIVATE RuppertEngine)

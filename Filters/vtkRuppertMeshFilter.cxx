@@ -13,6 +13,7 @@
 
 #include "RuppertMesher.h"
 #include "vtkRuppertQuadraticTriangles.h"
+#include "vtkRuppertSizeField.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -1344,10 +1345,13 @@ void fillGrid(ruppert::MeshOutput& mesh, const PlanarGraph& graph, vtkPolyData* 
 
 vtkRuppertMeshFilter::vtkRuppertMeshFilter()
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(3);
 }
 
-vtkRuppertMeshFilter::~vtkRuppertMeshFilter() = default;
+vtkRuppertMeshFilter::~vtkRuppertMeshFilter()
+{
+  this->SetSizeArrayName(nullptr);
+}
 
 void vtkRuppertMeshFilter::SetSeedsConnection(vtkAlgorithmOutput* output)
 {
@@ -1388,6 +1392,12 @@ int vtkRuppertMeshFilter::FillInputPortInformation(int port, vtkInformation* inf
   if (port == 1)
   {
     info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  if (port == 2)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
     return 1;
   }
@@ -1473,6 +1483,53 @@ int vtkRuppertMeshFilter::RequestData(
   options.placement =
     this->OffCenters ? ruppert::SteinerPlacement::OffCenter : ruppert::SteinerPlacement::Circumcenter;
   options.splitting = static_cast<ruppert::SegmentSplitting>(this->SegmentSplitting);
+  // The size field: a background dataset (the third input, or the input's
+  // own triangulation carrying the array) probed at each triangle's centroid.
+  vtkDataSet* sizeInput = inputVector[2]->GetNumberOfInformationObjects() > 0
+    ? vtkDataSet::GetData(inputVector[2], 0)
+    : nullptr;
+  vtkRuppertSizeField sizeField;
+  const bool sized = this->SizeArrayName && *this->SizeArrayName && this->Refine;
+  if (sizeInput && !(this->SizeArrayName && *this->SizeArrayName))
+  {
+    vtkErrorMacro("a SizeField dataset is connected but SizeArrayName names none of its arrays");
+    return 1;
+  }
+  if (sized)
+  {
+    vtkSmartPointer<vtkDataSet> background = sizeInput;
+    if (!background)
+    {
+      if (!input->GetPointData()->GetArray(this->SizeArrayName))
+      {
+        vtkErrorMacro("the input has no point array '" << this->SizeArrayName << "' for the size field");
+        return 1;
+      }
+      // The input's constrained Delaunay triangulation over its convex hull,
+      // the size array interpolated along and between the input lines.
+      auto copy = vtkSmartPointer<vtkPolyData>::New();
+      copy->ShallowCopy(input);
+      auto triangulation = vtkSmartPointer<vtkRuppertMeshFilter>::New();
+      triangulation->SetInputData(copy);
+      triangulation->SetRefine(false);
+      triangulation->SetDomain(CONVEX_HULL);
+      triangulation->SetPlane(this->Plane);
+      triangulation->SetPlanarityTolerance(this->PlanarityTolerance);
+      triangulation->Update();
+      background = triangulation->GetOutput();
+    }
+    const std::string problem = sizeField.Build(background, this->SizeArrayName);
+    if (!problem.empty())
+    {
+      vtkErrorMacro(<< problem);
+      return 1;
+    }
+    options.sizeField = [&sizeField, &graph](double u, double v) {
+      double p[3];
+      graph.frame.lift(u, v, p);
+      return sizeField.Evaluate(p);
+    };
+  }
   options.progress = [this](double fraction, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(std::min(1.0, std::max(0.0, fraction)));
@@ -1535,6 +1592,8 @@ void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Domain: " << this->GetDomainAsString() << "\n";
   os << indent << "ConformingSegments: " << (this->ConformingSegments ? "On" : "Off") << "\n";
   os << indent << "OffCenters: " << (this->OffCenters ? "On" : "Off") << "\n";
+  os << indent << "SizeArrayName: " << (this->SizeArrayName && *this->SizeArrayName ? this->SizeArrayName : "(none)")
+     << "\n";
   os << indent << "SegmentSplitting: "
      << (this->SegmentSplitting == SPLIT_SEGMENTS
            ? "Allowed"

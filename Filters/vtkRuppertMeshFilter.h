@@ -315,6 +315,23 @@ public:
 
   ///@{
   /**
+   * A size field: the name of a one-component point array giving the longest
+   * edge wanted near each point (empty, the default: none). Read from the
+   * optional third input, SizeField (any dataset: a background mesh, an
+   * image), when it is connected; else from the input itself, interpolated
+   * linearly along and between its lines (through the input's own
+   * constrained Delaunay triangulation). A triangle longer than the field at
+   * its centroid is split, along with the other bounds; the angle bound
+   * grades the mesh between regions of different size. Outside the
+   * background, and where the array is not positive, the field asks for
+   * nothing.
+   */
+  vtkSetStringMacro(SizeArrayName);
+  vtkGetStringMacro(SizeArrayName);
+  ///@}
+
+  ///@{
+  /**
    * The output mesh. The output port holds a vtkUnstructuredGrid, which the
    * vtkPolyDataAlgorithm::GetOutput() of the base class would not return.
    */
@@ -347,6 +364,7 @@ protected:
   int SegmentSplitting = SPLIT_SEGMENTS;
   bool Refine = true;
   int SmoothingIterations = 0;
+  char* SizeArrayName = nullptr;
   bool QuadraticTriangles = false;
   int Plane = AUTO_PLANE;
   double PlanarityTolerance = 1e-6;

@@ -82,6 +82,43 @@
         </Documentation>
       </InputProperty>
 
+      <InputProperty name="SizeField"
+                     label="Size Field"
+                     command="SetInputConnection"
+                     port_index="2"
+                     null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>
+          Optional background dataset (a mesh, an image) whose point array
+          named by Size Array Name gives the longest edge wanted near each of its
+          points; without it the input's own array is used.
+        </Documentation>
+      </InputProperty>
+
+      <StringVectorProperty name="SizeArrayName"
+                            label="Size Array Name"
+                            command="SetSizeArrayName"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="advanced">
+        <Documentation>
+          Name of a one-component point array giving the longest edge wanted
+          near each point: on the Size Field dataset when one is connected,
+          else on the input, interpolated along and between its lines. Empty:
+          no size field. The angle bound grades the mesh between regions of
+          different size.
+        </Documentation>
+      </StringVectorProperty>
+
       <IntVectorProperty name="Plane"
                          label="Plane"
                          command="SetPlane"

@@ -69,6 +69,10 @@ const char* const kUsage =
   "      --circumcenters     split skinny triangles at circumcenters only (Ruppert's\n"
   "                          paper) instead of at off-centers (default; fewer triangles)\n"
   "      --no-refine         output the (constrained) Delaunay triangulation only\n"
+  "      --size-array NAME   a size field: the input's point array NAME gives the\n"
+  "                          longest edge wanted near each input point, interpolated\n"
+  "                          along and between the input lines (e.g. Attribute0 of a\n"
+  "                          .poly file's vertex attributes)\n"
   "      --smooth N          N sweeps (0..100, default 0: off) of smoothing after\n"
   "                          refinement: free Steiner points move toward their\n"
   "                          optimal-Delaunay position, never lowering the smallest\n"
@@ -109,6 +113,7 @@ struct Options
   int smooth = 0;
   bool quadratic = false;
   std::string statsFile;
+  std::string sizeArray;
   bool quiet = false;
   bool help = false;
 };
@@ -281,6 +286,10 @@ Options parseArguments(int argc, char* argv[])
         throw Failure{ argument + ": " + std::to_string(sweeps) + " is out of range [0, 100]", kExitUsage };
       }
       options.smooth = static_cast<int>(sweeps);
+    }
+    else if (argument == "--size-array")
+    {
+      options.sizeArray = value();
     }
     else if (argument == "--quadratic")
     {
@@ -602,7 +611,7 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
                                                                                             : "not-on-segments"))
        << ", \"refine\": " << (options.refine ? "true" : "false")
        << ", \"quadratic\": " << (options.quadratic ? "true" : "false")
-       << ", \"smooth\": " << options.smooth << "},\n";
+       << ", \"smooth\": " << options.smooth << ", \"size_array\": " << jsonString(options.sizeArray) << "},\n";
   if (fieldData->GetArray("SmoothingSweeps"))
   {
     // The angle distribution before and after smoothing: per-triangle
@@ -763,6 +772,10 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   mesher->SetSegmentSplitting(options.segmentSplitting);
   mesher->SetRefine(options.refine);
   mesher->SetSmoothingIterations(options.smooth);
+  if (!options.sizeArray.empty())
+  {
+    mesher->SetSizeArrayName(options.sizeArray.c_str());
+  }
   mesher->SetQuadraticTriangles(options.quadratic);
 
   if (!options.quiet)

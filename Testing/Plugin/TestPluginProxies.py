@@ -34,9 +34,9 @@ failures.check(menu is not None and menu.GetAttribute("category") == "Mesh Gener
 
 properties = ["MinimumAngle", "MaximumArea", "MaximumEdgeLength", "MaximumSteinerPoints",
               "Domain", "ConformingSegments", "OffCenters", "SegmentSplitting", "Refine",
-              "QuadraticTriangles", "SmoothingIterations", "Plane",
+              "QuadraticTriangles", "SmoothingIterations", "SizeArrayName", "Plane",
               "PlanarityTolerance"]
-inputs = ["Input", "Seeds"]
+inputs = ["Input", "Seeds", "SizeField"]
 failures.check(sorted(mesher.ListProperties()) == sorted(properties + inputs),
                "the filter has exactly the properties %s (got %s)" %
                (properties + inputs, mesher.ListProperties()))
@@ -95,7 +95,7 @@ values = {"MinimumAngle": (27.5, "27.5"), "MaximumArea": (0.25, "0.25"),
           "MaximumEdgeLength": (0.75, "0.75"), "MaximumSteinerPoints": (123, "123"),
           "Domain": (2, "box"), "ConformingSegments": (1, "On"), "OffCenters": (0, "Off"),
           "SegmentSplitting": (1, "NoBoundary"), "Refine": (0, "Off"),
-          "QuadraticTriangles": (1, "On"), "SmoothingIterations": (7, "7"),
+          "QuadraticTriangles": (1, "On"), "SmoothingIterations": (7, "7"), "SizeArrayName": ("size", "size"),
           "Plane": (3, "XZ"), "PlanarityTolerance": (0.001, "0.001")}
 before = vtk_settings()
 for name, (value, _) in values.items():
@@ -112,7 +112,7 @@ proxy.UpdateVTKObjects()
 documented = {"MinimumAngle": "20", "MaximumArea": "0", "MaximumEdgeLength": "0",
               "MaximumSteinerPoints": "-1", "Domain": "interior", "ConformingSegments": "Off",
               "OffCenters": "On", "SegmentSplitting": "Allowed", "Refine": "On", "QuadraticTriangles": "Off",
-              "SmoothingIterations": "0",
+              "SmoothingIterations": "0", "SizeArrayName": "(none)",
               "Plane": "Auto", "PlanarityTolerance": "1e-06"}
 reset = {name: value for name, value in vtk_settings().items() if name in values}
 failures.check(reset == documented,

@@ -22,6 +22,14 @@ target_link_libraries(TestQuadraticTriangles PRIVATE
 target_compile_definitions(TestQuadraticTriangles PRIVATE ${ruppert_vtk_test_definitions})
 gtest_discover_tests(TestQuadraticTriangles DISCOVERY_MODE PRE_TEST)
 
+add_executable(TestSizeField TestSizeField.cxx)
+target_link_libraries(TestSizeField PRIVATE
+  RuppertMesh::RuppertMeshFilters
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  GTest::gtest_main)
+target_compile_definitions(TestSizeField PRIVATE ${ruppert_vtk_test_definitions})
+gtest_discover_tests(TestSizeField DISCOVERY_MODE PRE_TEST)
+
 # The reader test compares against the engine's own parser, so it links the
 # engine directly too.
 add_executable(TestTrianglePolyReader TestTrianglePolyReader.cxx)
@@ -40,6 +48,7 @@ set(ruppert_cli_cases
   circumcenters         # --circumcenters against the default off-centers
   smooth                # --smooth 5 against no smoothing on lake-like at 30 degrees
   no-boundary-steiner   # --no-boundary-steiner: the boundary keeps the input vertices
+  size-array            # --size-array: a size field from a vertex attribute
   quadratic             # --quadratic: .vtu and .vtk of quadratic triangles
   input-vtp             # a hand-written .vtp polyline square
   input-legacy-vtk      # a hand-written legacy .vtk polygon

@@ -378,6 +378,33 @@ elseif(CASE STREQUAL "quadratic")
     fail("quadratic.vtk has no 'CELLS ${offsets} ${connectivity}' line (6 nodes per cell)")
   endif()
 
+elseif(CASE STREQUAL "size-array")
+  # --size-array: a unit square whose vertex attribute (Attribute0 of the
+  # .poly) asks for edges of 0.02 at x = 0 and 0.2 at x = 1.
+  file(WRITE "${WORK_DIR}/square-sized.poly"
+    "4 2 1 0\n1 0 0 0.02\n2 1 0 0.2\n3 1 1 0.2\n4 0 1 0.02\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n")
+  run(square-sized.poly plain.vtu -q 25 --stats plain.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/plain.json")
+  set(plain_triangles ${json_triangles})
+  run(square-sized.poly sized.vtu -q 25 --size-array Attribute0 --stats sized.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/sized.json")
+  string(JSON name GET "${stats_text}" options size_array)
+  if(NOT name STREQUAL "Attribute0")
+    fail("stats JSON: options.size_array should be Attribute0, is ${name}")
+  endif()
+  math(EXPR at_least "10 * ${plain_triangles}")
+  if(json_triangles LESS at_least)
+    fail("--size-array Attribute0 should refine far beyond the angle bound alone: ${json_triangles} triangles "
+      "against ${plain_triangles}")
+  endif()
+  expect_min_angle(25)
+  run(square-sized.poly bad.vtu --size-array NoSuchArray --quiet)
+  if(rc EQUAL 0)
+    fail("--size-array with an array the input does not have must fail")
+  endif()
+
 elseif(CASE STREQUAL "input-vtp")
   file(WRITE "${WORK_DIR}/square.vtp" "${square_vtp}")
   run(square.vtp mesh.vtu --conforming -a 0.05 --stats stats.json)
