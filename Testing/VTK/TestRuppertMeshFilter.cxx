@@ -1453,7 +1453,7 @@ TEST(RuppertMeshFilterPlanes, PlanePropertiesAreClampedAndPrinted)
   {
     EXPECT_NE(printed.str().find(word), std::string::npos) << word << " in\n" << printed.str();
   }
-  EXPECT_EQ(filter->GetNumberOfInputPorts(), 2);
+  EXPECT_EQ(filter->GetNumberOfInputPorts(), 3); // input, Seeds, SizeField
 }
 
 // Data/*.poly through the reader and the filter, checked against the area
