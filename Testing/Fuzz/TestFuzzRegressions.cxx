@@ -250,3 +250,19 @@ TEST(FixedEngineBugs, NearlyCollinearOverlapsGiveOneVertexPerPoint)
     }
   }
 }
+
+// Findings of the one-hour fuzz run (2026-12-14) not fixed yet, kept in
+// regressions/open/ (FuzzEngine bytes): at 1e-149 with an area bound of
+// 4e-297 at 34 degrees a vertex ends up inside an edge; near 1e12 with 606
+// segment crossings two vertices get identical coordinates. DISABLED_ until
+// fixed: run with --gtest_also_run_disabled_tests; when one passes, move it
+// up to regressions/ (replayed above) and delete it here.
+TEST(OpenFuzzFindings, DISABLED_EveryOpenFindingPasses)
+{
+  for (const std::string& path : filesIn(std::string(RUPPERT_FUZZ_REGRESSIONS_DIR) + "/open", "engine-", ""))
+  {
+    const auto bytes = bytesOf(path);
+    const fuzzcheck::Verdict v = fuzzcheck::checkEngineBytes(bytes.data(), bytes.size());
+    EXPECT_TRUE(v.ok) << path << ": " << v.problem;
+  }
+}
