@@ -232,6 +232,20 @@ void Refiner::run()
       }
     }
   }
+  if (converged && settings_.splitTriangles && (unsplittable > 0 || refusedNextToProtected > 0))
+  {
+    // Some splits were refused (resolution limit, thin fans, protected
+    // segments): the bounds are met only if no bad triangle is left.
+    // "Converged" promises that.
+    for (std::uint32_t t = 0; t < mesh_.triangleSlots() && converged; ++t)
+    {
+      if (mesh_.isAlive(t))
+      {
+        assessTriangle(t);
+        converged = bad_.empty();
+      }
+    }
+  }
 }
 
 void Refiner::reportProgress()

@@ -210,16 +210,11 @@ std::string outputBookkeepingProblem(const ruppert::MeshInput& input, const rupp
 // failures are such segment lines and the mesh has an edge shorter than four
 // times that tolerance, the check is inconclusive rather than failed (the
 // exact structural checks still ran and passed).
-bool segmentCheckInconclusive(const meshcheck::Report& report, const ruppert::MeshInput& input,
-  const ruppert::MeshOutput& out)
+// The mesh has an edge shorter than four times the verifier's tolerance (64
+// DBL_EPSILON x the largest input coordinate, with its band): the verifier
+// cannot tell its vertices apart.
+bool meshHasEdgesBelowTolerance(const ruppert::MeshInput& input, const ruppert::MeshOutput& out)
 {
-  for (const std::string& line : report.failures)
-  {
-    if (line.rfind("segment", 0) != 0)
-    {
-      return false;
-    }
-  }
   double largest = 0.0;
   for (const double c : input.points)
   {
@@ -239,6 +234,19 @@ bool segmentCheckInconclusive(const meshcheck::Report& report, const ruppert::Me
     }
   }
   return false;
+}
+
+bool segmentCheckInconclusive(const meshcheck::Report& report, const ruppert::MeshInput& input,
+  const ruppert::MeshOutput& out)
+{
+  for (const std::string& line : report.failures)
+  {
+    if (line.rfind("segment", 0) != 0)
+    {
+      return false;
+    }
+  }
+  return meshHasEdgesBelowTolerance(input, out);
 }
 
 // The engine lists the mesh edges it put on each input segment
@@ -636,8 +644,11 @@ Verdict checkEngineCase(const EngineCase& c, ruppert::MeshOutput* output)
   // joins the input segments as edges whose corners may exempt triangles, for
   // the convex hull's and the box's corners are input angles as much as the
   // segments' are.
+  // Not where the verifier cannot tell vertices apart (one point 1e40 from
+  // the rest): its own notion of the input's angles is then void.
   const bool claimsBounds = c.options.refine && out.stats.converged && c.options.minAngleDegrees > 0.0 &&
-    !anyWarningContains(out, "refused") && !anyWarningContains(out, "internal limit");
+    !anyWarningContains(out, "refused") && !anyWarningContains(out, "internal limit") &&
+    !meshHasEdgesBelowTolerance(c.input, out);
   if (claimsBounds)
   {
     meshcheck::Criteria angle;
