@@ -37,6 +37,8 @@
 #pragma once
 
 #include <algorithm>
+#include "HilbertCurve.h"
+
 #include <cmath>
 #include <cstring>
 #include <cstdint>
@@ -89,32 +91,6 @@ public:
     return exponent + fraction;
   }
 
-  // Position of grid cell (x, y), both below 2^order, along a Hilbert curve
-  // (consecutive tiles share an edge, so the triangles on their common border
-  // are still in cache when the next tile starts).
-  static std::uint32_t hilbertCell(std::uint32_t x, std::uint32_t y, int order)
-  {
-    std::uint32_t d = 0;
-    for (std::uint32_t s = order > 0 ? 1u << (order - 1) : 0u; s > 0; s >>= 1)
-    {
-      const std::uint32_t rx = (x & s) ? 1u : 0u;
-      const std::uint32_t ry = (y & s) ? 1u : 0u;
-      d += s * s * ((3u * rx) ^ ry);
-      if (ry == 0)
-      {
-        if (rx == 1)
-        {
-          x = s - 1 - (x & (s - 1)) + (x & ~(s - 1));
-          y = s - 1 - (y & (s - 1)) + (y & ~(s - 1));
-        }
-        const std::uint32_t swap = x;
-        x = y;
-        y = swap;
-      }
-    }
-    return d;
-  }
-
   // Skinny buckets rank above every size bucket.
   // A skinny triangle with shortest edge squared `shortestSquared`: the
   // shorter, the higher the bucket.
@@ -143,11 +119,11 @@ public:
     k = k < 0 ? 0 : (k >= kSizeLevels ? kSizeLevels - 1 : k);
     if (k < kTiledSizeLevels)
     {
-      const int tile = int(hilbertCell(x, y, tileGridOrder_));
+      const int tile = int(hilbertIndex(x, y, tileGridOrder_));
       return (fineTiles_ - 1 - tile) * kTiledSizeLevels + k;
     }
     const int shift = tileGridOrder_ - coarseGridOrder_;
-    const int tile = int(hilbertCell(x >> shift, y >> shift, coarseGridOrder_));
+    const int tile = int(hilbertIndex(x >> shift, y >> shift, coarseGridOrder_));
     return (fineTiles_ + coarseTiles_ - 1 - tile) * kTiledSizeLevels + (k - kTiledSizeLevels);
   }
 

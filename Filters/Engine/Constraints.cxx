@@ -11,6 +11,34 @@
 namespace ruppert
 {
 
+namespace
+{
+// The line of input segment ab, for "does z lie on the segment between p and
+// q": within `distance` of the line (rounding, not geometry), and strictly
+// between p and q measured along ab, not along pq: a piece whose ends are
+// both within rounding of the line may run across it, and the segment's far
+// end is then not "between" them.
+struct SegmentLine
+{
+  const double* a;
+  const double* b;
+  double length;
+
+  SegmentLine(const double* from, const double* to)
+    : a(from)
+    , b(to)
+    , length(std::hypot(to[0] - from[0], to[1] - from[1]))
+  {
+  }
+  double along(const double* z) const { return (z[0] - a[0]) * (b[0] - a[0]) + (z[1] - a[1]) * (b[1] - a[1]); }
+  bool holdsBetween(const double* p, const double* q, const double* z, double distance) const
+  {
+    const double ap = along(p), aq = along(q), az = along(z);
+    return az > std::min(ap, aq) && az < std::max(ap, aq) && std::fabs(signedArea2(a, b, z)) <= distance * length;
+  }
+};
+} // namespace
+
 void ConstraintInserter::insertSegment(std::uint32_t u, std::uint32_t w, std::uint32_t s)
 {
   if (s < kBoundarySegment)
@@ -101,25 +129,10 @@ std::uint32_t ConstraintInserter::traceSegment(const Piece& piece)
   // step by step) is on it too: the segment bends by that much rather
   // than leaving a sliver of angle 1e-17 between it and a point that the
   // input meant to lie on it.
-  const bool roundedPiece = orientation(pa, pb, pu) != 0 || orientation(pa, pb, pw) != 0;
-  // "Between u and w" is measured along the input segment, not along the
-  // piece: a piece whose ends are both within rounding of the line may run
-  // across it, and the far end of the segment is then not "between" them.
-  const double lineLength = std::hypot(pb[0] - pa[0], pb[1] - pa[1]);
-  const auto alongLine = [&](const double* q) {
-    return (q[0] - pa[0]) * (pb[0] - pa[0]) + (q[1] - pa[1]) * (pb[1] - pa[1]);
-  };
-  const double alongU = alongLine(pu), alongW = alongLine(pw);
-  const double lowest = std::min(alongU, alongW), highest = std::max(alongU, alongW);
-  const auto onLineBetween = [&](const double* pz) {
-    const double along = alongLine(pz);
-    if (!(along > lowest && along < highest))
-    {
-      return false;
-    }
-    return std::fabs(signedArea2(pa, pb, pz)) <= onSegmentDistance * lineLength ||
-      (roundedPiece && orientation(pa, pb, pz) == 0);
-  };
+  // (A vertex exactly on the line is within that distance too: a piece with
+  // a rounded end still splits at it.)
+  const SegmentLine line(pa, pb);
+  const auto onLineBetween = [&](const double* pz) { return line.holdsBetween(pu, pw, pz, onSegmentDistance); };
 
   // Rotate around u to the wedge (u, x, y) that the ray u->w enters: x
   // strictly right of the ray, y strictly left. On the way, an edge u->x
@@ -296,17 +309,8 @@ void ConstraintInserter::putOnNearbySegments(std::uint32_t v, std::uint32_t s1, 
       continue;
     }
     const std::uint32_t x = mesh_.origin(e), y = mesh_.destination(e);
-    const double* pa = mesh_.point(segmentEnds_[s3].first);
-    const double* pb = mesh_.point(segmentEnds_[s3].second);
-    const double* px = mesh_.point(x);
-    const double* py = mesh_.point(y);
-    const double lineLength = std::hypot(pb[0] - pa[0], pb[1] - pa[1]);
-    const auto along = [&](const double* q) {
-      return (q[0] - pa[0]) * (pb[0] - pa[0]) + (q[1] - pa[1]) * (pb[1] - pa[1]);
-    };
-    const double ax = along(px), ay = along(py), av = along(pv);
-    if (!(av > std::min(ax, ay) && av < std::max(ax, ay)) ||
-      !(std::fabs(signedArea2(pa, pb, pv)) <= onSegmentDistance * lineLength))
+    const SegmentLine line(mesh_.point(segmentEnds_[s3].first), mesh_.point(segmentEnds_[s3].second));
+    if (!line.holdsBetween(mesh_.point(x), mesh_.point(y), pv, onSegmentDistance))
     {
       continue;
     }

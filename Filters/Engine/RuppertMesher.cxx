@@ -4,6 +4,7 @@
 
 #include "Constraints.h"
 #include "Domain.h"
+#include "HilbertCurve.h"
 #include "InputRepair.h"
 #include "Predicates.h"
 #include "Refinement.h"
@@ -75,30 +76,6 @@ void checkOptions(const MeshOptions& o)
     throw InputError("conforming segments are recovered by splitting them; they cannot be combined with a ban on "
                      "Steiner points on segments or on the boundary");
   }
-}
-
-// Position of (x, y) in [0, 2^16)^2 along a Hilbert curve: consecutive points
-// of the order are close in the plane, so each insertion's point location
-// walks only a few triangles from the previous one.
-std::uint32_t hilbertIndex(std::uint32_t x, std::uint32_t y)
-{
-  std::uint32_t d = 0;
-  for (std::uint32_t s = 1u << 15; s > 0; s >>= 1)
-  {
-    const std::uint32_t rx = (x & s) ? 1u : 0u;
-    const std::uint32_t ry = (y & s) ? 1u : 0u;
-    d += s * s * ((3u * rx) ^ ry);
-    if (ry == 0)
-    {
-      if (rx == 1)
-      {
-        x = s - 1 - (x & (s - 1)) + (x & ~(s - 1));
-        y = s - 1 - (y & (s - 1)) + (y & ~(s - 1));
-      }
-      std::swap(x, y);
-    }
-  }
-  return d;
 }
 
 void triangleAngles(const double* a, const double* b, const double* c, double& minAngle, double& maxAngle)
@@ -269,7 +246,7 @@ void MeshingRun::triangulatePoints()
     const double* p = mesh_.point(v);
     const double gx = std::min(65535.0, std::max(0.0, (p[0] - (center_[0] - 0.5 * span_)) * cell));
     const double gy = std::min(65535.0, std::max(0.0, (p[1] - (center_[1] - 0.5 * span_)) * cell));
-    key[v] = hilbertIndex(std::uint32_t(gx), std::uint32_t(gy));
+    key[v] = hilbertIndex(std::uint32_t(gx), std::uint32_t(gy), 16); // grid 2^16 x 2^16
   }
   std::stable_sort(order.begin(), order.end(), [&key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
   std::uint32_t last = 0;

@@ -4,31 +4,24 @@ set(ruppert_vtk_test_definitions
   RUPPERT_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
   RUPPERT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
-add_executable(TestRuppertMeshFilter TestRuppertMeshFilter.cxx)
-target_link_libraries(TestRuppertMeshFilter PRIVATE
-  RuppertMesh::RuppertMeshFilters MeshVerifier
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  GTest::gtest_main)
-target_compile_definitions(TestRuppertMeshFilter PRIVATE ${ruppert_vtk_test_definitions})
-gtest_discover_tests(TestRuppertMeshFilter DISCOVERY_MODE PRE_TEST)
+# A gtest executable NAME.cxx on the module, plus any extra libraries.
+function(ruppert_vtk_gtest name)
+  add_executable(${name} ${name}.cxx)
+  target_link_libraries(${name} PRIVATE
+    RuppertMesh::RuppertMeshFilters ${ARGN}
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+    GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ${ruppert_vtk_test_definitions})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+endfunction()
+
+ruppert_vtk_gtest(TestRuppertMeshFilter MeshVerifier)
 
 # QuadraticTriangles: the filter's option and the conversion behind it (whose
 # private header, Filters/vtkRuppertQuadraticTriangles.h, the test includes).
-add_executable(TestQuadraticTriangles TestQuadraticTriangles.cxx)
-target_link_libraries(TestQuadraticTriangles PRIVATE
-  RuppertMesh::RuppertMeshFilters
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  GTest::gtest_main)
-target_compile_definitions(TestQuadraticTriangles PRIVATE ${ruppert_vtk_test_definitions})
-gtest_discover_tests(TestQuadraticTriangles DISCOVERY_MODE PRE_TEST)
+ruppert_vtk_gtest(TestQuadraticTriangles)
 
-add_executable(TestSizeField TestSizeField.cxx)
-target_link_libraries(TestSizeField PRIVATE
-  RuppertMesh::RuppertMeshFilters
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  GTest::gtest_main)
-target_compile_definitions(TestSizeField PRIVATE ${ruppert_vtk_test_definitions})
-gtest_discover_tests(TestSizeField DISCOVERY_MODE PRE_TEST)
+ruppert_vtk_gtest(TestSizeField)
 
 # The reader test compares against the engine's own parser, so it links the
 # engine directly too.
