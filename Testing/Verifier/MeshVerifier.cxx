@@ -920,17 +920,15 @@ SegmentMembership checkSegments(const Mesh& mesh, const TriangleLocator& locator
       continue;
     const SegmentGeometry seg(a, b, coordinateTolerance);
     ++report.segmentsChecked;
-    const auto onSegment = verticesOnSegment(mesh, vertexTree, seg);
     // A vertex a little beyond the tolerance (by an eighth: a few ulps) may
     // still be on the chain without being required to: a split point between
-    // two vertices at the tolerance rounds by an ulp or so.
+    // two vertices at the tolerance rounds by an ulp or so. One query for
+    // the band, split into the vertices that must be on the chain and those
+    // that may (both sorted along the segment; the band has the same line).
     const SegmentGeometry band(a, b, 1.125 * coordinateTolerance);
-    std::vector<std::pair<double, std::uint32_t>> inBandOnly;
+    std::vector<std::pair<double, std::uint32_t>> onSegment, inBandOnly;
     for (const auto& entry : verticesOnSegment(mesh, vertexTree, band))
-    {
-      if (!seg.holds(mesh.points[entry.second]))
-        inBandOnly.push_back(entry);
-    }
+      (seg.holds(mesh.points[entry.second]) ? onSegment : inBandOnly).push_back(entry);
     for (const auto& [position, v] : onSegment)
       membership.vertexSegment.push_back({v, s});
     if (!criteria.requireAllSegments)
