@@ -161,6 +161,13 @@ std::uint32_t ConstraintInserter::traceSegment(const Piece& piece)
     const double* py = mesh_.point(mesh_.apex(h));
     if (ox < 0 && orientation(pu, pw, py) > 0)
     {
+      if (onLineBetween(py))
+      {
+        // y, left of u->w, is on the segment to rounding: the walk below
+        // starts across x->y and would never test y as an apex.
+        stoppedOffPiece_ = true;
+        return mesh_.apex(h);
+      }
       cross = nextEdge(h); // x->y, x right of u->w, y left
       break;
     }

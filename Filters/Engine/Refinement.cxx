@@ -4,6 +4,7 @@
 #include "Predicates.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace ruppert
@@ -191,6 +192,7 @@ void Refiner::run()
     if (budgetReached())
     {
       converged = false;
+      stoppedAtBudget = !stoppedAtInternalLimit;
       break;
     }
     reportProgress();
@@ -502,6 +504,41 @@ bool Refiner::splitPoint(std::uint32_t e, double* out) const
   return true;
 }
 
+void Refiner::keepInsideBoundaryEdge(std::uint32_t e, double* p) const
+{
+  // The split point of an edge on the boundary of the triangulation (the
+  // domain's boundary) may round an ulp beyond the edge. Usually nothing is
+  // there, but between two nearly collinear segments the outside can be a
+  // sliver 1e-16 wide with triangles across it: move the point back one ulp
+  // at a time toward the inside (left of e), x, y or both.
+  const double* pa = mesh_.point(mesh_.origin(e));
+  const double* pb = mesh_.point(mesh_.destination(e));
+  if (orientation(pa, pb, p) >= 0)
+  {
+    return;
+  }
+  const double towardX = pa[1] > pb[1] ? HUGE_VAL : -HUGE_VAL; // the inward normal is (ay - by, bx - ax)
+  const double towardY = pb[0] > pa[0] ? HUGE_VAL : -HUGE_VAL;
+  double q[2] = { p[0], p[1] };
+  for (int step = 0; step < 4; ++step)
+  {
+    const double x = std::nextafter(q[0], towardX), y = std::nextafter(q[1], towardY);
+    for (const auto& candidate : { std::array<double, 2>{ x, q[1] }, std::array<double, 2>{ q[0], y },
+           std::array<double, 2>{ x, y } })
+    {
+      if (orientation(pa, pb, candidate.data()) >= 0)
+      {
+        p[0] = candidate[0];
+        p[1] = candidate[1];
+        return;
+      }
+    }
+    q[0] = x;
+    q[1] = y;
+  }
+  // Left where it is: the fan check refuses the split.
+}
+
 bool Refiner::splitSegment(std::uint32_t e)
 {
   double p[2];
@@ -509,6 +546,10 @@ bool Refiner::splitSegment(std::uint32_t e)
   {
     ++unsplittable;
     return false;
+  }
+  if (mesh_.twin[e] == kNone)
+  {
+    keepInsideBoundaryEdge(e, p);
   }
   mesh_.findCavity(p, triangleOf(e), e);
   if (!mesh_.cavityFanIsValid(p))

@@ -68,10 +68,13 @@ public:
 
   std::uint64_t segmentSplits = 0;
   std::uint64_t triangleSplits = 0;
-  std::uint64_t unsplittable = 0; // refusals at the resolution limit or for thin fans
+  // Refusals at the resolution limit, for thin fans, or for a boundary split
+  // point that rounds outside the domain.
+  std::uint64_t unsplittable = 0;
   std::uint64_t refusedNextToProtected = 0; // points dropped because a protected subsegment hides them
   bool converged = true;
   bool stoppedAtInternalLimit = false;
+  bool stoppedAtBudget = false; // maxSteinerPoints reached (converged is false then)
 
 private:
   struct EncroachedSegment
@@ -93,6 +96,9 @@ private:
   // diametral lenses, inside its lens (ab seen under more than 180 - 2 alpha).
   bool encroaches(const double* a, const double* b, const double* c) const;
   bool splitPoint(std::uint32_t e, double* out) const;
+  // Moves the split point p of boundary edge e back inside if it rounded
+  // beyond the edge.
+  void keepInsideBoundaryEdge(std::uint32_t e, double* p) const;
   bool splitSegment(std::uint32_t e);
   enum class TriangleOutcome
   {

@@ -475,7 +475,7 @@ void MeshingRun::refine()
       " Steiner points: the bounds are probably unreachable for this input (an angle bound above ~34 degrees,"
       " or features near the resolution limit)");
   }
-  else if (!refiner.converged)
+  else if (refiner.stoppedAtBudget)
   {
     out_.warnings.push_back("refinement stopped at the Steiner point budget of " +
       std::to_string(options_.maxSteinerPoints) + " points");
@@ -490,7 +490,8 @@ void MeshingRun::refine()
   if (refiner.unsplittable > 0)
   {
     out_.warnings.push_back(std::to_string(refiner.unsplittable) +
-      " splits were refused at the resolution limit; some triangles may miss the bounds");
+      " splits were refused at the resolution limit; some triangles " +
+      (refiner.converged || refiner.stoppedAtBudget ? "may miss" : "miss") + " the bounds");
   }
 }
 

@@ -280,6 +280,15 @@ bool Triangulation::cavityFanIsValid(const double* p) const
   {
     return false;
   }
+  // Splitting an edge of the triangulation's boundary: p must not lie beyond
+  // it. Rounded an ulp outside, the boundary would bulge into what lies
+  // there: nothing, or (where the outside is a sliver between two nearly
+  // collinear segments, 1e-16 wide) the triangles across it, and p would lie
+  // on their edge.
+  if (openFan && orientation(point(corner[cavitySplitEdge]), point(corner[nextEdge(cavitySplitEdge)]), p) < 0)
+  {
+    return false;
+  }
   for (const std::uint32_t e : cavityBoundary)
   {
     if (orientation(point(corner[e]), point(corner[nextEdge(e)]), p) <= 0)

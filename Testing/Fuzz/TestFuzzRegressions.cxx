@@ -251,18 +251,39 @@ TEST(FixedEngineBugs, NearlyCollinearOverlapsGiveOneVertexPerPoint)
   }
 }
 
-// Findings of the one-hour fuzz run (2026-12-14) not fixed yet, kept in
-// regressions/open/ (FuzzEngine bytes): at 1e-149 with an area bound of
-// 4e-297 at 34 degrees a vertex ends up inside an edge; near 1e12 with 606
-// segment crossings two vertices get identical coordinates. DISABLED_ until
-// fixed: run with --gtest_also_run_disabled_tests; when one passes, move it
-// up to regressions/ (replayed above) and delete it here.
-TEST(OpenFuzzFindings, DISABLED_EveryOpenFindingPasses)
+// A point 1e-15 left of segment u-w (well within the on-segment distance of
+// 64 ulps of the largest coordinate) was skipped when it was the left corner
+// of the first triangle the segment enters: the walk starts across the edge
+// to it and only tests the apexes beyond. The segment then passed beside it,
+// leaving a triangle with a 180-degree angle (the one-hour fuzz run's 1e-149
+// finding had this next to a sliver between two nearly collinear segments).
+TEST(FixedEngineBugs, PointWithinRoundingLeftOfTheSegmentsFirstTriangleIsOnIt)
 {
-  for (const std::string& path : filesIn(std::string(RUPPERT_FUZZ_REGRESSIONS_DIR) + "/open", "engine-", ""))
+  ruppert::MeshInput input;
+  input.points = { 0, 0, 1, 1, 0.5, 0.500000000000001, 0.5, 0.2, 1, 0, 0, 1 };
+  input.segments = { 0, 1, 0, 4, 4, 1, 1, 5, 5, 0 };
+  ruppert::MeshOptions options;
+  options.refine = false;
+  const ruppert::MeshOutput out = ruppert::generateMesh(input, options);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> onDiagonal;
+  for (std::size_t i = 0; i < out.segmentEdgeInputSegment.size(); ++i)
   {
-    const auto bytes = bytesOf(path);
-    const fuzzcheck::Verdict v = fuzzcheck::checkEngineBytes(bytes.data(), bytes.size());
-    EXPECT_TRUE(v.ok) << path << ": " << v.problem;
+    if (out.segmentEdgeInputSegment[i] == 0)
+    {
+      const std::uint32_t a = out.segmentEdges[2 * i], b = out.segmentEdges[2 * i + 1];
+      onDiagonal.emplace_back(std::min(a, b), std::max(a, b));
+    }
   }
+  std::sort(onDiagonal.begin(), onDiagonal.end());
+  const std::uint32_t u = out.inputPointToVertex[0], w = out.inputPointToVertex[1], z = out.inputPointToVertex[2];
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> expected = { { std::min(u, z), std::max(u, z) },
+    { std::min(z, w), std::max(z, w) } };
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(onDiagonal, expected) << "the diagonal should run through the point beside it";
+  EXPECT_GT(out.stats.minAngleDegrees, 20.0);
+  fuzzcheck::EngineCase c;
+  c.input = input;
+  c.options = options;
+  const fuzzcheck::Verdict v = fuzzcheck::checkEngineCase(c);
+  EXPECT_TRUE(v.ok) << v.problem;
 }

@@ -99,18 +99,35 @@ int orientation(const Point& a, const Point& b, const Point& c)
   const double left = (b.x - a.x) * (c.y - a.y);
   const double right = (b.y - a.y) * (c.x - a.x);
   const double det = left - right;
-  const double errorBound = 4 * DBL_EPSILON * (std::fabs(left) + std::fabs(right));
-  if (det > errorBound)
-    return 1;
-  if (-det > errorBound)
-    return -1;
+  const double magnitude = std::fabs(left) + std::fabs(right);
+  const double errorBound = 4 * DBL_EPSILON * magnitude;
+  // The bound assumes no product underflowed (relative rounding only): below
+  // 2^-900 it is not trusted. Infinities and NaN fail both tests.
+  if (magnitude >= 0x1p-900)
+  {
+    if (det > errorBound)
+      return 1;
+    if (-det > errorBound)
+      return -1;
+  }
+  // The expansion is exact only while no product or product error underflows
+  // or overflows (coordinates near 1e-149 have products near 1e-298 and
+  // product errors near 1e-330): scale all six coordinates by the power of
+  // two that brings the largest near 1, which changes no sign and rounds
+  // nothing.
+  const double largest = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y),
+                                   std::fabs(c.x), std::fabs(c.y)});
+  const int shift = largest > 0 && std::isfinite(largest) ? -std::ilogb(largest) : 0;
+  const double ax = std::ldexp(a.x, shift), ay = std::ldexp(a.y, shift);
+  const double bx = std::ldexp(b.x, shift), by = std::ldexp(b.y, shift);
+  const double cx = std::ldexp(c.x, shift), cy = std::ldexp(c.y, shift);
   Expansion exact;
-  exact.addProduct(a.x, b.y);
-  exact.addProduct(-a.y, b.x);
-  exact.addProduct(b.x, c.y);
-  exact.addProduct(-b.y, c.x);
-  exact.addProduct(c.x, a.y);
-  exact.addProduct(-c.y, a.x);
+  exact.addProduct(ax, by);
+  exact.addProduct(-ay, bx);
+  exact.addProduct(bx, cy);
+  exact.addProduct(-by, cx);
+  exact.addProduct(cx, ay);
+  exact.addProduct(-cy, ax);
   return exact.sign();
 }
 

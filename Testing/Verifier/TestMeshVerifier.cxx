@@ -225,6 +225,24 @@ TEST(MeshVerifier, NearlyCollinearTriangleGetsExactSign)
   EXPECT_TRUE(collinear.hasFailure("degenerate")) << describe(collinear);
 }
 
+TEST(MeshVerifier, NearlyCollinearTriangleGetsExactSignAtExtremeScales)
+{
+  // The same three points scaled by 2^-495 (about 1e-149: the products of
+  // coordinate differences, near 1e-330, underflow) and by 2^665 (about
+  // 1e200: the products overflow). A power of two changes no orientation.
+  for (const int exponent : {-495, 665})
+  {
+    const double ax = std::ldexp(std::nextafter(0.5, 1.0), exponent);
+    const double b = std::ldexp(12.0, exponent), c = std::ldexp(24.0, exponent);
+    const Points points = {ax, std::ldexp(0.5, exponent), b, b, c, c};
+    const Report clockwise = verifyMesh(points, {0, 1, 2}, Pslg{}, Criteria{});
+    EXPECT_TRUE(clockwise.hasFailure("clockwise")) << exponent << ": " << describe(clockwise);
+    const Report counterClockwise = verifyMesh(points, {0, 2, 1}, Pslg{}, Criteria{});
+    EXPECT_FALSE(counterClockwise.hasFailure("clockwise")) << exponent << ": " << describe(counterClockwise);
+    EXPECT_FALSE(counterClockwise.hasFailure("degenerate")) << exponent << ": " << describe(counterClockwise);
+  }
+}
+
 TEST(MeshVerifier, DuplicateTriangleIsCaught)
 {
   const Report report = verifyMesh(kSquarePoints, {0, 1, 2, 0, 2, 3, 1, 2, 0}, squareInput(), strict());
