@@ -556,23 +556,38 @@ struct TriangleQuality
   double radiusEdgeRatio;
 };
 
+// The angle in degrees at corner i of (corner[0], corner[1], corner[2]), as
+// atan2(|u x v|, u . v) for the edge vectors u, v leaving it (computed as atan
+// of the ratio where u . v != 0: half atan2's time in glibc). twiceArea
+// becomes at least |u x v|.
+double angleAtCorner(const double* const corner[3], int i, double& twiceArea)
+{
+  const double* p = corner[i];
+  const double* q = corner[(i + 1) % 3];
+  const double* r = corner[(i + 2) % 3];
+  const double ux = q[0] - p[0], uy = q[1] - p[1];
+  const double vx = r[0] - p[0], vy = r[1] - p[1];
+  const double cross = std::abs(ux * vy - uy * vx);
+  const double dot = ux * vx + uy * vy;
+  twiceArea = std::max(twiceArea, cross);
+  constexpr double kPi = 3.14159265358979323846;
+  const double radians = dot > 0.0 ? std::atan(cross / dot)
+    : (dot < 0.0 ? kPi - std::atan(cross / -dot) : std::atan2(cross, dot));
+  return radians * (180.0 / kPi);
+}
+
 TriangleQuality measureTriangleAnyScale(const double* a, const double* b, const double* c)
 {
-  const double* corner[3] = { a, b, c };
+  const double* const corner[3] = { a, b, c };
   double angle[3];
   double edgeLength[3]; // edgeLength[i]: the edge opposite corner i
   double twiceArea = 0.0;
   for (int i = 0; i < 3; ++i)
   {
-    const double* p = corner[i];
+    angle[i] = angleAtCorner(corner, i, twiceArea);
     const double* q = corner[(i + 1) % 3];
     const double* r = corner[(i + 2) % 3];
-    const double ux = q[0] - p[0], uy = q[1] - p[1];
-    const double vx = r[0] - p[0], vy = r[1] - p[1];
-    const double cross = std::abs(ux * vy - uy * vx);
-    angle[i] = std::atan2(cross, ux * vx + uy * vy) * (180.0 / 3.14159265358979323846);
     edgeLength[i] = std::hypot(r[0] - q[0], r[1] - q[1]);
-    twiceArea = std::max(twiceArea, cross);
   }
   TriangleQuality quality;
   quality.minAngle = std::min({ angle[0], angle[1], angle[2] });
@@ -594,7 +609,7 @@ TriangleQuality measureTriangleAnyScale(const double* a, const double* b, const 
 // neither overflow nor underflow; other triangles take the hypot path above.
 TriangleQuality measureTriangle(const double* a, const double* b, const double* c)
 {
-  const double* corner[3] = { a, b, c };
+  const double* const corner[3] = { a, b, c };
   double lengthSquared[3]; // opposite corner i
   for (int i = 0; i < 3; ++i)
   {
@@ -613,24 +628,9 @@ TriangleQuality measureTriangle(const double* a, const double* b, const double* 
     return measureTriangleAnyScale(a, b, c);
   }
   double twiceArea = 0.0;
-  auto angleAt = [&](int i) {
-    const double* p = corner[i];
-    const double* q = corner[(i + 1) % 3];
-    const double* r = corner[(i + 2) % 3];
-    const double ux = q[0] - p[0], uy = q[1] - p[1];
-    const double vx = r[0] - p[0], vy = r[1] - p[1];
-    const double cross = std::abs(ux * vy - uy * vx);
-    const double dot = ux * vx + uy * vy;
-    twiceArea = std::max(twiceArea, cross);
-    // atan2(cross, dot), as atan of the ratio (half atan2's time in glibc).
-    constexpr double kPi = 3.14159265358979323846;
-    const double radians = dot > 0.0 ? std::atan(cross / dot)
-      : (dot < 0.0 ? kPi - std::atan(cross / -dot) : std::atan2(cross, dot));
-    return radians * (180.0 / kPi);
-  };
   TriangleQuality quality;
-  quality.minAngle = angleAt(shortest);
-  quality.maxAngle = longest == shortest ? quality.minAngle : angleAt(longest);
+  quality.minAngle = angleAtCorner(corner, shortest, twiceArea);
+  quality.maxAngle = longest == shortest ? quality.minAngle : angleAtCorner(corner, longest, twiceArea);
   quality.area = 0.5 * twiceArea;
   const double others =
     std::sqrt(lengthSquared[(shortest + 1) % 3]) * std::sqrt(lengthSquared[(shortest + 2) % 3]);

@@ -11,16 +11,20 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkGenericDataObjectReader.h"
 #include "vtkFieldData.h"
 #include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridWriter.h"
+#include "vtkXMLGenericDataObjectReader.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 
@@ -73,6 +77,10 @@ const char* const kUsage =
   "                          longest edge wanted near each input point, interpolated\n"
   "                          along and between the input lines (e.g. Attribute0 of a\n"
   "                          .poly file's vertex attributes)\n"
+  "      --size-field FILE   read the --size-array NAME from FILE instead: a background\n"
+  "                          dataset (.vtu, .vti, .vtp, .vts, .vtr or legacy .vtk: a\n"
+  "                          mesh, an image) whose point array NAME is interpolated at\n"
+  "                          triangle centroids; outside it, no size is asked for\n"
   "      --smooth N          N sweeps (0..100, default 0: off) of smoothing after\n"
   "                          refinement: free Steiner points move toward their\n"
   "                          optimal-Delaunay position, never lowering the smallest\n"
@@ -114,6 +122,7 @@ struct Options
   bool quadratic = false;
   std::string statsFile;
   std::string sizeArray;
+  std::string sizeField; // a background dataset holding sizeArray
   bool quiet = false;
   bool help = false;
 };
@@ -290,6 +299,10 @@ Options parseArguments(int argc, char* argv[])
     else if (argument == "--size-array")
     {
       options.sizeArray = value();
+    }
+    else if (argument == "--size-field")
+    {
+      options.sizeField = value();
     }
     else if (argument == "--quadratic")
     {
@@ -611,7 +624,8 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
                                                                                             : "not-on-segments"))
        << ", \"refine\": " << (options.refine ? "true" : "false")
        << ", \"quadratic\": " << (options.quadratic ? "true" : "false")
-       << ", \"smooth\": " << options.smooth << ", \"size_array\": " << jsonString(options.sizeArray) << "},\n";
+       << ", \"smooth\": " << options.smooth << ", \"size_array\": " << jsonString(options.sizeArray)
+       << ", \"size_field\": " << jsonString(options.sizeField) << "},\n";
   if (fieldData->GetArray("SmoothingSweeps"))
   {
     // The angle distribution before and after smoothing: per-triangle
@@ -664,7 +678,8 @@ void printSummary(const Options& options, vtkUnstructuredGrid* mesh)
        << count("InputSegments") << " segments meshed into " << count("Triangles")
        << " triangles on " << count("OutputVertices") << " vertices ("
        << count("SteinerPoints") << " Steiner points: " << count("SegmentSplitVertices")
-       << " on segments, " << count("TriangleSplitVertices") << " at circumcenters, "
+       << " on segments, " << count("TriangleSplitVertices")
+       << (options.offCenters ? " in triangles (off-centers or circumcenters), " : " at circumcenters, ")
        << count("IntersectionVertices") << " at segment crossings). ";
   text.setf(std::ios::fixed);
   text.precision(2);
@@ -724,6 +739,21 @@ vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path)
   return reader;
 }
 
+// A background dataset for --size-field: any XML VTK dataset, or a legacy
+// .vtk file of any dataset type.
+vtkSmartPointer<vtkAlgorithm> makeDatasetReader(const std::string& path)
+{
+  if (lowerExtension(path) == ".vtk")
+  {
+    auto reader = vtkSmartPointer<vtkGenericDataObjectReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  auto reader = vtkSmartPointer<vtkXMLGenericDataObjectReader>::New();
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+
 int run(int argc, char* argv[], CollectingOutputWindow* messages)
 {
   const Options options = parseArguments(argc, argv);
@@ -735,6 +765,11 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   if (!std::ifstream(options.input))
   {
     throw Failure{ "cannot open INPUT " + options.input, kExitInput };
+  }
+  if (!options.sizeField.empty() && options.sizeArray.empty())
+  {
+    throw Failure{ "--size-field " + options.sizeField + " needs --size-array NAME (the point array to read from it)",
+      kExitUsage };
   }
 
   ProgressLine progress;
@@ -775,6 +810,35 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   if (!options.sizeArray.empty())
   {
     mesher->SetSizeArrayName(options.sizeArray.c_str());
+  }
+  vtkSmartPointer<vtkAlgorithm> background;
+  if (!options.sizeField.empty())
+  {
+    const std::string extension = lowerExtension(options.sizeField);
+    const bool known = extension == ".vtk" || extension == ".vtu" || extension == ".vti" || extension == ".vtp" ||
+      extension == ".vts" || extension == ".vtr";
+    if (!known)
+    {
+      throw Failure{ "--size-field " + options.sizeField + ": expected a .vtu, .vti, .vtp, .vts, .vtr or .vtk file",
+        kExitUsage };
+    }
+    if (!std::ifstream(options.sizeField))
+    {
+      throw Failure{ "cannot open --size-field " + options.sizeField, kExitInput };
+    }
+    background = makeDatasetReader(options.sizeField);
+    background->Update();
+    messages->throwIfError(options.sizeField);
+    auto* dataset = vtkDataSet::SafeDownCast(background->GetOutputDataObject(0));
+    if (!dataset || dataset->GetNumberOfPoints() == 0)
+    {
+      throw Failure{ options.sizeField + ": not a dataset with points", kExitInput };
+    }
+    if (!dataset->GetPointData()->GetArray(options.sizeArray.c_str()))
+    {
+      throw Failure{ options.sizeField + ": no point array named " + options.sizeArray, kExitInput };
+    }
+    mesher->SetInputConnection(2, background->GetOutputPort());
   }
   mesher->SetQuadraticTriangles(options.quadratic);
 

@@ -42,6 +42,7 @@ set(ruppert_cli_cases
   smooth                # --smooth 5 against no smoothing on lake-like at 30 degrees
   no-boundary-steiner   # --no-boundary-steiner: the boundary keeps the input vertices
   size-array            # --size-array: a size field from a vertex attribute
+  size-field            # --size-field: the size array from a background image
   quadratic             # --quadratic: .vtu and .vtk of quadratic triangles
   input-vtp             # a hand-written .vtp polyline square
   input-legacy-vtk      # a hand-written legacy .vtk polygon

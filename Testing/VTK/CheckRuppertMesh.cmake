@@ -405,6 +405,42 @@ elseif(CASE STREQUAL "size-array")
     fail("--size-array with an array the input does not have must fail")
   endif()
 
+elseif(CASE STREQUAL "size-field")
+  # --size-field: the same sizes as in size-array (0.02 at x = 0, 0.2 at
+  # x = 1), now from a background image (legacy STRUCTURED_POINTS, 2 x 2
+  # points over the unit square) instead of the input's attribute.
+  file(WRITE "${WORK_DIR}/square.poly" "4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n")
+  file(WRITE "${WORK_DIR}/background.vtk"
+    "# vtk DataFile Version 3.0\nbackground sizes\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 1\n"
+    "ORIGIN 0 0 0\nSPACING 1 1 1\nPOINT_DATA 4\nSCALARS h double 1\nLOOKUP_TABLE default\n0.02 0.2 0.02 0.2\n")
+  run(square.poly plain.vtu -q 25 --stats plain.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/plain.json")
+  set(plain_triangles ${json_triangles})
+  run(square.poly sized.vtu -q 25 --size-field background.vtk --size-array h --stats sized.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/sized.json")
+  string(JSON name GET "${stats_text}" options size_field)
+  if(NOT name STREQUAL "background.vtk")
+    fail("stats JSON: options.size_field should be background.vtk, is ${name}")
+  endif()
+  math(EXPR at_least "10 * ${plain_triangles}")
+  if(json_triangles LESS at_least)
+    fail("--size-field background.vtk should refine far beyond the angle bound alone: ${json_triangles} triangles "
+      "against ${plain_triangles}")
+  endif()
+  expect_min_angle(25)
+  # Mistakes: no --size-array, an array the background lacks, no such file,
+  # a file that is not a dataset format.
+  run(square.poly bad.vtu --size-field background.vtk --quiet)
+  expect_one_line_failure("needs --size-array NAME")
+  run(square.poly bad.vtu --size-field background.vtk --size-array nothere --quiet)
+  expect_one_line_failure("background.vtk: no point array named nothere")
+  run(square.poly bad.vtu --size-field missing.vtk --size-array h --quiet)
+  expect_one_line_failure("cannot open --size-field missing.vtk")
+  run(square.poly bad.vtu --size-field square.poly --size-array h --quiet)
+  expect_one_line_failure("expected a .vtu, .vti, .vtp, .vts, .vtr or .vtk file")
+
 elseif(CASE STREQUAL "input-vtp")
   file(WRITE "${WORK_DIR}/square.vtp" "${square_vtp}")
   run(square.vtp mesh.vtu --conforming -a 0.05 --stats stats.json)
