@@ -64,6 +64,8 @@ import subprocess
 import sys
 from fractions import Fraction
 
+from exact_geometry import closed_segments_meet, fmt, on_closed_segment, orient, strictly_inside
+
 WORLD_ATLAS = "world-atlas 2.0.2 (npm), TopoJSON of Natural Earth 4.1.0"
 NATURAL_EARTH_LICENCE = "public domain (Natural Earth); TopoJSON conversion ISC (world-atlas)"
 
@@ -117,25 +119,6 @@ class Sources:
 # ---------------------------------------------------------------------------
 # Exact integer geometry. Points are (x, y) tuples of Python ints.
 
-def orient(a, b, c):
-    """Twice the signed area of abc: > 0 when a, b, c turn counter-clockwise."""
-    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-
-
-def on_closed_segment(p, a, b):
-    return (orient(a, b, p) == 0
-            and min(a[0], b[0]) <= p[0] <= max(a[0], b[0])
-            and min(a[1], b[1]) <= p[1] <= max(a[1], b[1]))
-
-
-def closed_segments_meet(a, b, c, d):
-    o1, o2 = orient(a, b, c), orient(a, b, d)
-    o3, o4 = orient(c, d, a), orient(c, d, b)
-    if ((o1 > 0 > o2) or (o1 < 0 < o2)) and ((o3 > 0 > o4) or (o3 < 0 < o4)):
-        return True
-    return (on_closed_segment(c, a, b) or on_closed_segment(d, a, b)
-            or on_closed_segment(a, c, d) or on_closed_segment(b, c, d))
-
 
 def twice_area(ring):
     """Twice the signed shoelace area of a ring of integer points."""
@@ -146,22 +129,6 @@ def twice_area(ring):
         x1, y1 = ring[(i + 1) % n]
         total += x0 * y1 - x1 * y0
     return total
-
-
-def strictly_inside(p, ring):
-    """Crossing-number test; False on the boundary. p may have Fraction coordinates."""
-    inside = False
-    n = len(ring)
-    for i in range(n):
-        a, b = ring[i], ring[(i + 1) % n]
-        if on_closed_segment(p, a, b):
-            return False
-        if (a[1] > p[1]) != (b[1] > p[1]):
-            lhs = (p[0] - a[0]) * (b[1] - a[1])
-            rhs = (b[0] - a[0]) * (p[1] - a[1])
-            if (lhs < rhs) == (b[1] > a[1]):
-                inside = not inside
-    return inside
 
 
 def bbox(ring):
@@ -416,10 +383,6 @@ class RealInput:
         self.rings = rings      # integer rings
         self.shift = shift      # output = integer * 2^-shift
         self.notes = list(notes)
-
-
-def fmt(value):
-    return repr(float(value))
 
 
 def build(inp):
