@@ -31,10 +31,14 @@ struct SegmentLine
   {
   }
   double along(const double* z) const { return (z[0] - a[0]) * (b[0] - a[0]) + (z[1] - a[1]) * (b[1] - a[1]); }
-  bool holdsBetween(const double* p, const double* q, const double* z, double distance) const
+  bool strictlyBetween(const double* p, const double* q, const double* z) const
   {
     const double ap = along(p), aq = along(q), az = along(z);
-    return az > std::min(ap, aq) && az < std::max(ap, aq) && std::fabs(signedArea2(a, b, z)) <= distance * length;
+    return az > std::min(ap, aq) && az < std::max(ap, aq);
+  }
+  bool holdsBetween(const double* p, const double* q, const double* z, double distance) const
+  {
+    return strictlyBetween(p, q, z) && std::fabs(signedArea2(a, b, z)) <= distance * length;
   }
 };
 } // namespace
@@ -340,8 +344,22 @@ void ConstraintInserter::insertCrossing(const Piece& piece, std::uint32_t crosse
   const VertexPair crossedLine = lineOf(crossedSegment, x, y);
   const double* pa = mesh_.point(a);
   const double* pb = mesh_.point(b);
+  // The crossing of the two input segments' lines, where it lies strictly
+  // inside both pieces (along each line): then it is within rounding of
+  // both segments however far their pieces have bent (a piece that starts
+  // at an earlier crossing, or at a point within rounding of the segment, is
+  // an ulp or more off its line, and the crossing of two such pieces a bit
+  // more: crossings of crossings would drift from the segments step by
+  // step). Else, and for nearly parallel lines whose crossing is far away,
+  // the crossing of the pieces themselves.
   double p[2];
-  lineIntersection(pa, pb, mesh_.point(x), mesh_.point(y), p);
+  const SegmentLine pieceLine(mesh_.point(piece.lineA), mesh_.point(piece.lineB));
+  const SegmentLine crossedInputLine(mesh_.point(crossedLine.first), mesh_.point(crossedLine.second));
+  if (!lineIntersection(pieceLine.a, pieceLine.b, crossedInputLine.a, crossedInputLine.b, p) ||
+    !pieceLine.strictlyBetween(pa, pb, p) || !crossedInputLine.strictlyBetween(mesh_.point(x), mesh_.point(y), p))
+  {
+    lineIntersection(pa, pb, mesh_.point(x), mesh_.point(y), p);
+  }
 
   // Rounded onto (or within a few ulps of) an end of either piece: the
   // crossing is that vertex. An end of the crossed edge: the piece a->b

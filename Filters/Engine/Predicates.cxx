@@ -39,7 +39,7 @@ int inCircleExact(const double* a, const double* b, const double* c, const doubl
     side(Point(a[0], a[1]), Point(b[0], b[1]), Point(c[0], c[1]), Point(d[0], d[1])));
 }
 
-void lineIntersectionExact(const double* u, const double* w, const double* x, const double* y, double* out)
+bool lineIntersectionExact(const double* u, const double* w, const double* x, const double* y, double* out)
 {
   using Q = CGAL::Exact_rational;
   auto area2 = [](const double* a, const double* b, const double* c) -> Q {
@@ -47,11 +47,16 @@ void lineIntersectionExact(const double* u, const double* w, const double* x, co
   };
   const Q au = area2(x, y, u);
   const Q aw = area2(x, y, w);
+  if (au == aw)
+  {
+    return false; // parallel (or u == w)
+  }
   const Q t = au / (au - aw);
   const Q px = Q(u[0]) + t * (Q(w[0]) - Q(u[0]));
   const Q py = Q(u[1]) + t * (Q(w[1]) - Q(u[1]));
   out[0] = CGAL::to_double(px);
   out[1] = CGAL::to_double(py);
+  return true;
 }
 
 } // namespace detail

@@ -24,7 +24,7 @@ namespace detail
 {
 int orientationExact(const double* a, const double* b, const double* c);
 int inCircleExact(const double* a, const double* b, const double* c, const double* d);
-void lineIntersectionExact(const double* u, const double* w, const double* x, const double* y, double* out);
+bool lineIntersectionExact(const double* u, const double* w, const double* x, const double* y, double* out);
 
 constexpr double kEpsilon = 1.1102230246251565e-16; // 2^-53, half an ulp of 1
 constexpr double kOrientationBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
@@ -84,16 +84,17 @@ inline int inCircle(const double* a, const double* b, const double* c, const dou
   return detail::inCircleExact(a, b, c, d);
 }
 
-// The crossing point of the lines uw and xy (which must not be parallel),
+// The crossing point of the lines uw and xy,
 // X = u + t (w - u) with t = area(x, y, u) / (area(x, y, u) - area(x, y, w)),
 // evaluated in exact rational arithmetic and rounded to doubles: the
 // representable point nearest the true crossing (to an ulp). Only segment
 // crossings of the input need it, so its cost does not matter; evaluated in
 // floating point, t loses all its digits when the segments meet at a tiny
 // angle and the "crossing" lands far along the segment.
-inline void lineIntersection(const double* u, const double* w, const double* x, const double* y, double* out)
+// Returns false, and leaves out alone, when the lines are parallel.
+inline bool lineIntersection(const double* u, const double* w, const double* x, const double* y, double* out)
 {
-  detail::lineIntersectionExact(u, w, x, y, out);
+  return detail::lineIntersectionExact(u, w, x, y, out);
 }
 
 } // namespace ruppert
