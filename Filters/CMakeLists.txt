@@ -6,12 +6,18 @@ vtk_module_add_module(RuppertMesh::RuppertMeshFilters
   CLASSES
     vtkRuppertMeshFilter
     vtkTrianglePolyReader
-  # The QuadraticTriangles conversion: a plain function, not a VTK class, so
-  # its header is private (neither installed nor wrapped).
+  # The filter's parts in plain C++, not VTK classes, so their headers are
+  # private (neither installed nor wrapped): the planar input (plane, PSLG,
+  # seeds), the point data transfer, the QuadraticTriangles conversion and
+  # the size field.
   SOURCES
+    vtkRuppertPlanarInput.cxx
+    vtkRuppertPointData.cxx
     vtkRuppertQuadraticTriangles.cxx
     vtkRuppertSizeField.cxx
   PRIVATE_HEADERS
+    vtkRuppertPlanarInput.h
+    vtkRuppertPointData.h
     vtkRuppertQuadraticTriangles.h
     vtkRuppertSizeField.h)
 vtk_module_link(RuppertMesh::RuppertMeshFilters PRIVATE RuppertEngine)
