@@ -825,13 +825,17 @@ double largestAbsCoordinate(const CleanInput& input)
 // crossing point or a split point is an ulp or so off the exact line) and its
 // position along ab is within [-tolerance, |ab| + tolerance]. Nothing
 // relative to |ab|: a vertex 1e-10 |ab| off a segment is off it, and a mesh
-// that bends the segment through it is wrong. Vertices in the band up to
-// 1.125 x the tolerance may be on the chain between two vertices that must. The vertices on
-// ab, sorted along it, cut ab into pieces; each piece must be a mesh edge. A
-// piece that lies outside the meshed area (its midpoint, and its end if that
-// end is not a mesh vertex, outside every triangle) is not required: that part
-// of the segment was removed with a hole or the exterior. Crossing segments
-// need nothing special: the crossing vertex lies on both.
+// that bends the segment through it is wrong. The vertices on ab, sorted
+// along it, cut ab into pieces; each piece must be a mesh edge, or a path of
+// edges through vertices in the band up to 1.125 x the tolerance. Only input
+// points must be on the chain, though: between two input points (or the
+// segment's ends) any path of edges moving forward along ab through vertices
+// within the band will do (another segment's Steiner points, when the two run
+// within the tolerance of each other, need not be on both). A piece that lies outside the
+// meshed area (its midpoint, and its end if that end is not a mesh vertex,
+// outside every triangle) is not required: that part of the segment was
+// removed with a hole or the exterior. Crossing segments need nothing
+// special: edges cannot cross, so their paths share the crossing vertex.
 // ---------------------------------------------------------------------------
 struct SegmentGeometry
 {
@@ -924,11 +928,40 @@ struct SegmentMembership
   }
 };
 
+// Is there a path of mesh edges from p to q through the allowed vertices
+// strictly between them along the segment, moving forward along it? Each
+// allowed vertex (in order) is reached when it has an edge to one of the
+// last few vertices reached: a chain steps to the next vertex along it, and
+// two chains interleaved within the tolerance step over a few of the other's.
+bool pathThroughAllowed(const Mesh& mesh, const std::vector<std::pair<double, std::uint32_t>>& allowed,
+                        double from, double to, std::uint32_t p, std::uint32_t q)
+{
+  constexpr std::size_t kLookBack = 16;
+  std::vector<std::uint32_t> reached{p};
+  auto reachable = [&](std::uint32_t v) {
+    const std::size_t first = reached.size() > kLookBack ? reached.size() - kLookBack : 0;
+    for (std::size_t i = reached.size(); i-- > first;)
+      if (mesh.hasEdge(reached[i], v))
+        return true;
+    return false;
+  };
+  const auto begin = std::upper_bound(allowed.begin(), allowed.end(), std::make_pair(from, kNone));
+  for (auto it = begin; it != allowed.end() && it->first < to; ++it)
+    if (it->first > from && reachable(it->second))
+      reached.push_back(it->second);
+  return reached.size() > 1 && reachable(q);
+}
+
 SegmentMembership checkSegments(const Mesh& mesh, const TriangleLocator& locator, const BoxTree& vertexTree,
-                                const CleanInput& input, double coordinateTolerance, const Criteria& criteria,
-                                Report& report, FailureLog& log)
+                                const CleanInput& input, const std::vector<std::uint32_t>& inputVertex,
+                                double coordinateTolerance, const Criteria& criteria, Report& report,
+                                FailureLog& log)
 {
   SegmentMembership membership;
+  std::vector<char> isInputVertex(mesh.points.size(), 0);
+  for (const std::uint32_t v : inputVertex)
+    if (v != kNone)
+      isInputVertex[v] = 1;
   for (std::uint32_t s = 0; s < input.segments.size(); ++s)
   {
     const Point a = input.points[input.segments[s].first];
@@ -943,9 +976,12 @@ SegmentMembership checkSegments(const Mesh& mesh, const TriangleLocator& locator
     // the band, split into the vertices that must be on the chain and those
     // that may (both sorted along the segment; the band has the same line).
     const SegmentGeometry band(a, b, 1.125 * coordinateTolerance);
-    std::vector<std::pair<double, std::uint32_t>> onSegment, inBandOnly;
+    std::vector<std::pair<double, std::uint32_t>> onSegment, inBandOnly, inBand;
     for (const auto& entry : verticesOnSegment(mesh, vertexTree, band))
+    {
       (seg.holds(mesh.points[entry.second]) ? onSegment : inBandOnly).push_back(entry);
+      inBand.push_back(entry);
+    }
     for (const auto& [position, v] : onSegment)
       membership.vertexSegment.push_back({v, s});
     if (!criteria.requireAllSegments)
@@ -991,6 +1027,27 @@ SegmentMembership checkSegments(const Mesh& mesh, const TriangleLocator& locator
         }
         if (at != p.vertex && mesh.hasEdge(at, q.vertex))
           continue;
+      }
+      if (p.vertex != kNone && q.vertex != kNone && (!isInputVertex[p.vertex] || !isInputVertex[q.vertex]))
+      {
+        // Only input points must be on the chain. Between the input points
+        // (or mesh vertices at the segment's ends) around p and q, any path
+        // forward along the segment through vertices within the band will
+        // do: where another segment runs within the tolerance of this one
+        // (two nearly parallel segments 1e-14 apart), the two chains cannot
+        // each hold all of the other's Steiner points.
+        std::size_t from = i, to = i + 1;
+        while (from > 0 && chain[from].vertex != kNone && !isInputVertex[chain[from].vertex])
+          --from;
+        while (to + 1 < chain.size() && chain[to].vertex != kNone && !isInputVertex[chain[to].vertex])
+          ++to;
+        const Node &first = chain[from], &last = chain[to];
+        if (first.vertex != kNone && last.vertex != kNone &&
+            pathThroughAllowed(mesh, inBand, seg.along(first.p), seg.along(last.p), first.vertex, last.vertex))
+        {
+          i = to - 1; // the loop goes on from `last`
+          continue;
+        }
       }
       const Point middle{0.5 * (p.p.x + q.p.x), 0.5 * (p.p.y + q.p.y)};
       const bool covered = locator.closedTriangleAt(middle) != kNone ||
@@ -1417,7 +1474,7 @@ Report verifyMesh(const std::vector<double>& points, const std::vector<std::uint
   const std::vector<std::uint32_t> inputVertex =
       checkInputPoints(mesh, locator, vertexTree, clean, coordinateTolerance, report, log);
   const SegmentMembership membership =
-      checkSegments(mesh, locator, vertexTree, clean, coordinateTolerance, criteria, report, log);
+      checkSegments(mesh, locator, vertexTree, clean, inputVertex, coordinateTolerance, criteria, report, log);
   checkHoles(mesh, locator, input, log);
   if (criteria.checkDomainByParity)
     checkDomainByParity(mesh, clean, log);

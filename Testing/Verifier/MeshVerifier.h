@@ -23,7 +23,9 @@
 //        "crossing"       two triangle edges cross properly
 //        "vertex-inside"  a vertex strictly inside a triangle that is not its corner
 //        "vertex-on-edge" a vertex inside an edge it is not an end of (T-junction)
-//   2. "segment"     every input segment is a chain of mesh edges. Pieces of a
+//   2. "segment"     every input segment is a chain of mesh edges (through every
+//                    input point on it, and otherwise through any vertices within
+//                    64 ulps of its line, moving forward along it). Pieces of a
 //                    segment outside the meshed area are not required (that part
 //                    was removed with a hole or the exterior), so a mesh missing
 //                    a whole region passes this check: set expectedArea too.

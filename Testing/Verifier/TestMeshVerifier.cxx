@@ -243,6 +243,42 @@ TEST(MeshVerifier, NearlyCollinearTriangleGetsExactSignAtExtremeScales)
   }
 }
 
+TEST(MeshVerifier, NearlyParallelSegmentsNeedNotShareSteinerPoints)
+{
+  // Segment s1 A(0,0)-B(2,0) and segment s2 D(-1,h)-E(3,h) with h = 0.7e-14,
+  // a sixth of the on-segment tolerance (64 ulps of the largest coordinate,
+  // 3): A and B are on both (input points: required on both chains), and the
+  // Steiner point M(1,h) that splits s2 is within the tolerance of s1 too.
+  // s1 runs A-B directly, s2 A-M-B beside it (a valid sliver). (The finding
+  // that made Steiner points of another segment optional, where s1's chain
+  // could not reach such a point at all, is the fuzz regression
+  // engine-tiny-scale-nearly-parallel-segments-steiner-point-of-the-other.)
+  const double h = 0.7e-14;
+  const Points points = {0, 0, 2, 0, -1, h, 3, h, 1, h, 1, 1, 1, -1};
+  enum { A, B, D, E, M, T, U };
+  Pslg input;
+  input.points = {0, 0, 2, 0, -1, h, 3, h};
+  input.segments = {0, 1, 2, 3};
+  const std::vector<std::uint32_t> triangles = {A, B, M, A, M, T, M, B, T, B, A, U,
+                                                D, A, T, D, U, A, B, E, T, E, B, U};
+  const Report report = verifyMesh(points, triangles, input, Criteria{});
+  EXPECT_FALSE(report.hasFailure("segment")) << describe(report);
+  EXPECT_TRUE(report.ok) << describe(report);
+
+  // A-B flipped away (the diagonal M-U instead), so the segments must run
+  // through M: with M at 1e-12, far beyond the tolerance (4.3e-14 here), no
+  // path is within it and both segments fail.
+  Points far = points;
+  far[2 * M + 1] = 1e-12;
+  const std::vector<std::uint32_t> flipped = {A, U, M, M, U, B, A, M, T, M, B, T,
+                                              D, A, T, D, U, A, B, E, T, E, B, U};
+  const Report missing = verifyMesh(far, flipped, input, Criteria{});
+  EXPECT_TRUE(missing.hasFailure("segment")) << describe(missing);
+  // With M at h the same triangles are a valid chain A-M-B for both.
+  const Report through = verifyMesh(points, flipped, input, Criteria{});
+  EXPECT_FALSE(through.hasFailure("segment")) << describe(through);
+}
+
 TEST(MeshVerifier, DuplicateTriangleIsCaught)
 {
   const Report report = verifyMesh(kSquarePoints, {0, 1, 2, 0, 2, 3, 1, 2, 0}, squareInput(), strict());
