@@ -127,6 +127,29 @@ endmacro()
 
 # min_angle >= bound (1e-9 slack) unless the engine reports triangles held
 # below it by small input angles.
+# Meshes `input` at 25 degrees without and with the size options in ARGN:
+# the sized mesh must have at least 10 times the triangles, keep the angle
+# bound, and its stats must record `value` as options.<key>.
+function(expect_size_refinement input key value)
+  run(${input} plain.vtu -q 25 --stats plain.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/plain.json")
+  set(plain_triangles ${json_triangles})
+  run(${input} sized.vtu -q 25 ${ARGN} --stats sized.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/sized.json")
+  string(JSON recorded GET "${stats_text}" options ${key})
+  if(NOT recorded STREQUAL "${value}")
+    fail("stats JSON: options.${key} should be ${value}, is ${recorded}")
+  endif()
+  math(EXPR at_least "10 * ${plain_triangles}")
+  if(json_triangles LESS at_least)
+    fail("${ARGN} should refine far beyond the angle bound alone: ${json_triangles} triangles "
+      "against ${plain_triangles}")
+  endif()
+  expect_min_angle(25)
+endfunction()
+
 function(expect_min_angle bound)
   if(json_triangles_below_bound_at_small_input_angles EQUAL 0)
     if(json_min_angle LESS "${bound}")
@@ -383,23 +406,7 @@ elseif(CASE STREQUAL "size-array")
   # .poly) asks for edges of 0.02 at x = 0 and 0.2 at x = 1.
   file(WRITE "${WORK_DIR}/square-sized.poly"
     "4 2 1 0\n1 0 0 0.02\n2 1 0 0.2\n3 1 1 0.2\n4 0 1 0.02\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n")
-  run(square-sized.poly plain.vtu -q 25 --stats plain.json --quiet)
-  expect_success(TRUE)
-  read_stats("${WORK_DIR}/plain.json")
-  set(plain_triangles ${json_triangles})
-  run(square-sized.poly sized.vtu -q 25 --size-array Attribute0 --stats sized.json --quiet)
-  expect_success(TRUE)
-  read_stats("${WORK_DIR}/sized.json")
-  string(JSON name GET "${stats_text}" options size_array)
-  if(NOT name STREQUAL "Attribute0")
-    fail("stats JSON: options.size_array should be Attribute0, is ${name}")
-  endif()
-  math(EXPR at_least "10 * ${plain_triangles}")
-  if(json_triangles LESS at_least)
-    fail("--size-array Attribute0 should refine far beyond the angle bound alone: ${json_triangles} triangles "
-      "against ${plain_triangles}")
-  endif()
-  expect_min_angle(25)
+  expect_size_refinement(square-sized.poly size_array Attribute0 --size-array Attribute0)
   run(square-sized.poly bad.vtu --size-array NoSuchArray --quiet)
   if(rc EQUAL 0)
     fail("--size-array with an array the input does not have must fail")
@@ -413,23 +420,7 @@ elseif(CASE STREQUAL "size-field")
   file(WRITE "${WORK_DIR}/background.vtk"
     "# vtk DataFile Version 3.0\nbackground sizes\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 1\n"
     "ORIGIN 0 0 0\nSPACING 1 1 1\nPOINT_DATA 4\nSCALARS h double 1\nLOOKUP_TABLE default\n0.02 0.2 0.02 0.2\n")
-  run(square.poly plain.vtu -q 25 --stats plain.json --quiet)
-  expect_success(TRUE)
-  read_stats("${WORK_DIR}/plain.json")
-  set(plain_triangles ${json_triangles})
-  run(square.poly sized.vtu -q 25 --size-field background.vtk --size-array h --stats sized.json --quiet)
-  expect_success(TRUE)
-  read_stats("${WORK_DIR}/sized.json")
-  string(JSON name GET "${stats_text}" options size_field)
-  if(NOT name STREQUAL "background.vtk")
-    fail("stats JSON: options.size_field should be background.vtk, is ${name}")
-  endif()
-  math(EXPR at_least "10 * ${plain_triangles}")
-  if(json_triangles LESS at_least)
-    fail("--size-field background.vtk should refine far beyond the angle bound alone: ${json_triangles} triangles "
-      "against ${plain_triangles}")
-  endif()
-  expect_min_angle(25)
+  expect_size_refinement(square.poly size_field background.vtk --size-field background.vtk --size-array h)
   # Mistakes: no --size-array, an array the background lacks, no such file,
   # a file that is not a dataset format.
   run(square.poly bad.vtu --size-field background.vtk --quiet)
