@@ -156,6 +156,14 @@ struct PolyBuilder
     ids = { point(x0, y0), point(x1, y0), point(x1, y1), point(x0, y1) };
     return ids.front();
   }
+
+  // The unit square [0,1]^2 as one polygon cell.
+  void unitSquarePolygon()
+  {
+    std::vector<vtkIdType> outer;
+    square(0, 0, 1, 1, outer);
+    polygon(outer);
+  }
 };
 
 // The outer square [0,4]^2 as a closed polyline, the square hole
@@ -488,9 +496,7 @@ TEST(RuppertMeshFilter, HolePointsAndRegionSeedsFromFieldData)
 TEST(RuppertMeshFilter, NonFiniteCoordinateIsAnErrorWithEmptyOutput)
 {
   PolyBuilder input;
-  std::vector<vtkIdType> outer;
-  input.square(0, 0, 1, 1, outer);
-  input.polygon(outer);
+  input.unitSquarePolygon();
   input.points->SetPoint(2, std::numeric_limits<double>::quiet_NaN(), 1.0, 0.0);
 
   vtkNew<vtkRuppertMeshFilter> filter;
@@ -531,9 +537,7 @@ TEST(RuppertMeshFilter, EngineInputErrorIsAnErrorWithEmptyOutput)
 TEST(RuppertMeshFilter, MalformedSeedArrayIsAnError)
 {
   PolyBuilder input;
-  std::vector<vtkIdType> outer;
-  input.square(0, 0, 1, 1, outer);
-  input.polygon(outer);
+  input.unitSquarePolygon();
   vtkNew<vtkDoubleArray> regions;
   regions->SetName("RegionSeeds");
   regions->SetNumberOfComponents(3);
@@ -564,9 +568,7 @@ TEST(RuppertMeshFilter, EmptyInputGivesEmptyOutputSilently)
 TEST(RuppertMeshFilter, AbortGivesEmptyOutput)
 {
   PolyBuilder input;
-  std::vector<vtkIdType> outer;
-  input.square(0, 0, 1, 1, outer);
-  input.polygon(outer);
+  input.unitSquarePolygon();
 
   // Ask to stop at the first progress report: refinement to a tiny area
   // bound (about 10^6 triangles) must then give up early.
@@ -654,9 +656,7 @@ TEST(RuppertMeshFilter, RefineOffGivesTheTriangulationOfTheInput)
 TEST(RuppertMeshFilter, SteinerBudgetIsHonoured)
 {
   PolyBuilder input;
-  std::vector<vtkIdType> outer;
-  input.square(0, 0, 1, 1, outer);
-  input.polygon(outer);
+  input.unitSquarePolygon();
   vtkNew<vtkRuppertMeshFilter> filter;
   filter->SetInputData(input.polyData);
   filter->SetMaximumArea(1e-3);
@@ -1393,9 +1393,7 @@ TEST(RuppertMeshFilterPointData, BoundingBoxPointsTakeTheClosestInputValue)
   // the value at the closest point of the square, so every value stays in
   // [0, 3] and those far out equal a corner's or an edge's value.
   PolyBuilder input;
-  std::vector<vtkIdType> outer;
-  input.square(0, 0, 1, 1, outer);
-  input.polygon(outer);
+  input.unitSquarePolygon();
   vtkNew<vtkDoubleArray> f;
   f->SetName("f");
   for (double value : { 0.0, 1.0, 2.0, 3.0 })
