@@ -823,7 +823,8 @@ double largestAbsCoordinate(const CleanInput& input)
 // A mesh vertex is on segment ab when its distance to the line ab is at most
 // tolerance = 64 * DBL_EPSILON * largest |input coordinate| (rounding: a
 // crossing point or a split point is an ulp or so off the exact line) and its
-// position along ab is within [-tolerance, |ab| + tolerance]. Nothing
+// position along ab is within [0, |ab|], or it is within the tolerance of a
+// or b. Nothing
 // relative to |ab|: a vertex 1e-10 |ab| off a segment is off it, and a mesh
 // that bends the segment through it is wrong. The vertices on ab, sorted
 // along it, cut ab into pieces; each piece must be a mesh edge, or a path of
@@ -852,10 +853,17 @@ struct SegmentGeometry
   }
   double along(const Point& p) const { return (p.x - a.x) * dx + (p.y - a.y) * dy; }
   double offLine(const Point& p) const { return std::fabs((p.x - a.x) * dy - (p.y - a.y) * dx); }
+  // Within the tolerance of the line, and between the ends along it or
+  // within the tolerance of one of them (a vertex just past an end, farther
+  // than that from it, is beyond the segment, not on it).
   bool holds(const Point& p) const
   {
+    if (!(offLine(p) <= tolerance))
+      return false;
     const double t = along(p);
-    return offLine(p) <= tolerance && t >= -tolerance && t <= length + tolerance;
+    if (t >= 0 && t <= length)
+      return true;
+    return std::hypot(p.x - a.x, p.y - a.y) <= tolerance || std::hypot(p.x - b.x, p.y - b.y) <= tolerance;
   }
 };
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cfloat>
+
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -277,6 +279,24 @@ TEST(MeshVerifier, NearlyParallelSegmentsNeedNotShareSteinerPoints)
   // With M at h the same triangles are a valid chain A-M-B for both.
   const Report through = verifyMesh(points, flipped, input, Criteria{});
   EXPECT_FALSE(through.hasFailure("segment")) << describe(through);
+}
+
+TEST(MeshVerifier, VertexJustPastASegmentEndIsNotOnIt)
+{
+  // Segment A(0,0)-B(1,0); tolerance t = 64 ulps of 1. V = (1 + 0.9t, 0.9t)
+  // is within t of the segment's line and less than t past B along it, but
+  // 1.27 t from B: beyond the segment, not on it, so the chain A-B need not
+  // reach it. An edge C-D runs between B and V, so B-V is not an edge.
+  const double t = 64 * DBL_EPSILON;
+  const double cx = 1 + 0.45 * t;
+  const Points points = {0, 0, 1, 0, 1 + 0.9 * t, 0.9 * t, cx, -1, cx, 1, 3, 0};
+  enum { A, B, V, C, D, R };
+  Pslg input;
+  input.points = {0, 0, 1, 0};
+  input.segments = {0, 1};
+  const std::vector<std::uint32_t> triangles = {A, C, B, B, C, D, A, B, D, C, R, V, R, D, V, D, C, V};
+  const Report report = verifyMesh(points, triangles, input, Criteria{});
+  EXPECT_TRUE(report.ok) << describe(report);
 }
 
 TEST(MeshVerifier, DuplicateTriangleIsCaught)
