@@ -32,6 +32,11 @@ std::string vtkRuppertSizeField::Build(vtkDataSet* background, const std::string
   this->Sizes = sizes;
   this->Cell = vtkSmartPointer<vtkGenericCell>::New();
   this->Weights.assign(std::max(8, background->GetMaxCellSize()), 0.0);
+  // A little tolerance: points on the background's edges (the input's own
+  // triangulation shares the domain's boundary) must be found.
+  const double* bounds = background->GetBounds();
+  const double extent = std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
+  this->Tolerance2 = 1e-20 * extent * extent;
   if (!vtkImageData::SafeDownCast(background))
   {
     this->Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
@@ -46,25 +51,25 @@ double vtkRuppertSizeField::Evaluate(const double p[3])
   double x[3] = { p[0], p[1], p[2] };
   double pcoords[3];
   int subId = 0;
-  // A little tolerance: points on the background's edges (the input's own
-  // triangulation shares the domain's boundary) must be found.
-  const double* bounds = this->Background->GetBounds();
-  const double extent = std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
-  const double tol2 = 1e-20 * extent * extent;
   vtkIdType cellId;
   if (this->Locator)
   {
-    cellId = this->Locator->FindCell(x, tol2, this->Cell, subId, pcoords, this->Weights.data());
+    // FindCell leaves the cell found in this->Cell.
+    cellId = this->Locator->FindCell(x, this->Tolerance2, this->Cell, subId, pcoords, this->Weights.data());
   }
   else
   {
-    cellId = this->Background->FindCell(x, nullptr, this->Cell, -1, tol2, subId, pcoords, this->Weights.data());
+    cellId =
+      this->Background->FindCell(x, nullptr, this->Cell, -1, this->Tolerance2, subId, pcoords, this->Weights.data());
+    if (cellId >= 0)
+    {
+      this->Background->GetCell(cellId, this->Cell);
+    }
   }
   if (cellId < 0)
   {
     return 0.0;
   }
-  this->Background->GetCell(cellId, this->Cell);
   double size = 0.0;
   const vtkIdType n = this->Cell->GetNumberOfPoints();
   for (vtkIdType i = 0; i < n; ++i)

@@ -39,4 +39,5 @@ private:
   vtkSmartPointer<vtkAbstractCellLocator> Locator;
   vtkSmartPointer<vtkGenericCell> Cell;
   std::vector<double> Weights;
+  double Tolerance2 = 0.0; // squared search tolerance, from the background's extent
 };

@@ -291,27 +291,11 @@ void ConstraintInserter::putOnNearbySegments(std::uint32_t v, std::uint32_t s1, 
   // on that segment too: the edge opposite v is unconstrained and its
   // segment re-inserted through v.
   const double* pv = mesh_.point(v);
-  const std::uint32_t first = mesh_.vertexEdge[v];
   std::vector<std::uint32_t> opposite;
-  std::uint32_t h = first;
-  do
-  {
-    opposite.push_back(nextEdge(h));
-    h = mesh_.twin[prevEdge(h)];
-  } while (h != kNone && h != first);
-  if (h == kNone)
-  {
-    // v is on the triangulation's boundary: the rest of its star clockwise.
-    for (std::uint32_t g = first; mesh_.twin[g] != kNone;)
-    {
-      g = nextEdge(mesh_.twin[g]);
-      if (g == first)
-      {
-        break;
-      }
-      opposite.push_back(nextEdge(g));
-    }
-  }
+  mesh_.firstEdgeAround(v, [&](std::uint32_t e) {
+    opposite.push_back(nextEdge(e));
+    return false;
+  });
   for (const std::uint32_t e : opposite)
   {
     const std::uint32_t s3 = mesh_.segment[e];

@@ -31,6 +31,15 @@ constexpr double kOrientationBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
 constexpr double kInCircleBound = (10.0 + 96.0 * kEpsilon) * kEpsilon;
 } // namespace detail
 
+constexpr double kPi = 3.14159265358979323846;
+
+// |ab|^2.
+inline double squaredDistance(const double* a, const double* b)
+{
+  const double dx = a[0] - b[0], dy = a[1] - b[1];
+  return dx * dx + dy * dy;
+}
+
 // Twice the signed area of abc in floating point (not exact; for constructions).
 inline double signedArea2(const double* a, const double* b, const double* c)
 {

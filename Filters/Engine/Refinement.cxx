@@ -12,13 +12,6 @@ namespace ruppert
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
-double squaredDistance(const double* a, const double* b)
-{
-  const double dx = a[0] - b[0], dy = a[1] - b[1];
-  return dx * dx + dy * dy;
-}
 
 // Circumcenter of abc, computed from offsets relative to a (a corner of the
 // shortest edge is passed as a): the offsets are small and exact-ish, so the
@@ -373,13 +366,13 @@ bool Refiner::isExemptSkinny(std::uint32_t t, std::uint32_t shortest) const
   return false;
 }
 
-void Refiner::tileCell(const double* a, const double* b, const double* c, std::uint32_t* cell) const
+void Refiner::tileCell(const double* point, std::uint32_t* cell) const
 {
-  // The centroid's cell in the queue's fine tile grid.
+  // The point's cell in the queue's fine tile grid.
   const double last = std::ldexp(1.0, bad_.tileGridOrder()) - 1.0;
   for (int k = 0; k < 2; ++k)
   {
-    const double x = ((a[k] + b[k] + c[k]) * (1.0 / 3.0) - tileOrigin_[k]) * tilesPerUnit_;
+    const double x = (point[k] - tileOrigin_[k]) * tilesPerUnit_;
     cell[k] = std::uint32_t(std::min(last, std::max(0.0, x)));
   }
 }
@@ -439,23 +432,26 @@ void Refiner::assessTriangle(std::uint32_t t)
     {
       sizeExcess = std::max(sizeExcess, std::sqrt(longest) / settings_.maxEdgeLength);
     }
-    if (settings_.sizeField)
+    if (settings_.sizeField || sizeExcess > 0.0)
     {
-      // The size field at the centroid, kept above the resolution limit so a
-      // field that asks for nothing cannot run refinement away.
-      const double wanted = settings_.sizeField(
-        (p0[0] + p1[0] + p2[0]) * (1.0 / 3.0), (p0[1] + p1[1] + p2[1]) * (1.0 / 3.0));
-      if (wanted > 0.0 && longest > wanted * wanted)
+      const double centroid[2] = { (p0[0] + p1[0] + p2[0]) * (1.0 / 3.0), (p0[1] + p1[1] + p2[1]) * (1.0 / 3.0) };
+      if (settings_.sizeField)
       {
-        const double h = std::max(wanted, 64.0 * settings_.resolutionLimit);
-        sizeExcess = std::max(sizeExcess, std::sqrt(longest) / h);
+        // The size field at the centroid, kept above the resolution limit so
+        // a field that asks for nothing cannot run refinement away.
+        const double wanted = settings_.sizeField(centroid[0], centroid[1]);
+        if (wanted > 0.0 && longest > wanted * wanted)
+        {
+          const double h = std::max(wanted, 64.0 * settings_.resolutionLimit);
+          sizeExcess = std::max(sizeExcess, std::sqrt(longest) / h);
+        }
       }
-    }
-    if (sizeExcess > 0.0)
-    {
-      std::uint32_t cell[2];
-      tileCell(p0, p1, p2, cell);
-      bucket = bad_.sizeBucket(sizeExcess, cell[0], cell[1]);
+      if (sizeExcess > 0.0)
+      {
+        std::uint32_t cell[2];
+        tileCell(centroid, cell);
+        bucket = bad_.sizeBucket(sizeExcess, cell[0], cell[1]);
+      }
     }
   }
   if (bucket >= 0)
@@ -661,7 +657,11 @@ Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t, bool skinny)
     }
     const double* a = mesh_.point(mesh_.origin(e));
     const double* b = mesh_.point(mesh_.destination(e));
-    if (!maySplit(e) && encroaches(a, b, center))
+    if (!encroaches(a, b, center))
+    {
+      continue;
+    }
+    if (!maySplit(e))
     {
       // A protected subsegment cannot give way. Inside its lens the point
       // would see it under more than 180 - 2 alpha degrees, so the triangle
@@ -671,11 +671,8 @@ Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t, bool skinny)
       ++refusedNextToProtected;
       return TriangleOutcome::Dropped;
     }
-    if (encroaches(a, b, center))
-    {
-      encroachesAny = true;
-      deferred = deferTo(e) || deferred;
-    }
+    encroachesAny = true;
+    deferred = deferTo(e) || deferred;
   }
   if (encroachesAny)
   {

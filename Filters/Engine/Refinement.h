@@ -86,7 +86,7 @@ private:
   bool isInputLike(std::uint32_t v) const { return kinds_[v] != VertexKind::SegmentSplit; }
   void findAcuteApexes();
   void assessTriangle(std::uint32_t t);
-  void tileCell(const double* a, const double* b, const double* c, std::uint32_t* cell) const;
+  void tileCell(const double* point, std::uint32_t* cell) const; // its cell in the queue's tile grid
   bool isExemptSkinny(std::uint32_t t, std::uint32_t shortestEdge) const;
   void checkSubsegmentsOf(std::uint32_t t);
   bool encroachedByApex(std::uint32_t e) const;

@@ -55,7 +55,6 @@ const char* toString(VertexKind kind)
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 
 void checkOptions(const MeshOptions& o)
 {

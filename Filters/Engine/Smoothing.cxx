@@ -12,7 +12,6 @@ namespace ruppert
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 // A triangle within this much of the angle bound may not decrease at all.
 constexpr double kAngleMarginDegrees = 1e-6;
 // Size bounds are enforced this much tighter, relatively.
@@ -82,11 +81,6 @@ Stars findFreeStars(const Triangulation& mesh, const std::vector<VertexKind>& ki
   return stars;
 }
 
-double squared(double x)
-{
-  return x * x;
-}
-
 } // namespace
 
 double triangleMinAngleDegrees(const double* a, const double* b, const double* c)
@@ -99,7 +93,7 @@ double triangleMinAngleDegrees(const double* a, const double* b, const double* c
   {
     const double* u = p[(i + 1) % 3];
     const double* w = p[(i + 2) % 3];
-    const double l = squared(u[0] - w[0]) + squared(u[1] - w[1]);
+    const double l = squaredDistance(u, w);
     if (l < shortest)
     {
       shortest = l;
@@ -149,9 +143,9 @@ namespace
 // trigonometry.
 double minAngleSin2(const double* a, const double* b, const double* c)
 {
-  const double l0 = squared(a[0] - b[0]) + squared(a[1] - b[1]);
-  const double l1 = squared(b[0] - c[0]) + squared(b[1] - c[1]);
-  const double l2 = squared(c[0] - a[0]) + squared(c[1] - a[1]);
+  const double l0 = squaredDistance(a, b);
+  const double l1 = squaredDistance(b, c);
+  const double l2 = squaredDistance(c, a);
   const double lmin = std::min(l0, std::min(l1, l2));
   const double cross = signedArea2(a, b, c);
   return cross * cross / ((l0 + l1 + l2 - lmin - std::max(l0, std::max(l1, l2))) * std::max(l0, std::max(l1, l2)));
@@ -182,9 +176,9 @@ SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<Vertex
     : 0.0;
   const double guardSin2 = guardSin * guardSin;
   const double edgeLimit2 =
-    settings.maxEdgeLength > 0.0 ? squared(settings.maxEdgeLength) * (1.0 - 2.0 * kSizeMargin) : 0.0;
+    settings.maxEdgeLength > 0.0 ? settings.maxEdgeLength * settings.maxEdgeLength * (1.0 - 2.0 * kSizeMargin) : 0.0;
   // Per star triangle: its area bound (0: none), its quality and area now.
-  std::vector<double> areaLimit, oldSin2, oldArea;
+  std::vector<double> areaLimit, oldSin2, oldArea, newSin2;
 
   for (int sweep = 0; sweep < settings.iterations; ++sweep)
   {
@@ -210,6 +204,7 @@ SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<Vertex
       areaLimit.assign(k, 0.0);
       oldSin2.assign(k, 0.0);
       oldArea.assign(k, 0.0);
+      newSin2.assign(k, 0.0);
       for (std::uint32_t j = 0; j < k; ++j)
       {
         const double* a = mesh.point(ring[j]);
@@ -283,6 +278,7 @@ SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<Vertex
               break;
             }
             newMin = std::min(newMin, sin2);
+            newSin2[j] = sin2;
             const double newArea = 0.5 * signedArea2(q, a, b);
             if (areaLimit[j] > 0.0 && newArea > areaLimit[j] && newArea > oldArea[j])
             {
@@ -292,8 +288,8 @@ SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<Vertex
             if (edgeLimit2 > 0.0)
             {
               // Only the edges at the vertex change length.
-              const double now2 = squared(a[0] - q[0]) + squared(a[1] - q[1]);
-              const double before2 = squared(a[0] - p[0]) + squared(a[1] - p[1]);
+              const double now2 = squaredDistance(a, q);
+              const double before2 = squaredDistance(a, p);
               if (now2 > edgeLimit2 && now2 > before2)
               {
                 ok = false;
@@ -315,8 +311,7 @@ SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<Vertex
             double newSum = 0.0;
             for (std::uint32_t j = 0; j < k; ++j)
             {
-              newSum += std::asin(std::sqrt(std::min(1.0,
-                minAngleSin2(q, mesh.point(ring[j]), mesh.point(ring[(j + 1) % k])))));
+              newSum += std::asin(std::sqrt(std::min(1.0, newSin2[j]))); // filled: every j passed
             }
             ok = newSum >= oldSum;
           }

@@ -471,40 +471,7 @@ std::uint32_t Triangulation::insertBySplitting(const double* p, std::uint32_t st
 
 std::uint32_t Triangulation::findEdge(std::uint32_t u, std::uint32_t v) const
 {
-  const std::uint32_t first = vertexEdge[u];
-  if (first == kNone)
-  {
-    return kNone;
-  }
-  // Rotate counter-clockwise around u (e -> twin of the edge entering u).
-  std::uint32_t e = first;
-  do
-  {
-    if (corner[nextEdge(e)] == v)
-    {
-      return e;
-    }
-    e = twin[prevEdge(e)];
-  } while (e != kNone && e != first);
-  if (e == first)
-  {
-    return kNone;
-  }
-  // Hit the boundary: rotate clockwise from the start (e -> next of twin).
-  e = first;
-  while (twin[e] != kNone)
-  {
-    e = nextEdge(twin[e]);
-    if (e == first)
-    {
-      break;
-    }
-    if (corner[nextEdge(e)] == v)
-    {
-      return e;
-    }
-  }
-  return kNone;
+  return firstEdgeAround(u, [&](std::uint32_t e) { return corner[nextEdge(e)] == v; });
 }
 
 std::uint32_t Triangulation::flip(std::uint32_t e)

@@ -130,6 +130,45 @@ public:
   // --- topology helpers ---------------------------------------------------
   // The half-edge from u to v, or kNone if uv is not an edge.
   std::uint32_t findEdge(std::uint32_t u, std::uint32_t v) const;
+  // The first half-edge leaving u for which stop(e) is true, or kNone:
+  // counter-clockwise around u from vertexEdge[u] (e -> twin of the edge
+  // entering u), and where that reaches the triangulation's boundary, the
+  // rest clockwise from the start (e -> next of twin).
+  template <class Stop>
+  std::uint32_t firstEdgeAround(std::uint32_t u, Stop stop) const
+  {
+    const std::uint32_t first = vertexEdge[u];
+    if (first == kNone)
+    {
+      return kNone;
+    }
+    std::uint32_t e = first;
+    do
+    {
+      if (stop(e))
+      {
+        return e;
+      }
+      e = twin[prevEdge(e)];
+    } while (e != kNone && e != first);
+    if (e == first)
+    {
+      return kNone;
+    }
+    for (e = first; twin[e] != kNone;)
+    {
+      e = nextEdge(twin[e]);
+      if (e == first)
+      {
+        break;
+      }
+      if (stop(e))
+      {
+        return e;
+      }
+    }
+    return kNone;
+  }
   // Flip the diagonal of the quadrilateral formed by the triangles of e and
   // twin[e] (which must be convex). Returns the new diagonal's half-edge
   // (running from the old apex of e to the old apex of twin[e]).

@@ -984,12 +984,10 @@ SegmentMembership checkSegments(const Mesh& mesh, const TriangleLocator& locator
     // the band, split into the vertices that must be on the chain and those
     // that may (both sorted along the segment; the band has the same line).
     const SegmentGeometry band(a, b, 1.125 * coordinateTolerance);
-    std::vector<std::pair<double, std::uint32_t>> onSegment, inBandOnly, inBand;
-    for (const auto& entry : verticesOnSegment(mesh, vertexTree, band))
-    {
+    const std::vector<std::pair<double, std::uint32_t>> inBand = verticesOnSegment(mesh, vertexTree, band);
+    std::vector<std::pair<double, std::uint32_t>> onSegment, inBandOnly;
+    for (const auto& entry : inBand)
       (seg.holds(mesh.points[entry.second]) ? onSegment : inBandOnly).push_back(entry);
-      inBand.push_back(entry);
-    }
     for (const auto& [position, v] : onSegment)
       membership.vertexSegment.push_back({v, s});
     if (!criteria.requireAllSegments)
