@@ -508,6 +508,7 @@ void MeshingRun::smooth()
   settings.minAngleDegrees = refined_.minAngleDegrees;
   settings.maxArea = refined_.maxArea;
   settings.maxEdgeLength = refined_.maxEdgeLength;
+  settings.sizeField = refined_.sizeField;
   settings.regions = &domain_.regions;
   settings.progress = &options_.progress;
   stats_.anglesBeforeSmoothing = measureAngles(mesh_);

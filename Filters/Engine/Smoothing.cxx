@@ -81,6 +81,29 @@ Stars findFreeStars(const Triangulation& mesh, const std::vector<VertexKind>& ki
   return stars;
 }
 
+// Moving the free vertex from p to q keeps triangle (q, a, b) within the size
+// field: its longest edge at most the field at its centroid, unless the
+// triangle (p, a, b) already was longer than the field at its own centroid
+// and the move does not make its longest edge longer.
+bool keepsSizeField(const std::function<double(double, double)>& field, const double* p, const double* q,
+  const double* a, const double* b)
+{
+  const auto longest2 = [&](const double* v) {
+    return std::max({ squaredDistance(v, a), squaredDistance(v, b), squaredDistance(a, b) });
+  };
+  const auto limit2 = [&](const double* v) {
+    const double wanted = field((v[0] + a[0] + b[0]) * (1.0 / 3.0), (v[1] + a[1] + b[1]) * (1.0 / 3.0));
+    return wanted > 0.0 ? wanted * wanted * (1.0 - 2.0 * kSizeMargin) : HUGE_VAL;
+  };
+  const double now2 = longest2(q);
+  if (now2 <= limit2(q))
+  {
+    return true;
+  }
+  const double before2 = longest2(p);
+  return before2 > limit2(p) && now2 <= before2;
+}
+
 } // namespace
 
 double triangleMinAngleDegrees(const double* a, const double* b, const double* c)
@@ -294,6 +317,10 @@ SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<Vertex
               {
                 ok = false;
               }
+            }
+            if (ok && settings.sizeField && !keepsSizeField(settings.sizeField, p, q, a, b))
+            {
+              ok = false;
             }
           }
           if (ok)

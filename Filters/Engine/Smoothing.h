@@ -58,6 +58,7 @@
 #include "Triangulation.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace ruppert
@@ -70,6 +71,10 @@ struct SmoothingSettings
   double maxArea = 0.0;         // scaled units, as in RefinementSettings; <= 0 off
   double maxEdgeLength = 0.0;   // idem
   const std::vector<RegionInfo>* regions = nullptr; // per-region area bounds
+  // Longest edge wanted at a point (scaled units, as in RefinementSettings);
+  // null: none. A move may not leave a triangle longer than the field at its
+  // centroid unless it already was and does not grow.
+  std::function<double(double, double)> sizeField;
   // Asked after every sweep (fraction 1: refinement is done); false throws Aborted.
   const ProgressCallback* progress = nullptr;
 };

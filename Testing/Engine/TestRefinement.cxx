@@ -265,6 +265,36 @@ TEST(Refinement, ProtectedSegmentsKeepTheirVertices)
   EXPECT_THROW(generateMesh(testsupport::loadDataInput("letter-a.poly").mesh, conforming), InputError);
 }
 
+// Triangles whose longest edge is longer than field() at their centroid, and
+// triangles with their centroid in x < 0.5.
+struct SizeFieldCount
+{
+  std::size_t tooLong = 0, fineHalf = 0;
+};
+template <class Field>
+SizeFieldCount countAgainstField(const MeshOutput& out, const Field& field)
+{
+  SizeFieldCount count;
+  const std::size_t triangles = out.triangles.size() / 3;
+  for (std::size_t t = 0; t < triangles; ++t)
+  {
+    const double* p[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      p[i] = &out.points[2 * std::size_t(out.triangles[3 * t + i])];
+    }
+    const double cx = (p[0][0] + p[1][0] + p[2][0]) / 3.0, cy = (p[0][1] + p[1][1] + p[2][1]) / 3.0;
+    double longest = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      longest = std::max(longest, std::hypot(p[i][0] - p[(i + 1) % 3][0], p[i][1] - p[(i + 1) % 3][1]));
+    }
+    count.tooLong += longest > field(cx, cy) * (1.0 + 1e-12) ? 1 : 0;
+    count.fineHalf += cx < 0.5 ? 1 : 0;
+  }
+  return count;
+}
+
 // A size field: every triangle's longest edge is at most the field at its
 // centroid, the angle bound still holds, and the mesh grades with the field
 // (the fine half of the square holds most of the triangles).
@@ -280,30 +310,21 @@ TEST(Refinement, SizeFieldIsHonouredAndGrades)
   EXPECT_TRUE(out.stats.converged);
   const meshcheck::Report r = testsupport::verify(out, in, o, 1.0);
   EXPECT_TRUE(r.ok) << r.summary();
-  std::size_t fineHalf = 0, tooLong = 0;
   const std::size_t triangles = out.triangles.size() / 3;
-  for (std::size_t t = 0; t < triangles; ++t)
-  {
-    const double* p[3];
-    for (int i = 0; i < 3; ++i)
-    {
-      p[i] = &out.points[2 * std::size_t(out.triangles[3 * t + i])];
-    }
-    const double cx = (p[0][0] + p[1][0] + p[2][0]) / 3.0, cy = (p[0][1] + p[1][1] + p[2][1]) / 3.0;
-    double longest = 0.0;
-    for (int i = 0; i < 3; ++i)
-    {
-      longest = std::max(longest, std::hypot(p[i][0] - p[(i + 1) % 3][0], p[i][1] - p[(i + 1) % 3][1]));
-    }
-    tooLong += longest > field(cx, cy) * (1.0 + 1e-12) ? 1 : 0;
-    fineHalf += cx < 0.5 ? 1 : 0;
-  }
-  EXPECT_EQ(tooLong, 0u) << "triangles longer than the field asks at their centroid";
+  const SizeFieldCount count = countAgainstField(out, field);
+  const std::size_t fineHalf = count.fineHalf;
+  EXPECT_EQ(count.tooLong, 0u) << "triangles longer than the field asks at their centroid";
   EXPECT_GT(double(fineHalf), 0.8 * double(triangles)) << fineHalf << " of " << triangles << " in the fine half";
   // A uniform field of the finest size makes many more triangles.
   MeshOptions uniform = o;
   uniform.sizeField = [](double, double) { return 0.01; };
   EXPECT_GT(generateMesh(in, uniform).stats.triangles, 3 * out.stats.triangles);
+  // Smoothing keeps the field too (it moves vertices, so edges can grow).
+  MeshOptions smoothed = o;
+  smoothed.smoothingIterations = 10;
+  const MeshOutput moved = generateMesh(in, smoothed);
+  EXPECT_GT(moved.stats.smoothingMoves, 0u);
+  EXPECT_EQ(countAgainstField(moved, field).tooLong, 0u) << "after smoothing";
   std::printf("size field 0.01 + 0.2 x on the unit square at 30 degrees: %zu triangles, %zu in x < 0.5\n", triangles,
     fineHalf);
 }
