@@ -39,6 +39,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
@@ -193,6 +194,10 @@ void addStatistics(vtkFieldData* fieldData, const ruppert::MeshStats& stats)
   addCount(fieldData, "ClosedLoopFaces", stats.closedLoopFaces);
   addCount(fieldData, "HolesFromNesting", stats.holesFromNesting);
   addCount(fieldData, "HolesFromSeeds", stats.holesFromSeeds);
+  auto rule = vtkSmartPointer<vtkStringArray>::New();
+  rule->SetName("HoleRule");
+  rule->InsertNextValue(ruppert::toString(stats.holeRule));
+  fieldData->AddArray(rule);
   addCount(fieldData, "OutputVertices", stats.outputVertices);
   addCount(fieldData, "Triangles", stats.triangles);
   addCount(fieldData, "SegmentSplitVertices", stats.segmentSplitVertices);
@@ -235,6 +240,25 @@ void addStatistics(vtkFieldData* fieldData, const ruppert::MeshStats& stats)
       fieldData->AddArray(histogram);
     }
   }
+}
+
+// HoleDetection, with Auto decided by the input's field data InputFormat.
+ruppert::HoleRule holeRuleFor(int holeDetection, vtkPolyData* input)
+{
+  if (holeDetection == vtkRuppertMeshFilter::NESTING_HOLES)
+  {
+    return ruppert::HoleRule::Nesting;
+  }
+  if (holeDetection == vtkRuppertMeshFilter::SEEDS_HOLES)
+  {
+    return ruppert::HoleRule::Seeds;
+  }
+  // Auto: a Triangle file means what Triangle's -p makes of it.
+  vtkAbstractArray* format = input->GetFieldData()->GetAbstractArray("InputFormat");
+  auto* names = vtkStringArray::SafeDownCast(format);
+  const bool fromTriangleFile =
+    names && names->GetNumberOfValues() > 0 && names->GetValue(0).rfind("triangle-", 0) == 0;
+  return fromTriangleFile ? ruppert::HoleRule::Seeds : ruppert::HoleRule::Nesting;
 }
 
 void addVector(vtkFieldData* fieldData, const char* name, const std::array<double, 3>& value)
@@ -440,6 +464,19 @@ const char* vtkRuppertMeshFilter::GetPlaneAsString()
   return "Auto";
 }
 
+const char* vtkRuppertMeshFilter::GetHoleDetectionAsString()
+{
+  switch (this->HoleDetection)
+  {
+    case NESTING_HOLES:
+      return "Nesting";
+    case SEEDS_HOLES:
+      return "Seeds";
+    default:
+      return "Auto";
+  }
+}
+
 const char* vtkRuppertMeshFilter::GetDomainAsString()
 {
   return ruppert::toString(static_cast<ruppert::DomainMode>(this->Domain));
@@ -519,7 +556,19 @@ int vtkRuppertMeshFilter::RequestData(
   try
   {
     graph = vtkRuppertPlanarInput::collectPlanarGraph(input, this->Plane, this->PlanarityTolerance);
-    vtkRuppertPlanarInput::collectSeeds(input->GetFieldData(), graph.input);
+    if (!graph.seedsAsPoints)
+    {
+      // Field data seeds of earlier readers: plane coordinates that no
+      // transform of the input has moved.
+      const std::size_t before = graph.input.holes.size() + graph.input.regions.size();
+      vtkRuppertPlanarInput::collectSeeds(input->GetFieldData(), graph.input);
+      if (graph.input.holes.size() + graph.input.regions.size() > before)
+      {
+        vtkWarningMacro("hole/region seeds taken from field data HolePoints/RegionSeeds as plane "
+                        "coordinates: they do not follow a transform of the input (seeds as "
+                        "vertices marked by the point array SeedKind do)");
+      }
+    }
     vtkRuppertPlanarInput::collectSeedPoints(seeds, graph.frame, graph.input);
   }
   catch (const vtkRuppertPlanarInput::GraphError& error)
@@ -544,6 +593,7 @@ int vtkRuppertMeshFilter::RequestData(
   options.maxEdgeLength = this->MaximumEdgeLength;
   options.maxSteinerPoints = static_cast<std::int64_t>(this->MaximumSteinerPoints);
   options.domain = static_cast<ruppert::DomainMode>(this->Domain);
+  options.holes = holeRuleFor(this->HoleDetection, input);
   options.segmentMode =
     this->ConformingSegments ? ruppert::SegmentMode::Conforming : ruppert::SegmentMode::Constrained;
   options.refine = this->Refine;
@@ -658,6 +708,7 @@ void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
   os << indent << "MaximumSteinerPoints: " << this->MaximumSteinerPoints << "\n";
   os << indent << "Domain: " << this->GetDomainAsString() << "\n";
+  os << indent << "HoleDetection: " << this->GetHoleDetectionAsString() << "\n";
   os << indent << "ConformingSegments: " << (this->ConformingSegments ? "On" : "Off") << "\n";
   os << indent << "OffCenters: " << (this->OffCenters ? "On" : "Off") << "\n";
   os << indent << "SizeArrayName: " << (this->SizeArrayName && *this->SizeArrayName ? this->SizeArrayName : "(none)")

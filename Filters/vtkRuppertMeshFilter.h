@@ -13,12 +13,21 @@
 //   * an input without any cell is taken as a point cloud (every point isolated).
 //   Points are those used by cells; points shared by id or with exactly the
 //   same coordinates (after projection into the plane) are one mesh vertex.
-//   Field data, as written by vtkTrianglePolyReader:
-//   * `HolePoints` (2 or 3 components: x, y[, z]): seeds of holes;
-//   * `RegionSeeds` (4 components: x, y, attribute, maximum area).
-//   Their x, y are the in-plane coordinates (u, v) described below, which are
-//   x and y for an input in a plane z = const; a third HolePoints component
-//   is ignored. For other planes give seeds through the Seeds port.
+//   Hole and region seeds as geometry, as vtkTrianglePolyReader writes them:
+//   vertex cells whose point has the point array `SeedKind` (1 component)
+//   not 0 are seeds, not input points: 1 a hole point, 2 a region seed with
+//   the point arrays `RegionAttribute` and `RegionMaxArea` (0 or less: no
+//   area bound; both optional, 0 when absent). Seeds are points, so every
+//   filter that moves points (Transform, Reflect, Translate) moves them with
+//   the lines; they are projected into the plane like the lines. A seed
+//   point that a line or polygon uses is an error.
+//   Field data `HolePoints` (x, y[, z]) and `RegionSeeds` (x, y, attribute,
+//   maximum area), which earlier readers wrote, are read only when the input
+//   has no `SeedKind` array, as plane coordinates (u, v), with a warning that
+//   they do not follow transforms.
+//   Field data `InputFormat` ("triangle-poly", "triangle-node", written by
+//   vtkTrianglePolyReader) selects the Seeds hole rule under HoleDetection
+//   Auto.
 //
 // The plane. The input may lie in any plane in 3D (a slice of a 3D model, a
 // contour in the XZ plane). The filter chooses the plane (property Plane),
@@ -52,7 +61,7 @@
 //     attribute Region (0 when there is no Region array) and maximum area
 //     MaxArea (0 = no region-specific bound when there is no MaxArea array),
 //     except that a point whose Region value is NaN is a hole.
-//   Seeds add to the field data seeds of the main input.
+//   Seeds add to the seeds of the main input.
 //
 // Point data of the input is carried to the output (every array VTK
 // interpolates: not global or pedigree ids):
@@ -87,7 +96,8 @@
 //     (`InputVertices`, `InputSegments`, `MergedDuplicatePoints`,
 //     `DroppedZeroLengthSegments`, `DroppedRepeatedSegments`,
 //     `SegmentIntersections`, `PointsSplittingSegments`, `ClosedLoopFaces`,
-//     `HolesFromNesting`, `HolesFromSeeds`, `OutputVertices`, `Triangles`,
+//     `HolesFromNesting`, `HolesFromSeeds`, `HoleRule` (a string: "nesting"
+//     or "seeds", the rule applied), `OutputVertices`, `Triangles`,
 //     `SegmentSplitVertices`, `TriangleSplitVertices`, `IntersectionVertices`,
 //     `SteinerPoints`, `MinAngleReached`, `MaxAngleReached`,
 //     `TrianglesBelowBoundAtSmallInputAngles`, `Converged`, `Seconds`;
@@ -131,6 +141,14 @@ public:
     INTERIOR = 0,     // inside closed loops, minus holes
     CONVEX_HULL = 1,  // the convex hull of the input points
     BOUNDING_BOX = 2, // the paper's bounding square, 3x the input's span
+  };
+
+  // Which enclosed faces are holes in the Interior domain (ruppert::HoleRule).
+  enum HoleDetectionModes
+  {
+    AUTO_HOLES = 0,    // SEEDS for input read from a Triangle .poly/.node file, else NESTING
+    NESTING_HOLES = 1, // nesting by connected components, plus hole seeds
+    SEEDS_HOLES = 2,   // Triangle's -p: only hole seeds make holes
   };
 
   // The plane the input lies in; see the class comment for the in-plane
@@ -225,6 +243,27 @@ public:
   void SetDomainToConvexHull() { this->SetDomain(CONVEX_HULL); }
   void SetDomainToBoundingBox() { this->SetDomain(BOUNDING_BOX); }
   const char* GetDomainAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Which enclosed faces of the Interior domain are holes (see Domain.h):
+   * Auto (default): Seeds when the input came from a Triangle .poly/.node
+   * file (field data InputFormat, written by vtkTrianglePolyReader), Nesting
+   * otherwise. Nesting: the faces of one connected set of lines share one
+   * depth, one more than the face they lie in; odd depths are meshed, even
+   * depths are holes (a map of regions with shared borders keeps every
+   * region, a lake loop inside an island is a hole). Seeds: every face
+   * enclosed by lines is meshed and only hole seeds make holes (Triangle's
+   * meaning of a .poly file). Hole seeds remove and region seeds keep their
+   * face under both rules.
+   */
+  vtkSetClampMacro(HoleDetection, int, AUTO_HOLES, SEEDS_HOLES);
+  vtkGetMacro(HoleDetection, int);
+  void SetHoleDetectionToAuto() { this->SetHoleDetection(AUTO_HOLES); }
+  void SetHoleDetectionToNesting() { this->SetHoleDetection(NESTING_HOLES); }
+  void SetHoleDetectionToSeeds() { this->SetHoleDetection(SEEDS_HOLES); }
+  const char* GetHoleDetectionAsString();
   ///@}
 
   ///@{
@@ -359,6 +398,7 @@ protected:
   double MaximumEdgeLength = 0.0;
   vtkIdType MaximumSteinerPoints = -1;
   int Domain = INTERIOR;
+  int HoleDetection = AUTO_HOLES;
   bool ConformingSegments = false;
   bool OffCenters = true;
   int SegmentSplitting = SPLIT_SEGMENTS;

@@ -35,8 +35,9 @@ constexpr std::uint32_t kUnusedPoint = std::numeric_limits<std::uint32_t>::max()
 class PointCompactor
 {
 public:
-  PointCompactor(vtkPoints* points, PlanarGraph& graph)
+  PointCompactor(vtkPoints* points, vtkDataArray* seedKind, PlanarGraph& graph)
     : Points(points)
+    , SeedKind(seedKind)
     , Graph(graph)
     , PointToEngine(static_cast<std::size_t>(points->GetNumberOfPoints()), kUnusedPoint)
   {
@@ -53,6 +54,11 @@ public:
     if (engineIndex != kUnusedPoint)
     {
       return engineIndex;
+    }
+    if (this->isSeed(pointId))
+    {
+      throw GraphError{ "point " + std::to_string(pointId) + " is a seed (SeedKind " +
+        std::to_string(this->SeedKind->GetComponent(pointId, 0)) + ") but a line or polygon uses it" };
     }
     double p[3];
     this->Points->GetPoint(pointId, p);
@@ -73,6 +79,13 @@ public:
     return engineIndex;
   }
 
+  // A point marked as a hole or region seed (SeedKind not 0).
+  bool isSeed(vtkIdType pointId) const
+  {
+    return this->SeedKind && pointId >= 0 && pointId < this->SeedKind->GetNumberOfTuples() &&
+      this->SeedKind->GetComponent(pointId, 0) != 0.0;
+  }
+
   void segment(vtkIdType a, vtkIdType b)
   {
     const std::uint32_t ea = this->use(a);
@@ -83,6 +96,7 @@ public:
 
 private:
   vtkPoints* Points;
+  vtkDataArray* SeedKind;
   PlanarGraph& Graph;
   std::vector<std::uint32_t> PointToEngine;
 };
@@ -275,6 +289,63 @@ void fitPlane(PlanarGraph& graph, int planeMode, double relativeTolerance)
   }
 }
 
+// A one-component point array of the input's seeds, or null when absent.
+vtkDataArray* seedArray(vtkPolyData* input, const char* name)
+{
+  vtkDataArray* array = input->GetPointData()->GetArray(name);
+  if (array && array->GetNumberOfComponents() != 1)
+  {
+    throw GraphError{ std::string("point array ") + name + " needs 1 component, it has " +
+      std::to_string(array->GetNumberOfComponents()) };
+  }
+  return array;
+}
+
+// The seed vertices, projected into the plane like the lines: SeedKind 1 a
+// hole, 2 a region seed with RegionAttribute and RegionMaxArea.
+void addSeedPoints(vtkPolyData* input, vtkDataArray* seedKind, const std::vector<vtkIdType>& seedPoints,
+  PlanarGraph& graph)
+{
+  vtkDataArray* attribute = seedArray(input, "RegionAttribute");
+  vtkDataArray* maxArea = seedArray(input, "RegionMaxArea");
+  for (const vtkIdType id : seedPoints)
+  {
+    double p[3];
+    input->GetPoint(id, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      std::ostringstream message;
+      message << "seed point " << id << " has a non-finite coordinate (" << p[0] << ", " << p[1] << ", "
+              << p[2] << ")";
+      throw GraphError{ message.str() };
+    }
+    double u, v;
+    graph.frame.project(p, u, v);
+    const double kind = seedKind->GetComponent(id, 0);
+    if (kind == 1.0)
+    {
+      graph.input.holes.push_back(u);
+      graph.input.holes.push_back(v);
+    }
+    else if (kind == 2.0)
+    {
+      ruppert::RegionSeed seed;
+      seed.x = u;
+      seed.y = v;
+      seed.attribute = attribute ? attribute->GetComponent(id, 0) : 0.0;
+      seed.maxArea = maxArea ? maxArea->GetComponent(id, 0) : 0.0;
+      graph.input.regions.push_back(seed);
+    }
+    else
+    {
+      std::ostringstream message;
+      message << "point " << id << " has SeedKind " << kind
+              << "; expected 0 (input point), 1 (hole) or 2 (region seed)";
+      throw GraphError{ message.str() };
+    }
+  }
+}
+
 } // namespace
 
 PlanarGraph collectPlanarGraph(vtkPolyData* input, int planeMode, double planarityTolerance)
@@ -285,7 +356,22 @@ PlanarGraph collectPlanarGraph(vtkPolyData* input, int planeMode, double planari
   {
     return graph;
   }
-  PointCompactor compactor(points, graph);
+  vtkDataArray* seedKind = seedArray(input, "SeedKind");
+  graph.seedsAsPoints = seedKind != nullptr;
+  PointCompactor compactor(points, seedKind, graph);
+  std::vector<vtkIdType> seedPoints;
+  // A vertex (or a point of a bare point set) is an isolated input point,
+  // unless SeedKind marks it as a seed.
+  auto vertex = [&](vtkIdType id) {
+    if (compactor.isSeed(id))
+    {
+      seedPoints.push_back(id);
+    }
+    else
+    {
+      compactor.use(id);
+    }
+  };
 
   const bool hasCells = input->GetNumberOfCells() > 0;
   if (!hasCells)
@@ -293,7 +379,7 @@ PlanarGraph collectPlanarGraph(vtkPolyData* input, int planeMode, double planari
     // A bare point set: every point is an isolated vertex.
     for (vtkIdType id = 0; id < points->GetNumberOfPoints(); ++id)
     {
-      compactor.use(id);
+      vertex(id);
     }
   }
 
@@ -315,7 +401,11 @@ PlanarGraph collectPlanarGraph(vtkPolyData* input, int planeMode, double planari
   forEachCell(input->GetVerts(), [&](vtkIdType count, const vtkIdType* ids) {
     for (vtkIdType i = 0; i < count; ++i)
     {
-      compactor.use(ids[i]);
+      if (ids[i] < 0 || ids[i] >= points->GetNumberOfPoints())
+      {
+        compactor.use(ids[i]); // the out-of-range error
+      }
+      vertex(ids[i]);
     }
   });
   forEachCell(input->GetLines(), [&](vtkIdType count, const vtkIdType* ids) {
@@ -348,7 +438,12 @@ PlanarGraph collectPlanarGraph(vtkPolyData* input, int planeMode, double planari
   {
     throw GraphError{ "the input has more than 4294967294 segments" };
   }
+  if (graph.engineToPointId.empty())
+  {
+    return graph; // nothing to mesh; seeds alone mean nothing
+  }
   fitPlane(graph, planeMode, planarityTolerance);
+  addSeedPoints(input, seedKind, seedPoints, graph);
   return graph;
 }
 

@@ -5,8 +5,9 @@
 // projection of the input's points into it, and the hole and region seeds.
 // collectPlanarGraph reads the input's cells as the engine's points and
 // segments (VTK point ids compacted to the points cells use) and projects
-// them; collectSeeds / collectSeedPoints add the seeds from field data and
-// from the Seeds port, projected too. The PlanarGraph keeps what maps the
+// them, and the seeds given as marked vertices (SeedKind); collectSeeds /
+// collectSeedPoints add the seeds from old field data and from the Seeds
+// port, projected too. The PlanarGraph keeps what maps the
 // mesh back: the 3D points, the VTK point ids and the PlaneFrame. Problems
 // are thrown as GraphError, which the filter reports as its one error line.
 // A private header of the RuppertMesh::RuppertMeshFilters module (not
@@ -82,6 +83,9 @@ struct PlanarGraph
   std::vector<vtkIdType> engineToPointId; // engine input point -> VTK point id
   PlaneFrame frame;
   vtkIdType ignoredStrips = 0;
+  // The input has a SeedKind point array: its seeds are vertices (already in
+  // input.holes / input.regions), and field data seeds are not read.
+  bool seedsAsPoints = false;
 };
 
 // Thrown while collecting the graph; becomes the filter's one error line.
@@ -92,7 +96,9 @@ struct GraphError
 
 // Step 1: lines and polylines give a segment per consecutive pair of points,
 // polygons a segment per edge including the one closing the loop, vertices
-// and polyvertices isolated points.
+// and polyvertices isolated points — except vertices at points that the point
+// array SeedKind marks as seeds (1 hole, 2 region with RegionAttribute and
+// RegionMaxArea), which become hole and region seeds in the plane.
 PlanarGraph collectPlanarGraph(vtkPolyData* input, int planeMode, double planarityTolerance);
 
 // Hole points (x, y[, z]) and region seeds (x, y, attribute, maximum area)

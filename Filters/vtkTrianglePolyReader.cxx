@@ -16,6 +16,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 
 #include <algorithm>
 #include <cctype>
@@ -38,19 +39,39 @@ bool endsWithIgnoringCase(const std::string& text, const std::string& suffix)
   });
 }
 
+vtkSmartPointer<vtkDoubleArray> namedDoubleArray(const char* name, vtkIdType values)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(values);
+  return array;
+}
+
 // Lays the parsed file out as documented in the header.
-void fillPolyData(const ruppert::PolyFile& file, vtkPolyData* output)
+void fillPolyData(const ruppert::PolyFile& file, const char* formatName, vtkPolyData* output)
 {
   const ruppert::MeshInput& mesh = file.mesh;
   const vtkIdType pointCount = static_cast<vtkIdType>(mesh.points.size() / 2);
   const vtkIdType segmentCount = static_cast<vtkIdType>(mesh.segments.size() / 2);
+  const vtkIdType holeCount = static_cast<vtkIdType>(mesh.holes.size() / 2);
+  const vtkIdType regionCount = static_cast<vtkIdType>(mesh.regions.size());
+  // The file's vertices, then its hole points, then its region seeds.
+  const vtkIdType allPoints = pointCount + holeCount + regionCount;
 
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(pointCount);
+  points->SetNumberOfPoints(allPoints);
   for (vtkIdType i = 0; i < pointCount; ++i)
   {
     points->SetPoint(i, mesh.points[2 * i], mesh.points[2 * i + 1], 0.0);
+  }
+  for (vtkIdType h = 0; h < holeCount; ++h)
+  {
+    points->SetPoint(pointCount + h, mesh.holes[2 * h], mesh.holes[2 * h + 1], 0.0);
+  }
+  for (vtkIdType r = 0; r < regionCount; ++r)
+  {
+    points->SetPoint(pointCount + holeCount + r, mesh.regions[r].x, mesh.regions[r].y, 0.0);
   }
   output->SetPoints(points);
 
@@ -80,6 +101,11 @@ void fillPolyData(const ruppert::PolyFile& file, vtkPolyData* output)
       verts->InsertNextCell(1, &i);
     }
   }
+  // Seeds are vertices too, so that a Transform moves them with the lines.
+  for (vtkIdType i = pointCount; i < allPoints; ++i)
+  {
+    verts->InsertNextCell(1, &i);
+  }
   output->SetVerts(verts);
   output->SetLines(lines);
 
@@ -88,7 +114,8 @@ void fillPolyData(const ruppert::PolyFile& file, vtkPolyData* output)
   {
     auto ids = vtkSmartPointer<vtkIdTypeArray>::New();
     ids->SetName("VertexId");
-    ids->SetNumberOfValues(pointCount);
+    ids->SetNumberOfValues(allPoints);
+    ids->Fill(-1); // seeds
     for (vtkIdType i = 0; i < pointCount; ++i)
     {
       ids->SetValue(i, static_cast<vtkIdType>(file.vertexIds[i]));
@@ -99,7 +126,8 @@ void fillPolyData(const ruppert::PolyFile& file, vtkPolyData* output)
   {
     auto markers = vtkSmartPointer<vtkIntArray>::New();
     markers->SetName("BoundaryMarker");
-    markers->SetNumberOfValues(pointCount);
+    markers->SetNumberOfValues(allPoints);
+    markers->Fill(0); // seeds: Triangle's "no marker"
     for (vtkIdType i = 0; i < pointCount; ++i)
     {
       markers->SetValue(i, file.vertexMarkers[i]);
@@ -114,7 +142,8 @@ void fillPolyData(const ruppert::PolyFile& file, vtkPolyData* output)
     {
       auto attribute = vtkSmartPointer<vtkDoubleArray>::New();
       attribute->SetName(("Attribute" + std::to_string(a)).c_str());
-      attribute->SetNumberOfValues(pointCount);
+      attribute->SetNumberOfValues(allPoints);
+      attribute->Fill(0.0); // seeds carry no vertex attribute
       for (vtkIdType i = 0; i < pointCount; ++i)
       {
         attribute->SetValue(i, file.vertexAttributes[attributeCount * i + a]);
@@ -122,6 +151,23 @@ void fillPolyData(const ruppert::PolyFile& file, vtkPolyData* output)
       pointData->AddArray(attribute);
     }
   }
+
+  auto seedKind = vtkSmartPointer<vtkIntArray>::New();
+  seedKind->SetName("SeedKind");
+  seedKind->SetNumberOfValues(allPoints);
+  auto regionAttribute = namedDoubleArray("RegionAttribute", allPoints);
+  auto regionMaxArea = namedDoubleArray("RegionMaxArea", allPoints);
+  for (vtkIdType i = 0; i < allPoints; ++i)
+  {
+    const bool region = i >= pointCount + holeCount;
+    seedKind->SetValue(i, i < pointCount ? 0 : (region ? 2 : 1));
+    const ruppert::RegionSeed* seed = region ? &mesh.regions[i - pointCount - holeCount] : nullptr;
+    regionAttribute->SetValue(i, seed ? seed->attribute : 0.0);
+    regionMaxArea->SetValue(i, seed ? seed->maxArea : 0.0);
+  }
+  pointData->AddArray(seedKind);
+  pointData->AddArray(regionAttribute);
+  pointData->AddArray(regionMaxArea);
 
   // Cell order in a vtkPolyData is verts, then lines: vertex cells first.
   if (file.hasSegmentMarkers && file.segmentMarkers.size() == static_cast<std::size_t>(segmentCount))
@@ -141,6 +187,9 @@ void fillPolyData(const ruppert::PolyFile& file, vtkPolyData* output)
     output->GetCellData()->AddArray(markers);
   }
 
+  // The same seeds as field data, as earlier versions wrote them, for code
+  // that reads them there; the mesh filter ignores them when SeedKind is
+  // present (they do not follow transforms).
   auto holes = vtkSmartPointer<vtkDoubleArray>::New();
   holes->SetName("HolePoints");
   holes->SetNumberOfComponents(2);
@@ -163,6 +212,13 @@ void fillPolyData(const ruppert::PolyFile& file, vtkPolyData* output)
     regions->SetTypedTuple(static_cast<vtkIdType>(r), tuple);
   }
   output->GetFieldData()->AddArray(regions);
+
+  // What the file means: Triangle's -p domain (vtkRuppertMeshFilter's
+  // HoleDetection Auto reads this).
+  auto format = vtkSmartPointer<vtkStringArray>::New();
+  format->SetName("InputFormat");
+  format->InsertNextValue(formatName);
+  output->GetFieldData()->AddArray(format);
 }
 
 } // namespace
@@ -213,7 +269,8 @@ int vtkTrianglePolyReader::RequestData(
     vtkErrorMacro(<< error.what());
     return 1;
   }
-  fillPolyData(file, output);
+  fillPolyData(file,
+    endsWithIgnoringCase(this->FileName, ".node") ? "triangle-node" : "triangle-poly", output);
   return 1;
 }
 

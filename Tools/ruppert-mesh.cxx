@@ -22,6 +22,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridWriter.h"
 #include "vtkXMLGenericDataObjectReader.h"
@@ -65,6 +66,11 @@ const char* const kUsage =
   "  -S, --max-steiner N     at most N Steiner points (default: no limit)\n"
   "      --domain MODE       interior (default: inside closed loops, minus holes),\n"
   "                          hull (convex hull) or box (bounding square, 3x the span)\n"
+  "      --holes RULE        which enclosed faces are holes: auto (default: seeds for\n"
+  "                          .poly/.node, nesting otherwise), nesting (loops inside\n"
+  "                          a face are one deeper, even depths are holes; regions\n"
+  "                          sharing borders are one depth) or seeds (Triangle's -p:\n"
+  "                          only hole points make holes)\n"
   "      --conforming        recover segments by splitting them (conforming Delaunay)\n"
   "                          instead of inserting them as constraints\n"
   "      --no-boundary-steiner  no Steiner points on the domain's boundary (outer\n"
@@ -114,6 +120,7 @@ struct Options
   double maxEdge = 0.0;
   long long maxSteiner = -1;
   int domain = vtkRuppertMeshFilter::INTERIOR;
+  int holes = vtkRuppertMeshFilter::AUTO_HOLES;
   bool conforming = false;
   bool offCenters = true;
   int segmentSplitting = vtkRuppertMeshFilter::SPLIT_SEGMENTS;
@@ -260,6 +267,26 @@ Options parseArguments(int argc, char* argv[])
       else
       {
         throw Failure{ "--domain: '" + mode + "' is not one of interior, hull, box", kExitUsage };
+      }
+    }
+    else if (argument == "--holes")
+    {
+      const std::string rule = value();
+      if (rule == "auto")
+      {
+        options.holes = vtkRuppertMeshFilter::AUTO_HOLES;
+      }
+      else if (rule == "nesting")
+      {
+        options.holes = vtkRuppertMeshFilter::NESTING_HOLES;
+      }
+      else if (rule == "seeds")
+      {
+        options.holes = vtkRuppertMeshFilter::SEEDS_HOLES;
+      }
+      else
+      {
+        throw Failure{ "--holes: '" + rule + "' is not one of auto, nesting, seeds", kExitUsage };
       }
     }
     else if (argument == "--conforming")
@@ -533,6 +560,17 @@ double statistic(vtkFieldData* fieldData, const char* name)
   return array->GetComponent(0, 0);
 }
 
+// The hole rule the filter applied (field data HoleRule: "nesting", "seeds").
+std::string holeRule(vtkFieldData* fieldData)
+{
+  auto* rule = vtkStringArray::SafeDownCast(fieldData ? fieldData->GetAbstractArray("HoleRule") : nullptr);
+  if (!rule || rule->GetNumberOfValues() < 1)
+  {
+    throw Failure{ "internal error: the filter output has no HoleRule array", kExitInput };
+  }
+  return rule->GetValue(0);
+}
+
 std::string jsonString(const std::string& text)
 {
   std::string quoted = "\"";
@@ -608,6 +646,7 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
     }
     json << ",\n";
   }
+  json << "  \"hole_rule\": " << jsonString(holeRule(fieldData)) << ",\n";
   json << "  \"options\": {\"min_angle\": " << jsonReal(options.minAngle)
        << ", \"max_area\": " << jsonReal(options.maxArea)
        << ", \"max_edge\": " << jsonReal(options.maxEdge)
@@ -615,6 +654,10 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
        << jsonString(options.domain == vtkRuppertMeshFilter::INTERIOR
               ? "interior"
               : (options.domain == vtkRuppertMeshFilter::CONVEX_HULL ? "hull" : "box"))
+       << ", \"holes\": "
+       << jsonString(options.holes == vtkRuppertMeshFilter::AUTO_HOLES
+              ? "auto"
+              : (options.holes == vtkRuppertMeshFilter::NESTING_HOLES ? "nesting" : "seeds"))
        << ", \"conforming\": " << (options.conforming ? "true" : "false")
        << ", \"off_centers\": " << (options.offCenters ? "true" : "false")
        << ", \"segment_steiner_points\": "
@@ -709,7 +752,8 @@ void printSummary(const Options& options, vtkUnstructuredGrid* mesh)
        << count("SegmentIntersections") << " crossings and " << count("PointsSplittingSegments")
        << " points on segments split. Domain: " << count("ClosedLoopFaces")
        << " closed-loop faces, " << count("HolesFromNesting") << " holes from nesting, "
-       << count("HolesFromSeeds") << " from hole points. Written to " << options.output;
+       << count("HolesFromSeeds") << " from hole points (hole rule: " << holeRule(fieldData)
+       << "). Written to " << options.output;
   if (options.quadratic)
   {
     text << " as quadratic triangles on " << mesh->GetNumberOfPoints() << " nodes ("
@@ -802,6 +846,7 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   mesher->SetMaximumEdgeLength(options.maxEdge);
   mesher->SetMaximumSteinerPoints(static_cast<vtkIdType>(options.maxSteiner));
   mesher->SetDomain(options.domain);
+  mesher->SetHoleDetection(options.holes);
   mesher->SetConformingSegments(options.conforming);
   mesher->SetOffCenters(options.offCenters);
   mesher->SetSegmentSplitting(options.segmentSplitting);

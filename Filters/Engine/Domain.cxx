@@ -1,4 +1,4 @@
-// Domain.cxx — faces of the PSLG, nesting depth, seeds, carving.
+// Domain.cxx — faces of the PSLG, their nesting by components, seeds, carving.
 #include "Domain.h"
 
 #include "Predicates.h"
@@ -21,6 +21,128 @@ struct Faces
   std::vector<std::uint32_t> depth;          // per face
   std::uint32_t outside = kUnvisited;
 };
+
+// Union-find over vertices: the connected components of the segment graph.
+class Components
+{
+public:
+  explicit Components(std::uint32_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
+  std::uint32_t find(std::uint32_t v)
+  {
+    while (parent_[v] != v)
+    {
+      parent_[v] = parent_[parent_[v]]; // path halving
+      v = parent_[v];
+    }
+    return v;
+  }
+  void unite(std::uint32_t a, std::uint32_t b)
+  {
+    a = find(a);
+    b = find(b);
+    if (a != b)
+    {
+      parent_[std::max(a, b)] = std::min(a, b);
+    }
+  }
+
+private:
+  std::vector<std::uint32_t> parent_;
+};
+
+bool lexicographicallyBefore(const double* p, const double* q)
+{
+  return p[0] != q[0] ? p[0] < q[0] : p[1] < q[1];
+}
+
+// The triangle around v whose corner at v contains the direction (-1, 0):
+// with d1 = destination - v and d2 = apex - v (counter-clockwise, less than
+// 180 degrees apart), the wedge [d1, d2) holds (-1, 0) exactly when d1 is not
+// below v and d2 is strictly below it. Only coordinate comparisons: exact.
+std::uint32_t triangleLeftOf(const Triangulation& mesh, std::uint32_t v)
+{
+  const double vy = mesh.point(v)[1];
+  const std::uint32_t e = mesh.firstEdgeAround(v, [&](std::uint32_t h) {
+    return mesh.point(mesh.destination(h))[1] >= vy && mesh.point(mesh.apex(h))[1] < vy;
+  });
+  return e == kNone ? kNone : triangleOf(e);
+}
+
+// Nesting depths by connected components (the rule is in Domain.h). The
+// triangulation still has its enclosing triangle, so every input vertex has
+// a full ring of triangles around it.
+void assignNestingDepths(const Triangulation& mesh, Faces& faces, std::uint32_t faceCount)
+{
+  const std::uint32_t slots = mesh.triangleSlots();
+  const std::uint32_t vertices = mesh.vertexCount();
+  Components components(vertices);
+  for (std::uint32_t e = 0; e < 3 * slots; ++e)
+  {
+    if (mesh.isAlive(triangleOf(e)) && mesh.isConstrained(e))
+    {
+      components.unite(mesh.origin(e), mesh.destination(e));
+    }
+  }
+  // The lowest-leftmost vertex of each component, indexed by its root.
+  std::vector<std::uint32_t> lowestLeftmost(vertices, kNone);
+  for (std::uint32_t e = 0; e < 3 * slots; ++e)
+  {
+    if (mesh.isAlive(triangleOf(e)) && mesh.isConstrained(e))
+    {
+      const std::uint32_t v = mesh.origin(e);
+      std::uint32_t& best = lowestLeftmost[components.find(v)];
+      if (best == kNone || lexicographicallyBefore(mesh.point(v), mesh.point(best)))
+      {
+        best = v;
+      }
+    }
+  }
+  std::vector<std::uint32_t> container(vertices, kNone); // by root
+  for (std::uint32_t root = 0; root < vertices; ++root)
+  {
+    if (lowestLeftmost[root] != kNone)
+    {
+      const std::uint32_t t = triangleLeftOf(mesh, lowestLeftmost[root]);
+      container[root] = t == kNone ? kNone : faces.faceOfTriangle[t];
+    }
+  }
+  // The owner of a bounded face: a component on its boundary that it does
+  // not contain.
+  std::vector<std::uint32_t> owner(faceCount, kNone);
+  for (std::uint32_t e = 0; e < 3 * slots; ++e)
+  {
+    if (!mesh.isAlive(triangleOf(e)) || !mesh.isConstrained(e))
+    {
+      continue;
+    }
+    const std::uint32_t face = faces.faceOfTriangle[triangleOf(e)];
+    const std::uint32_t root = components.find(mesh.origin(e));
+    if (owner[face] == kNone && container[root] != face && container[root] != kNone)
+    {
+      owner[face] = root;
+    }
+  }
+  // depth(G) = 1 + depth(container(owner(G))): follow the chain of
+  // containers up to a face whose depth is known, then set it on the way back.
+  faces.depth[faces.outside] = 0;
+  std::vector<std::uint32_t> chain;
+  for (std::uint32_t f = 0; f < faceCount; ++f)
+  {
+    std::uint32_t g = f;
+    while (faces.depth[g] == kUnvisited && owner[g] != kNone && chain.size() <= faceCount)
+    {
+      chain.push_back(g);
+      g = container[owner[g]];
+    }
+    std::uint32_t d = faces.depth[g];
+    while (!chain.empty())
+    {
+      d = d == kUnvisited ? kUnvisited : d + 1;
+      faces.depth[chain.back()] = d;
+      chain.pop_back();
+    }
+  }
+}
 
 Faces labelFaces(const Triangulation& mesh, std::uint32_t outsideVertex)
 {
@@ -64,49 +186,12 @@ Faces labelFaces(const Triangulation& mesh, std::uint32_t outsideVertex)
     }
   }
 
-  // Breadth-first over faces: crossing a constrained edge into a different
-  // face is one loop deeper.
-  std::vector<std::vector<std::uint32_t>> neighbours(faceCount);
-  for (std::uint32_t t = 0; t < slots; ++t)
-  {
-    if (!mesh.isAlive(t))
-    {
-      continue;
-    }
-    for (std::uint32_t i = 0; i < 3; ++i)
-    {
-      const std::uint32_t e = 3 * t + i;
-      const std::uint32_t f = mesh.twin[e];
-      if (f == kNone || !mesh.isConstrained(e))
-      {
-        continue;
-      }
-      const std::uint32_t a = faces.faceOfTriangle[t], b = faces.faceOfTriangle[triangleOf(f)];
-      if (a != b)
-      {
-        neighbours[a].push_back(b);
-      }
-    }
-  }
   faces.depth.assign(faceCount, kUnvisited);
   if (faces.outside == kUnvisited)
   {
     return faces;
   }
-  std::vector<std::uint32_t> queue{ faces.outside };
-  faces.depth[faces.outside] = 0;
-  for (std::size_t head = 0; head < queue.size(); ++head)
-  {
-    const std::uint32_t f = queue[head];
-    for (const std::uint32_t g : neighbours[f])
-    {
-      if (faces.depth[g] == kUnvisited)
-      {
-        faces.depth[g] = faces.depth[f] + 1;
-        queue.push_back(g);
-      }
-    }
-  }
+  assignNestingDepths(mesh, faces, faceCount);
   return faces;
 }
 
@@ -128,10 +213,10 @@ bool hasClosedLoop(const Triangulation& mesh, std::uint32_t outsideVertex)
 {
   const Faces faces = labelFaces(mesh, outsideVertex);
   return std::any_of(faces.depth.begin(), faces.depth.end(),
-    [](std::uint32_t d) { return d != kUnvisited && d % 2 == 1; });
+    [](std::uint32_t d) { return d != kUnvisited && d >= 1; });
 }
 
-DomainResult carveDomain(Triangulation& mesh, DomainMode mode, std::uint32_t outsideVertex,
+DomainResult carveDomain(Triangulation& mesh, DomainMode mode, HoleRule rule, std::uint32_t outsideVertex,
   const std::vector<double>& holes, const std::vector<RegionSeed>& regions)
 {
   DomainResult result;
@@ -148,7 +233,7 @@ DomainResult carveDomain(Triangulation& mesh, DomainMode mode, std::uint32_t out
     {
       continue;
     }
-    if (mode == DomainMode::Interior)
+    if (mode == DomainMode::Interior && rule == HoleRule::Nesting)
     {
       kept[f] = d % 2 == 1;
       result.hasClosedLoop = result.hasClosedLoop || kept[f];

@@ -35,6 +35,18 @@ const char* toString(DomainMode mode)
   return "unknown";
 }
 
+const char* toString(HoleRule rule)
+{
+  switch (rule)
+  {
+    case HoleRule::Nesting:
+      return "nesting";
+    case HoleRule::Seeds:
+      return "seeds";
+  }
+  return "unknown";
+}
+
 const char* toString(VertexKind kind)
 {
   switch (kind)
@@ -334,7 +346,8 @@ void MeshingRun::carveDomain()
     seed.y = scaled(seed.y);
     seed.maxArea = seed.maxArea > 0.0 ? std::ldexp(seed.maxArea, 2 * scaleExponent_) : 0.0;
   }
-  domain_ = ruppert::carveDomain(mesh_, options_.domain, 0, holes, regions);
+  domain_ = ruppert::carveDomain(mesh_, options_.domain, options_.holes, 0, holes, regions);
+  stats_.holeRule = options_.holes;
   out_.warnings.insert(out_.warnings.end(), domain_.warnings.begin(), domain_.warnings.end());
   stats_.closedLoopFaces = domain_.keptFaces;
   stats_.holesFromNesting = domain_.holesFromNesting;

@@ -34,16 +34,31 @@ namespace ruppert
 // Which part of the plane is meshed.
 enum class DomainMode : std::uint8_t
 {
-  // Triangles enclosed by closed loops of segments, with holes found from the
-  // nesting of loops (even depth = hole) and from hole points. Faces holding a
-  // region seed are kept even at even depth. An input without any closed loop
-  // meshes its convex hull, with a warning.
+  // Triangles enclosed by closed loops of segments, minus the holes that the
+  // HoleRule finds (nesting of loops and/or hole points). Faces holding a
+  // region seed are kept even where nesting would make a hole. An input
+  // without any closed loop meshes its convex hull, with a warning.
   Interior = 0,
   // The convex hull of all input points.
   ConvexHull = 1,
   // The paper's basic algorithm: a bounding square of side 3x the input's
   // span, centred on the input, everything inside kept.
   BoundingBox = 2,
+};
+
+// Which enclosed faces are holes in DomainMode::Interior (Domain.h has the
+// geometry and pictures in words).
+enum class HoleRule : std::uint8_t
+{
+  // Nesting by connected components of the segment graph: the faces of one
+  // component (regions sharing borders) share one depth, 1 + the depth of the
+  // face that contains the component (the outside has depth 0); odd depths
+  // are meshed, even depths are holes (a lake in an island, a glyph's
+  // counter). Hole points remove their face too.
+  Nesting = 0,
+  // Triangle's meaning of a .poly file (-p): every face enclosed by segments
+  // is meshed; only hole points make holes.
+  Seeds = 1,
 };
 
 // How input segments enter the triangulation.
@@ -125,6 +140,7 @@ struct MeshOptions
   double maxEdgeLength = 0.0;      // longest edge bound (CGAL's size bound); <= 0: off
   std::int64_t maxSteinerPoints = -1; // < 0: unlimited
   DomainMode domain = DomainMode::Interior;
+  HoleRule holes = HoleRule::Nesting; // DomainMode::Interior only
   SegmentMode segmentMode = SegmentMode::Constrained;
   bool refine = true;              // false: stop after the (constrained) Delaunay triangulation
   SteinerPlacement placement = SteinerPlacement::OffCenter; // for skinny triangles
@@ -179,7 +195,8 @@ struct MeshStats
   std::uint32_t segmentIntersections = 0;  // crossing points inserted
   std::uint32_t pointsSplittingSegments = 0; // input points found inside segments
   std::uint32_t closedLoopFaces = 0;       // faces of the PSLG kept in Interior mode
-  std::uint32_t holesFromNesting = 0;      // faces removed because of loop nesting
+  HoleRule holeRule = HoleRule::Nesting;   // the rule applied (MeshOptions::holes)
+  std::uint32_t holesFromNesting = 0;      // faces removed because of loop nesting (HoleRule::Nesting)
   std::uint32_t holesFromSeeds = 0;        // faces removed by hole points
 
   // Output.
@@ -249,6 +266,7 @@ public:
 MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options);
 
 const char* toString(DomainMode mode);
+const char* toString(HoleRule rule); // "nesting", "seeds"
 const char* toString(VertexKind kind);
 
 } // namespace ruppert
