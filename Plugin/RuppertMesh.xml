@@ -21,10 +21,13 @@
         contain. The input may lie in any plane (Plane: the best-fit plane by
         default, or XY, YZ, XZ); an input farther from planar than Planarity
         Tolerance is an error naming the farthest point. Holes and regions
-        come from the optional Seeds input, or from the field data
-        HolePoints (x, y) and RegionSeeds (x, y, attribute, maximum area)
-        written by the Triangle PSLG reader (x, y are plane coordinates:
-        x and y for an input in a plane z = const).
+        come from the optional Seeds input, or from vertices marked by the
+        point array SeedKind (1 hole, 2 region, with RegionAttribute and
+        RegionMaxArea), as the Triangle PSLG reader writes them: seeds are
+        points, so Transform moves them with the lines. Hole Detection
+        decides which enclosed faces are holes: by nesting (regions that
+        share borders are all meshed, a separate loop inside a region is a
+        hole) or, for Triangle .poly files, only where hole points say.
 
         The output is an unstructured grid of triangles in the input's plane
         with the cell arrays MinAngle and MaxAngle (degrees), Area,
@@ -230,6 +233,32 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="HoleDetection"
+                         label="Hole Detection"
+                         command="SetHoleDetection"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto"/>
+          <Entry value="1" text="Nesting"/>
+          <Entry value="2" text="Seeds"/>
+        </EnumerationDomain>
+        <Documentation>
+          Which faces enclosed by segments are holes (Interior domain).
+          Nesting: all faces of one connected set of lines share one depth,
+          one more than the face the set lies in; odd depths are meshed, even
+          depths are holes. A map of regions sharing borders keeps every
+          region; a separate loop inside a region (a lake, the counter of an
+          O) is a hole, an island in that lake is meshed. Seeds: Triangle's
+          meaning of a .poly file, every enclosed face is meshed and only hole
+          points make holes. Auto (default): Seeds for input read from a
+          Triangle .poly or .node file, Nesting otherwise. Under both rules a
+          hole seed removes its face and a region seed keeps it. The field
+          data HoleRule says which rule was applied, HolesFromNesting and
+          HolesFromSeeds how many faces each removed.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="ConformingSegments"
                          label="Conforming Segments"
                          command="SetConformingSegments"
@@ -346,11 +375,15 @@
         Reads the vertices, segments, holes and regional attributes of a
         .poly file (or the vertices of a .node file; a .poly file without
         vertices takes them from the .node file next to it). Isolated
-        vertices become vertex cells, segments line cells. Point data
+        vertices become vertex cells, segments line cells, hole points and
+        region seeds vertex cells marked by the point array SeedKind (1 hole,
+        2 region; RegionAttribute, RegionMaxArea), which the Ruppert Mesh
+        filter takes as seeds (and which follow a Transform). Point data
         VertexId, BoundaryMarker and Attribute0, Attribute1, ...; cell data
-        SegmentMarker; field data HolePoints and RegionSeeds, which the Ruppert
-        Mesh filter reads. A malformed file gives one error naming the file
-        and line, and an empty output.
+        SegmentMarker; field data InputFormat (the Ruppert Mesh filter then
+        applies Triangle's hole rule), and HolePoints and RegionSeeds (the
+        seeds as earlier versions wrote them). A malformed file gives one
+        error naming the file and line, and an empty output.
       </Documentation>
 
       <StringVectorProperty name="FileName"

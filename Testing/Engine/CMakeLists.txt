@@ -8,6 +8,7 @@ add_executable(TestEngine
   TestTriangulation.cxx
   TestInputRepair.cxx
   TestDomains.cxx
+  TestNesting.cxx
   TestRefinement.cxx
   TestDataInputs.cxx
   TestGrading.cxx

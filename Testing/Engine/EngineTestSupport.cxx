@@ -40,17 +40,23 @@ DataInput loadDataInput(const std::string& name)
   std::ifstream in(path);
   std::string line;
   d.area = std::numeric_limits<double>::quiet_NaN();
+  double nestingArea = std::numeric_limits<double>::quiet_NaN();
   while (std::getline(in, line) && !line.empty() && line[0] == '#')
   {
     if (line.rfind("# area: ", 0) == 0)
     {
-      d.area = std::stod(line.substr(8));
+      d.triangleArea = std::stod(line.substr(8));
+    }
+    if (line.rfind("# area-nesting: ", 0) == 0)
+    {
+      nestingArea = std::stod(line.substr(16));
     }
     if (line.rfind("# closed: ", 0) == 0)
     {
       d.closed = line.substr(10, 3) == "yes";
     }
   }
+  d.area = std::isnan(nestingArea) ? d.triangleArea : nestingArea;
   return d;
 }
 

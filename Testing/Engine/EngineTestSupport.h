@@ -16,7 +16,11 @@ struct DataInput
 {
   std::string name;
   ruppert::MeshInput mesh;
-  double area = 0.0;   // "# area: " — the domain's exact area
+  // The domain's exact area under the engine's default HoleRule::Nesting:
+  // "# area-nesting: " where the file has one (the one file whose meaning
+  // differs between the rules), else "# area: ".
+  double area = 0.0;
+  double triangleArea = 0.0; // "# area: " — under Triangle's meaning (HoleRule::Seeds)
   bool closed = true;  // "# closed: " — no means the convex hull is meshed
 };
 

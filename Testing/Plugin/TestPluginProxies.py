@@ -33,7 +33,7 @@ failures.check(menu is not None and menu.GetAttribute("category") == "Mesh Gener
                "the filter is in the 'Mesh Generation' menu category")
 
 properties = ["MinimumAngle", "MaximumArea", "MaximumEdgeLength", "MaximumSteinerPoints",
-              "Domain", "ConformingSegments", "OffCenters", "SegmentSplitting", "Refine",
+              "Domain", "HoleDetection", "ConformingSegments", "OffCenters", "SegmentSplitting", "Refine",
               "QuadraticTriangles", "SmoothingIterations", "SizeArrayName", "Plane",
               "PlanarityTolerance"]
 inputs = ["Input", "Seeds", "SizeField"]
@@ -57,6 +57,9 @@ failures.check(angle_range is not None and angle_range.GetMinimumExists(0) and
 failures.check(mesher.GetProperty("Domain").Available ==
                ["Interior", "Convex hull", "Bounding box"],
                "Domain enumerates Interior, Convex hull, Bounding box")
+failures.check(mesher.GetProperty("HoleDetection").Available == ["Auto", "Nesting", "Seeds"],
+               "HoleDetection enumerates Auto, Nesting, Seeds")
+failures.check(mesher.HoleDetection == "Auto", "HoleDetection defaults to Auto")
 failures.check(proxy.GetProperty("MaximumSteinerPoints").IsA("vtkSMIdTypeVectorProperty"),
                "MaximumSteinerPoints is an IdTypeVectorProperty")
 smoothing_range = proxy.GetProperty("SmoothingIterations").GetDomain("range")

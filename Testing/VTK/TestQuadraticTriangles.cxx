@@ -26,6 +26,7 @@
 #include "vtkPolyData.h"
 #include "vtkQuadraticTriangle.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <gtest/gtest.h>
@@ -294,6 +295,13 @@ void expectQuadraticOf(vtkUnstructuredGrid* linear, vtkUnstructuredGrid* quadrat
   ASSERT_EQ(quadratic->GetFieldData()->GetNumberOfArrays(), linearFields->GetNumberOfArrays());
   for (int i = 0; i < linearFields->GetNumberOfArrays(); ++i)
   {
+    if (auto* text = vtkStringArray::SafeDownCast(linearFields->GetAbstractArray(i)))
+    {
+      auto* copy = vtkStringArray::SafeDownCast(quadratic->GetFieldData()->GetAbstractArray(text->GetName()));
+      ASSERT_NE(copy, nullptr) << text->GetName();
+      ASSERT_EQ(copy->GetValue(0), text->GetValue(0)) << text->GetName();
+      continue;
+    }
     vtkDataArray* from = linearFields->GetArray(i);
     ASSERT_NE(from, nullptr);
     vtkDataArray* to = quadratic->GetFieldData()->GetArray(from->GetName());

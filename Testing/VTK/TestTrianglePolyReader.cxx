@@ -16,6 +16,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 
 #include <gtest/gtest.h>
 
@@ -90,10 +91,12 @@ TEST(TrianglePolyReader, HandWrittenFileWithEverything)
   ASSERT_EQ(errors.errors, 0) << errors.lastError;
   vtkPolyData* output = reader->GetOutput();
 
-  ASSERT_EQ(output->GetNumberOfPoints(), 5);
+  // The five vertices, then the hole point, then the two region seeds.
+  ASSERT_EQ(output->GetNumberOfPoints(), 8);
   EXPECT_EQ(output->GetPoints()->GetDataType(), VTK_DOUBLE);
-  const double expected[5][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 }, { 0.25, 0.75 } };
-  for (vtkIdType i = 0; i < 5; ++i)
+  const double expected[8][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 }, { 0.25, 0.75 }, { 0.5, 0.125 },
+    { 0.5, 0.5 }, { 0.75, 0.25 } };
+  for (vtkIdType i = 0; i < 8; ++i)
   {
     double p[3];
     output->GetPoint(i, p);
@@ -102,20 +105,24 @@ TEST(TrianglePolyReader, HandWrittenFileWithEverything)
     EXPECT_EQ(p[2], 0.0);
   }
 
-  // One vertex cell for the isolated point, then the four segments.
-  ASSERT_EQ(output->GetNumberOfVerts(), 1);
+  // Vertex cells for the isolated point and the three seeds, then the four
+  // segments.
+  ASSERT_EQ(output->GetNumberOfVerts(), 4);
   ASSERT_EQ(output->GetNumberOfLines(), 4);
-  ASSERT_EQ(output->GetNumberOfCells(), 5);
-  EXPECT_EQ(output->GetCellType(0), VTK_VERTEX);
+  ASSERT_EQ(output->GetNumberOfCells(), 8);
   vtkNew<vtkIdList> ids;
-  output->GetCellPoints(0, ids);
-  ASSERT_EQ(ids->GetNumberOfIds(), 1);
-  EXPECT_EQ(ids->GetId(0), 4);
+  for (vtkIdType c = 0; c < 4; ++c)
+  {
+    EXPECT_EQ(output->GetCellType(c), VTK_VERTEX);
+    output->GetCellPoints(c, ids);
+    ASSERT_EQ(ids->GetNumberOfIds(), 1);
+    EXPECT_EQ(ids->GetId(0), 4 + c);
+  }
   const vtkIdType segments[4][2] = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 0 } };
   for (vtkIdType s = 0; s < 4; ++s)
   {
-    EXPECT_EQ(output->GetCellType(1 + s), VTK_LINE);
-    output->GetCellPoints(1 + s, ids);
+    EXPECT_EQ(output->GetCellType(4 + s), VTK_LINE);
+    output->GetCellPoints(4 + s, ids);
     ASSERT_EQ(ids->GetNumberOfIds(), 2);
     EXPECT_EQ(ids->GetId(0), segments[s][0]);
     EXPECT_EQ(ids->GetId(1), segments[s][1]);
@@ -139,15 +146,43 @@ TEST(TrianglePolyReader, HandWrittenFileWithEverything)
     EXPECT_EQ(attribute0->GetComponent(i, 0), 10.0 * (i + 1));
     EXPECT_EQ(attribute1->GetComponent(i, 0), 10.0 * (i + 1) + 1);
   }
+  for (vtkIdType i = 5; i < 8; ++i)
+  {
+    EXPECT_EQ(vertexIds->GetComponent(i, 0), -1.0) << "seeds have no file vertex id";
+    EXPECT_EQ(markers->GetComponent(i, 0), 0.0);
+  }
+
+  // Seeds as geometry: SeedKind 0 / 1 / 2, the region's attribute and area.
+  vtkDataArray* seedKind = output->GetPointData()->GetArray("SeedKind");
+  vtkDataArray* regionAttribute = output->GetPointData()->GetArray("RegionAttribute");
+  vtkDataArray* regionMaxArea = output->GetPointData()->GetArray("RegionMaxArea");
+  ASSERT_NE(seedKind, nullptr);
+  ASSERT_NE(regionAttribute, nullptr);
+  ASSERT_NE(regionMaxArea, nullptr);
+  const int expectedKinds[8] = { 0, 0, 0, 0, 0, 1, 2, 2 };
+  const double expectedAttributes[8] = { 0, 0, 0, 0, 0, 0, 3.0, -1.5 };
+  const double expectedMaxAreas[8] = { 0, 0, 0, 0, 0, 0, 0.01, 0.0 };
+  for (vtkIdType i = 0; i < 8; ++i)
+  {
+    EXPECT_EQ(seedKind->GetComponent(i, 0), expectedKinds[i]) << i;
+    EXPECT_EQ(regionAttribute->GetComponent(i, 0), expectedAttributes[i]) << i;
+    EXPECT_EQ(regionMaxArea->GetComponent(i, 0), expectedMaxAreas[i]) << i;
+  }
+  auto* format = vtkStringArray::SafeDownCast(output->GetFieldData()->GetAbstractArray("InputFormat"));
+  ASSERT_NE(format, nullptr);
+  EXPECT_EQ(format->GetValue(0), "triangle-poly");
 
   vtkDataArray* segmentMarkers = output->GetCellData()->GetArray("SegmentMarker");
   ASSERT_NE(segmentMarkers, nullptr);
   EXPECT_EQ(segmentMarkers->GetDataType(), VTK_INT);
-  ASSERT_EQ(segmentMarkers->GetNumberOfTuples(), 5);
-  EXPECT_EQ(segmentMarkers->GetComponent(0, 0), 0.0) << "vertex cells carry marker 0";
+  ASSERT_EQ(segmentMarkers->GetNumberOfTuples(), 8);
+  for (vtkIdType c = 0; c < 4; ++c)
+  {
+    EXPECT_EQ(segmentMarkers->GetComponent(c, 0), 0.0) << "vertex cells carry marker 0";
+  }
   for (vtkIdType s = 0; s < 4; ++s)
   {
-    EXPECT_EQ(segmentMarkers->GetComponent(1 + s, 0), 7.0 + s);
+    EXPECT_EQ(segmentMarkers->GetComponent(4 + s, 0), 7.0 + s);
   }
 
   vtkDataArray* holes = output->GetFieldData()->GetArray("HolePoints");
@@ -234,14 +269,16 @@ TEST(TrianglePolyReader, WrittenByTheEngineReadsBack)
   reader->Update();
   ASSERT_EQ(errors.errors, 0) << errors.lastError;
   vtkPolyData* output = reader->GetOutput();
-  ASSERT_EQ(output->GetNumberOfPoints(), 5);
+  ASSERT_EQ(output->GetNumberOfPoints(), 7); // 5 vertices, a hole point, a region seed
   for (vtkIdType i = 0; i < 5; ++i)
   {
     EXPECT_EQ(output->GetPoint(i)[0], input.points[2 * i]);
     EXPECT_EQ(output->GetPoint(i)[1], input.points[2 * i + 1]);
   }
+  EXPECT_EQ(output->GetPoint(5)[1], 2.0);
+  EXPECT_EQ(output->GetPoint(6)[0], 1.0);
   EXPECT_EQ(output->GetNumberOfLines(), 4);
-  EXPECT_EQ(output->GetNumberOfVerts(), 1);
+  EXPECT_EQ(output->GetNumberOfVerts(), 3);
   EXPECT_EQ(output->GetFieldData()->GetArray("HolePoints")->GetComponent(0, 1), 2.0);
   EXPECT_EQ(output->GetFieldData()->GetArray("RegionSeeds")->GetComponent(0, 3), 0.25);
 }
@@ -308,7 +345,9 @@ TEST(TrianglePolyReader, AgreesWithTheParserOnEveryDataFile)
     vtkPolyData* output = reader->GetOutput();
 
     const vtkIdType pointCount = static_cast<vtkIdType>(parsed.mesh.points.size() / 2);
-    ASSERT_EQ(output->GetNumberOfPoints(), pointCount);
+    const vtkIdType holeCount = static_cast<vtkIdType>(parsed.mesh.holes.size() / 2);
+    const vtkIdType regionCount = static_cast<vtkIdType>(parsed.mesh.regions.size());
+    ASSERT_EQ(output->GetNumberOfPoints(), pointCount + holeCount + regionCount);
     for (vtkIdType i = 0; i < pointCount; ++i)
     {
       ASSERT_EQ(output->GetPoint(i)[0], parsed.mesh.points[2 * i]);
@@ -327,7 +366,20 @@ TEST(TrianglePolyReader, AgreesWithTheParserOnEveryDataFile)
       ASSERT_EQ(ids->GetId(1), static_cast<vtkIdType>(parsed.mesh.segments[2 * s + 1]));
       used[ids->GetId(0)] = used[ids->GetId(1)] = true;
     }
-    EXPECT_EQ(output->GetNumberOfVerts(), std::count(used.begin(), used.end(), false));
+    EXPECT_EQ(output->GetNumberOfVerts(), std::count(used.begin(), used.end(), false) + holeCount + regionCount);
+    vtkDataArray* seedKind = output->GetPointData()->GetArray("SeedKind");
+    ASSERT_NE(seedKind, nullptr);
+    for (vtkIdType h = 0; h < holeCount; ++h)
+    {
+      EXPECT_EQ(seedKind->GetComponent(pointCount + h, 0), 1.0);
+      EXPECT_EQ(output->GetPoint(pointCount + h)[0], parsed.mesh.holes[2 * h]);
+      EXPECT_EQ(output->GetPoint(pointCount + h)[1], parsed.mesh.holes[2 * h + 1]);
+    }
+    for (vtkIdType r = 0; r < regionCount; ++r)
+    {
+      EXPECT_EQ(seedKind->GetComponent(pointCount + holeCount + r, 0), 2.0);
+      EXPECT_EQ(output->GetPoint(pointCount + holeCount + r)[0], parsed.mesh.regions[r].x);
+    }
     vtkDataArray* holes = output->GetFieldData()->GetArray("HolePoints");
     ASSERT_NE(holes, nullptr);
     ASSERT_EQ(holes->GetNumberOfTuples(), static_cast<vtkIdType>(parsed.mesh.holes.size() / 2));
