@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
-"""make_inputs.py - writes the RuppertMesh test inputs Data/*.poly and Data/README.md.
+"""make_inputs.py - writes the RuppertMesh test inputs Data/*.poly, Data/grid-3x3.vtp
+and Data/README.md.
 
 Every input is a planar straight-line graph (PSLG) written in Shewchuk's Triangle
 .poly format, numbered from 0:
 
     # <what it is; made by Testing/Data/make_inputs.py>
     # area: <exact area of the domain meshed in DomainMode::Interior>
+    [# area-nesting: <the area under HoleRule::Nesting, where it differs>]
     # closed: yes|no
+    [# seeded: every face]
     <#vertices> 2 0 0
     <id> <x> <y>
     <#segments> 0
@@ -16,19 +19,31 @@ Every input is a planar straight-line graph (PSLG) written in Shewchuk's Triangl
     [<#regions>
      <id> <x> <y> <attribute> <max area>]
 
-The area is what a correct mesh of the default "interior" domain must cover: the
-inside of the closed loops (a face nested inside an even number of loops is a
-hole), minus faces holding a hole point, plus faces holding a region seed. For an
-input without closed loops it is the area of the convex hull of the points. It is
-computed exactly: coordinates are doubles, a double is a rational number, and the
-shoelace formula over fractions.Fraction is exact; the value written is the double
-nearest to that rational.
+The area is what a correct mesh of the default "interior" domain must cover, and
+it is the same under both domain rules of Filters/Engine/Domain.h: HoleRule::Seeds
+(Triangle's -p: every face enclosed by segments, minus the faces holding a hole
+point) and HoleRule::Nesting (the faces of one connected component of the segments
+share one depth, 1 + the depth of the face holding the component's outer boundary;
+odd depths are meshed), under both plus faces holding a region seed and minus
+faces holding a hole point. So every face meant as a hole has a hole point, and
+every face meant as domain at an even depth a region seed. The one exception,
+on purpose, is two-surfaces.poly: there `# area:` is Triangle's and
+`# area-nesting:` the nesting rule's. For an input without closed loops the area
+is that of the convex hull of the points. Faces are computed exactly
+(exact_geometry.Arrangement: the boundary cycles of the segment graph, its
+connected components and the face each lies in); coordinates are doubles, a
+double is a rational number, and the shoelace formula over fractions.Fraction is
+exact; the value written is the double nearest to that rational.
 
 Each PSLG is checked before it is written (see `validate`): every segment index
 is in range, no two segments meet except at a shared endpoint (except in
-crossing-segments.poly, whose purpose is crossings), no vertex lies inside a
-segment, the closed loops do not cross one another, and every hole point lies
-strictly inside a face that is meant to be removed. All predicates are exact.
+crossing-segments.poly, whose purpose is crossings; its faces are computed after
+splitting them), no vertex lies inside a segment, every hole point and region
+seed lies strictly inside a bounded face and off every segment, no face holds
+two seeds, the areas under the two rules agree (differ for two-surfaces.poly),
+and in a map (`# seeded: every face`) every face holds a seed. All predicates
+are exact. Testing/Data/check_with_triangle.py checks the written files against
+Triangle itself.
 
 Python 3 standard library only, deterministic: running it twice writes the same
 bytes. Generated coordinates are rounded to 9 decimals so that a last-bit
@@ -44,7 +59,7 @@ import random
 import sys
 from fractions import Fraction
 
-from exact_geometry import closed_segments_meet, fmt, on_closed_segment, orient, strictly_inside
+from exact_geometry import Arrangement, closed_segments_meet, fmt, on_closed_segment, orient, vtp_text
 
 PROVENANCE = "made by Testing/Data/make_inputs.py, public domain / CC0, RuppertMesh project"
 
@@ -112,10 +127,21 @@ class Pslg:
         self.regions = []         # (x, y, attribute, max area)
         self.loops = []           # closed loops: lists of point indices
         self.allow_defects = False  # crossings, duplicates, zero-length and repeated segments allowed
+        self.rules_differ = False   # the area under nesting differs from Triangle's (two-surfaces.poly)
+        self.vtp_polygons = None    # loops to write as Data/<name>.vtp too, as VTK polygons
+        self.seeded_every_face = False  # a map: every face holds a region seed or a hole point
 
     def point(self, x, y):
         self.points.append((float(x), float(y)))
         return len(self.points) - 1
+
+    def point_at(self, x, y):
+        """The point at (x, y): an earlier one there, or a new one (for loops that
+        share borders)."""
+        p = (float(x), float(y))
+        if p in self.points:
+            return self.points.index(p)
+        return self.point(*p)
 
     def segment(self, a, b):
         self.segments.append((a, b))
@@ -133,9 +159,13 @@ class Pslg:
         return self.loop_of(ids)
 
     def loop_of(self, ids):
-        """A closed loop of segments through existing points."""
+        """A closed loop of segments through existing points; an edge that is
+        already a segment (a border shared with an earlier loop) is not repeated."""
+        present = {frozenset(s) for s in self.segments}
         for i, a in enumerate(ids):
-            self.segment(a, ids[(i + 1) % len(ids)])
+            b = ids[(i + 1) % len(ids)]
+            if frozenset((a, b)) not in present:
+                self.segment(a, b)
         self.loops.append(list(ids))
         return ids
 
@@ -150,57 +180,70 @@ class Pslg:
 
 
 # ---------------------------------------------------------------------------
-# Faces of the loop arrangement, the domain area, and validation.
+# Faces, the domain area under both rules, and validation.
 
-def loop_tree(pslg):
-    """For each loop: its exact polygon, the loops directly inside it, and its
-    depth (1 + the number of loops around it). Loops are validated not to cross,
-    so one vertex of a loop decides whether it is inside another."""
-    polygons = [pslg.loop_polygon(loop) for loop in pslg.loops]
-    n = len(polygons)
-    encloses = [[False] * n for _ in range(n)]
-    for i in range(n):
-        for j in range(n):
-            if i != j:
-                probe = next((p for p in polygons[j] if p not in polygons[i]), None)
-                if probe is None:
-                    raise ValueError(f"{pslg.name}: loops {i} and {j} have the same vertices")
-                encloses[i][j] = strictly_inside(probe, polygons[i])
-    depth = [1 + sum(encloses[k][i] for k in range(n)) for i in range(n)]
-    # Direct children: enclosed by i and one level deeper.
-    children = [[j for j in range(n) if encloses[i][j] and depth[j] == depth[i] + 1] for i in range(n)]
-    return polygons, children, depth
+def repaired_graph(pslg):
+    """Exact points and segments of the PSLG once crossings are split: equal points
+    merged, zero-length segments dropped, each segment cut at every vertex and
+    every crossing on it, repeated pieces kept once. (Only crossing-segments.poly
+    needs this; the others are checked to need none of it.)"""
+    ids = {}
+    points = []
+    for p in pslg.points:
+        q = exact(p)
+        if q not in ids:
+            ids[q] = len(points)
+            points.append(q)
+    segs = []
+    for a, b in pslg.segments:
+        pa, pb = exact(pslg.points[a]), exact(pslg.points[b])
+        if pa != pb:
+            segs.append((pa, pb))
+    cuts = [set([pa, pb]) for pa, pb in segs]
+    for i, (pa, pb) in enumerate(segs):
+        for q in points:
+            if on_closed_segment(q, pa, pb):
+                cuts[i].add(q)
+        for j in range(i + 1, len(segs)):
+            pc, pd = segs[j]
+            if properly_cross(pa, pb, pc, pd):
+                t = orient(pc, pd, pa) / (orient(pc, pd, pa) - orient(pc, pd, pb))
+                x = (pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1]))
+                cuts[i].add(x)
+                cuts[j].add(x)
+    pieces = set()
+    for (pa, pb), on in zip(segs, cuts):
+        along = sorted(on, key=lambda q: (q[0] - pa[0]) * (pb[0] - pa[0]) + (q[1] - pa[1]) * (pb[1] - pa[1]))
+        for q, r in zip(along, along[1:]):
+            for p in (q, r):
+                if p not in ids:
+                    ids[p] = len(points)
+                    points.append(p)
+            pieces.add((min(ids[q], ids[r]), max(ids[q], ids[r])))
+    return points, sorted(pieces)
 
 
-def face_of(point, polygons, children, depth):
-    """The loop whose face (inside the loop, outside its children) holds `point`,
-    or None for the unbounded face. Raises if the point is on a loop."""
-    p = exact(point)
-    best = None
-    for i, polygon in enumerate(polygons):
-        if strictly_inside(p, polygon):
-            if best is None or depth[i] > depth[best]:
-                best = i
-    return best
+def arrangement(pslg):
+    """The faces of the PSLG (exact_geometry.Arrangement)."""
+    if pslg.allow_defects:
+        points, segments = repaired_graph(pslg)
+    else:
+        points = [exact(p) for p in pslg.points]
+        segments = pslg.segments
+    return Arrangement(points, segments)
 
 
-def domain_area(pslg):
-    """Exact area meshed in interior mode: faces of odd depth, minus faces with a
-    hole point, plus faces with a region seed; the convex hull if no loop exists."""
+def domain_areas(pslg):
+    """Exact area of the domain under (HoleRule::Seeds, HoleRule::Nesting): every
+    bounded face, or the faces of odd nesting depth; minus faces with a hole
+    point, plus faces with a region seed (Filters/Engine/Domain.h). Without a
+    closed loop: the convex hull, under both."""
     if not pslg.loops:
-        hull = convex_hull([exact(p) for p in pslg.points])
-        return shoelace(hull)
-    polygons, children, depth = loop_tree(pslg)
-    face_area = [abs(shoelace(polygons[i])) - sum(abs(shoelace(polygons[j])) for j in children[i])
-                 for i in range(len(polygons))]
-    holed = {face_of(h, polygons, children, depth) for h in pslg.holes}
-    seeded = {face_of(r[:2], polygons, children, depth) for r in pslg.regions}
-    total = Fraction(0)
-    for i in range(len(polygons)):
-        kept = (depth[i] % 2 == 1 and i not in holed) or i in seeded
-        if kept:
-            total += face_area[i]
-    return total
+        hull = shoelace(convex_hull([exact(p) for p in pslg.points]))
+        return hull, hull
+    faces = arrangement(pslg)
+    seeds2, nesting2 = faces.rule_areas([exact(h) for h in pslg.holes], [exact(r[:2]) for r in pslg.regions])
+    return Fraction(seeds2) / 2, Fraction(nesting2) / 2
 
 
 def intersecting_pairs(pslg):
@@ -265,7 +308,7 @@ def points_on_segments(pslg):
     return found
 
 
-def validate(pslg, hole_faces_removed_by_seed_only=0):
+def validate(pslg):
     """Raise ValueError describing the first thing wrong with `pslg`."""
     n = len(pslg.points)
     for x, y in pslg.points:
@@ -296,24 +339,20 @@ def validate(pslg, hole_faces_removed_by_seed_only=0):
                 raise ValueError(f"{pslg.name}: loop edge is not a segment")
         if shoelace(pslg.loop_polygon(loop)) == 0:
             raise ValueError(f"{pslg.name}: loop has zero area")
-    # Hole points: strictly inside a bounded face, never on a segment, and (unless
-    # the input says otherwise) in a face that nesting already removes.
+    # Seeds: each strictly inside a bounded face, one seed to a face (rule_areas
+    # checks both), and off every segment (below).
     if pslg.loops:
-        polygons, children, depth = loop_tree(pslg)
-        odd_faces_holed = 0
-        for h in pslg.holes:
-            face = face_of(h, polygons, children, depth)
-            if face is None:
-                raise ValueError(f"{pslg.name}: hole point {h} is outside every loop")
-            if any(strictly_inside(exact(h), polygons[c]) for c in children[face]):
-                raise ValueError(f"{pslg.name}: hole point {h} misplaced")
-            if depth[face] % 2 == 1:
-                odd_faces_holed += 1
-        if odd_faces_holed != hole_faces_removed_by_seed_only:
-            raise ValueError(f"{pslg.name}: {odd_faces_holed} hole points in faces kept by nesting")
-        for r in pslg.regions:
-            if face_of(r[:2], polygons, children, depth) is None:
-                raise ValueError(f"{pslg.name}: region seed outside every loop")
+        seeds, nesting = domain_areas(pslg)
+        if seeds != nesting and not pslg.rules_differ:
+            raise ValueError(f"{pslg.name}: the area under the seeds rule ({float(seeds)}) is not the area "
+                             f"under nesting ({float(nesting)}): a face meant as a hole lacks a hole point")
+        if seeds == nesting and pslg.rules_differ:
+            raise ValueError(f"{pslg.name}: the rules were meant to differ")
+        if pslg.seeded_every_face:
+            faces = arrangement(pslg)
+            holed, seeded = faces.seeded_faces([exact(h) for h in pslg.holes], [exact(r[:2]) for r in pslg.regions])
+            if len(holed) + len(seeded) != len(faces.faces):
+                raise ValueError(f"{pslg.name}: {len(faces.faces) - len(holed) - len(seeded)} faces hold no seed")
     pts = [exact(p) for p in pslg.points]
     for h in pslg.holes + [r[:2] for r in pslg.regions]:
         if any(pts[a] != pts[b] and on_closed_segment(exact(h), pts[a], pts[b]) for a, b in pslg.segments):
@@ -324,10 +363,14 @@ def validate(pslg, hole_faces_removed_by_seed_only=0):
 # Writing.
 
 
-def poly_text(pslg, area):
+def poly_text(pslg, area, area_nesting):
     lines = [f"# {pslg.name}.poly: {pslg.summary}; {PROVENANCE}"]
     lines.append(f"# area: {fmt(area)}")
+    if area_nesting != area:
+        lines.append(f"# area-nesting: {fmt(area_nesting)}")
     lines.append(f"# closed: {'yes' if pslg.loops else 'no'}")
+    if pslg.seeded_every_face:
+        lines.append("# seeded: every face")
     for note in pslg.notes:
         lines.append(f"# {note}")
     lines.append(f"{len(pslg.points)} 2 0 0")
@@ -526,11 +569,14 @@ def square_with_holes():
 
 
 def square_nested_holes():
-    g = Pslg("square-nested-holes", "square with a square hole holding a square island; no hole points: "
-             "the hole comes from the nesting of loops alone (depth 2 = hole, depth 3 = kept)")
+    g = Pslg("square-nested-holes", "square with a square hole holding a square island: the hole has a hole "
+             "point at (3, 5) and is a hole by nesting too (depth 2 = hole, depth 3 = kept)",
+             notes=["without the hole point Triangle meshes the whole square (area 100); "
+                    "nesting alone still gives 68"])
     g.loop(square(0.0, 0.0, 10.0, 10.0))
     g.loop(square(2.0, 2.0, 8.0, 8.0))
     g.loop(square(4.0, 4.0, 6.0, 6.0))
+    g.hole(3.0, 5.0)
     return g, {}
 
 
@@ -621,12 +667,15 @@ def nested_squares(d, filled=False):
                    "the unit square is kept by a region seed (attribute 1, no area bound), as the paper meshes both")
     else:
         summary = (f"Fig. 21 of Ruppert 1995 (grading benchmark): unit square centred in a square of side {d}; "
-                   "by nesting the unit square is a hole, so the domain is the annulus between them")
+                   "the unit square is a hole (a hole point at its centre; by nesting alone it is one too), "
+                   "so the domain is the annulus between them")
     g = Pslg(name, summary)
     g.loop(square(-half, -half, half, half))
     g.loop(square(-0.5, -0.5, 0.5, 0.5))
     if filled:
         g.region(0.0, 0.0, 1, -1)
+    else:
+        g.hole(0.0, 0.0)
     return g, {}
 
 
@@ -754,15 +803,107 @@ def lake_like():
 
 
 def hole_by_point_only():
-    g = Pslg("hole-by-point-only", "square [0,10]^2 with a square hole [2,8]^2 (a hole by nesting, no hole "
-             "point) holding a triangular island that a hole point removes: the island is at depth 3, "
-             "kept by nesting, so only the hole point makes it a hole",
-             notes=["without the hole point the area would be 64 + 4.5 = 68.5"])
+    g = Pslg("hole-by-point-only", "square [0,10]^2 with a square hole [2,8]^2 (a hole point at (2.5, 5); "
+             "a hole by nesting too) holding a triangular island that a hole point removes: the island is at "
+             "depth 3, kept by nesting, so only its hole point makes it a hole",
+             notes=["without the island's hole point the area would be 64 + 4.5 = 68.5 (under both rules)"])
     g.loop(square(0.0, 0.0, 10.0, 10.0))
     g.loop(square(2.0, 2.0, 8.0, 8.0))
     g.loop([(3.5, 3.5), (6.5, 3.5), (5.0, 6.5)])
+    g.hole(2.5, 5.0)
     g.hole(5.0, 4.5)
-    return g, {"hole faces removed by seed only": 1}
+    return g, {}
+
+
+def grid_3x3():
+    g = Pslg("grid-3x3", "a 3 x 3 grid of unit squares on [0,3]^2, each shared edge one segment (16 vertices, "
+             "24 segments), no hole points: every square is domain under both rules (the regression of "
+             "issue 12: the centre square touches no outer border, and the old 'fewest loops crossed' depth "
+             "made it a hole); Data/grid-3x3.vtp is the same grid as nine VTK polygons",
+             notes=["one connected component: all nine faces have nesting depth 1"])
+    ids = [[g.point(x, y) for x in range(4)] for y in range(4)]
+    g.vtp_polygons = []
+    for y in range(3):
+        for x in range(3):
+            square_ids = [ids[y][x], ids[y][x + 1], ids[y + 1][x + 1], ids[y + 1][x]]
+            g.loop_of(square_ids)
+            g.vtp_polygons.append(square_ids)
+    if (len(g.points), len(g.segments)) != (16, 24):
+        raise ValueError("grid-3x3: expected 16 vertices and 24 segments")
+    return g, {}
+
+
+def two_surfaces():
+    g = Pslg("two-surfaces", "square [0,10]^2 with a separate square loop [3,7]^2 strictly inside it and no hole "
+             "point: the one input where the rules differ (Triangle's -p and --holes seeds mesh the whole "
+             "square, area 100; --holes nesting makes the inner square a hole, area-nesting 84)",
+             notes=["the '# area:' above is Triangle's (HoleRule::Seeds); '# area-nesting:' is HoleRule::Nesting's"])
+    g.rules_differ = True
+    g.loop(square(0.0, 0.0, 10.0, 10.0))
+    g.loop(square(3.0, 3.0, 7.0, 7.0))
+    return g, {}
+
+
+# The map of map-enclaves.poly: nodes where three borders meet, and borders as
+# chains from node to node (a wiggle point in the middle of each).
+MAP_BORDERS = {
+    ("SW", "B1"): [(0.2, -0.3), (1.9, -0.9), (3.8, -0.5)],
+    ("B1", "B2"): [(3.8, -0.5), (6.1, -0.1), (8.3, -0.2)],
+    ("B2", "SE"): [(8.3, -0.2), (10.2, -0.8), (12.1, 0.4)],
+    ("SE", "R"): [(12.1, 0.4), (12.9, 2.0), (12.4, 3.7)],
+    ("R", "NE"): [(12.4, 3.7), (12.2, 6.1), (11.7, 8.2)],
+    ("NE", "T2"): [(11.7, 8.2), (9.8, 9.0), (7.9, 8.4)],
+    ("T2", "T1"): [(7.9, 8.4), (6.2, 9.1), (4.4, 8.6)],
+    ("T1", "NW"): [(4.4, 8.6), (2.1, 8.8), (-0.3, 7.9)],
+    ("NW", "L"): [(-0.3, 7.9), (-1.0, 6.0), (-0.6, 4.1)],
+    ("L", "SW"): [(-0.6, 4.1), (-0.2, 2.1), (0.2, -0.3)],
+    ("B1", "M1"): [(3.8, -0.5), (4.6, 1.7), (4.2, 3.5)],
+    ("B2", "M2"): [(8.3, -0.2), (7.4, 2.3), (7.7, 4.6)],
+    ("L", "M1"): [(-0.6, 4.1), (2.0, 3.3), (4.2, 3.5)],
+    ("M1", "M2"): [(4.2, 3.5), (6.0, 4.4), (7.7, 4.6)],
+    ("M2", "R"): [(7.7, 4.6), (10.1, 3.2), (12.4, 3.7)],
+    ("M1", "T1"): [(4.2, 3.5), (3.6, 6.0), (4.4, 8.6)],
+    ("M2", "T2"): [(7.7, 4.6), (8.6, 6.5), (7.9, 8.4)],
+}
+
+# (name, nodes around it, region seed), attributes 1..6 in this order.
+MAP_REGIONS = [
+    ("A", ["SW", "B1", "M1", "L"], (2.0, 1.5)),
+    ("B", ["B1", "B2", "M2", "M1"], (4.9, 0.6)),
+    ("C", ["B2", "SE", "R", "M2"], (10.0, 2.0)),
+    ("D", ["L", "M1", "T1", "NW"], (1.8, 6.0)),
+    ("E", ["M1", "M2", "T2", "T1"], (4.3, 5.0)),
+    ("F", ["M2", "R", "NE", "T2"], (10.0, 6.0)),
+]
+
+
+def map_enclaves():
+    g = Pslg("map-enclaves", "a made-up map of six regions in a 3 x 2 layout of irregular polygons sharing borders, "
+             "an enclave (region 7, a loop inside region 2 touching no other border), a lake in region 5 (water: "
+             "a hole point) holding an island (region 8); a region seed in every region (attributes 1 to 8, no "
+             "area bound), so every region is kept under both rules and the Region array tells them apart",
+             notes=["regions 1-6: A bottom-left, B bottom-middle, C bottom-right, D top-left, E top-middle, "
+                    "F top-right; 7 the enclave in B; 8 the island in the lake in E",
+                    "by nesting the enclave and the lake are at depth 2 (holes), the island at depth 3: the "
+                    "enclave is kept by its region seed, the lake is a hole by its hole point under both rules"])
+    for name, nodes, seed in MAP_REGIONS:
+        coordinates = []
+        for a, b in zip(nodes, nodes[1:] + nodes[:1]):
+            chain = MAP_BORDERS[(a, b)] if (a, b) in MAP_BORDERS else MAP_BORDERS[(b, a)][::-1]
+            coordinates.extend(chain[:-1])
+        g.loop_of([g.point_at(x, y) for x, y in coordinates])
+    enclave = [(5.2, 1.5), (6.0, 0.9), (6.8, 1.4), (6.9, 2.3), (6.1, 3.0), (5.3, 2.5)]
+    lake = [(4.7, 6.2), (5.3, 5.3), (6.5, 5.2), (7.4, 6.0), (7.3, 7.3), (6.2, 7.9), (5.0, 7.4)]
+    island = [(5.6, 6.3), (6.4, 6.0), (6.7, 6.8), (5.9, 7.1)]
+    for loop in (enclave, lake, island):
+        g.loop(loop)
+    for attribute, (_, _, (x, y)) in enumerate(MAP_REGIONS, start=1):
+        g.region(x, y, attribute, -1)
+    g.region(6.0, 2.0, 7, -1)   # the enclave
+    g.region(6.1, 6.6, 8, -1)   # the island
+    g.hole(5.2, 6.6)            # the lake, between its shore and the island
+    g.seeded_every_face = True
+    return g, {}
 
 
 INPUTS = [
@@ -783,10 +924,13 @@ INPUTS = [
     comb,
     lake_like,
     hole_by_point_only,
+    grid_3x3,
+    two_surfaces,
+    map_enclaves,
 ]
 
 
-def readme_text(rows):
+def readme_text(rows, vtp_rows):
     lines = [
         "# Data: test inputs for RuppertMesh",
         "",
@@ -796,55 +940,104 @@ def readme_text(rows):
         "`Testing/Data/make_real_inputs.py`, each with its source and licence. Do not edit the .poly files",
         "by hand: change the script and run it again. This README is generated too.",
         "",
-        "Format: Triangle's .poly, vertices numbered from 0, no attributes or boundary markers. The first",
+        "Format: Triangle's .poly, vertices numbered from 0, no attributes or boundary markers; region",
+        "seeds (`<id> <x> <y> <attribute> <max area>`, max area -1: none) where a file has them. The first",
         "comment lines of each file are read by tests:",
         "",
-        "- `# area: <value>` - the exact area of the domain meshed in the default interior mode (inside",
-        "  closed loops, a face nested in an even number of loops being a hole, minus faces holding a hole",
-        "  point, plus faces holding a region seed), computed exactly from the double coordinates and",
-        "  rounded once to a double. For inputs without closed loops: the area of the convex hull.",
+        "- `# area: <value>` - the exact area of the domain meshed in the default interior mode, which is",
+        "  the same under both domain rules (see the notes) for every file but two-surfaces.poly: the",
+        "  faces enclosed by segments, minus the faces holding a hole point (and, by nesting, minus the",
+        "  faces at even depth that hold no region seed; no file but two-surfaces.poly has one).",
+        "  Computed exactly from the double coordinates and rounded once to a double. For inputs without",
+        "  closed loops: the area of the convex hull.",
+        "- `# area-nesting: <value>` - only where the rules differ (two-surfaces.poly): the area under",
+        "  nesting; `# area:` is then Triangle's (`-p`, our `--holes seeds`).",
         "- `# closed: yes|no` - whether the input has closed loops of segments.",
+        "- `# seeded: every face` - a map: every face holds a region seed (or, for water, a hole point).",
         "",
         "The script checks every input before writing it: segment indices in range, no two segments",
         "meeting except at a shared end point, no point inside a segment, no duplicate points (all of",
-        "these except in crossing-segments.poly), loops not crossing, and each hole point strictly",
-        "inside a face that nesting already removes (except in hole-by-point-only.poly, where that is",
-        "the point).",
+        "these except in crossing-segments.poly, whose faces are computed after splitting its crossings),",
+        "every hole point and region seed strictly inside a bounded face and off every segment, at most",
+        "one seed in a face, and the area the same under both rules (except in two-surfaces.poly, where",
+        "they must differ). `Testing/Data/check_with_triangle.py DATA_DIR` checks the areas against",
+        "Triangle itself (`pip install triangle`): every file's `# area:` is Triangle's `-p` area.",
         "",
-        "| file | what it is | provenance | vertices | segments | holes | area |",
-        "|---|---|---|---|---|---|---|",
+        "| file | what it is | provenance | vertices | segments | holes | regions | area |",
+        "|---|---|---|---|---|---|---|---|",
     ]
-    for name, summary, vertices, segments, holes, area in rows:
+    for name, summary, vertices, segments, holes, regions, area in rows:
         lines.append(f"| {name}.poly | {summary} | made by Testing/Data/make_inputs.py, public domain / CC0, "
-                     f"RuppertMesh project | {vertices} | {segments} | {holes} | {area} |")
+                     f"RuppertMesh project | {vertices} | {segments} | {holes} | {regions} | {area} |")
+    lines += [
+        "",
+        "VTK inputs (VTK XML PolyData, ASCII, written by the same script without VTK: Float64 points with",
+        "z = 0, Int64 polygon connectivity and offsets; neighbouring polygons share point ids):",
+        "",
+        "| file | what it is | provenance | points | polygons | area |",
+        "|---|---|---|---|---|---|",
+    ]
+    for name, summary, count, polygons, area in vtp_rows:
+        lines.append(f"| {name}.vtp | {summary} | made by Testing/Data/make_inputs.py, public domain / CC0, "
+                     f"RuppertMesh project | {count} | {polygons} | {area} |")
     lines += [
         "",
         "## Notes",
         "",
-        "- **Domain rule assumed by the areas.** Depth of a face = the least number of segments crossed",
-        "  to reach it from the unbounded face; odd depth is domain, even depth is a hole. Where segments",
-        "  touch the outer loop (spokes.poly, dangling-and-isolated.poly) every face still touches the",
-        "  outer loop, so all of it is at depth 1.",
+        "- **Domain rule assumed by the areas** (Filters/Engine/Domain.h, issue 12). *Seeds*",
+        "  (Triangle's meaning of a .poly with `-p`; `--holes seeds`, the default for .poly/.node):",
+        "  every face enclosed by segments is meshed and only hole points make holes. *Nesting*",
+        "  (`--holes nesting`, the default for VTK input): the faces of one connected component of the",
+        "  segments share one depth, 1 + the depth of the face holding the component's outer boundary",
+        "  (outside: 0); odd depths are meshed, even depths are holes. Under both rules a region seed",
+        "  keeps its face and a hole point removes it. So every face meant as a hole has a hole point",
+        "  strictly inside it, and every face meant as domain that nesting would drop has a region seed;",
+        "  then the file means the same to Triangle and to both rules. What the files rely on:",
+        "  - hole points for every hole (letter-a, letter-r, square-with-holes, square-nested-holes,",
+        "    nested-squares-d<d>, random-pslg-<k>, lake-like, hole-by-point-only, map-enclaves' lake);",
+        "    by nesting these faces are at depth 2 and holes anyway, except hole-by-point-only's island",
+        "    (depth 3), which only its hole point removes;",
+        "  - region seeds for faces at even depth that are domain (nested-squares-filled-d100's unit",
+        "    square, the cell of crossing-segments' #, map-enclaves' enclave);",
+        "  - one connected component, all faces at depth 1 (spokes, dangling-and-isolated, grid-3x3,",
+        "    the six regions of map-enclaves): nothing needed; the old rule (depth = fewest loops crossed",
+        "    from outside) made grid-3x3's centre square a hole;",
+        "  - a separate loop inside a hole is at depth 3 and kept (square-nested-holes' island,",
+        "    map-enclaves' island, which also has a region seed);",
+        "  - two-surfaces.poly is the one file where the rules differ, on purpose: no hole point, so",
+        "    Triangle and `--holes seeds` mesh the whole square (`# area:` 100) and `--holes nesting`",
+        "    makes the inner square a hole (`# area-nesting:` 84).",
+        "- **grid-3x3.poly** / **grid-3x3.vtp**: the regression of issue 12. Nine unit squares sharing",
+        "  edges, one component: all nine are domain (18 triangles with `--no-refine`); the old engine",
+        "  dropped the centre (16). The .vtp has the same 16 points (same order) and the nine squares as",
+        "  polygons, counter-clockwise.",
+        "- **map-enclaves.poly**: regions 1-6 in a 3 x 2 layout (A, B, C bottom row, D, E, F top row,",
+        "  left to right), region 7 an enclave inside B whose border touches no other border, region 8",
+        "  an island in a lake inside E; the lake is water (a hole point). Every region has a region seed",
+        "  with its number as attribute and no area bound, so the Region cell array tells them apart and",
+        "  the enclave (depth 2 by nesting) is kept under both rules.",
         "- **nested-squares-d<d>.poly** (Fig. 21, d = 10, 100, 1000, 10^4, 10^6): the paper meshes both",
-        "  the unit square and the region between the squares. Here the unit square is a hole by nesting,",
-        "  so the domain is the annulus (area d^2 - 1). nested-squares-filled-d100.poly keeps the unit",
-        "  square with a region seed at (0, 0), attribute 1, max area -1 (area d^2 = 10000): that is the",
-        "  paper's input. Coordinates are centred on the origin.",
+        "  the unit square and the region between the squares. Here the unit square is a hole (a hole",
+        "  point at its centre), so the domain is the annulus (area d^2 - 1). nested-squares-filled-d100.poly",
+        "  keeps the unit square with a region seed at (0, 0), attribute 1, max area -1 (area d^2 = 10000):",
+        "  that is the paper's input. Coordinates are centred on the origin.",
         "- **crossing-segments.poly**: 6 proper crossings (X: 1, #: 4, the 0.5 degree pair: 1), 1 point",
         "  exactly inside a segment ((2.75, 9) on y = 9), 1 duplicate point (of (4, 4)), 1 zero-length",
         "  segment (between the duplicate and its original), 2 repeated segments (the segment",
         "  (1, 9)-(4, 9) given three times: once as is, then again in the same and in reversed order).",
-        "  The # encloses the cell [6.5, 8.5] x [6, 8] once crossings are split; by the nesting rule it",
-        "  would be depth 2, a hole, so a region seed (7.5, 7), attribute 1, max area -1 keeps it and the",
-        "  domain is the whole square (area 100).",
+        "  The # encloses the cell [6.5, 8.5] x [6, 8] once crossings are split; the # is a component of",
+        "  its own inside the square, so by nesting the cell is at depth 2, a hole: a region seed (7.5, 7),",
+        "  attribute 1, max area -1 keeps it and the domain is the whole square (area 100) under both",
+        "  rules. Triangle meshes it too (it splits the crossings and ignores the duplicate point).",
         "- **fig3-polygon.poly**: the file's comments name s and p, q and give the smallest angle of",
         "  the Delaunay triangulation of the vertices, before and after splitting s at its midpoint",
         "  (5.91 degrees, chosen to echo the 5.9 degrees of the paper's figure; the polygon is ours,",
         "  of the same kind, not a copy of the figure).",
         "- **fig24-small-angle.poly** (10 degrees) and **fig24-1deg.poly** (1 degree): vertex 0 is q,",
         "  1 is r, 2 is p; |qr| = 8, |qp| = 6, so p encroaches upon qr.",
-        "- **hole-by-point-only.poly**: the triangular island sits at depth 3 and would be kept; only",
-        "  its hole point removes it (area 64; 68.5 without the hole point).",
+        "- **hole-by-point-only.poly**: the square hole [2,8]^2 has a hole point (2.5, 5); the triangular",
+        "  island in it sits at depth 3 and would be kept by nesting; only its hole point removes it",
+        "  (area 64; 68.5 without the island's hole point, under both rules).",
         "- **dangling-and-isolated.poly**: isolated points are vertices 5-8 (inside) and 9 at (11, 11)",
         "  (outside; it is not part of the interior domain, but widens the convex hull).",
         "- **spokes-open.poly**: no closed loop; the area given is the convex hull's.",
@@ -862,13 +1055,21 @@ def main():
     out_dir = os.path.normpath(out_dir)
     os.makedirs(out_dir, exist_ok=True)
     rows = []
+    vtp_rows = []
     for make in INPUTS:
         pslg, facts = make()
-        validate(pslg, facts.get("hole faces removed by seed only", 0))
-        area = domain_area(pslg)
+        validate(pslg)
+        area, area_nesting = domain_areas(pslg)
         with open(os.path.join(out_dir, pslg.name + ".poly"), "w", encoding="ascii", newline="\n") as f:
-            f.write(poly_text(pslg, area))
-        rows.append((pslg.name, pslg.summary, len(pslg.points), len(pslg.segments), len(pslg.holes), fmt(area)))
+            f.write(poly_text(pslg, area, area_nesting))
+        rows.append((pslg.name, pslg.summary, len(pslg.points), len(pslg.segments), len(pslg.holes),
+                     len(pslg.regions), fmt(area)))
+        if pslg.vtp_polygons:
+            comment = f"{pslg.name}.vtp: the polygons of {pslg.name}.poly; {PROVENANCE}"
+            with open(os.path.join(out_dir, pslg.name + ".vtp"), "w", encoding="ascii", newline="\n") as f:
+                f.write(vtp_text(pslg.points, pslg.vtp_polygons, comment))
+            vtp_rows.append((pslg.name, f"the polygons of {pslg.name}.poly", len(pslg.points),
+                             len(pslg.vtp_polygons), fmt(area_nesting)))
         print(f"{pslg.name}.poly: {len(pslg.points)} vertices, {len(pslg.segments)} segments, "
               f"{len(pslg.holes)} holes, area {fmt(area)}")
     # Keep the section make_real_inputs.py writes (it starts at this heading).
@@ -881,7 +1082,7 @@ def main():
         if marker >= 0:
             kept = "\n" + previous[marker:]
     with open(readme, "w", encoding="utf-8", newline="\n") as f:
-        f.write(readme_text(rows) + kept)
+        f.write(readme_text(rows, vtp_rows) + kept)
 
 
 if __name__ == "__main__":
