@@ -21,6 +21,9 @@ ruppert_vtk_gtest(TestRuppertMeshFilter MeshVerifier)
 # private header, Filters/vtkRuppertQuadraticTriangles.h, the test includes).
 ruppert_vtk_gtest(TestQuadraticTriangles)
 
+# The hole rules and seeds as geometry, through readers and Transform.
+ruppert_vtk_gtest(TestDomainRules MeshVerifier VTK::FiltersGeneral VTK::IOXML VTK::CommonTransforms)
+
 ruppert_vtk_gtest(TestSizeField)
 
 # The reader test compares against the engine's own parser, so it links the

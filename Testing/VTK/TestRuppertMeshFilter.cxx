@@ -6,6 +6,7 @@
 #include "vtkRuppertMeshFilter.h"
 #include "vtkTrianglePolyReader.h"
 
+#include "FilterTestSupport.h"
 #include "MeshVerifier.h"
 
 #include "vtkCallbackCommand.h"
@@ -42,129 +43,10 @@
 #include <utility>
 #include <vector>
 
+using namespace filtertest;
+
 namespace
 {
-
-// Counts the ErrorEvent / WarningEvent a VTK object fires (observing them
-// also keeps the messages off the terminal) and keeps the last text.
-class MessageCounter
-{
-public:
-  explicit MessageCounter(vtkObject* object)
-  {
-    this->Command->SetCallback(&MessageCounter::onMessage);
-    this->Command->SetClientData(this);
-    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
-    object->AddObserver(vtkCommand::WarningEvent, this->Command);
-  }
-  int errors = 0;
-  int warnings = 0;
-  std::string lastError;
-  std::string lastWarning;
-
-private:
-  static void onMessage(vtkObject*, unsigned long event, void* clientData, void* callData)
-  {
-    auto* self = static_cast<MessageCounter*>(clientData);
-    const std::string text = callData ? static_cast<const char*>(callData) : "";
-    if (event == vtkCommand::ErrorEvent)
-    {
-      ++self->errors;
-      self->lastError = text;
-    }
-    else
-    {
-      ++self->warnings;
-      self->lastWarning = text;
-    }
-  }
-  vtkNew<vtkCallbackCommand> Command;
-};
-
-// Builds a vtkPolyData and, alongside, the PSLG the verifier should see.
-struct PolyBuilder
-{
-  vtkNew<vtkPolyData> polyData;
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> verts, lines, polys;
-  meshcheck::Pslg pslg;
-  double z = 0.0;
-
-  PolyBuilder()
-  {
-    points->SetDataTypeToDouble();
-    polyData->SetPoints(points);
-    polyData->SetVerts(verts);
-    polyData->SetLines(lines);
-    polyData->SetPolys(polys);
-  }
-
-  vtkIdType point(double x, double y)
-  {
-    pslg.points.push_back(x);
-    pslg.points.push_back(y);
-    return points->InsertNextPoint(x, y, z);
-  }
-
-  void segmentsOf(const std::vector<vtkIdType>& ids, bool closed)
-  {
-    for (std::size_t i = 0; i + 1 < ids.size(); ++i)
-    {
-      pslg.segments.push_back(static_cast<std::uint32_t>(ids[i]));
-      pslg.segments.push_back(static_cast<std::uint32_t>(ids[i + 1]));
-    }
-    if (closed)
-    {
-      pslg.segments.push_back(static_cast<std::uint32_t>(ids.back()));
-      pslg.segments.push_back(static_cast<std::uint32_t>(ids.front()));
-    }
-  }
-
-  void polyline(const std::vector<vtkIdType>& ids)
-  {
-    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    segmentsOf(ids, false);
-  }
-
-  void polygon(const std::vector<vtkIdType>& ids)
-  {
-    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    segmentsOf(ids, true);
-  }
-
-  void vertex(vtkIdType id) { verts->InsertNextCell(1, &id); }
-
-  void hole(double x, double y)
-  {
-    auto holes = vtkDoubleArray::SafeDownCast(polyData->GetFieldData()->GetArray("HolePoints"));
-    if (!holes)
-    {
-      auto array = vtkSmartPointer<vtkDoubleArray>::New();
-      array->SetName("HolePoints");
-      array->SetNumberOfComponents(2);
-      polyData->GetFieldData()->AddArray(array);
-      holes = array;
-    }
-    const double xy[2] = { x, y };
-    holes->InsertNextTuple(xy);
-    pslg.holes.push_back(x);
-    pslg.holes.push_back(y);
-  }
-
-  vtkIdType square(double x0, double y0, double x1, double y1, std::vector<vtkIdType>& ids)
-  {
-    ids = { point(x0, y0), point(x1, y0), point(x1, y1), point(x0, y1) };
-    return ids.front();
-  }
-
-  // The unit square [0,1]^2 as one polygon cell.
-  void unitSquarePolygon()
-  {
-    std::vector<vtkIdType> outer;
-    square(0, 0, 1, 1, outer);
-    polygon(outer);
-  }
-};
 
 // The outer square [0,4]^2 as a closed polyline, the square hole
 // [1.5,2.5]^2 as a polygon (a hole by nesting), one vtkLine cell inside the
@@ -183,56 +65,6 @@ void buildSquareWithHole(PolyBuilder& input)
   const vtkIdType b = input.point(1.0, 3.5);
   input.polyline({ a, b });
   input.vertex(input.point(3.2, 0.8));
-}
-
-struct ExtractedMesh
-{
-  std::vector<double> points;
-  std::vector<std::uint32_t> triangles;
-};
-
-ExtractedMesh extract(vtkUnstructuredGrid* grid)
-{
-  ExtractedMesh mesh;
-  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    grid->GetPoint(i, p);
-    mesh.points.push_back(p[0]);
-    mesh.points.push_back(p[1]);
-  }
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
-  {
-    grid->GetCellPoints(c, ids);
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-    {
-      mesh.triangles.push_back(static_cast<std::uint32_t>(ids->GetId(k)));
-    }
-  }
-  return mesh;
-}
-
-std::string failuresOf(const meshcheck::Report& report)
-{
-  std::ostringstream text;
-  text << report.summary() << "\n";
-  for (const std::string& line : report.failures)
-  {
-    text << "  " << line << "\n";
-  }
-  return text.str();
-}
-
-double fieldValue(vtkUnstructuredGrid* grid, const char* name)
-{
-  vtkDataArray* array = grid->GetFieldData()->GetArray(name);
-  if (!array || array->GetNumberOfTuples() != 1)
-  {
-    ADD_FAILURE() << "field data array " << name << " missing or not a single value";
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  return array->GetComponent(0, 0);
 }
 
 double arrayMinimum(vtkDataArray* array)
