@@ -17,6 +17,7 @@ set(ruppert_plugin_tests
   TestPluginBadInput        # collinear, coincident, NaN: one error, empty output, recovery
   TestPluginProxies         # the XML: labels, menu, domains, docs, every property's effect, reader factory
   TestPluginPlanesAndSeeds  # XZ-plane and tilted (Transform) inputs, Plane modes, Seeds input, point data carried
+  TestPluginDomain          # the grid of polygons, two-surface .poly, HoleDetection, seeds after Transform, maps
 )
 foreach(test IN LISTS ruppert_plugin_tests)
   set(work_dir "${CMAKE_CURRENT_BINARY_DIR}/${test}")
@@ -25,6 +26,9 @@ foreach(test IN LISTS ruppert_plugin_tests)
     COMMAND ${ruppert_pvpython} "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py"
       "$<TARGET_FILE:RuppertMesh>" "${PROJECT_SOURCE_DIR}/Data"
     WORKING_DIRECTORY "${work_dir}")
+  # The independent verifier, for the scripts that hand it their meshes.
+  set_tests_properties(Plugin.${test} PROPERTIES
+    ENVIRONMENT "RUPPERT_VERIFY_MESH=$<TARGET_FILE:verify-mesh>")
 endforeach()
 
 # ParaView finds the plugin through PV_PLUGIN_PATH alone (no LoadPlugin), as

@@ -9,12 +9,14 @@ area arrays are compared with the geometry of each triangle.
 
 import math
 import os
+import subprocess
 import sys
+import tempfile
 
 from paraview import servermanager
 from paraview.simple import LoadPlugin
 
-from vtkmodules.vtkCommonDataModel import VTK_TRIANGLE
+from vtkmodules.vtkCommonDataModel import VTK_POLYGON, VTK_TRIANGLE
 
 
 class Failures:
@@ -151,3 +153,73 @@ def fetch(proxy):
     """Updates proxy and returns a copy of its output data object."""
     proxy.UpdatePipeline()
     return servermanager.Fetch(proxy)
+
+
+def _plane_of(mesh):
+    """(origin, axisU, axisV) of the plane the filter reports in its output."""
+    fields = mesh.GetFieldData()
+    return tuple(fields.GetArray(name).GetTuple3(0) for name in ("PlaneOrigin", "PlaneAxisU", "PlaneAxisV"))
+
+
+def _project(plane, p):
+    origin, u, v = plane
+    d = [p[i] - origin[i] for i in range(3)]
+    return (d[0] * u[0] + d[1] * u[1] + d[2] * u[2], d[0] * v[0] + d[1] * v[1] + d[2] * v[2])
+
+
+def pslg_of(polydata, plane):
+    """The verifier's view of a filter input, in plane coordinates: points
+    (SeedKind 0), segments (line pieces and polygon edges), holes (SeedKind 1)."""
+    kind = polydata.GetPointData().GetArray("SeedKind")
+    points, holes, index = [], [], {}
+    for i in range(polydata.GetNumberOfPoints()):
+        k = kind.GetValue(i) if kind is not None else 0
+        uv = _project(plane, polydata.GetPoint(i))
+        if k == 0:
+            index[i] = len(points)
+            points.append(uv)
+        elif k == 1:
+            holes.append(uv)
+    segments = []
+    for c in range(polydata.GetNumberOfCells()):
+        cell = polydata.GetCell(c)
+        ids = [cell.GetPointId(k) for k in range(cell.GetNumberOfPoints())]
+        kind_of_cell = polydata.GetCellType(c)
+        pairs = list(zip(ids, ids[1:]))
+        if kind_of_cell == VTK_POLYGON and len(ids) > 2:  # the closing edge too
+            pairs.append((ids[-1], ids[0]))
+        segments.extend((index[a], index[b]) for a, b in pairs if a in index and b in index)
+    return points, segments, holes
+
+
+def verify(failures, mesh, input_polydata, what, expected_area, min_angle=0.0):
+    """Hands the mesh and its input to the independent verifier (the verify-mesh
+    tool named by the environment variable RUPPERT_VERIFY_MESH), in the plane
+    the filter reports. Returns the verifier's output."""
+    tool = os.environ.get("RUPPERT_VERIFY_MESH")
+    if not failures.check(tool and os.path.isfile(tool), "%s: RUPPERT_VERIFY_MESH names the verify-mesh tool" % what):
+        return ""
+    plane = _plane_of(mesh)
+    points, segments, holes = pslg_of(input_polydata, plane)
+    lines = ["points %d" % mesh.GetNumberOfPoints()]
+    lines += ["%r %r" % _project(plane, mesh.GetPoint(i)) for i in range(mesh.GetNumberOfPoints())]
+    lines.append("triangles %d" % mesh.GetNumberOfCells())
+    for c in range(mesh.GetNumberOfCells()):
+        cell = mesh.GetCell(c)
+        lines.append("%d %d %d" % tuple(cell.GetPointId(k) for k in range(3)))
+    lines.append("input-points %d" % len(points))
+    lines += ["%r %r" % p for p in points]
+    lines.append("input-segments %d" % len(segments))
+    lines += ["%d %d" % s for s in segments]
+    lines.append("holes %d" % len(holes))
+    lines += ["%r %r" % h for h in holes]
+    lines.append("min-angle %r" % min_angle)
+    lines.append("expected-area %r" % expected_area)
+    with tempfile.NamedTemporaryFile("w", suffix=".txt", delete=False) as stream:
+        stream.write("\n".join(lines) + "\n")
+        name = stream.name
+    result = subprocess.run([tool, name], capture_output=True, text=True)
+    os.unlink(name)
+    failures.check(result.returncode == 0, "%s: the independent verifier passes the mesh: %s" %
+                   (what, (result.stdout + result.stderr).strip().replace("\n", " | ")[:600]))
+    return result.stdout
