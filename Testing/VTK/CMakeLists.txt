@@ -49,6 +49,8 @@ set(ruppert_cli_cases
   quadratic             # --quadratic: .vtu and .vtk of quadratic triangles
   input-vtp             # a hand-written .vtp polyline square
   input-legacy-vtk      # a hand-written legacy .vtk polygon
+  holes                 # --holes auto|nesting|seeds on two-surfaces.poly; the 3x3 grid: 18 triangles
+  bad-holes             # --holes parity: a usage error
   help                  # --help: usage on stdout, exit 0
   quiet                 # --quiet: nothing on stdout
   bad-option            # unknown option
