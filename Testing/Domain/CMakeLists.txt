@@ -1,0 +1,42 @@
+# Testing/Domain: the domain ruppert-mesh meshes (issue 12's hole rules)
+# against Shewchuk's Triangle (PyPI `triangle`) and against generated maps
+# whose faces the test knows. Python, needing only the tool and verify-mesh
+# (no VTK in Python); test_domain_vs_triangle.py says what is compared.
+#
+# Domain.Venv makes the venv once (a ctest fixture; the other tests require
+# it). Without pip or the package index it is SKIPPED, and so are the tests
+# that need it: they exit 77 with a line "SKIPPED: ...", never passing.
+if(NOT TARGET ruppert-mesh OR NOT TARGET verify-mesh)
+  message(STATUS "Testing/Domain: needs the ruppert-mesh tool and verify-mesh; not added")
+  return()
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+set(ruppert_domain_venv "${CMAKE_BINARY_DIR}/domain-venv")
+
+add_test(NAME Domain.Venv
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/domain_venv.py ${ruppert_domain_venv})
+set_tests_properties(Domain.Venv PROPERTIES
+  FIXTURES_SETUP domain-venv
+  SKIP_RETURN_CODE 77
+  TIMEOUT 300
+  LABELS "domain;triangle")
+
+# Every Data/*.poly (globbed when the test runs) under both rules, at
+# --no-refine and -q 30: about 15 s on one core.
+add_test(NAME Domain.DataVsTriangle
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_domain_vs_triangle.py
+    --tool $<TARGET_FILE:ruppert-mesh> --verifier $<TARGET_FILE:verify-mesh> --venv ${ruppert_domain_venv}
+    --work ${CMAKE_CURRENT_BINARY_DIR}/data --data ${PROJECT_SOURCE_DIR}/Data)
+# The generated maps (grids, hexagons, Voronoi maps, enclaves, nested
+# squares, lakes and islands; plain, with hole points, with region seeds):
+# about 5 s.
+add_test(NAME Domain.MapsVsTriangle
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_domain_vs_triangle.py
+    --tool $<TARGET_FILE:ruppert-mesh> --verifier $<TARGET_FILE:verify-mesh> --venv ${ruppert_domain_venv}
+    --work ${CMAKE_CURRENT_BINARY_DIR}/maps --maps)
+set_tests_properties(Domain.DataVsTriangle Domain.MapsVsTriangle PROPERTIES
+  FIXTURES_REQUIRED domain-venv
+  SKIP_RETURN_CODE 77
+  TIMEOUT 150
+  LABELS "domain;triangle")
