@@ -29,8 +29,9 @@ add_test(NAME Domain.DataVsTriangle
     --tool $<TARGET_FILE:ruppert-mesh> --verifier $<TARGET_FILE:verify-mesh> --venv ${ruppert_domain_venv}
     --work ${CMAKE_CURRENT_BINARY_DIR}/data --data ${PROJECT_SOURCE_DIR}/Data)
 # The generated maps (grids, hexagons, Voronoi maps, enclaves, nested
-# squares, lakes and islands; plain, with hole points, with region seeds):
-# about 5 s.
+# squares, lakes and islands, loops touching a border at a vertex, random
+# Voronoi maps with all of these; plain, with hole points, with region
+# seeds): about 10 s.
 add_test(NAME Domain.MapsVsTriangle
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_domain_vs_triangle.py
     --tool $<TARGET_FILE:ruppert-mesh> --verifier $<TARGET_FILE:verify-mesh> --venv ${ruppert_domain_venv}

@@ -59,8 +59,11 @@ class Scene:
             self.exact_points.append(p)
         return self.index[p]
 
-    def add_component(self, kind, container, faces):
-        """faces: list of (polygon as exact points ccw, sample, slot)."""
+    def add_component(self, kind, container, faces, attached=False):
+        """faces: list of (polygon as exact points ccw, sample, slot). An
+        attached component touches its container's border (it is part of the
+        same connected component of segments), so its faces have the
+        container's depth."""
         c = len(self.components)
         ids = []
         for polygon, sample, slot in faces:
@@ -69,7 +72,7 @@ class Scene:
                 self.segments.add((min(a, b), max(a, b)))
             ids.append(len(self.faces))
             self.faces.append(Face(c, vs, sample, slot))
-        self.components.append({"container": container, "faces": ids, "kind": kind})
+        self.components.append({"container": container, "faces": ids, "kind": kind, "attached": attached})
         if container is not None:
             self.faces[container].children.append(c)
         return ids
@@ -89,7 +92,23 @@ class Scene:
     # -- what the scene means -------------------------------------------------------------
     def depth(self, face):
         c = self.components[self.faces[face].component]
+        if c["attached"]:
+            return self.depth(c["container"])
         return 1 + (0 if c["container"] is None else self.depth(c["container"]))
+
+    def split_edge(self, a, b, m):
+        """Put the new vertex m inside the segment a-b (vertex indices) and
+        into the polygons of the faces on either side of it."""
+        self.segments.remove((min(a, b), max(a, b)))
+        self.segments.add((min(a, m), max(a, m)))
+        self.segments.add((min(m, b), max(m, b)))
+        for f in self.faces:
+            n = len(f.polygon)
+            for i in range(n):
+                u, v = f.polygon[i], f.polygon[(i + 1) % n]
+                if {u, v} == {a, b}:
+                    f.polygon.insert(i + 1, m)
+                    break
 
     def kept_by_nesting(self, face):
         f = self.faces[face]
@@ -346,6 +365,23 @@ def square_faces():
         ((F(0), F(0)), (F(1), F(1)))
 
 
+def attach_diamond(scene, face):
+    """A diamond hanging inside `face` from the midpoint of the face's first
+    edge (a loop touching the face's border at one vertex): the edge is split
+    there, and the diamond is part of the border's component."""
+    f = scene.faces[face]
+    a, b = f.polygon[0], f.polygon[1]
+    pa, pb = scene.exact_points[a], scene.exact_points[b]
+    m = ((pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2)
+    ex, ey = (pb[0] - pa[0]) * F(3, 20), (pb[1] - pa[1]) * F(3, 20)  # along the edge
+    nx, ny = -ey, ex                                                  # to its left: into the face
+    mi = scene._vertex(m)
+    scene.split_edge(a, b, mi)
+    poly = [m, (m[0] + ex + nx, m[1] + ey + ny), (m[0] + 2 * nx, m[1] + 2 * ny), (m[0] - ex + nx, m[1] - ey + ny)]
+    sample = (m[0] + nx, m[1] + ny)
+    return scene.add_component("diamond", face, [(poly, sample, None)], attached=True)
+
+
 def put(scene, kind, made, container=None, box=None):
     """Add a component (faces, own box) into `box` (default: its own box) in
     the face `container` (default: the outside); box defaults to that face's slot."""
@@ -414,7 +450,53 @@ def base_scenes():
         lake = put(s, "square", square_faces(), container=hexes[3])
         put(s, "grid", grid_faces(1, 2), container=lake[0])
 
-    return [
+    def touching(s):
+        cells = put(s, "grid", grid_faces(3, 3))
+        attach_diamond(s, cells[4])   # hangs from the border shared with cell 1
+        attach_diamond(s, cells[0])   # hangs from the map's outer border
+        lake = put(s, "square", square_faces(), container=cells[8])
+        attach_diamond(s, lake[0])    # an island touching its lake's shore: part of the lake's component
+
+    def corner(s):
+        # [0,1]^2 and [1,2]x[-1,0], sharing only the corner (1, 0); a lake in the first
+        faces, _ = grid_faces(1, 1)
+        other = [([(x + 1, y - 1) for x, y in poly], (sx + 1, sy - 1), None) for poly, (sx, sy), _ in faces]
+        cells = s.add_component("corner squares", None, faces + other)
+        put(s, "square", square_faces(), container=cells[0])
+
+    def random_map(seed):
+        def build(s):
+            rng = random.Random(1000 + seed)
+            cells = put(s, "voronoi", voronoi_faces(rng.randint(6, 18), 100 + seed))
+            free = list(cells)  # faces with a free slot
+            for _ in range(rng.randint(2, 5)):
+                candidates = [k for k in free if s.faces[k].slot is not None]
+                if not candidates:
+                    break
+                k = rng.choice(candidates)
+                free.remove(k)
+                what = rng.choice(["square", "grid", "hex", "voronoi", "diamond"])
+                if what == "square":
+                    free += put(s, "square", square_faces(), container=k)
+                elif what == "grid":
+                    free += put(s, "grid", grid_faces(rng.randint(1, 3), rng.randint(1, 2)), container=k)
+                elif what == "hex":
+                    free += put(s, "hex", hex_faces(1), container=k)
+                elif what == "voronoi":
+                    free += put(s, "voronoi", voronoi_faces(rng.randint(3, 6), 200 + seed), container=k)
+                elif s.components[s.faces[k].component]["kind"] in ("square", "grid"):
+                    attach_diamond(s, k)  # only where the first edge is straight and long enough
+                else:
+                    free.append(k)
+        return build
+
+    randoms = [("random-map-%d" % k, "random Voronoi map (seed %d) with random lakes, islands, enclave maps and "
+                "loops touching a border" % k, random_map(k)) for k in range(1, 9)]
+
+    return randoms + [
+        ("corner-touch", "two squares touching at one corner, a lake in one of them", corner),
+        ("touching-loops", "3 x 3 squares; loops touching a border at one vertex (from a shared border, from the outer "
+         "border, and an island touching the shore of a lake): one depth with that border", touching),
         ("grid-3x3", "3 x 3 squares sharing borders (issue 12: 18 triangles at --no-refine)", grid3),
         ("grid-5x4", "5 x 4 rectangles sharing borders", grid54),
         ("hex-r2", "19 regular hexagons sharing borders", hex2),
