@@ -47,11 +47,17 @@ one chain of segments (their ends are vertices where three segments meet).
 
 Checked before writing: no duplicate points, no zero-length segments, no two
 segments meeting except at a shared endpoint (a grid-accelerated exact test),
-no loop of zero area. The domain is what make_inputs.py's rule gives: faces
-inside an odd number of loops; every face inside an even number (an island in
-the lake, a glyph's counter, an enclave) gets a hole point strictly inside it,
-off every segment. `# area:` is the exact shoelace area of that domain, rounded
-once to a double.
+no loop of zero area. The domain is the same under both rules of
+Filters/Engine/Domain.h (nesting by connected components, and Triangle's -p,
+where only hole points make holes), checked exactly with
+exact_geometry.Arrangement. In a single outline every face inside an even
+number of loops (an island in the lake, a glyph's counter, another country's
+enclave) gets a hole point strictly inside it, off every segment. In a map of
+several countries (`map_input`) an enclave is country territory: every face
+gets a region seed whose attribute is its country's number (and a face of no
+country, water, a hole point). `# area:` is the exact shoelace area of that
+domain, rounded once to a double. A map may also be written as a .vtp (one VTK
+polygon per ring, no seeds).
 
 Usage: make_real_inputs.py [--sources DIR] [--fetch] [output directory, default Data/]
 """
@@ -64,7 +70,7 @@ import subprocess
 import sys
 from fractions import Fraction
 
-from exact_geometry import closed_segments_meet, fmt, on_closed_segment, orient, strictly_inside
+from exact_geometry import Arrangement, closed_segments_meet, fmt, on_closed_segment, orient, strictly_inside, vtp_text
 
 WORLD_ATLAS = "world-atlas 2.0.2 (npm), TopoJSON of Natural Earth 4.1.0"
 NATURAL_EARTH_LICENCE = "public domain (Natural Earth); TopoJSON conversion ISC (world-atlas)"
@@ -244,27 +250,55 @@ def meeting_pairs(points, segments, limit=None):
     return sorted(bad)
 
 
-def clean_rings(rings, protect=()):
+def clean_rings(rings, protect=(), tags=None, shared_borders=False):
     """Clean rings until no two segments meet. Rings whose index is in `protect`
-    are never dropped. Returns (rings, facts)."""
+    are never dropped. Returns (rings, facts), or (rings, facts, tags) when each
+    ring has a tag to carry along. With `shared_borders` (maps of countries) a
+    vertex removed from a ring is removed from every ring through it, which must
+    have the same two neighbours there (the other side of a shared border; a
+    junction of borders is never removed), so a border stays one chain and no
+    sliver opens between two countries; and no ring is dropped."""
     facts = {"repeated or spike vertices dropped": 0, "vertices removed at touches/crossings": 0,
              "rings dropped": 0}
+    if tags is None:
+        tags = [None] * len(rings)
     live = []
     for r, ring in enumerate(rings):
         ring, removed = drop_repeats_and_spikes(list(ring))
         facts["repeated or spike vertices dropped"] += removed
         if len(ring) >= 3 and twice_area(ring) != 0:
-            live.append((r in protect, ring))
+            live.append((r in protect or shared_borders, ring, tags[r]))
         else:
             facts["rings dropped"] += 1
     for _ in range(10000):
-        rings_now = [ring for _, ring in live]
+        rings_now = [ring for _, ring, _ in live]
         points, segments, owners = segments_of(rings_now)
         bad = meeting_pairs(points, segments)
         if not bad:
             break
         dropped = set()
         edits = {}
+        through = {}  # point -> [(ring, position)], for shared borders
+        if shared_borders:
+            for r, (_, ring, _) in enumerate(live):
+                for i, p in enumerate(ring):
+                    through.setdefault(p, []).append((r, i))
+
+        def twins(r, i):
+            """The other rings' positions of ring r's vertex i, if each has the same
+            two neighbours there (a shared border); None if some ring turns there
+            another way (a junction: the vertex must stay)."""
+            ring = live[r][1]
+            ends = {ring[i - 1], ring[(i + 1) % len(ring)]}
+            found = []
+            for s, j in through.get(ring[i], []):
+                if s != r:
+                    other = live[s][1]
+                    if {other[j - 1], other[(j + 1) % len(other)]} != ends:
+                        return None
+                    found.append((s, j))
+            return found
+
         for k, m in bad:
             rk, ik = owners[k]
             rm, im = owners[m]
@@ -282,30 +316,38 @@ def clean_rings(rings, protect=()):
                 if n <= 3:
                     continue
                 i %= n
+                if shared_borders and twins(r, i) is None:
+                    continue  # a junction of borders stays
                 cost = abs(orient(ring[i - 1], ring[i], ring[(i + 1) % n]))
                 if best is None or cost < best[0]:
                     best = (cost, r, i)
             if best is None:
                 raise ValueError("cannot repair a crossing between triangles")
             edits[best[1]] = best[2]
+        removals = {r: {i} for r, i in edits.items()}
+        facts["vertices removed at touches/crossings"] += len(edits)
+        for r, i in (edits.items() if shared_borders else ()):
+            for s, j in twins(r, i):
+                removals.setdefault(s, set()).add(j)
         new_live = []
-        for r, (protected, ring) in enumerate(live):
+        for r, (protected, ring, tag) in enumerate(live):
             if r in dropped:
                 facts["rings dropped"] += 1
                 continue
-            if r in edits:
-                ring = ring[:edits[r]] + ring[edits[r] + 1:]
-                facts["vertices removed at touches/crossings"] += 1
+            if r in removals:
+                ring = [p for i, p in enumerate(ring) if i not in removals[r]]
                 ring, removed = drop_repeats_and_spikes(ring)
                 facts["repeated or spike vertices dropped"] += removed
                 if len(ring) < 3 or twice_area(ring) == 0:
                     facts["rings dropped"] += 1
                     continue
-            new_live.append((protected, ring))
+            new_live.append((protected, ring, tag))
         live = new_live
     else:
         raise ValueError("cleaning did not finish")
-    return [ring for _, ring in live], facts
+    if any(t is not None for t in tags):
+        return [ring for _, ring, _ in live], facts, [tag for _, _, tag in live]
+    return [ring for _, ring, _ in live], facts
 
 
 # ---------------------------------------------------------------------------
@@ -375,7 +417,8 @@ def point_in_face(ring, children_rings, all_points, segments):
 
 
 class RealInput:
-    def __init__(self, name, summary, source, licence, rings, shift, notes=()):
+    def __init__(self, name, summary, source, licence, rings, shift, notes=(), countries=None,
+                 ring_countries=None, vtp=False):
         self.name = name
         self.summary = summary
         self.source = source
@@ -383,6 +426,37 @@ class RealInput:
         self.rings = rings      # integer rings
         self.shift = shift      # output = integer * 2^-shift
         self.notes = list(notes)
+        # A map of countries: their names (country k has attribute k + 1) and, for
+        # each ring, the countries whose outline (outer ring or hole) it is.
+        self.countries = countries
+        self.ring_countries = ring_countries
+        self.vtp = vtp          # also write <name>.vtp: one VTK polygon per ring
+
+
+def country_faces(inp, faces, points, segments):
+    """For a map: (region seeds [(point, attribute)], hole points) with one seed
+    strictly inside every face: a region seed with the country's number where the
+    face is a country's (inside an odd number of that country's rings), a hole
+    point where it is no country's (water)."""
+    boxes = [bbox(r) for r in inp.rings]
+    regions, holes = [], []
+    for f in faces.faces:
+        p = point_in_face(faces.polygon(f), [faces.polygon(k) for k in faces.inner_cycles(f)], points, segments)
+        parity = {}
+        for ring, box, owners in zip(inp.rings, boxes, inp.ring_countries):
+            if box[0] < p[0] < box[2] and box[1] < p[1] < box[3] and strictly_inside(p, ring):
+                for c in owners:
+                    parity[c] = parity.get(c, 0) ^ 1
+        owners = [c for c, odd in parity.items() if odd]
+        if len(owners) > 1:
+            raise ValueError(f"{inp.name}: a face is in {len(owners)} countries")
+        if owners:
+            regions.append((p, owners[0] + 1))
+        else:
+            holes.append(p)
+    regions.sort(key=lambda r: (r[1], r[0][1], r[0][0]))
+    holes.sort(key=lambda h: (h[1], h[0]))
+    return regions, holes
 
 
 def build(inp):
@@ -400,19 +474,35 @@ def build(inp):
     for ring in rings:
         if twice_area(ring) == 0:
             raise ValueError(f"{inp.name}: a loop of zero area")
-    depth, children = nesting(rings)
-    area2 = 0  # twice the area, in grid units
-    holes = []
-    for i, ring in enumerate(rings):
-        face2 = abs(twice_area(ring)) - sum(abs(twice_area(rings[c])) for c in children[i])
-        if depth[i] % 2 == 1:
-            area2 += face2
-        else:
-            holes.append(point_in_face(ring, [rings[c] for c in children[i]], points, segments))
+    faces = Arrangement(points, segments)
+    regions = []
+    if inp.countries:
+        regions, holes = country_faces(inp, faces, points, segments)
+        area2, _ = faces.rule_areas(holes, [p for p, _ in regions])
+        deepest = max(faces.depth.values())
+    else:
+        # One outline: a face inside an even number of loops is a hole (an island
+        # in the lake, a glyph's counter, an enclave that is not the country's).
+        depth, children = nesting(rings)
+        deepest = max(depth)
+        area2 = 0  # twice the area, in grid units
+        holes = []
+        for i, ring in enumerate(rings):
+            face2 = abs(twice_area(ring)) - sum(abs(twice_area(rings[c])) for c in children[i])
+            if depth[i] % 2 == 1:
+                area2 += face2
+            else:
+                holes.append(point_in_face(ring, [rings[c] for c in children[i]], points, segments))
+    # The file must mean the same under both rules of Filters/Engine/Domain.h.
+    seeds2, nesting2 = faces.rule_areas(holes, [p for p, _ in regions])
+    if not seeds2 == nesting2 == area2:
+        raise ValueError(f"{inp.name}: twice the area {area2}, under the seeds rule {seeds2}, "
+                         f"under nesting {nesting2}")
+    seeded = sum(1 for p, _ in regions if faces.depth[faces.locate(p)] % 2 == 0)
     unit = Fraction(1, 2 ** inp.shift)
     area = Fraction(area2, 2) * unit * unit
     out_points = [(x * unit, y * unit) for x, y in points]
-    for x, y in out_points + [(x * unit, y * unit) for x, y in holes]:
+    for x, y in out_points + [(x * unit, y * unit) for x, y in holes + [p for p, _ in regions]]:
         if Fraction(float(x)) != x or Fraction(float(y)) != y:
             raise ValueError(f"{inp.name}: a coordinate is not exact in a double")
     angles = small_angles(rings)
@@ -421,12 +511,16 @@ def build(inp):
         degree[a] = degree.get(a, 0) + 1
         degree[b] = degree.get(b, 0) + 1
     junctions = sum(1 for d in degree.values() if d >= 3)
-    facts = [f"loops {len(rings)}, deepest nesting {max(depth)}, hole points {len(holes)}, "
+    facts = [f"loops {len(rings)}, deepest nesting {deepest}, hole points {len(holes)}, "
+             + (f"faces {len(faces.faces)}, region seeds {len(regions)} (at even nesting depth {seeded}), "
+                if inp.countries else "") +
              f"vertices where 3 or more segments meet {junctions}, "
              f"input angles below 20 degrees {angles[0]}, below 5 degrees {angles[1]}, smallest {angles[2]:.3g} degrees"]
     lines = [f"# {inp.name}.poly: {inp.summary}; source {inp.source}, licence {inp.licence}"]
     lines.append(f"# area: {fmt(area)}")
     lines.append("# closed: yes")
+    if inp.countries:
+        lines.append("# seeded: every face")
     lines.append("# converted by Testing/Data/make_real_inputs.py; " + facts[0])
     for note in inp.notes:
         lines.append(f"# {note}")
@@ -439,10 +533,26 @@ def build(inp):
     lines.append(f"{len(holes)}")
     for i, (x, y) in enumerate(holes):
         lines.append(f"{i} {fmt(x * unit)} {fmt(y * unit)}")
+    if regions:
+        lines.append(f"{len(regions)}")
+        for i, ((x, y), attribute) in enumerate(regions):
+            lines.append(f"{i} {fmt(x * unit)} {fmt(y * unit)} {fmt(attribute)} {fmt(-1)}")
     text = "\n".join(lines) + "\n"
+    vtp = None
+    if inp.vtp:
+        # The VTK user's version: each ring one polygon, no seeds. By nesting
+        # (the default for VTK input) a ring touching no other border inside a
+        # face (an enclave) is then a hole.
+        index = {p: i for i, p in enumerate(points)}
+        polygons = [[index[p] for p in ring] for ring in rings]
+        nesting_only2 = faces.rule_areas([], [])[1]
+        vtp_area = Fraction(nesting_only2, 2) * unit * unit
+        vtp = (vtp_text(out_points, polygons, f"{inp.name}.vtp: the rings of {inp.name}.poly as VTK polygons; "
+                        f"source {inp.source}, licence {inp.licence}"),
+               (inp.name, len(points), len(polygons), fmt(vtp_area), fmt(area)))
     row = (inp.name, inp.summary, inp.source, inp.licence, len(points), len(segments), len(rings), len(holes),
-           junctions, angles, fmt(area), inp.notes)
-    return text, row
+           junctions, angles, fmt(area), inp.notes, len(regions))
+    return text, row, vtp
 
 
 def small_angles(rings):
@@ -571,17 +681,101 @@ def country_input(sources, file_name, country, resolution, summary, window=None)
                      NATURAL_EARTH_LICENCE, rings, shift, [projection_note(factors), cleaning_note(facts)])
 
 
-def countries_input(sources, file_name, countries, resolution, summary, window=None):
+def ascii_name(name):
+    """Natural Earth's name without accents (the files are ASCII): Cote d'Ivoire."""
+    import unicodedata
+    return unicodedata.normalize("NFKD", name).encode("ascii", "ignore").decode("ascii")
+
+
+def map_input(sources, file_name, countries, resolution, summary, window=None, select=None, vtp=False):
     """Several countries in one PSLG: their shared borders become one chain of
-    segments, whose ends are vertices where three segments meet."""
+    segments, whose ends are vertices where three segments meet. A ring that two
+    countries share (an enclave's outline, also the hole of the country around
+    it) is one loop. Every face gets a region seed with its country's number (the
+    index in `countries` + 1); a face of no country (water) gets a hole point.
+    `select` (polygons -> (polygons, note)) picks the polygons to keep."""
     topology = Topology(sources.path(f"world-atlas/package/countries-{resolution}.json"))
-    rings = [r for c in countries for polygon in topology.country(c, window) for r in polygon]
-    rings, facts = clean_rings(rings, protect=set(range(len(rings))))
+    polygons = [(k, polygon) for k, c in enumerate(countries) for polygon in topology.country(c, window)]
+    notes = []
+    if select:
+        polygons, note = select(polygons)
+        notes.append(note)
+    rings, tags, seen = [], [], {}
+    for k, polygon in polygons:
+        for ring in polygon:
+            key = frozenset(frozenset(e) for e in zip(ring, ring[1:] + ring[:1]))
+            if key in seen:
+                tags[seen[key]].append(k)
+            else:
+                seen[key] = len(rings)
+                rings.append(ring)
+                tags.append([k])
+    shared = sum(1 for t in tags if len(t) > 1)
+    rings, facts, tags = clean_rings(rings, protect=set(range(len(rings))), tags=tags, shared_borders=True)
     rings, shift, factors = project_rings(topology, rings)
-    names = ", ".join(f"'{c}'" for c in countries)
+    names = [ascii_name(c) for c in countries]
+    quoted = ", ".join(f"'{c}'" for c in names)
+    numbers = ", ".join(f"{k + 1} {c}" for k, c in enumerate(names))
+    notes += [f"region seeds: one per country face, attribute = country number, max area -1 (none): {numbers}",
+              f"rings shared by two countries (an enclave and the hole around it), written once: {shared}",
+              projection_note(factors), cleaning_note(facts)]
     return RealInput(file_name, summary,
-                     f"{WORLD_ATLAS} countries-{resolution}.json, countries {names}{window_text(window)}",
-                     NATURAL_EARTH_LICENCE, rings, shift, [projection_note(factors), cleaning_note(facts)])
+                     f"{WORLD_ATLAS} countries-{resolution}.json, countries {quoted}{window_text(window)}",
+                     NATURAL_EARTH_LICENCE, rings, shift, notes, countries=names, ring_countries=tags, vtp=vtp)
+
+
+AFRICA = sorted(["Algeria", "Angola", "Benin", "Botswana", "Burkina Faso", "Burundi", "Cameroon",
+                 "Central African Rep.", "Chad", "Congo", "C\u00f4te d'Ivoire", "Dem. Rep. Congo", "Djibouti",
+                 "Egypt", "Eq. Guinea", "Eritrea", "Ethiopia", "Gabon", "Gambia", "Ghana", "Guinea",
+                 "Guinea-Bissau", "Kenya", "Lesotho", "Liberia", "Libya", "Madagascar", "Malawi", "Mali",
+                 "Mauritania", "Morocco", "Mozambique", "Namibia", "Niger", "Nigeria", "Rwanda", "S. Sudan",
+                 "Senegal", "Sierra Leone", "Somalia", "Somaliland", "South Africa", "Sudan", "Tanzania", "Togo",
+                 "Tunisia", "Uganda", "W. Sahara", "Zambia", "Zimbabwe", "eSwatini"],
+                key=lambda name: ascii_name(name).casefold())
+
+
+def africa_selection(polygons):
+    """The mainland: the polygons whose outer rings are joined, through shared
+    vertices, to the largest one; the polygons inside a kept outer ring
+    (enclaves: Lesotho in South Africa; Malawi's islands Likoma and Chizumulu,
+    holes of Mozambique in Lake Malawi); and the largest polygon of Madagascar.
+    Every other island is left out."""
+    parent = list(range(len(polygons)))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+    first = {}
+    for k, (_, polygon) in enumerate(polygons):
+        for p in polygon[0]:
+            if p in first:
+                parent[find(first[p])] = find(k)
+            else:
+                first[p] = k
+    largest = max(range(len(polygons)), key=lambda k: abs(twice_area(polygons[k][1][0])))
+    mainland = {k for k in range(len(polygons)) if find(k) == find(largest)}
+    madagascar = AFRICA.index("Madagascar")
+    kept = set(mainland)
+    kept.add(max((k for k in range(len(polygons)) if polygons[k][0] == madagascar),
+                 key=lambda k: abs(twice_area(polygons[k][1][0]))))
+    enclaves = 0
+    for k, (_, polygon) in enumerate(polygons):
+        if k in kept:
+            continue
+        outline = set(polygon[0])
+        for j in mainland:
+            around = polygons[j][1][0]
+            probe = next((p for p in polygon[0] if p not in set(around)), None)
+            if probe is not None and not outline & set(around) and strictly_inside(probe, around):
+                kept.add(k)
+                enclaves += 1
+                break
+    note = (f"kept: the mainland ({len(mainland)} polygons joined to the largest by shared vertices), "
+            f"{enclaves} enclaves inside them, the main island of Madagascar; "
+            f"left out: the other {len(polygons) - len(kept)} polygons (islands)")
+    return [polygons[k] for k in sorted(kept)], note
 
 
 def caspian_input(sources):
@@ -786,10 +980,18 @@ def all_inputs(sources):
     yield country_input(sources, "real-italy-50m", "Italy", "50m",
                         "Italy at 1:50m with its islands; San Marino and the Vatican are enclaves, "
                         "holes with hole points")
-    yield countries_input(sources, "real-benelux", ["Belgium", "Netherlands", "Luxembourg"], "10m",
-                          "Belgium, the Netherlands and Luxembourg together: shared borders are one chain of "
-                          "segments, meeting the coast and the outer border at vertices of 3 segments (the "
-                          "Caribbean Netherlands left out)", window=(2, 49, 8, 54))
+    yield map_input(sources, "real-benelux", ["Belgium", "Netherlands", "Luxembourg"], "10m",
+                    "Belgium, the Netherlands and Luxembourg together: shared borders are one chain of "
+                    "segments, meeting the coast and the outer border at vertices of 3 segments (the "
+                    "Caribbean Netherlands left out); a region seed in every country face (attribute 1 "
+                    "Belgium, 2 Netherlands, 3 Luxembourg)", window=(2, 49, 8, 54))
+    yield map_input(sources, "real-africa-countries", AFRICA, "50m",
+                    "the countries of mainland Africa and Madagascar at 1:50m: shared borders are one chain of "
+                    "segments; landlocked countries among their neighbours, the enclave Lesotho (a loop touching "
+                    "no other border, inside South Africa), Malawi's islands Likoma and Chizumulu (enclaves in "
+                    "Mozambique's part of Lake Malawi), the exclave Cabinda; a region seed in every country face "
+                    "(attribute = the country's number, alphabetical); other islands left out",
+                    select=africa_selection, vtp=True)
     yield plate_input(sources)
     yield glyph_input(sources, "real-glyph-at", "fonts-dejavu-core/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
                       "@", "glyph '@' of DejaVu Sans: the counter of the inner a is a hole with a hole point",
@@ -810,7 +1012,7 @@ def all_inputs(sources):
 README_START = "## Real inputs (Testing/Data/make_real_inputs.py)"
 
 
-def readme_section(rows):
+def readme_section(rows, vtp_rows):
     lines = [
         README_START,
         "",
@@ -820,19 +1022,41 @@ def readme_section(rows):
         "fonts-dejavu-core=2.37-6 fonts-ebgaramond=0.016+git20210310.42d4f9f2-1`). It writes this",
         "section too (replacing it from this heading to the end of the file): after running",
         "make_inputs.py, run it again. Same format and header lines as above; a fourth comment line",
-        "gives counts (loops, hole points, vertices where 3 or more segments meet, small input angles),",
-        "then how the source was projected and cleaned. Coordinates are integers times a power of 2, so",
-        "every value in the file is exact, and all checks (no duplicate points, no zero-length segments,",
-        "no two segments meeting except at a shared endpoint, hole points strictly inside their faces)",
-        "are exact. Every face inside an even number of loops (island in the lake, enclave, glyph",
-        "counter) has a hole point.",
+        "gives counts (loops, hole points, for maps faces and region seeds, vertices where 3 or more",
+        "segments meet, small input angles), then how the source was selected, projected and cleaned.",
+        "Coordinates are integers times a power of 2, so every value in the file is exact, and all",
+        "checks (no duplicate points, no zero-length segments, no two segments meeting except at a",
+        "shared endpoint, seeds strictly inside their faces, the same area under both domain rules)",
+        "are exact.",
         "",
-        "| file | what it is | source | licence | vertices | segments | loops | holes | 3+ junctions | angles < 20 / < 5 deg (smallest) | area |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "Domain rule: each file means the same to Triangle (`-p`), to `--holes seeds` and to",
+        "`--holes nesting`. In a single outline (a country's islands, the Caspian Sea, the plate, a",
+        "glyph) every face that is not domain - an island in the lake, a glyph's counter, a cut-out,",
+        "an enclave that is not the country's (San Marino, the Vatican in Italy) - is at even nesting",
+        "depth and has a hole point. In a map of several countries (real-benelux, real-africa-countries)",
+        "an enclave is country territory: no country face has a hole point; every country face has a",
+        "region seed whose attribute is the country's number (listed in the file's header), so every",
+        "country is kept under both rules, the Region cell array tells the countries apart, and a face",
+        "of no country (water) would get a hole point (neither map has one).",
+        "",
+        "| file | what it is | source | licence | vertices | segments | loops | holes | regions | 3+ junctions | angles < 20 / < 5 deg (smallest) | area |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    for name, summary, source, licence, nv, ns, nl, nh, junctions, angles, area, _ in rows:
-        lines.append(f"| {name}.poly | {summary} | {source} | {licence} | {nv} | {ns} | {nl} | {nh} | {junctions} | "
-                     f"{angles[0]} / {angles[1]} ({angles[2]:.2g}) | {area} |")
+    for name, summary, source, licence, nv, ns, nl, nh, junctions, angles, area, _, nr in rows:
+        lines.append(f"| {name}.poly | {summary} | {source} | {licence} | {nv} | {ns} | {nl} | {nh} | {nr} | "
+                     f"{junctions} | {angles[0]} / {angles[1]} ({angles[2]:.2g}) | {area} |")
+    lines += [
+        "",
+        "VTK versions (VTK XML PolyData, ASCII, written without VTK): the rings of the .poly file as",
+        "polygons, one cell per ring (a ring two countries share once), sharing point ids and numbered",
+        "as in the .poly file; no seeds. By nesting (the default for VTK input) a ring that touches no",
+        "other border inside a country (an enclave) is then a hole; `--holes seeds` keeps it.",
+        "",
+        "| file | points | polygons | area by nesting (default) | area with --holes seeds |",
+        "|---|---|---|---|---|",
+    ]
+    for name, count, polygons, nesting_area, seeds_area in vtp_rows:
+        lines.append(f"| {name}.vtp | {count} | {polygons} | {nesting_area} | {seeds_area} |")
     lines += [
         "",
         "Notes on the real inputs:",
@@ -841,11 +1065,29 @@ def readme_section(rows):
         "  a 10^5 x 10^5 grid over the world; the file's coordinates are a linear image of those",
         "  integers, so the cleaning decisions and the checks are made on the source's own positions.",
         "  Quantization makes islands touch or cross here and there: the cleaning counts in each header",
-        "  say how many vertices and tiny rings that cost.",
+        "  say how many vertices and tiny rings that cost. In maps of several countries the cleaning",
+        "  removes a vertex from both sides of a shared border, never a junction of borders, and drops",
+        "  no ring, so no sliver opens between two countries.",
         "- **real-caspian-sea.poly**: the domain is the water: the shore is the outer loop, islands",
         "  are holes (depth 2) with hole points.",
+        "- **real-italy-50m.poly**: San Marino and the Vatican are other countries: holes with hole",
+        "  points (depth 2 by nesting too).",
         "- **real-benelux.poly**: every country touches the outside of the union, so all faces are at",
-        "  depth 1 and the area is the sum of the three countries' areas.",
+        "  depth 1 and the area is the sum of the three countries' areas; the 11 faces (Belgium, the",
+        "  Netherlands' mainland and its islands, Luxembourg) have region seeds 1 Belgium,",
+        "  2 Netherlands, 3 Luxembourg.",
+        "- **real-africa-countries.poly** / **.vtp**: the 51 countries of Natural Earth's 1:50m",
+        "  admin-0 map on mainland Africa and Madagascar (with W. Sahara and Somaliland as Natural Earth",
+        "  has them). Kept: the mainland (the polygons joined to the largest through shared vertices,",
+        "  Cabinda included), the polygons inside those (the enclaves Lesotho, inside South Africa, and",
+        "  Malawi's Likoma and Chizumulu islands, holes of Mozambique in Lake Malawi: loops touching no",
+        "  other border, at nesting depth 2, kept by their region seeds) and the main island of",
+        "  Madagascar (a separate loop outside, depth 1). Left out: every other island (Zanzibar,",
+        "  Bioko, the Bijagos, Djerba, Madagascar's islets, the Prince Edward Islands, ...). Country",
+        "  numbers are alphabetical (accents dropped, case ignored): 1 Algeria ... 51 Zimbabwe, the list",
+        "  in the file's header. No simplification: the 1:50m outlines as quantized (no vertex needed",
+        "  removing). Lakes are not holes in Natural Earth's admin-0 polygons (Lake Victoria is split",
+        "  between its countries), so no face is water. Egypt's Sinai border is the outer boundary.",
         "- **real-fan-plate.poly**: the outline is OpenSCAD's; only the arcs' chords are ours.",
         "- **Glyphs**: outlines as the fonts draw them; the curve flattening is ours.",
         "",
@@ -853,12 +1095,12 @@ def readme_section(rows):
     return "\n".join(lines)
 
 
-def update_readme(path, rows):
+def update_readme(path, rows, vtp_rows):
     text = open(path, encoding="ascii").read() if os.path.exists(path) else "# Data: test inputs for RuppertMesh\n"
     at = text.find(README_START)
     if at >= 0:
         text = text[:at]
-    text = text.rstrip("\n") + "\n\n" + readme_section(rows)
+    text = text.rstrip("\n") + "\n\n" + readme_section(rows, vtp_rows)
     with open(path, "w", encoding="ascii", newline="\n") as f:
         f.write(text)
 
@@ -889,14 +1131,19 @@ def main():
     sources = Sources(folder)
     os.makedirs(out_dir, exist_ok=True)
     rows = []
+    vtp_rows = []
     for inp in all_inputs(sources):
-        text, row = build(inp)
+        text, row, vtp = build(inp)
         with open(os.path.join(out_dir, inp.name + ".poly"), "w", encoding="ascii", newline="\n") as f:
             f.write(text)
         rows.append(row)
+        if vtp:
+            with open(os.path.join(out_dir, inp.name + ".vtp"), "w", encoding="ascii", newline="\n") as f:
+                f.write(vtp[0])
+            vtp_rows.append(vtp[1])
         print(f"{inp.name}.poly: {row[4]} vertices, {row[5]} segments, {row[6]} loops, {row[7]} holes, "
               f"{row[8]} junctions, area {row[10]}")
-    update_readme(os.path.join(out_dir, "README.md"), rows)
+    update_readme(os.path.join(out_dir, "README.md"), rows, vtp_rows)
 
 
 if __name__ == "__main__":
