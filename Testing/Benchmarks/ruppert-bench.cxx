@@ -26,15 +26,12 @@
 // CGAL bounds edge lengths (S), not areas: -a is ignored by cgal and
 // --max-edge by nobody else unless given to them (ours and ours-vtk accept it).
 //
-// The domain is the same for every mesher: the interior of closed loops, a
-// face nested in an even number of loops being a hole, minus faces holding a
-// hole point (Data/README.md). Ours applies that rule itself. CGAL meshes what
-// is enclosed and not reachable from a seed, so it gets seeds: the hole points
-// plus a point inside every face at even nesting depth >= 2 (depth = the least
-// number of constraints crossed from the unbounded face, found by a 0-1
-// breadth-first search on CGAL's triangulation of the input). --write-poly
-// writes the input with the same seeds as hole points, for Triangle, which
-// finds holes from hole points only.
+// The domain is the same for every mesher: Triangle's meaning of a .poly
+// file, every face enclosed by segments minus the faces holding a hole point
+// (Data/README.md). Ours applies it with HoleRule::Seeds (the filter's
+// HoleDetection Seeds), CGAL meshes what is enclosed and not reachable from a
+// seed, given the hole points. --write-poly writes the input as a .poly file
+// for Triangle.
 #include "CgalReferenceMesher.h"
 #include "RuppertMesher.h"
 #include "TrianglePolyFile.h"
@@ -48,7 +45,9 @@
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
@@ -147,6 +146,7 @@ Result runOurs(const ruppert::MeshInput& input, const Case& c)
   options.minAngleDegrees = c.angle;
   options.maxArea = c.maxArea;
   options.maxEdgeLength = c.maxEdge;
+  options.holes = ruppert::HoleRule::Seeds;
   const auto start = std::chrono::steady_clock::now();
   const ruppert::MeshOutput out = ruppert::generateMesh(input, options);
   Result r;
@@ -180,12 +180,11 @@ Result runCgal(const ruppert::MeshInput& input, const Case& c)
   return r;
 }
 
-// The input with the hole seeds CGAL would get, for Triangle.
+// The input as a .poly file, for Triangle: its holes are its hole points,
+// as for CGAL and for ours (HoleRule::Seeds).
 void writePolyWithSeeds(const ruppert::MeshInput& input, const std::string& path)
 {
-  ruppert::MeshInput withSeeds = input;
-  withSeeds.holes = cgalref::holeSeedsFor(input);
-  ruppert::writePolyFile(path, withSeeds);
+  ruppert::writePolyFile(path, input);
 }
 
 // ---- ours-vtk: vtkRuppertMeshFilter ----------------------------------------
@@ -204,7 +203,7 @@ double fieldValue(vtkFieldData* fieldData, const char* name)
 Result runOursVtk(const ruppert::MeshInput& input, const Case& c)
 {
   // The PSLG as the filter takes it: points in z = 0, one line per segment,
-  // seeds as field data (what vtkTrianglePolyReader would give).
+  // seeds as marked vertices (what vtkTrianglePolyReader gives).
   vtkNew<vtkPolyData> pslg;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -221,32 +220,42 @@ Result runOursVtk(const ruppert::MeshInput& input, const Case& c)
     lines->InsertNextCell(2, ends);
   }
   pslg->SetLines(lines);
-  if (!input.holes.empty())
+  // Seeds as vertices marked by SeedKind (1 hole, 2 region), after the points.
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkIntArray> seedKind;
+  seedKind->SetName("SeedKind");
+  vtkNew<vtkDoubleArray> regionAttribute, regionMaxArea;
+  regionAttribute->SetName("RegionAttribute");
+  regionMaxArea->SetName("RegionMaxArea");
+  auto addSeed = [&](double x, double y, int kind, double attribute, double maxArea) {
+    const vtkIdType id = points->InsertNextPoint(x, y, 0.0);
+    verts->InsertNextCell(1, &id);
+    seedKind->InsertValue(id, kind);
+    regionAttribute->InsertValue(id, attribute);
+    regionMaxArea->InsertValue(id, maxArea);
+  };
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
   {
-    vtkNew<vtkDoubleArray> holes;
-    holes->SetName("HolePoints");
-    holes->SetNumberOfComponents(2);
-    for (std::size_t i = 0; i + 1 < input.holes.size(); i += 2)
-    {
-      holes->InsertNextTuple2(input.holes[i], input.holes[i + 1]);
-    }
-    pslg->GetFieldData()->AddArray(holes);
+    seedKind->InsertValue(i, 0);
+    regionAttribute->InsertValue(i, 0.0);
+    regionMaxArea->InsertValue(i, 0.0);
   }
-  if (!input.regions.empty())
+  for (std::size_t i = 0; i + 1 < input.holes.size(); i += 2)
   {
-    vtkNew<vtkDoubleArray> regions;
-    regions->SetName("RegionSeeds");
-    regions->SetNumberOfComponents(4);
-    for (const ruppert::RegionSeed& r : input.regions)
-    {
-      const double tuple[4] = { r.x, r.y, r.attribute, r.maxArea };
-      regions->InsertNextTuple(tuple);
-    }
-    pslg->GetFieldData()->AddArray(regions);
+    addSeed(input.holes[i], input.holes[i + 1], 1, 0.0, 0.0);
   }
+  for (const ruppert::RegionSeed& r : input.regions)
+  {
+    addSeed(r.x, r.y, 2, r.attribute, r.maxArea);
+  }
+  pslg->SetVerts(verts);
+  pslg->GetPointData()->AddArray(seedKind);
+  pslg->GetPointData()->AddArray(regionAttribute);
+  pslg->GetPointData()->AddArray(regionMaxArea);
 
   vtkNew<vtkRuppertMeshFilter> filter;
   filter->SetInputData(pslg);
+  filter->SetHoleDetectionToSeeds();
   filter->SetMinimumAngle(c.angle);
   filter->SetMaximumArea(c.maxArea);
   filter->SetMaximumEdgeLength(c.maxEdge);

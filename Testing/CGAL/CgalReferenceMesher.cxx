@@ -38,100 +38,15 @@ using VertexHandle = Cdt::Vertex_handle;
 
 
 
-// Seeds for CGAL's "not in domain" marking: the input's hole points, and a
-// point in every face at even nesting depth >= 2 holding no region seed. See
-// the comment at the top of the file.
-std::vector<Point> holeSeeds(const Cdt& cdt, const ruppert::MeshInput& input)
+// Seeds for CGAL's "not in domain" marking: the input's hole points. CGAL
+// meshes what constraints enclose and no seed reaches, which is Triangle's
+// meaning of a .poly file (ruppert::HoleRule::Seeds).
+std::vector<Point> holeSeeds(const ruppert::MeshInput& input)
 {
   std::vector<Point> seeds;
   for (std::size_t i = 0; i + 1 < input.holes.size(); i += 2)
   {
     seeds.emplace_back(input.holes[i], input.holes[i + 1]);
-  }
-
-  // Least number of constrained edges crossed from the infinite face: 0-1 BFS
-  // (an unconstrained step goes to the front of the queue, a constrained one
-  // to the back), so faces come off the queue in order of depth.
-  std::unordered_map<FaceHandle, int, CGAL::Handle_hash_function> depth;
-  std::deque<FaceHandle> queue;
-  depth[cdt.infinite_face()] = 0;
-  queue.push_back(cdt.infinite_face());
-  while (!queue.empty())
-  {
-    const FaceHandle f = queue.front();
-    queue.pop_front();
-    const int d = depth[f];
-    for (int i = 0; i < 3; ++i)
-    {
-      const FaceHandle g = f->neighbor(i);
-      const bool crossesSegment = cdt.is_constrained(Cdt::Edge(f, i));
-      const int dg = d + (crossesSegment ? 1 : 0);
-      const auto it = depth.find(g);
-      if (it == depth.end() || dg < it->second)
-      {
-        depth[g] = dg;
-        if (crossesSegment)
-        {
-          queue.push_back(g);
-        }
-        else
-        {
-          queue.push_front(g);
-        }
-      }
-    }
-  }
-
-  // Faces of the PSLG = components of triangles joined across unconstrained
-  // edges; every triangle of one component has the same depth.
-  std::unordered_map<FaceHandle, int, CGAL::Handle_hash_function> component;
-  std::vector<FaceHandle> firstTriangle;
-  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
-  {
-    if (component.count(f))
-    {
-      continue;
-    }
-    const int id = int(firstTriangle.size());
-    firstTriangle.push_back(f);
-    std::vector<FaceHandle> stack{ f };
-    component[f] = id;
-    while (!stack.empty())
-    {
-      const FaceHandle h = stack.back();
-      stack.pop_back();
-      for (int i = 0; i < 3; ++i)
-      {
-        const FaceHandle g = h->neighbor(i);
-        if (!cdt.is_infinite(g) && !cdt.is_constrained(Cdt::Edge(h, i)) && !component.count(g))
-        {
-          component[g] = id;
-          stack.push_back(g);
-        }
-      }
-    }
-  }
-  std::vector<bool> keptByRegionSeed(firstTriangle.size(), false);
-  for (const ruppert::RegionSeed& r : input.regions)
-  {
-    const FaceHandle f = cdt.locate(Point(r.x, r.y));
-    if (f != FaceHandle() && !cdt.is_infinite(f))
-    {
-      keptByRegionSeed[component[f]] = true;
-    }
-  }
-  for (std::size_t id = 0; id < firstTriangle.size(); ++id)
-  {
-    const FaceHandle f = firstTriangle[id];
-    const int d = depth[f];
-    if (d >= 2 && d % 2 == 0 && !keptByRegionSeed[id])
-    {
-      // The centroid lies strictly inside the triangle, so CGAL locates it there.
-      const Point& a = f->vertex(0)->point();
-      const Point& b = f->vertex(1)->point();
-      const Point& c = f->vertex(2)->point();
-      seeds.emplace_back((a.x() + b.x() + c.x()) / 3.0, (a.y() + b.y() + c.y()) / 3.0);
-    }
   }
   return seeds;
 }
@@ -160,19 +75,6 @@ void insertInput(Cdt& cdt, const ruppert::MeshInput& input)
 
 } // namespace
 
-std::vector<double> holeSeedsFor(const ruppert::MeshInput& input)
-{
-  Cdt cdt;
-  insertInput(cdt, input);
-  std::vector<double> seeds;
-  for (const Point& p : holeSeeds(cdt, input))
-  {
-    seeds.push_back(p.x());
-    seeds.push_back(p.y());
-  }
-  return seeds;
-}
-
 CgalMesh meshWithCgal(const ruppert::MeshInput& input, double angleDegrees, double sizeBound)
 {
   CgalMesh mesh;
@@ -182,7 +84,7 @@ CgalMesh meshWithCgal(const ruppert::MeshInput& input, double angleDegrees, doub
   mesh.seconds = secondsSince(start);
   mesh.inputVertices = std::uint32_t(cdt.number_of_vertices());
 
-  const std::vector<Point> seeds = holeSeeds(cdt, input);
+  const std::vector<Point> seeds = holeSeeds(input);
 
   const double sine = std::sin(angleDegrees * M_PI / 180.0);
   start = std::chrono::steady_clock::now();

@@ -10,15 +10,10 @@
 //   in-domain faces count.
 //
 // The domain. CGAL meshes what is enclosed by constraints and not reachable
-// from a seed; it has no nesting rule. Ours drops faces at even nesting depth
-// (a hole without a hole point) unless a region seed keeps them. So the CGAL
-// seeds are: the input's hole points, plus one point inside each face of the
-// input's constrained triangulation at even depth >= 2 that holds no region
-// seed. Depth is computed on CGAL's own triangulation of the input (before
-// refinement), by a 0-1 breadth-first search from the infinite face in which
-// crossing a constrained edge costs 1: the least number of segments crossed
-// to reach a face, the rule Data/README.md states. Nothing is taken from our
-// mesh.
+// from a seed: Triangle's meaning of a .poly file, which ours applies with
+// HoleRule::Seeds (the default for .poly input in the filter and the tool).
+// The seeds are the input's hole points; the comparison runs ours with
+// HoleRule::Seeds. Nothing is taken from our mesh.
 #pragma once
 
 #include "RuppertMesher.h"
@@ -36,9 +31,6 @@ struct CgalMesh
   std::uint32_t inputVertices = 0;      // vertices after inserting the constraints
   double seconds = 0.0;                 // constraint insertion + refinement (not the seed search)
 };
-
-// The seeds that make CGAL mesh the domain our Interior mode meshes (x, y pairs).
-std::vector<double> holeSeedsFor(const ruppert::MeshInput& input);
 
 // Mesh `input` with CGAL at the angle bound (degrees) and edge bound S (0: none).
 CgalMesh meshWithCgal(const ruppert::MeshInput& input, double angleDegrees, double edgeBound);

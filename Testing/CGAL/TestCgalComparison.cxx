@@ -93,6 +93,13 @@ struct KnownLoss
 constexpr KnownLoss kKnownLosses[] = {
   { "letter-r.poly", 28.0, false, 1.157,
     "a 200-triangle mesh: 236 against 204, the split order at the serif corners (with S: 0.98)" },
+  // The 3 x 3 grid with the edge bound 0.15 (new with issue 12): halving the
+  // unit edges to 1/8 leaves right triangles with hypotenuse 0.177 > S, so the
+  // mesh cascades to the 1/16 lattice (2304 right isosceles triangles, min 45
+  // degrees), where CGAL stops at 1981 triangles of 25 degrees. At 28 degrees
+  // the ratio is within the bar. Issue 14 (fewer triangles) owns it.
+  { "grid-3x3.poly", 20.7, true, 1.163, "the 1/16 lattice of right triangles against CGAL's 25-degree mesh" },
+  { "grid-3x3.poly", 25.0, true, 1.163, "the 1/16 lattice of right triangles against CGAL's 25-degree mesh" },
   { nullptr, 0.0, false, 0.0, "" },
 };
 
@@ -460,7 +467,7 @@ TEST(CgalComparison, EveryClosedDataInput)
       skipped.push_back(file);
       continue;
     }
-    ASSERT_TRUE(std::isfinite(d.area)) << file << " has no '# area:' line";
+    ASSERT_TRUE(std::isfinite(d.triangleArea)) << file << " has no '# area:' line";
     const meshcheck::Pslg pslg = testsupport::verifierInput(d.mesh, false);
     for (const double angle : kAngles)
     {
@@ -469,7 +476,7 @@ TEST(CgalComparison, EveryClosedDataInput)
         Row row;
         row.file = file;
         row.angle = angle;
-        row.sizeBound = withSizeBound ? std::sqrt(d.area) / kSizeDivisor : 0.0;
+        row.sizeBound = withSizeBound ? std::sqrt(d.triangleArea) / kSizeDivisor : 0.0;
         const std::string label = file + " at " + formatted("%g", angle) + " deg" +
           (withSizeBound ? ", S = " + formatted("%g", row.sizeBound) : ", no S");
         SCOPED_TRACE(label);
@@ -487,7 +494,7 @@ TEST(CgalComparison, EveryClosedDataInput)
           meshcheck::Criteria c;
           c.minAngleDegrees = angle;
           c.maxEdgeLength = row.sizeBound;
-          c.expectedArea = d.area;
+          c.expectedArea = d.triangleArea;
           cgalReport = meshcheck::verifyMesh(cgal.mesh.points, cgal.mesh.triangles, pslg, c);
           row.cgalOk = true;
           row.cgalTriangles = cgalReport.triangles;
@@ -509,6 +516,7 @@ TEST(CgalComparison, EveryClosedDataInput)
         ruppert::MeshOptions options;
         options.minAngleDegrees = angle;
         options.maxEdgeLength = row.sizeBound;
+        options.holes = ruppert::HoleRule::Seeds; // CGAL's and Triangle's meaning of the file
         ruppert::MeshOutput out;
         try
         {
@@ -529,7 +537,7 @@ TEST(CgalComparison, EveryClosedDataInput)
         if (row.oursOk)
         {
           EXPECT_TRUE(out.stats.converged);
-          const meshcheck::Report ours = testsupport::verify(out, d.mesh, options, d.area);
+          const meshcheck::Report ours = testsupport::verify(out, d.mesh, options, d.triangleArea);
           EXPECT_TRUE(ours.ok) << ours.summary() << structuralFailures(ours);
           // Skinny triangles only where two input segments meet at a small angle.
           EXPECT_EQ(ours.trianglesBelowAngleBound, ours.exemptTriangles);
@@ -547,7 +555,7 @@ TEST(CgalComparison, EveryClosedDataInput)
           }
           if (row.cgalOk)
           {
-            EXPECT_NEAR(ours.area, cgalReport.area, 1e-9 * std::abs(d.area)) << "the two meshes cover different domains";
+            EXPECT_NEAR(ours.area, cgalReport.area, 1e-9 * std::abs(d.triangleArea)) << "the two meshes cover different domains";
             row.triangleRatio = double(row.oursTriangles) / double(row.cgalTriangles);
             row.timeRatio = row.oursSeconds / std::max(row.cgalSeconds, 1e-9);
             const KnownLoss* loss = findKnownLoss(file, angle, withSizeBound);

@@ -127,6 +127,9 @@ defaults = {"MinimumAngle": 20.0, "MaximumArea": 0.0, "MaximumEdgeLength": 0.0,
 
 # --- What each property does to the mesh of letter-a.poly --------------------
 pslg = support.fetch(reader)
+# The reader's points: the file's vertices, then its hole points (SeedKind 1).
+kinds_in = pslg.GetPointData().GetArray("SeedKind")
+input_points = sum(1 for i in range(pslg.GetNumberOfPoints()) if kinds_in.GetValue(i) == 0)
 domain_area = support.area_from_poly_header(letter_a)
 
 
@@ -207,7 +210,7 @@ mesh, geometry = mesh_with(Refine=0)
 kinds = mesh.GetPointData().GetArray("VertexKind")
 failures.check(support.field_value(mesh, "SteinerPoints") == 0 and
                support.array_range(kinds) == (0, 0) and
-               mesh.GetNumberOfPoints() == pslg.GetNumberOfPoints() and
+               mesh.GetNumberOfPoints() == input_points and
                abs(total_area(geometry) - domain_area) <= 1e-9 * domain_area,
                "Refine off: the constrained Delaunay triangulation of the input points only")
 
@@ -242,7 +245,7 @@ failures.check(mesher.GetProperty("SegmentSplitting").Available ==
                ["Allowed", "No Steiner points on the boundary", "No Steiner points on segments"],
                "SegmentSplitting enumerates Allowed and the two bans")
 mesh_kept, geometry_kept = mesh_with(SegmentSplitting="No Steiner points on the boundary", MinimumAngle=30)
-failures.check(geometry_kept and mesh_kept.GetNumberOfPoints() > pslg.GetNumberOfPoints() and
+failures.check(geometry_kept and mesh_kept.GetNumberOfPoints() > input_points and
                support.field_value(mesh_kept, "SegmentSplitVertices") == 0 and
                abs(total_area(geometry_kept) - domain_area) <= 1e-9 * domain_area,
                "SegmentSplitting 'No Steiner points on the boundary': refined inside, no segment split, same domain "
