@@ -227,6 +227,18 @@ def read_legacy_vtk(path):
     return points, triangles
 
 
+def write_legacy_vtk_lines(path, vertices, segments, title="segments"):
+    """An ASCII legacy VTK polydata file: the points and one 2-point line per
+    segment (what ruppert-mesh reads as a .vtk input, without seeds)."""
+    out = ["# vtk DataFile Version 3.0", title, "ASCII", "DATASET POLYDATA",
+           "POINTS %d double" % len(vertices)]
+    out += ["%r %r 0" % (float(x), float(y)) for x, y in vertices]
+    out.append("LINES %d %d" % (len(segments), 3 * len(segments)))
+    out += ["2 %d %d" % (a, b) for a, b in segments]
+    with open(path, "w") as f:
+        f.write("\n".join(out) + "\n")
+
+
 def write_verify_file(path, points, triangles, input_points, segments, holes, min_angle=0.0,
                       expected_area=None, area_tolerance=1e-12, require_all_segments=True):
     """The verify-mesh input (Testing/Verifier/verify-mesh.cxx); doubles by repr."""

@@ -38,8 +38,10 @@ segments as chains of edges, the expected area within 1e-12 relative, the
            its face is kept; the stats closed_loop_faces, holes_from_nesting
            and holes_from_seeds are the counts of kept faces, faces removed
            by nesting and by hole points.
-  Both: `hole_rule` in the stats names the rule; `--holes auto` on a .poly is
-  seeds; grid-3x3 at --no-refine is 18 triangles.
+  Both: `hole_rule` in the stats names the rule; grid-3x3 at --no-refine is
+  18 triangles. `--holes auto` (--no-refine) on the .poly is seeds, on the
+  map written as legacy .vtk lines (maps without seeds) nesting, each with
+  the area that rule gives.
 
 One line per mesh, then totals. Exit 0 when every check passes, 1 otherwise,
 77 (ctest: skipped) when the venv with triangle and numpy is not there
@@ -352,24 +354,53 @@ class Runner:
                       flush=True)
 
         if scene is not None:
-            # --holes auto on a .poly means seeds.
-            mesh, error = self.run_ours_auto(problem)
-            where = "%s auto no-refine" % problem.name
-            if mesh is None:
-                self.fail(where, error)
-            elif mesh[2].get("hole_rule") != "seeds":
-                self.fail(where, "--holes auto on .poly gave hole_rule %r, expected 'seeds'" % mesh[2].get("hole_rule"))
+            # --holes auto on a .poly means seeds; on a .vtk (lines, no seeds) nesting.
+            inputs = [(problem.path, "seeds")]
+            if not scene.holes and not scene.regions:
+                vtk_input = os.path.join(self.args.work, problem.name + ".input.vtk")
+                self.dio.write_legacy_vtk_lines(vtk_input, scene.points, scene.segment_list, problem.name)
+                inputs.append((vtk_input, "nesting"))
+            shown = []
+            for path, rule in inputs:
+                where = "%s auto %s" % (problem.name, os.path.splitext(path)[1])
+                mesh, error = self.run_ours_auto(problem.name, path)
+                if mesh is None:
+                    shown.append(self.fail(where, error))
+                    continue
+                if mesh[2].get("hole_rule") != rule:
+                    shown.append(self.fail(where, "--holes auto gave hole_rule %r, expected %r" % (
+                        mesh[2].get("hole_rule"), rule)))
+                    continue
+                expected = float(sum(scene.face_area[k] for k in range(len(scene.faces))
+                                     if (scene.kept_by_seeds(k) if rule == "seeds" else scene.kept_by_nesting(k))))
+                ours = self.area(mesh[0], mesh[1])
+                d = rel_diff(ours, expected)
+                self.note_diff("max_vs_expected", d, where)
+                self.meshes += 1
+                ok, summary, _ = self.verify(problem, mesh, "%s.auto%s" % (problem.name, os.path.splitext(path)[1]),
+                                             False, expected)
+                if d > AREA_TOLERANCE:
+                    shown.append(self.fail(where, "area %.17g, expected %.17g" % (ours, expected)))
+                elif problem.name == "grid-3x3" and len(mesh[1]) != 18:
+                    shown.append(self.fail(where, "%d triangles, issue 12 expects 18" % len(mesh[1])))
+                elif not ok:
+                    shown.append(self.fail(where, "verify-mesh: %s" % summary))
+                else:
+                    shown.append("%s: %s, area %.17g (rel %.2g), verify ok" % (
+                        os.path.splitext(path)[1], rule, ours, d))
+            print("%-46s %s" % ("%s auto no-refine" % problem.name, "; ".join(shown)), flush=True)
 
-    def run_ours_auto(self, problem):
-        tag = "%s.auto" % problem.name
+    def run_ours_auto(self, name, path):
+        tag = "%s.auto%s" % (name, os.path.splitext(path)[1])
         out = os.path.join(self.args.work, tag + ".vtk")
         stats_path = os.path.join(self.args.work, tag + ".json")
-        cmd = [self.args.tool, problem.path, out, "--holes", "auto", "--stats", stats_path, "--quiet", "--no-refine"]
+        cmd = [self.args.tool, path, out, "--holes", "auto", "--stats", stats_path, "--quiet", "--no-refine"]
         done = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
         if done.returncode != 0:
             return None, "`%s` exited %d: %s" % (" ".join(cmd), done.returncode, done.stderr.strip()[:300])
+        points, tris = self.dio.read_legacy_vtk(out)
         with open(stats_path) as f:
-            return (None, None, json.load(f)), None
+            return (points[:, :2].copy(), tris, json.load(f)), None
 
     def check_scene(self, where, scene, rule, mesh, reference):
         points, tris, stats = mesh
