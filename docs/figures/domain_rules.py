@@ -3,8 +3,9 @@ which faces of a PSLG are meshed, on three inputs users have.
 
     Testing/xvfb-run-free.sh pvpython docs/figures/domain_rules.py build/lib/paraview-5.11/plugins/RuppertMesh/RuppertMesh.so Data docs/images/domain-rules.png
 
-1. Data/map-enclaves.poly: six regions sharing borders, an enclave, a lake
-   with an island; a region seed in every region: coloured by Region.
+1. Data/real-africa-countries.poly: 51 countries sharing borders, landlocked
+   ones and the enclave Lesotho; a region seed in every country: coloured by
+   Region.
 2. A coast with a lake holding an island, given as three VTK polylines
    without any seed: nesting makes the lake a hole and the island land.
 3. Data/real-glyph-b-serif.poly: the counters of a "B".
@@ -48,7 +49,7 @@ out.SetLines(lines)
 """)
 
 panels = [
-    (OpenDataFile(data + "/map-enclaves.poly"), "Region", "a map: regions share borders"),
+    (OpenDataFile(data + "/real-africa-countries.poly"), "Region", "a map: 51 countries share borders"),
     (lake, None, "a lake with an island (no seeds)"),
     (OpenDataFile(data + "/real-glyph-b-serif.poly"), None, "a letter's counters"),
 ]
@@ -66,15 +67,17 @@ def draw_panels():
             view.UseColorPaletteForBackground = 0
         except AttributeError:
             pass
-        mesh = RuppertMesh(Input=source, MinimumAngle=28)
+        mesh = RuppertMesh(Input=source, MinimumAngle=28 if colour is None else 20)
         display = Show(mesh, view)
         display.SetRepresentationType("Surface With Edges")
         display.EdgeColor = [0.15, 0.15, 0.15]
         if colour:
             ColorBy(display, ("CELLS", colour))
             lut = GetColorTransferFunction(colour)
-            lut.ApplyPreset("Set3", True)
-            lut.RescaleTransferFunction(1.0, 8.0)
+            lut.ApplyPreset("Turbo", True)
+            lut.AutomaticRescaleRangeMode = "Never"
+            lut.RescaleTransferFunction(1.0, 51.0)
+            display.SetRepresentationType("Surface")  # 27 000 triangles: edges would hide the colours
             display.SetScalarBarVisibility(view, False)
         else:
             display.ColorArrayName = [None, ""]
