@@ -471,7 +471,17 @@ std::uint32_t Triangulation::insertBySplitting(const double* p, std::uint32_t st
 
 std::uint32_t Triangulation::findEdge(std::uint32_t u, std::uint32_t v) const
 {
-  return firstEdgeAround(u, [&](std::uint32_t e) { return corner[nextEdge(e)] == v; });
+  const std::uint32_t e = firstEdgeAround(u, [&](std::uint32_t h) { return corner[nextEdge(h)] == v; });
+  if (e != kNone)
+  {
+    return e;
+  }
+  // A vertex where two parts of the domain touch at a point only (a pinch:
+  // two squares sharing a corner, a lake touching the shore) has one fan of
+  // triangles per part, and the walk around it from vertexEdge sees only one
+  // of them. Look from v's side then: u->v precedes a half-edge leaving v.
+  const std::uint32_t f = firstEdgeAround(v, [&](std::uint32_t h) { return corner[prevEdge(h)] == u; });
+  return f == kNone ? kNone : prevEdge(f);
 }
 
 std::uint32_t Triangulation::flip(std::uint32_t e)

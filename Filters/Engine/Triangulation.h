@@ -128,7 +128,9 @@ public:
   std::uint32_t cavitySplitEdge = kNone;
 
   // --- topology helpers ---------------------------------------------------
-  // The half-edge from u to v, or kNone if uv is not an edge.
+  // The half-edge from u to v, or kNone if uv is not an edge. Looks around u,
+  // then around v (at a pinch vertex, where parts of the domain touch at a
+  // point, the walk around a vertex sees one fan only).
   std::uint32_t findEdge(std::uint32_t u, std::uint32_t v) const;
   // The first half-edge leaving u for which stop(e) is true, or kNone:
   // counter-clockwise around u from vertexEdge[u] (e -> twin of the edge

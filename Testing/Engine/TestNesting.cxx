@@ -257,3 +257,61 @@ TEST(Nesting, RandomMapsOfGridCellsWithLakes)
     meshAndVerify(in, o, double(n * n));
   }
 }
+
+TEST(Nesting, PartsTouchingAtAVertexAreRefinedOnBothSides)
+{
+  // Found by the differential suite against Triangle (Testing/Domain,
+  // corner-touch): a square with a lake and a second square touching it at
+  // the corner (1, 0) only. That vertex has one fan of triangles per square,
+  // and the walk around it saw one: the subsegment (1, 0)-(1, 1) of the other
+  // was never found to split, so two 9.46 degree triangles stayed and the run
+  // reported "not converged".
+  MeshInput in;
+  testsupport::addSquare(in, 0, 0, 1);
+  testsupport::addSquare(in, 0.4, 0.4, 0.5);
+  testsupport::addSquare(in, 1, -1, 1);
+  in.holes = { 0.6, 0.6 };
+  for (const HoleRule rule : { HoleRule::Nesting, HoleRule::Seeds })
+  {
+    MeshOptions o;
+    o.minAngleDegrees = 30;
+    o.holes = rule;
+    const MeshOutput out = meshAndVerify(in, o, 2.0 - 0.25);
+    EXPECT_TRUE(out.stats.converged);
+    EXPECT_GE(out.stats.minAngleDegrees, 30.0);
+  }
+}
+
+TEST(Nesting, CheckerboardOfCellsTouchingAtCornersIsRefined)
+{
+  // Every interior grid vertex is a pinch: the black cells of a checkerboard
+  // are holes (hole points), the white ones touch each other at corners only,
+  // so both ends of many subsegments are pinch vertices.
+  for (const int n : { 3, 4, 7 })
+  {
+    MeshInput in;
+    addGrid(in, 0, 0, n);
+    int white = 0;
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        if ((i + j) % 2 == 1)
+        {
+          in.holes.insert(in.holes.end(), { i + 0.5, j + 0.5 });
+        }
+        else
+        {
+          ++white;
+        }
+      }
+    }
+    SCOPED_TRACE(std::to_string(n) + "x" + std::to_string(n));
+    MeshOptions o;
+    o.minAngleDegrees = 33;
+    o.maxArea = 0.01;
+    const MeshOutput out = meshAndVerify(in, o, double(white));
+    EXPECT_TRUE(out.stats.converged);
+    EXPECT_GE(out.stats.minAngleDegrees, 33.0);
+  }
+}
