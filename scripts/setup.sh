@@ -27,7 +27,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   xvfb xauth
   libopenmpi-dev libdouble-conversion-dev liblz4-dev liblzma-dev zlib1g-dev libexpat1-dev
-  python3-dev python3
+  python3-dev python3 python3-venv
   qtbase5-dev qttools5-dev qtxmlpatterns5-dev-tools
   cmake ninja-build g++
   clang libclang-rt-14-dev valgrind
