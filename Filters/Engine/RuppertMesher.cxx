@@ -6,6 +6,7 @@
 #include "Domain.h"
 #include "HilbertCurve.h"
 #include "InputRepair.h"
+#include "MeshEstimate.h"
 #include "Predicates.h"
 #include "Refinement.h"
 #include "Smoothing.h"
@@ -15,7 +16,10 @@
 #include <chrono>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
+#include <new>
 #include <numeric>
+#include <stdexcept>
 #include <sstream>
 
 namespace ruppert
@@ -147,6 +151,18 @@ public:
   void refine();
   void smooth();
   void writeOutput();
+  // Triangles in the mesh so far (the output's once it is being written).
+  std::size_t trianglesSoFar() const
+  {
+    return outputTriangles_ > 0 ? outputTriangles_ : mesh_.liveTriangleCount();
+  }
+  // Frees the triangulation (after memory ran out).
+  void releaseMemory()
+  {
+    mesh_ = Triangulation();
+    std::vector<VertexKind>().swap(kinds_);
+    repaired_ = RepairedInput();
+  }
 
 private:
   void progress(double fraction, const char* phase) const
@@ -158,7 +174,6 @@ private:
   }
   double scaled(double c) const { return std::ldexp(c, scaleExponent_); }
   void constrainConvexHull();
-  double domainArea() const;
   RefinementSettings refinementSettings();
 
   const MeshInput& input_;
@@ -180,6 +195,7 @@ private:
   DomainResult domain_;
   RefinementSettings refined_; // what refine() ran with (smooth() keeps its bounds)
   bool refinedRan_ = false;
+  std::size_t outputTriangles_ = 0; // set when writeOutput starts
 };
 
 void MeshingRun::repairAndScale()
@@ -359,20 +375,6 @@ void MeshingRun::carveDomain()
   progress(0.2, "refining");
 }
 
-double MeshingRun::domainArea() const
-{
-  double area = 0.0;
-  for (std::uint32_t t = 0; t < mesh_.triangleSlots(); ++t)
-  {
-    if (mesh_.isAlive(t))
-    {
-      const std::uint32_t* c = &mesh_.corner[3 * t];
-      area += 0.5 * signedArea2(mesh_.point(c[0]), mesh_.point(c[1]), mesh_.point(c[2]));
-    }
-  }
-  return area;
-}
-
 RefinementSettings MeshingRun::refinementSettings()
 {
   RefinementSettings settings;
@@ -406,48 +408,27 @@ RefinementSettings MeshingRun::refinementSettings()
     };
   }
 
-  // The internal safety stop: 10^5 + 200 per input vertex, plus four times
-  // the count the size bounds alone call for.
-  const double area = domainArea();
-  double limit = 1e5 + 200.0 * double(mesh_.vertexCount());
+  // What the size bounds ask for, before any of it is built: a request that
+  // cannot fit in memory is refused here, at once (MeshEstimate.h).
+  const MeshEstimate estimate = estimateMesh(mesh_, settings);
+  if (estimate.sizeBoundTriangles > 0.0)
+  {
+    stats_.estimatedTriangles = estimate.triangles;
+  }
+  refuseIfTooLarge(estimate, options_);
+
+  // The internal safety stop: 10^5 + 200 per input vertex, plus five times
+  // the size-bound count (about 6x the Steiner points such a mesh has: half
+  // a vertex per triangle, 1.5-2.4 triangles per size-bound triangle), so
+  // never reached before the estimate is; at most what the 32-bit indices
+  // hold (two triangles per vertex).
+  const double limit = 1e5 + 200.0 * double(mesh_.vertexCount()) + 5.0 * estimate.sizeBoundTriangles;
+  settings.internalSteinerLimit = std::uint64_t(std::min(limit, 0.5 * kMaxTriangles));
   // About 0.8 vertices per maxArea (triangles of about two thirds of the
-  // bound each), and per 0.433 maxEdge^2 (the equilateral triangle's area).
-  double expectedVertices = 0.0;
-  if (settings.maxArea > 0.0)
-  {
-    limit += 4.0 * area / settings.maxArea;
-    expectedVertices = 0.8 * area / settings.maxArea;
-  }
-  if (settings.maxEdgeLength > 0.0)
-  {
-    limit += 4.0 * area / (0.4 * settings.maxEdgeLength * settings.maxEdgeLength);
-    expectedVertices = std::max(expectedVertices, 0.8 * area / (0.433 * settings.maxEdgeLength * settings.maxEdgeLength));
-  }
-  if (settings.sizeField)
-  {
-    // The size field sampled at the centroid of each triangle before
-    // refinement: a rough count of what it asks for.
-    double fieldVertices = 0.0;
-    for (std::uint32_t t = 0; t < mesh_.triangleSlots(); ++t)
-    {
-      if (!mesh_.isAlive(t))
-      {
-        continue;
-      }
-      const std::uint32_t* c = &mesh_.corner[3 * t];
-      const double* p0 = mesh_.point(c[0]);
-      const double* p1 = mesh_.point(c[1]);
-      const double* p2 = mesh_.point(c[2]);
-      const double h = settings.sizeField((p0[0] + p1[0] + p2[0]) / 3.0, (p0[1] + p1[1] + p2[1]) / 3.0);
-      if (h > 0.0)
-      {
-        fieldVertices += 0.5 * signedArea2(p0, p1, p2) / (0.433 * h * h);
-      }
-    }
-    limit += 4.0 * fieldVertices / 0.8;
-    expectedVertices = std::max(expectedVertices, fieldVertices);
-  }
-  settings.internalSteinerLimit = std::uint64_t(std::min(limit, 4e9));
+  // bound each), and per 0.433 maxEdge^2 (the equilateral triangle's area);
+  // one per size-field triangle.
+  double expectedVertices = std::max(0.8 * (estimate.areaBoundTriangles + estimate.regionBoundTriangles),
+    std::max(0.8 * estimate.edgeBoundTriangles, estimate.fieldTriangles));
   // Reserve storage from that estimate, so the arrays do not grow by copying
   // during refinement — never beyond what the Steiner budget allows. A
   // quarter more than the estimate (at 33 degrees the mesh has ~0.93 vertices
@@ -459,10 +440,22 @@ RefinementSettings MeshingRun::refinementSettings()
     expectedVertices = std::min(expectedVertices, double(settings.maxSteinerPoints));
   }
   settings.expectedVertices = expectedVertices / 1.25;
-  if (expectedVertices > 0.0 && expectedVertices < 2e9)
+  // Only what passed the memory check, and never an error of its own: where
+  // the address space refuses the reservation (no check asked for, an
+  // address-space limit) the arrays grow as the mesh does instead.
+  if (expectedVertices > 0.0 && expectedVertices < 0.5 * kMaxTriangles)
   {
-    mesh_.reserve(mesh_.vertexCount() + std::size_t(expectedVertices));
-    kinds_.reserve(mesh_.vertexCount() + std::size_t(expectedVertices));
+    try
+    {
+      mesh_.reserve(mesh_.vertexCount() + std::size_t(expectedVertices));
+      kinds_.reserve(mesh_.vertexCount() + std::size_t(expectedVertices));
+    }
+    catch (const std::bad_alloc&)
+    {
+    }
+    catch (const std::length_error&)
+    {
+    }
   }
   return settings;
 }
@@ -557,6 +550,7 @@ void MeshingRun::writeOutput()
   const std::uint32_t inputFirst = inputFirst_;
   const std::uint32_t slots = mesh.triangleSlots();
   const std::size_t triangleCount = mesh.liveTriangleCount();
+  outputTriangles_ = triangleCount;
 
   // Output: live triangles, their vertices renumbered in creation order.
   std::vector<std::uint32_t> outputId(mesh.vertexCount(), kNoVertex);
@@ -719,13 +713,39 @@ MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
   checkOptions(options);
   MeshOutput out;
   MeshingRun run(input, options, out);
-  run.repairAndScale();
-  run.triangulatePoints();
-  run.insertSegments();
-  run.carveDomain();
-  run.refine();
-  run.smooth();
-  run.writeOutput();
+  // Memory that runs out anyway (the check off, an estimate too low for an
+  // input whose features are finer than its bounds, other processes taking
+  // memory meanwhile) ends the run like a refused request, with one line —
+  // composed once the mesh is freed, so that there is memory to compose it.
+  double trianglesWhenOutOfMemory = -1.0;
+  try
+  {
+    run.repairAndScale();
+    run.triangulatePoints();
+    run.insertSegments();
+    run.carveDomain();
+    run.refine();
+    run.smooth();
+    run.writeOutput();
+  }
+  catch (const std::bad_alloc&)
+  {
+    trianglesWhenOutOfMemory = double(run.trianglesSoFar());
+  }
+  catch (const std::length_error&) // a vector asked to grow past its largest size
+  {
+    trianglesWhenOutOfMemory = double(run.trianglesSoFar());
+  }
+  if (trianglesWhenOutOfMemory >= 0.0)
+  {
+    run.releaseMemory();
+    out = MeshOutput();
+    char count[32];
+    std::snprintf(count, sizeof(count), "%.0f", trianglesWhenOutOfMemory);
+    throw TooLarge(std::string("out of memory after ") + count + " triangles (about " +
+      formatBytes(trianglesWhenOutOfMemory * bytesPerTriangle(options)) +
+      "); ask for fewer triangles (larger area or edge bounds, a lower angle bound) or free memory");
+  }
   out.stats.seconds = clock.seconds();
   if (options.progress && !options.progress(1.0, "done"))
   {

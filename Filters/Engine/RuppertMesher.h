@@ -159,6 +159,18 @@ struct MeshOptions
   // the angle bound grades the mesh smoothly between regions of different
   // size. Empty: none.
   std::function<double(double x, double y)> sizeField;
+  // Memory. Before refining, the engine estimates the triangles the size
+  // bounds ask for (MeshEstimate.h: the area, edge, region and size field
+  // bounds over the carved domain, on the low side) and throws TooLarge when
+  // that many need more than this many bytes. 0 (default): the memory the
+  // machine has available (Linux: MemAvailable in /proc/meminfo; no check
+  // where that cannot be read); < 0: no check. Memory running out anyway
+  // ends in TooLarge too, never in a crash.
+  std::int64_t maxMemoryBytes = 0;
+  // Peak bytes per output triangle that check counts; <= 0: the engine's own
+  // (kEngineBytesPerTriangle, 60). Callers that copy the mesh into bigger
+  // structures give theirs (vtkRuppertMeshFilter: its output grid).
+  double bytesPerTriangle = 0.0;
   ProgressCallback progress;       // may be empty
 };
 
@@ -215,6 +227,9 @@ struct MeshStats
   // SegmentSplitting: Steiner points dropped because such a segment hid them.
   std::uint64_t pointsRefusedAtProtectedSegments = 0;
   bool converged = true; // false: refinement stopped at the Steiner budget
+  // The triangles the size bounds asked for, estimated before refinement
+  // (MeshEstimate.h; 0 without size bounds or refinement).
+  double estimatedTriangles = 0.0;
   double seconds = 0.0;
 
   // Smoothing (MeshOptions::smoothingIterations > 0; all zero otherwise).
@@ -254,6 +269,17 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+// A request that cannot fit: before refinement, the triangles the size
+// bounds ask for need more memory than MeshOptions::maxMemoryBytes allows (or
+// more than the 32-bit indices hold); during the run, memory ran out. The
+// message is one line with the estimate or the count reached. An InputError,
+// so callers that report bad input report this too.
+class TooLarge : public InputError
+{
+public:
+  using InputError::InputError;
+};
+
 // The progress callback asked to stop.
 class Aborted : public std::runtime_error
 {
@@ -262,7 +288,7 @@ public:
 };
 
 // Mesh the PSLG. Deterministic: the same input and options give the same mesh
-// bit for bit. Throws InputError or Aborted.
+// bit for bit. Throws InputError (TooLarge among them) or Aborted.
 MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options);
 
 const char* toString(DomainMode mode);

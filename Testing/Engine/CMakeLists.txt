@@ -13,6 +13,7 @@ add_executable(TestEngine
   TestDataInputs.cxx
   TestGrading.cxx
   TestSmoothing.cxx
+  TestMemoryEstimate.cxx
   EngineTestSupport.cxx
 )
 target_link_libraries(TestEngine PRIVATE RuppertEngine MeshVerifier GTest::gtest_main CGAL::CGAL)
