@@ -50,6 +50,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <new>
 #include <string>
 #include <utility>
 #include <vector>
@@ -58,6 +59,16 @@ vtkStandardNewMacro(vtkRuppertMeshFilter);
 
 namespace
 {
+
+// Peak bytes per output triangle of a whole run through the filter (engine,
+// output grid and its arrays, point data, and in ruppert-mesh the writer),
+// measured with /usr/bin/time -v on ruppert-mesh (lake-like, 30 degrees):
+// 1.55 M triangles 170 MB, 3.10 M 307 MB: 93 bytes per triangle added
+// (the first ~28 MB are the process itself, already in use); 94 at 10.5 M
+// (README). QuadraticTriangles adds the mid-edge nodes, their point data and
+// the conversion's copies: 278 per triangle added (429 MB to 841 MB).
+constexpr double kBytesPerTriangle = 95.0;
+constexpr double kQuadraticBytesPerTriangle = 280.0;
 
 // Quality of one triangle (a, b, c), from the same formulas the refinement
 // criteria use:
@@ -601,6 +612,13 @@ int vtkRuppertMeshFilter::RequestData(
   options.placement =
     this->OffCenters ? ruppert::SteinerPlacement::OffCenter : ruppert::SteinerPlacement::Circumcenter;
   options.splitting = static_cast<ruppert::SegmentSplitting>(this->SegmentSplitting);
+  // MaximumMemory in MB; the check counts what the whole filter holds at its
+  // peak per triangle, the output grid with its arrays included.
+  const double megabytes = std::min(this->MaximumMemory, 8.0e12); // 8e12 MB still fits int64 bytes
+  options.maxMemoryBytes = megabytes < 0.0 ? -1
+    : megabytes == 0.0 ? 0
+                       : std::max<std::int64_t>(1, std::llround(megabytes * 1048576.0));
+  options.bytesPerTriangle = this->QuadraticTriangles ? kQuadraticBytesPerTriangle : kBytesPerTriangle;
   // The size field: a background dataset (the third input, or the input's
   // own triangulation carrying the array) probed at each triangle's centroid.
   vtkDataSet* sizeInput = inputVector[2]->GetNumberOfInformationObjects() > 0
@@ -667,6 +685,12 @@ int vtkRuppertMeshFilter::RequestData(
     {
       vtkDebugMacro("aborted, empty output");
     }
+    catch (const std::bad_alloc&)
+    {
+      // Building the output grid (the engine reports its own).
+      vtkErrorMacro("out of memory while building the output grid; ask for fewer triangles (larger area or edge "
+                    "bounds, a lower angle bound) or free memory");
+    }
     catch (const std::exception& error)
     {
       vtkErrorMacro("meshing failed: " << error.what());
@@ -723,4 +747,17 @@ void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "QuadraticTriangles: " << (this->QuadraticTriangles ? "On" : "Off") << "\n";
   os << indent << "Plane: " << this->GetPlaneAsString() << "\n";
   os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
+  os << indent << "MaximumMemory: ";
+  if (this->MaximumMemory < 0.0)
+  {
+    os << "-1 (no check)\n";
+  }
+  else if (this->MaximumMemory == 0.0)
+  {
+    os << "0 (the available memory)\n";
+  }
+  else
+  {
+    os << this->MaximumMemory << " MB\n";
+  }
 }

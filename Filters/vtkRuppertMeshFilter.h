@@ -114,7 +114,7 @@
 //   same as in 3D: the in-plane axes are orthonormal.
 //
 // Errors: bad input (non-finite coordinates, a non-planar input, a degenerate
-// PSLG, ...) is
+// PSLG, a request that does not fit in MaximumMemory, ...) is
 // reported with one vtkErrorMacro line naming the problem and gives an empty
 // output; RequestData still returns 1 so that a pipeline keeps running and
 // recovers when the input is fixed. An aborted run (SetAbortExecute, or an
@@ -371,6 +371,21 @@ public:
 
   ///@{
   /**
+   * The most memory the mesh may take, in MB (2^20 bytes): before refining,
+   * the filter estimates the triangles the size bounds (MaximumArea,
+   * MaximumEdgeLength, region areas, the size field) ask for, on the low
+   * side, and a request whose mesh and output grid would need more is
+   * refused at once with one error naming the estimate (empty output) instead
+   * of running until memory is gone. 0 (the default): the memory the machine
+   * has available (Linux MemAvailable; no check where unknown); -1: no check.
+   * Memory that runs out anyway is the same kind of one-line error.
+   */
+  vtkSetClampMacro(MaximumMemory, double, -1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumMemory, double);
+  ///@}
+
+  ///@{
+  /**
    * The output mesh. The output port holds a vtkUnstructuredGrid, which the
    * vtkPolyDataAlgorithm::GetOutput() of the base class would not return.
    */
@@ -408,6 +423,7 @@ protected:
   bool QuadraticTriangles = false;
   int Plane = AUTO_PLANE;
   double PlanarityTolerance = 1e-6;
+  double MaximumMemory = 0.0;
 
 private:
   vtkRuppertMeshFilter(const vtkRuppertMeshFilter&) = delete;

@@ -214,6 +214,26 @@
         </Documentation>
       </IdTypeVectorProperty>
 
+      <DoubleVectorProperty name="MaximumMemory"
+                            label="Maximum Memory"
+                            command="SetMaximumMemory"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="-1"/>
+        <Documentation>
+          The most memory the mesh may take, in MB (2^20 bytes). Before refining, the
+          filter estimates how many triangles Maximum Area, Maximum Edge
+          Length, the region areas and the size field ask for (on the low
+          side), and a request that would need more memory than this is
+          refused at once, with one error naming the estimate and an empty
+          output, instead of running until memory is gone (and the session
+          with it). 0 (the default): the memory the machine has available;
+          -1: no check. Memory that runs out anyway gives the same kind of
+          error.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="Domain"
                          label="Domain"
                          command="SetDomain"

@@ -94,6 +94,10 @@ const char* const kUsage =
   "                          segments stay put\n"
   "      --quadratic         write quadratic triangles (VTK_QUADRATIC_TRIANGLE): the\n"
   "                          same mesh with a shared node at every edge's midpoint\n"
+  "      --max-memory SIZE   refuse at once, before refining, a request whose mesh\n"
+  "                          would need more memory than SIZE (bytes, or with K, M,\n"
+  "                          G, T: powers of 1024, e.g. 800M, 2G, 1.5T); 0 (default):\n"
+  "                          the memory available; none: no check\n"
   "      --stats FILE.json   write the mesh statistics as JSON\n"
   "      --quiet             print neither statistics nor progress\n"
   "  -h, --help              print this help\n"
@@ -130,6 +134,7 @@ struct Options
   std::string statsFile;
   std::string sizeArray;
   std::string sizeField; // a background dataset holding sizeArray
+  long long maxMemory = 0; // bytes; 0: the available memory; -1: no check
   bool quiet = false;
   bool help = false;
 };
@@ -189,6 +194,55 @@ long long parseCount(const std::string& option, const std::string& text)
     throw Failure{ option + ": " + text + " is negative", kExitUsage };
   }
   return value;
+}
+
+// --max-memory: bytes, or a number with K, M, G or T (powers of 1024;
+// an optional B after it), 0 (the available memory) or none (-1).
+long long parseMemory(const std::string& option, const std::string& text)
+{
+  if (text == "none")
+  {
+    return -1;
+  }
+  const std::string problem = option + ": '" + text +
+    "' is not a size (bytes, or with K, M, G, T as in 800M; 0: the available memory; none: no check)";
+  std::size_t end = text.size();
+  if (end > 1 && (text[end - 1] == 'B' || text[end - 1] == 'b'))
+  {
+    --end; // 2GB, 800MB, 4096B
+  }
+  double unit = 1.0;
+  if (end > 0)
+  {
+    switch (std::toupper(static_cast<unsigned char>(text[end - 1])))
+    {
+      case 'K':
+        unit = 1024.0;
+        break;
+      case 'M':
+        unit = 1024.0 * 1024.0;
+        break;
+      case 'G':
+        unit = 1024.0 * 1024.0 * 1024.0;
+        break;
+      case 'T':
+        unit = 1024.0 * 1024.0 * 1024.0 * 1024.0;
+        break;
+      default:
+        break;
+    }
+  }
+  const std::string number = text.substr(0, unit > 1.0 ? end - 1 : end);
+  char* stop = nullptr;
+  errno = 0;
+  const double value = std::strtod(number.c_str(), &stop);
+  if (number.empty() || stop != number.c_str() + number.size() || errno == ERANGE || !std::isfinite(value) ||
+    value < 0.0 || !std::isdigit(static_cast<unsigned char>(number[0])) || value * unit > 9.0e18)
+  {
+    throw Failure{ problem, kExitUsage };
+  }
+  const double bytes = std::round(value * unit);
+  return value > 0.0 ? std::max(1LL, static_cast<long long>(bytes)) : 0;
 }
 
 Options parseArguments(int argc, char* argv[])
@@ -335,6 +389,10 @@ Options parseArguments(int argc, char* argv[])
     {
       flag();
       options.quadratic = true;
+    }
+    else if (argument == "--max-memory")
+    {
+      options.maxMemory = parseMemory(argument, value());
     }
     else if (argument == "--stats")
     {
@@ -668,7 +726,8 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
        << ", \"refine\": " << (options.refine ? "true" : "false")
        << ", \"quadratic\": " << (options.quadratic ? "true" : "false")
        << ", \"smooth\": " << options.smooth << ", \"size_array\": " << jsonString(options.sizeArray)
-       << ", \"size_field\": " << jsonString(options.sizeField) << "},\n";
+       << ", \"size_field\": " << jsonString(options.sizeField) << ", \"max_memory\": " << options.maxMemory
+       << "},\n";
   if (fieldData->GetArray("SmoothingSweeps"))
   {
     // The angle distribution before and after smoothing: per-triangle
@@ -886,6 +945,9 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
     mesher->SetInputConnection(2, background->GetOutputPort());
   }
   mesher->SetQuadraticTriangles(options.quadratic);
+  // The filter takes MB; 0 (the available memory) and -1 (no check) mean the same there.
+  mesher->SetMaximumMemory(options.maxMemory > 0 ? static_cast<double>(options.maxMemory) / 1048576.0
+                                                 : static_cast<double>(options.maxMemory));
 
   if (!options.quiet)
   {

@@ -35,7 +35,7 @@ failures.check(menu is not None and menu.GetAttribute("category") == "Mesh Gener
 properties = ["MinimumAngle", "MaximumArea", "MaximumEdgeLength", "MaximumSteinerPoints",
               "Domain", "HoleDetection", "ConformingSegments", "OffCenters", "SegmentSplitting", "Refine",
               "QuadraticTriangles", "SmoothingIterations", "SizeArrayName", "Plane",
-              "PlanarityTolerance"]
+              "PlanarityTolerance", "MaximumMemory"]
 inputs = ["Input", "Seeds", "SizeField"]
 failures.check(sorted(mesher.ListProperties()) == sorted(properties + inputs),
                "the filter has exactly the properties %s (got %s)" %
@@ -99,7 +99,7 @@ values = {"MinimumAngle": (27.5, "27.5"), "MaximumArea": (0.25, "0.25"),
           "Domain": (2, "box"), "ConformingSegments": (1, "On"), "OffCenters": (0, "Off"),
           "SegmentSplitting": (1, "NoBoundary"), "Refine": (0, "Off"),
           "QuadraticTriangles": (1, "On"), "SmoothingIterations": (7, "7"), "SizeArrayName": ("size", "size"),
-          "Plane": (3, "XZ"), "PlanarityTolerance": (0.001, "0.001")}
+          "Plane": (3, "XZ"), "PlanarityTolerance": (0.001, "0.001"), "MaximumMemory": (512, "512 MB")}
 before = vtk_settings()
 for name, (value, _) in values.items():
     proxy.GetProperty(name).SetElement(0, value)
@@ -116,7 +116,7 @@ documented = {"MinimumAngle": "20", "MaximumArea": "0", "MaximumEdgeLength": "0"
               "MaximumSteinerPoints": "-1", "Domain": "interior", "ConformingSegments": "Off",
               "OffCenters": "On", "SegmentSplitting": "Allowed", "Refine": "On", "QuadraticTriangles": "Off",
               "SmoothingIterations": "0", "SizeArrayName": "(none)",
-              "Plane": "Auto", "PlanarityTolerance": "1e-06"}
+              "Plane": "Auto", "PlanarityTolerance": "1e-06", "MaximumMemory": "0 (the available memory)"}
 reset = {name: value for name, value in vtk_settings().items() if name in values}
 failures.check(reset == documented,
                "the XML defaults are the documented VTK defaults %s (got %s)" % (documented, reset))

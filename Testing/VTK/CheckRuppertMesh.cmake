@@ -500,6 +500,70 @@ elseif(CASE STREQUAL "holes")
     endif()
   endforeach()
 
+elseif(CASE STREQUAL "too-large")
+  # -a 1e-12 on letter-a (area 32.856): 3.3e13 size-bound triangles, 4.6e13
+  # estimated, petabytes: refused before refining, one line naming the
+  # estimate and the memory, exit 1, nothing written. Under an address-space
+  # limit (prlimit, where there is one) so that a check that failed to refuse
+  # ends in an out-of-memory line here instead of filling the machine.
+  find_program(PRLIMIT prlimit)
+  set(guard)
+  if(PRLIMIT)
+    set(guard "${PRLIMIT}" --as=8589934592)
+  endif()
+  execute_process(COMMAND ${guard} "${TOOL}" "${letter_a}" mesh.vtu -a 1e-12 --stats stats.json
+    WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  expect_one_line_failure(
+    "letter-a.poly: the area bound asks for about [0-9.]+e13 triangles( \\(about [0-9.]+ [TPE]B\\))?; .*(are available|32-bit indices)")
+  if(NOT rc EQUAL 1)
+    fail("a request too large is an input error: exit status 1, got ${rc}")
+  endif()
+  if(EXISTS "${WORK_DIR}/mesh.vtu" OR EXISTS "${WORK_DIR}/stats.json")
+    fail("nothing should be written")
+  endif()
+
+elseif(CASE STREQUAL "max-memory")
+  # --max-memory: letter-a at 1e-4 (about 460 000 triangles, 42 MB at the
+  # CLI's 95 bytes each) is refused under 1M, runs with none and with 2G;
+  # the stats record the limit in bytes (0: the available memory, -1: none).
+  run("${letter_a}" small.vtu -a 1e-4 --max-memory 1M)
+  expect_one_line_failure("the area bound asks for about 4[0-9]+ triangles \\(about [0-9]+ MB\\); the memory limit is 1.0 MB")
+  if(NOT rc EQUAL 1 OR EXISTS "${WORK_DIR}/small.vtu")
+    fail("--max-memory 1M: exit status 1 and nothing written, got ${rc}")
+  endif()
+  foreach(limit none 2G 0)
+    run("${letter_a}" mesh-${limit}.vtu -a 1e-4 --max-memory ${limit} --stats ${limit}.json --quiet)
+    expect_success(TRUE)
+    read_stats("${WORK_DIR}/${limit}.json")
+    string(JSON recorded GET "${stats_text}" options max_memory)
+    set(expected_bytes ${limit})
+    if(limit STREQUAL "none")
+      set(expected_bytes -1)
+    elseif(limit STREQUAL "2G")
+      set(expected_bytes 2147483648)
+    endif()
+    if(NOT recorded EQUAL expected_bytes OR NOT json_converged OR json_triangles LESS 400000)
+      fail("--max-memory ${limit}: options.max_memory ${recorded} (want ${expected_bytes}), "
+        "${json_triangles} triangles, converged ${json_converged}")
+    endif()
+    expect_vtu("${WORK_DIR}/mesh-${limit}.vtu")
+  endforeach()
+  # Sizes: plain bytes, K/M/G/T with an optional B; anything else is a usage error.
+  run("${letter_a}" bytes.vtu -a 0.1 --max-memory=1048576000 --stats bytes.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/bytes.json")
+  string(JSON recorded GET "${stats_text}" options max_memory)
+  if(NOT recorded EQUAL 1048576000)
+    fail("--max-memory=1048576000: options.max_memory ${recorded}")
+  endif()
+  foreach(bad 12X -5M lots 1.5.2G 2Q)
+    run("${letter_a}" bad.vtu --max-memory "${bad}")
+    expect_one_line_failure("--max-memory: '${bad}' is not a size")
+    if(NOT rc EQUAL 2)
+      fail("--max-memory '${bad}': a usage error, exit status 2, got ${rc}")
+    endif()
+  endforeach()
+
 elseif(CASE STREQUAL "bad-holes")
   run("${letter_a}" mesh.vtu --holes parity)
   expect_one_line_failure("--holes: 'parity' is not one of auto, nesting, seeds")
@@ -511,7 +575,7 @@ elseif(CASE STREQUAL "help")
   endif()
   foreach(word "usage: ruppert-mesh INPUT OUTPUT" "-q" "-a" "--max-edge" "-S" "--domain" "--holes"
       "--conforming" "--circumcenters" "--no-boundary-steiner" "--no-segment-steiner" "--quadratic" "--smooth"
-      "--stats" "--quiet")
+      "--stats" "--quiet" "--max-memory")
     string(FIND "${out}" "${word}" at)
     if(at LESS 0)
       fail("--help does not mention ${word}")

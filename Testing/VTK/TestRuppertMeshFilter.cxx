@@ -498,6 +498,55 @@ TEST(RuppertMeshFilter, SteinerBudgetIsHonoured)
   EXPECT_EQ(fieldValue(filter->GetOutput(), "Converged"), 0.0);
 }
 
+// MaximumMemory: a request whose mesh would need more is one error naming
+// the estimate and an empty output; -1 turns the check off; the default (the
+// available memory) refuses a unit square at area 1e-12 (1.4e12 triangles).
+TEST(RuppertMeshFilter, MaximumMemoryRefusesWhatCannotFit)
+{
+  PolyBuilder input;
+  input.unitSquarePolygon();
+  vtkNew<vtkRuppertMeshFilter> filter;
+  MessageCounter messages(filter);
+  filter->SetInputData(input.polyData);
+  EXPECT_EQ(filter->GetMaximumMemory(), 0.0);
+  filter->SetMaximumArea(1e-12);
+  filter->Update();
+  EXPECT_EQ(messages.errors, 1);
+  EXPECT_NE(messages.lastError.find("the area bound asks for about 1.4e12 triangles"), std::string::npos)
+    << messages.lastError;
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
+
+  // 1e-5: about 140 000 triangles, 13 MB at the filter's 95 bytes each.
+  filter->SetMaximumArea(1e-5);
+  filter->SetMaximumMemory(1.0);
+  filter->Update();
+  EXPECT_EQ(messages.errors, 2);
+  EXPECT_NE(messages.lastError.find("the memory limit is 1.0 MB"), std::string::npos) << messages.lastError;
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
+
+  // The same with the check off, and within a limit that holds it.
+  for (const double limit : { -1.0, 64.0 })
+  {
+    filter->SetMaximumMemory(limit);
+    filter->Update();
+    EXPECT_EQ(messages.errors, 2) << messages.lastError;
+    EXPECT_EQ(fieldValue(filter->GetOutput(), "Converged"), 1.0);
+    const ExtractedMesh mesh = extract(filter->GetOutput());
+    meshcheck::Criteria criteria;
+    criteria.minAngleDegrees = 20.0;
+    criteria.maxArea = 1e-5;
+    criteria.expectedArea = 1.0;
+    const meshcheck::Report report = meshcheck::verifyMesh(mesh.points, mesh.triangles, input.pslg, criteria);
+    EXPECT_TRUE(report.ok) << failuresOf(report);
+    EXPECT_GT(mesh.triangles.size() / 3, 100000u);
+  }
+  filter->SetMaximumMemory(-5.0);
+  EXPECT_EQ(filter->GetMaximumMemory(), -1.0);
+  std::ostringstream printed;
+  filter->Print(printed);
+  EXPECT_NE(printed.str().find("MaximumMemory: -1 (no check)"), std::string::npos) << printed.str();
+}
+
 // SmoothingIterations: clamped to 0..100, printed, passed to the engine;
 // the smoothing statistics appear in the field data only when it ran.
 TEST(RuppertMeshFilter, SmoothingIterationsReachTheEngine)
