@@ -9,13 +9,15 @@ vtk_module_add_module(RuppertMesh::RuppertMeshFilters
   # The filter's parts in plain C++, not VTK classes, so their headers are
   # private (neither installed nor wrapped): the planar input (plane, PSLG,
   # seeds), the point data transfer, the QuadraticTriangles conversion and
-  # the size field.
+  # the size field, and the gathering and spreading of pieces under MPI.
   SOURCES
+    vtkRuppertDistributed.cxx
     vtkRuppertPlanarInput.cxx
     vtkRuppertPointData.cxx
     vtkRuppertQuadraticTriangles.cxx
     vtkRuppertSizeField.cxx
   PRIVATE_HEADERS
+    vtkRuppertDistributed.h
     vtkRuppertPlanarInput.h
     vtkRuppertPointData.h
     vtkRuppertQuadraticTriangles.h

@@ -12,11 +12,11 @@ find_package(ParaView 5.11 REQUIRED
 # The VTK modules the filter module and the ruppert-mesh tool use. VTK_DIR
 # now points into ParaView's package, so this is ParaView's own VTK.
 find_package(VTK REQUIRED
-  COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOLegacy IOXML
+  COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore ParallelCore IOLegacy IOXML
   OPTIONAL_COMPONENTS WrappingPythonCore Python)
 # What the filter module itself links (Filters/vtk.module): an outside project
 # that links the installed module finds these (cmake/RuppertMeshConfig.cmake.in).
-set(RUPPERT_CONFIG_VTK_COMPONENTS CommonCore CommonDataModel CommonExecutionModel)
+set(RUPPERT_CONFIG_VTK_COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore ParallelCore)
 
 # The VTK module RuppertMesh::RuppertMeshFilters (Filters/vtk.module): the
 # filter and the .poly reader. It is scanned and built here, once, so that

@@ -18,12 +18,15 @@
 #include "vtkRuppertMeshFilter.h"
 
 #include "RuppertMesher.h"
+#include "vtkRuppertDistributed.h"
 #include "vtkRuppertPlanarInput.h"
 #include "vtkRuppertPointData.h"
 #include "vtkRuppertQuadraticTriangles.h"
 #include "vtkRuppertSizeField.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCommand.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDemandDrivenPipeline.h"
@@ -33,12 +36,14 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
@@ -272,6 +277,19 @@ ruppert::HoleRule holeRuleFor(int holeDetection, vtkPolyData* input)
   return fromTriangleFile ? ruppert::HoleRule::Seeds : ruppert::HoleRule::Nesting;
 }
 
+// The message of a vtkErrorMacro's ErrorEvent without the "ERROR: In file,
+// line N / class (address): " header and the trailing blank lines.
+std::string errorText(const std::string& event)
+{
+  const std::size_t start = event.find("): ");
+  std::string text = start == std::string::npos ? event : event.substr(start + 3);
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+  {
+    text.pop_back();
+  }
+  return text;
+}
+
 void addVector(vtkFieldData* fieldData, const char* name, const std::array<double, 3>& value)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
@@ -446,14 +464,54 @@ void fillGrid(ruppert::MeshOutput& mesh, const vtkRuppertPlanarInput::PlanarGrap
 
 } // namespace
 
+vtkCxxSetObjectMacro(vtkRuppertMeshFilter, Controller, vtkMultiProcessController);
+
 vtkRuppertMeshFilter::vtkRuppertMeshFilter()
 {
   this->SetNumberOfInputPorts(3);
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
 vtkRuppertMeshFilter::~vtkRuppertMeshFilter()
 {
   this->SetSizeArrayName(nullptr);
+  this->SetController(nullptr);
+}
+
+int vtkRuppertMeshFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // Any piece of the mesh can be given, whatever pieces the input comes in.
+  outputVector->GetInformationObject(0)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
+int vtkRuppertMeshFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Under MPI each rank asks upstream for its own piece and gathers them
+  // (vtkRuppertDistributed.h); with one process the whole input is asked
+  // for, whatever piece of the output is. Never ghost levels upstream: the
+  // mesh makes its own.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+    : 0;
+  const bool distributed = vtkRuppertDistributed::isDistributed(this->Controller, pieces);
+  for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
+  {
+    for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
+    {
+      vtkInformation* inInfo = inputVector[port]->GetInformationObject(i);
+      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), distributed ? piece : 0);
+      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), distributed ? pieces : 1);
+      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    }
+  }
+  return 1;
 }
 
 void vtkRuppertMeshFilter::SetSeedsConnection(vtkAlgorithmOutput* output)
@@ -551,17 +609,123 @@ int vtkRuppertMeshFilter::RequestDataObject(
 int vtkRuppertMeshFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
-  if (!input || !output)
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outInfo);
+  if (!output)
   {
-    vtkErrorMacro("needs a vtkPolyData input and a vtkUnstructuredGrid output");
+    vtkErrorMacro("needs a vtkUnstructuredGrid output");
     return 0;
   }
   output->Initialize();
+  // Whatever happens below, an empty output is a valid empty grid (points and
+  // cell arrays allocated): VTK's XML writers crash on a grid without them
+  // under pvbatch, so SaveData of a failed mesh would take ParaView down.
+  struct ValidWhenEmpty
+  {
+    vtkUnstructuredGrid* grid;
+    ~ValidWhenEmpty()
+    {
+      if (!this->grid->GetPoints())
+      {
+        vtkNew<vtkPoints> none;
+        none->SetDataTypeToDouble();
+        this->grid->SetPoints(none);
+        this->grid->Allocate(1);
+      }
+    }
+  } validWhenEmpty{ output };
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPointSet* seeds = inputVector[1]->GetNumberOfInformationObjects() > 0
     ? vtkPointSet::GetData(inputVector[1], 0)
     : nullptr;
+  vtkDataSet* sizeInput = inputVector[2]->GetNumberOfInformationObjects() > 0
+    ? vtkDataSet::GetData(inputVector[2], 0)
+    : nullptr;
+  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+    : 0;
+  const int ghostLevels = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+
+  if (!vtkRuppertDistributed::isDistributed(this->Controller, pieces))
+  {
+    // One process: the whole input came in (RequestUpdateExtent asked for
+    // it); a piece request on the output gets its part of the whole mesh.
+    if (!input)
+    {
+      vtkErrorMacro("needs a vtkPolyData input");
+      return 1;
+    }
+    if (pieces <= 1)
+    {
+      this->MeshWhole(input, seeds, sizeInput, output);
+      return 1;
+    }
+    vtkNew<vtkUnstructuredGrid> whole;
+    if (this->MeshWhole(input, seeds, sizeInput, whole))
+    {
+      vtkRuppertDistributed::keepPiece(whole, piece, pieces, ghostLevels, output);
+    }
+    return 1;
+  }
+
+  // Under MPI (see vtkRuppertDistributed.h): gather the pieces, mesh the
+  // same whole input on every rank, agree on success, keep this rank's part.
+  // Every rank makes the same collective calls in the same order whatever
+  // happens, so an error on one rank cannot leave the others waiting.
+  vtkSmartPointer<vtkPolyData> wholeInput = vtkRuppertDistributed::gatherPolyData(this->Controller, input);
+  vtkSmartPointer<vtkDataSet> wholeSeeds = vtkRuppertDistributed::gatherDataSet(this->Controller, seeds);
+  vtkSmartPointer<vtkDataSet> wholeSize = vtkRuppertDistributed::gatherDataSet(this->Controller, sizeInput);
+  vtkPointSet* seedPoints = vtkPointSet::SafeDownCast(wholeSeeds);
+  if (wholeSeeds && !seedPoints)
+  {
+    // Pieces of several types were appended into an unstructured grid,
+    // which is a point set; anything else has no points to seed with.
+    wholeSeeds = nullptr;
+  }
+  vtkNew<vtkUnstructuredGrid> whole;
+  std::string failure;
+  {
+    // The error text of this rank, to tell the others.
+    vtkNew<vtkCallbackCommand> capture;
+    capture->SetClientData(&failure);
+    capture->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
+      *static_cast<std::string*>(clientData) = errorText(callData ? static_cast<const char*>(callData) : "error");
+    });
+    // First in line and the last to see it: the message is reported once,
+    // below, when every rank knows how the others did.
+    capture->AbortFlagOnExecuteOn();
+    const unsigned long tag = this->AddObserver(vtkCommand::ErrorEvent, capture, 1000.0f);
+    const bool ok = this->MeshWhole(wholeInput, seedPoints, wholeSize, whole);
+    this->RemoveObserver(tag);
+    if (!ok && failure.empty())
+    {
+      failure = "aborted";
+    }
+  }
+  const std::string first = vtkRuppertDistributed::firstFailure(this->Controller, failure);
+  if (!failure.empty())
+  {
+    vtkErrorMacro(<< failure);
+    return 1;
+  }
+  if (!first.empty())
+  {
+    vtkErrorMacro("meshing failed on " << first);
+    return 1;
+  }
+  vtkRuppertDistributed::keepPiece(whole, piece, pieces, ghostLevels, output);
+  return 1;
+}
+
+bool vtkRuppertMeshFilter::MeshWhole(
+  vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput, vtkUnstructuredGrid* output)
+{
+  output->Initialize();
 
   vtkRuppertPlanarInput::PlanarGraph graph;
   try
@@ -585,12 +749,12 @@ int vtkRuppertMeshFilter::RequestData(
   catch (const vtkRuppertPlanarInput::GraphError& error)
   {
     vtkErrorMacro(<< error.message);
-    return 1;
+    return false;
   }
   if (graph.input.points.empty())
   {
     vtkDebugMacro("empty input, empty output");
-    return 1;
+    return true;
   }
   if (graph.ignoredStrips > 0)
   {
@@ -621,15 +785,12 @@ int vtkRuppertMeshFilter::RequestData(
   options.bytesPerTriangle = this->QuadraticTriangles ? kQuadraticBytesPerTriangle : kBytesPerTriangle;
   // The size field: a background dataset (the third input, or the input's
   // own triangulation carrying the array) probed at each triangle's centroid.
-  vtkDataSet* sizeInput = inputVector[2]->GetNumberOfInformationObjects() > 0
-    ? vtkDataSet::GetData(inputVector[2], 0)
-    : nullptr;
   vtkRuppertSizeField sizeField;
   const bool sized = this->SizeArrayName && *this->SizeArrayName && this->Refine;
   if (sizeInput && !(this->SizeArrayName && *this->SizeArrayName))
   {
     vtkErrorMacro("a SizeField dataset is connected but SizeArrayName names none of its arrays");
-    return 1;
+    return false;
   }
   if (sized)
   {
@@ -639,7 +800,7 @@ int vtkRuppertMeshFilter::RequestData(
       if (!input->GetPointData()->GetArray(this->SizeArrayName))
       {
         vtkErrorMacro("the input has no point array '" << this->SizeArrayName << "' for the size field");
-        return 1;
+        return false;
       }
       // The input's constrained Delaunay triangulation over its convex hull,
       // the size array interpolated along and between the input lines.
@@ -649,6 +810,7 @@ int vtkRuppertMeshFilter::RequestData(
       triangulation->SetInputData(copy);
       triangulation->SetRefine(false);
       triangulation->SetDomain(CONVEX_HULL);
+      triangulation->SetController(nullptr); // the input is whole already
       triangulation->SetPlane(this->Plane);
       triangulation->SetPlanarityTolerance(this->PlanarityTolerance);
       triangulation->Update();
@@ -658,7 +820,7 @@ int vtkRuppertMeshFilter::RequestData(
     if (!problem.empty())
     {
       vtkErrorMacro(<< problem);
-      return 1;
+      return false;
     }
     options.sizeField = [&sizeField, &graph](double u, double v) {
       double p[3];
@@ -702,7 +864,7 @@ int vtkRuppertMeshFilter::RequestData(
   ruppert::MeshOutput mesh;
   if (!meshOrReport([&] { mesh = ruppert::generateMesh(graph.input, options); }))
   {
-    return 1;
+    return false;
   }
   for (const std::string& warning : mesh.warnings)
   {
@@ -713,15 +875,16 @@ int vtkRuppertMeshFilter::RequestData(
   if (!meshOrReport([&] { fillGrid(mesh, graph, input, options, output); }))
   {
     output->Initialize();
-    return 1;
+    return false;
   }
   if (this->QuadraticTriangles && vtkRuppertQuadraticTriangles::Convert(output) < 0)
   {
     vtkErrorMacro("internal error: the mesh has a cell that is not a triangle");
     output->Initialize();
+    return false;
   }
   this->SetProgressText(nullptr);
-  return 1;
+  return true;
 }
 
 void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)

@@ -126,6 +126,9 @@
 
 class vtkAlgorithmOutput;
 class vtkDataObject;
+class vtkDataSet;
+class vtkMultiProcessController;
+class vtkPointSet;
 class vtkUnstructuredGrid;
 
 class RUPPERTMESHFILTERS_EXPORT vtkRuppertMeshFilter : public vtkPolyDataAlgorithm
@@ -371,6 +374,20 @@ public:
 
   ///@{
   /**
+   * The controller of a parallel run (pvbatch, pvserver under MPI); by
+   * default the global controller. With more than one process and the
+   * output asked for in one piece per process, every rank's input piece is
+   * gathered, every rank meshes the whole input (the same mesh on all), and
+   * each keeps its part: a contiguous run of triangles, balanced by count,
+   * with the point array GlobalIds and ghost cells when asked for. Null: the
+   * input is taken as whole. See vtkRuppertDistributed.h.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  ///@{
+  /**
    * The most memory the mesh may take, in MB (2^20 bytes): before refining,
    * the filter estimates the triangles the size bounds (MaximumArea,
    * MaximumEdgeLength, region areas, the size field) ask for, on the low
@@ -405,8 +422,15 @@ protected:
     vtkInformationVector* outputVector) override;
   virtual int RequestDataObject(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector);
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
+  // Mesh one whole input into `output`; false when it reported an error (or
+  // was aborted), with an empty output.
+  bool MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput, vtkUnstructuredGrid* output);
 
   double MinimumAngle = 20.0;
   double MaximumArea = 0.0;
@@ -424,6 +448,7 @@ protected:
   int Plane = AUTO_PLANE;
   double PlanarityTolerance = 1e-6;
   double MaximumMemory = 0.0;
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkRuppertMeshFilter(const vtkRuppertMeshFilter&) = delete;

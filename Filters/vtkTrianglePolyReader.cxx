@@ -16,6 +16,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
@@ -243,15 +244,30 @@ int vtkTrianglePolyReader::CanReadFile(const char* fileName)
   return (endsWithIgnoringCase(name, ".poly") || endsWithIgnoringCase(name, ".node")) ? 1 : 0;
 }
 
+int vtkTrianglePolyReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  outputVector->GetInformationObject(0)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
 int vtkTrianglePolyReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outInfo);
   if (!output)
   {
     return 0;
   }
   output->Initialize();
+  // The whole file is piece 0; the other pieces are empty (and the file is
+  // read, and a bad file reported, once).
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+  {
+    return 1;
+  }
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro("no FileName set");

@@ -27,6 +27,9 @@
 //     (they are not transformed with the points; the mesh filter ignores them
 //     when SeedKind is present).
 // A .poly file with no vertices takes them from the .node file next to it.
+// Piece requests (ParaView under MPI asks every rank for its piece): piece 0
+// is the whole file, every other piece is empty; vtkRuppertMeshFilter
+// gathers the pieces.
 //
 // Errors (missing or malformed file) are reported with one vtkErrorMacro line
 // holding the parser's "file:line: reason" and give an empty output.
@@ -60,6 +63,8 @@ protected:
   vtkTrianglePolyReader();
   ~vtkTrianglePolyReader() override;
 
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

@@ -1,0 +1,449 @@
+// vtkRuppertDistributed.cxx — see the header for the contract.
+#include "vtkRuppertDistributed.h"
+
+#include "HilbertCurve.h"
+
+#include "vtkAppendFilter.h"
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommunicator.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+namespace vtkRuppertDistributed
+{
+
+bool isDistributed(vtkMultiProcessController* controller, int requestedPieces)
+{
+  return controller && controller->GetNumberOfProcesses() > 1 &&
+    requestedPieces == controller->GetNumberOfProcesses();
+}
+
+namespace
+{
+
+std::vector<vtkSmartPointer<vtkDataObject>> allGather(vtkMultiProcessController* controller, vtkDataObject* piece)
+{
+  std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+  controller->AllGather(piece, pieces);
+  return pieces;
+}
+
+bool hasPoints(vtkDataObject* piece)
+{
+  auto* data = vtkDataSet::SafeDownCast(piece);
+  return data && data->GetNumberOfPoints() > 0;
+}
+
+// The points where a piece's lines end: used by exactly one segment of the
+// piece's lines and polygon edges (vertex cells do not count).
+std::vector<vtkIdType> danglingEnds(vtkPolyData* piece)
+{
+  std::vector<int> degree(static_cast<std::size_t>(piece->GetNumberOfPoints()), 0);
+  auto count = [&](vtkCellArray* cells, bool closed) {
+    if (!cells)
+    {
+      return;
+    }
+    vtkNew<vtkIdList> ids;
+    for (cells->InitTraversal(); cells->GetNextCell(ids);)
+    {
+      const vtkIdType n = ids->GetNumberOfIds();
+      const vtkIdType segments = closed && n > 2 ? n : n - 1;
+      for (vtkIdType i = 0; i < segments; ++i)
+      {
+        ++degree[static_cast<std::size_t>(ids->GetId(i))];
+        ++degree[static_cast<std::size_t>(ids->GetId((i + 1) % n))];
+      }
+    }
+  };
+  count(piece->GetLines(), false);
+  count(piece->GetPolys(), true);
+  std::vector<vtkIdType> ends;
+  for (std::size_t p = 0; p < degree.size(); ++p)
+  {
+    if (degree[p] == 1)
+    {
+      ends.push_back(static_cast<vtkIdType>(p));
+    }
+  }
+  return ends;
+}
+
+// Join the seams between pieces. A source cut into pieces computes the
+// points on a piece boundary once per piece, and not always bit for bit the
+// same: Sphere -> Slice under MPI gives two half circles whose ends at
+// theta = 0 and theta = 2 pi differ by 1.2e-16 (sin 2 pi is not 0), which
+// would leave the circle open. So an end of one piece's lines that lies
+// within `tolerance` of an end of a lower piece's lines takes that end's
+// coordinates; the exact merge of the engine then joins them. Interior
+// points and ends that meet no other piece's end never move.
+void joinSeams(std::vector<vtkPolyData*>& pieces, double tolerance)
+{
+  struct End
+  {
+    std::size_t piece;
+    vtkIdType point;
+    double xyz[3];
+  };
+  std::vector<End> ends;
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+  {
+    for (const vtkIdType p : danglingEnds(pieces[k]))
+    {
+      End end{ k, p, { 0, 0, 0 } };
+      pieces[k]->GetPoint(p, end.xyz);
+      ends.push_back(end);
+    }
+  }
+  const double tolerance2 = tolerance * tolerance;
+  std::vector<bool> copied(pieces.size(), false);
+  for (std::size_t i = 0; i < ends.size(); ++i)
+  {
+    for (std::size_t j = 0; j < ends.size() && ends[j].piece < ends[i].piece; ++j)
+    {
+      const double dx = ends[i].xyz[0] - ends[j].xyz[0], dy = ends[i].xyz[1] - ends[j].xyz[1],
+                   dz = ends[i].xyz[2] - ends[j].xyz[2];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 == 0.0 || d2 > tolerance2)
+      {
+        continue;
+      }
+      vtkPolyData* piece = pieces[ends[i].piece];
+      if (!copied[ends[i].piece])
+      {
+        // Our own piece may be the upstream filter's output: move a copy.
+        vtkNew<vtkPoints> points;
+        points->DeepCopy(piece->GetPoints());
+        piece->SetPoints(points);
+        copied[ends[i].piece] = true;
+      }
+      piece->GetPoints()->SetPoint(ends[i].point, ends[j].xyz);
+      std::copy(ends[j].xyz, ends[j].xyz + 3, ends[i].xyz);
+      break;
+    }
+  }
+}
+
+} // namespace
+
+vtkSmartPointer<vtkPolyData> gatherPolyData(vtkMultiProcessController* controller, vtkPolyData* piece)
+{
+  vtkNew<vtkPolyData> empty;
+  const auto gathered = allGather(controller, piece ? static_cast<vtkDataObject*>(piece) : empty.Get());
+  std::vector<vtkSmartPointer<vtkPolyData>> pieces;
+  std::vector<vtkPolyData*> nonEmpty;
+  double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX };
+  for (const auto& object : gathered)
+  {
+    auto* poly = vtkPolyData::SafeDownCast(object);
+    if (!poly || poly->GetNumberOfPoints() == 0)
+    {
+      continue; // an empty piece has no arrays, and would drop everyone's
+    }
+    // A shallow copy: joinSeams may give it new points, never the original.
+    auto own = vtkSmartPointer<vtkPolyData>::New();
+    own->ShallowCopy(poly);
+    pieces.push_back(own);
+    nonEmpty.push_back(own);
+    const double* b = own->GetBounds();
+    for (int i = 0; i < 3; ++i)
+    {
+      bounds[2 * i] = std::min(bounds[2 * i], b[2 * i]);
+      bounds[2 * i + 1] = std::max(bounds[2 * i + 1], b[2 * i + 1]);
+    }
+  }
+  if (nonEmpty.size() > 1)
+  {
+    const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+      (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+    // A millionth of the input's size: above float rounding of the points a
+    // source computes twice, far below any feature a mesh is made for.
+    joinSeams(nonEmpty, 1e-6 * diagonal);
+  }
+  vtkNew<vtkAppendPolyData> append;
+  vtkFieldData* fieldData = nullptr;
+  for (vtkPolyData* poly : nonEmpty)
+  {
+    append->AddInputData(poly);
+    fieldData = fieldData ? fieldData : poly->GetFieldData();
+  }
+  auto whole = vtkSmartPointer<vtkPolyData>::New();
+  if (append->GetNumberOfInputConnections(0) > 0)
+  {
+    append->Update();
+    whole->ShallowCopy(append->GetOutput());
+  }
+  if (fieldData)
+  {
+    whole->GetFieldData()->ShallowCopy(fieldData);
+  }
+  return whole;
+}
+
+vtkSmartPointer<vtkDataSet> gatherDataSet(vtkMultiProcessController* controller, vtkDataSet* piece)
+{
+  // Whether anyone has one at all: an optional input connected on some ranks
+  // only is still gathered by all.
+  int mine = piece ? 1 : 0, anyone = 0;
+  controller->AllReduce(&mine, &anyone, 1, vtkCommunicator::MAX_OP);
+  if (!anyone)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkPolyData> empty;
+  const auto pieces = allGather(controller, piece ? static_cast<vtkDataObject*>(piece) : empty.Get());
+  std::vector<vtkDataSet*> nonEmpty;
+  for (const auto& gathered : pieces)
+  {
+    if (hasPoints(gathered))
+    {
+      nonEmpty.push_back(vtkDataSet::SafeDownCast(gathered));
+    }
+  }
+  if (nonEmpty.size() == 1)
+  {
+    return nonEmpty.front();
+  }
+  if (nonEmpty.empty())
+  {
+    return vtkDataSet::SafeDownCast(pieces.front());
+  }
+  vtkNew<vtkAppendFilter> append;
+  for (vtkDataSet* data : nonEmpty)
+  {
+    append->AddInputData(data);
+  }
+  append->Update();
+  vtkSmartPointer<vtkDataSet> whole = append->GetOutput();
+  whole->GetFieldData()->ShallowCopy(nonEmpty.front()->GetFieldData());
+  return whole;
+}
+
+std::string firstFailure(vtkMultiProcessController* controller, const std::string& failure)
+{
+  const int ranks = controller->GetNumberOfProcesses();
+  int mine = failure.empty() ? ranks : controller->GetLocalProcessId(), lowest = ranks;
+  controller->AllReduce(&mine, &lowest, 1, vtkCommunicator::MIN_OP);
+  if (lowest == ranks)
+  {
+    return "";
+  }
+  // The failing rank's message, to everyone.
+  std::vector<char> text(failure.begin(), failure.end());
+  int length = static_cast<int>(text.size());
+  controller->Broadcast(&length, 1, lowest);
+  text.resize(static_cast<std::size_t>(length));
+  if (length > 0)
+  {
+    controller->Broadcast(text.data(), length, lowest);
+  }
+  return "rank " + std::to_string(lowest) + ": " + std::string(text.begin(), text.end());
+}
+
+void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevels, vtkUnstructuredGrid* out)
+{
+  out->Initialize();
+  const vtkIdType cells = whole->GetNumberOfCells();
+  const vtkIdType points = whole->GetNumberOfPoints();
+
+  // The triangles in Hilbert-curve order of their centroids, on a 2^16 x 2^16
+  // grid over the mesh's bounding box. The mesh may lie in any plane, so the
+  // grid spans the two coordinates along which the bounds are widest.
+  double bounds[6];
+  whole->GetBounds(bounds);
+  int axes[3] = { 0, 1, 2 };
+  std::sort(axes, axes + 3,
+    [&](int a, int b) { return bounds[2 * a + 1] - bounds[2 * a] > bounds[2 * b + 1] - bounds[2 * b]; });
+  const int order = 16;
+  const double cellsPerAxis = double(1u << order);
+  std::vector<std::uint64_t> key(static_cast<std::size_t>(cells));
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    whole->GetCellPoints(c, ids);
+    double centroid[3] = { 0, 0, 0 };
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double p[3];
+      whole->GetPoint(ids->GetId(k), p);
+      for (int i = 0; i < 3; ++i)
+      {
+        centroid[i] += p[i] / double(ids->GetNumberOfIds());
+      }
+    }
+    std::uint32_t grid[2];
+    for (int j = 0; j < 2; ++j)
+    {
+      const int a = axes[j];
+      const double span = bounds[2 * a + 1] - bounds[2 * a];
+      const double t = span > 0 ? (centroid[a] - bounds[2 * a]) / span : 0.0;
+      grid[j] = static_cast<std::uint32_t>(std::min(cellsPerAxis - 1.0, std::max(0.0, std::floor(t * cellsPerAxis))));
+    }
+    // Ties (same grid cell) keep the mesh's own order: deterministic.
+    key[static_cast<std::size_t>(c)] =
+      (std::uint64_t(ruppert::hilbertIndex(grid[0], grid[1], order)) << 32) | std::uint64_t(c);
+  }
+  std::vector<vtkIdType> curveOrder(static_cast<std::size_t>(cells));
+  std::iota(curveOrder.begin(), curveOrder.end(), vtkIdType(0));
+  std::sort(curveOrder.begin(), curveOrder.end(),
+    [&](vtkIdType a, vtkIdType b) { return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)]; });
+
+  // Piece k owns the run [k * cells / pieces, (k + 1) * cells / pieces).
+  std::vector<int> ownerOfCell(static_cast<std::size_t>(cells));
+  for (vtkIdType i = 0; i < cells; ++i)
+  {
+    const int owner = static_cast<int>((i * pieces) / std::max<vtkIdType>(cells, 1));
+    ownerOfCell[static_cast<std::size_t>(curveOrder[static_cast<std::size_t>(i)])] = std::min(owner, pieces - 1);
+  }
+  // A point belongs to the lowest piece whose own triangles use it.
+  std::vector<int> ownerOfPoint(static_cast<std::size_t>(points), pieces);
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    whole->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      int& owner = ownerOfPoint[static_cast<std::size_t>(ids->GetId(k))];
+      owner = std::min(owner, ownerOfCell[static_cast<std::size_t>(c)]);
+    }
+  }
+
+  // Cells kept: level 0 = own, level g = sharing a point with level g - 1.
+  std::vector<int> level(static_cast<std::size_t>(cells), -1);
+  std::vector<char> pointReached(static_cast<std::size_t>(points), 0);
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    if (ownerOfCell[static_cast<std::size_t>(c)] == piece)
+    {
+      level[static_cast<std::size_t>(c)] = 0;
+    }
+  }
+  for (int g = 1; g <= ghostLevels; ++g)
+  {
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      if (level[static_cast<std::size_t>(c)] == g - 1)
+      {
+        whole->GetCellPoints(c, ids);
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+        {
+          pointReached[static_cast<std::size_t>(ids->GetId(k))] = 1;
+        }
+      }
+    }
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      if (level[static_cast<std::size_t>(c)] >= 0)
+      {
+        continue;
+      }
+      whole->GetCellPoints(c, ids);
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        if (pointReached[static_cast<std::size_t>(ids->GetId(k))])
+        {
+          level[static_cast<std::size_t>(c)] = g;
+          break;
+        }
+      }
+    }
+  }
+
+  // Points: those of kept cells, in whole-mesh order.
+  std::vector<vtkIdType> newId(static_cast<std::size_t>(points), -1);
+  vtkIdType kept = 0;
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    if (level[static_cast<std::size_t>(c)] < 0)
+    {
+      continue;
+    }
+    whole->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      vtkIdType& id = newId[static_cast<std::size_t>(ids->GetId(k))];
+      id = id < 0 ? 0 : id; // mark; numbered below in order
+    }
+  }
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetDataType(whole->GetPoints() ? whole->GetPoints()->GetDataType() : VTK_DOUBLE);
+  vtkPointData* inPointData = whole->GetPointData();
+  vtkPointData* outPointData = out->GetPointData();
+  outPointData->CopyAllocate(inPointData);
+  vtkNew<vtkIdTypeArray> globalIds;
+  globalIds->SetName("GlobalIds");
+  vtkNew<vtkUnsignedCharArray> pointGhosts;
+  pointGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  for (vtkIdType p = 0; p < points; ++p)
+  {
+    if (newId[static_cast<std::size_t>(p)] < 0)
+    {
+      continue;
+    }
+    newId[static_cast<std::size_t>(p)] = kept++;
+    outPoints->InsertNextPoint(whole->GetPoint(p));
+    outPointData->CopyData(inPointData, p, newId[static_cast<std::size_t>(p)]);
+    globalIds->InsertNextValue(p);
+    pointGhosts->InsertNextValue(
+      ownerOfPoint[static_cast<std::size_t>(p)] == piece ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
+  }
+  out->SetPoints(outPoints);
+  outPointData->SetGlobalIds(globalIds);
+  if (ghostLevels > 0 || pieces > 1)
+  {
+    outPointData->AddArray(pointGhosts);
+  }
+
+  vtkCellData* inCellData = whole->GetCellData();
+  vtkCellData* outCellData = out->GetCellData();
+  outCellData->CopyAllocate(inCellData);
+  vtkNew<vtkUnsignedCharArray> cellGhosts;
+  cellGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  vtkNew<vtkIdTypeArray> cellGlobalIds;
+  cellGlobalIds->SetName("GlobalCellIds");
+  out->Allocate(cells / std::max(pieces, 1) + 16);
+  std::vector<vtkIdType> corners;
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    const int l = level[static_cast<std::size_t>(c)];
+    if (l < 0)
+    {
+      continue;
+    }
+    whole->GetCellPoints(c, ids);
+    corners.resize(static_cast<std::size_t>(ids->GetNumberOfIds()));
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      corners[static_cast<std::size_t>(k)] = newId[static_cast<std::size_t>(ids->GetId(k))];
+    }
+    const vtkIdType id = out->InsertNextCell(whole->GetCellType(c), ids->GetNumberOfIds(), corners.data());
+    outCellData->CopyData(inCellData, c, id);
+    cellGhosts->InsertNextValue(l == 0 ? 0 : vtkDataSetAttributes::DUPLICATECELL);
+    cellGlobalIds->InsertNextValue(c);
+  }
+  outCellData->SetGlobalIds(cellGlobalIds);
+  if (ghostLevels > 0)
+  {
+    outCellData->AddArray(cellGhosts);
+  }
+  out->GetFieldData()->ShallowCopy(whole->GetFieldData());
+}
+
+} // namespace vtkRuppertDistributed
