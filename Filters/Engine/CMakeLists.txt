@@ -11,6 +11,7 @@ add_library(RuppertEngine STATIC
   MeshEstimate.cxx
   Smoothing.cxx
   RuppertMesher.cxx
+  ParallelMesher.cxx
   TrianglePolyFile.cxx
 )
 target_include_directories(RuppertEngine PUBLIC
@@ -19,4 +20,7 @@ target_include_directories(RuppertEngine PUBLIC
 # CGAL's exact predicates are used only as the exact fallback inside
 # Predicates.cxx; they are a private dependency.
 target_link_libraries(RuppertEngine PRIVATE CGAL::CGAL)
+# MeshOptions::threads runs the parts of a parallel refinement on std::thread.
+find_package(Threads REQUIRED)
+target_link_libraries(RuppertEngine PUBLIC Threads::Threads)
 target_compile_features(RuppertEngine PUBLIC cxx_std_17)

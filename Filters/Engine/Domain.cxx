@@ -233,7 +233,12 @@ DomainResult carveDomain(Triangulation& mesh, DomainMode mode, HoleRule rule, st
     {
       continue;
     }
-    if (mode == DomainMode::Interior && rule == HoleRule::Nesting)
+    if (mode == DomainMode::Interior && rule == HoleRule::RegionSeedsOnly)
+    {
+      kept[f] = 0; // the region seeds below keep theirs
+      result.hasClosedLoop = true;
+    }
+    else if (mode == DomainMode::Interior && rule == HoleRule::Nesting)
     {
       kept[f] = d % 2 == 1;
       result.hasClosedLoop = result.hasClosedLoop || kept[f];
@@ -247,7 +252,7 @@ DomainResult carveDomain(Triangulation& mesh, DomainMode mode, HoleRule rule, st
   std::vector<char> nestingHole(faceCount, 0);
   for (std::size_t f = 0; f < faceCount; ++f)
   {
-    nestingHole[f] = !kept[f] && faces.depth[f] != 0 && faces.depth[f] != kUnvisited;
+    nestingHole[f] = !kept[f] && faces.depth[f] != 0 && faces.depth[f] != kUnvisited && rule == HoleRule::Nesting;
   }
 
   for (std::size_t i = 0; i < regions.size(); ++i)

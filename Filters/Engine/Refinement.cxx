@@ -276,6 +276,11 @@ bool Refiner::encroaches(const double* a, const double* b, const double* c) cons
 
 bool Refiner::maySplit(std::uint32_t e) const
 {
+  const std::uint32_t s = mesh_.segment[e];
+  if (settings_.protectedSegments && s < settings_.protectedSegments->size() && (*settings_.protectedSegments)[s])
+  {
+    return false;
+  }
   switch (settings_.splitting)
   {
     case SegmentSplitting::NoSegmentSplits:

@@ -52,6 +52,8 @@ struct RefinementSettings
   bool offCenters = true;      // skinny triangles split at off-centers (else circumcenters)
   bool diametralLenses = true; // encroachment by lenses (false: circles, needed for conforming Delaunay)
   SegmentSplitting splitting = SegmentSplitting::Allowed; // which subsegments may be split
+  // Per input segment id, 1 = never split (MeshInput::protectedSegments); null: none.
+  const std::vector<std::uint8_t>* protectedSegments = nullptr;
   double resolutionLimit = 0.0; // subsegments and circumradii below this are not split
   double expectedVertices = 0.0; // from the size bounds (0: none): sizes the queue's tiles
   const std::vector<RegionInfo>* regions = nullptr;

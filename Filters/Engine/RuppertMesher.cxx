@@ -4,6 +4,7 @@
 
 #include "Constraints.h"
 #include "Domain.h"
+#include "ParallelMesher.h"
 #include "HilbertCurve.h"
 #include "InputRepair.h"
 #include "MeshEstimate.h"
@@ -47,6 +48,8 @@ const char* toString(HoleRule rule)
       return "nesting";
     case HoleRule::Seeds:
       return "seeds";
+    case HoleRule::RegionSeedsOnly:
+      return "region-seeds-only";
   }
   return "unknown";
 }
@@ -85,6 +88,10 @@ void checkOptions(const MeshOptions& o)
   if (o.smoothingIterations < 0)
   {
     throw InputError("smoothing iterations must be 0 or more, got " + std::to_string(o.smoothingIterations));
+  }
+  if (o.threads < 1 || o.threads > 1024)
+  {
+    throw InputError("the number of threads must be 1 to 1024, got " + std::to_string(o.threads));
   }
   if (o.splitting != SegmentSplitting::Allowed && o.segmentMode == SegmentMode::Conforming)
   {
@@ -387,6 +394,7 @@ RefinementSettings MeshingRun::refinementSettings()
   settings.offCenters = options_.placement == SteinerPlacement::OffCenter;
   settings.diametralLenses = options_.segmentMode == SegmentMode::Constrained;
   settings.splitting = options_.splitting;
+  settings.protectedSegments = input_.protectedSegments.empty() ? nullptr : &input_.protectedSegments;
   // Below 2^-40 of the input's span nothing is split: this bounds every
   // cascade (an unreachable angle bound ends here instead of looping). Nor
   // below 2^6 ulps of the coordinates (scaled to magnitude below 1): an
@@ -708,6 +716,21 @@ void MeshingRun::writeOutput()
 } // namespace
 
 MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
+{
+  checkOptions(options);
+  if (!input.protectedSegments.empty() && input.protectedSegments.size() != input.segments.size() / 2)
+  {
+    throw InputError("protectedSegments has " + std::to_string(input.protectedSegments.size()) +
+      " flags for " + std::to_string(input.segments.size() / 2) + " segments");
+  }
+  if (options.threads > 1)
+  {
+    return generateMeshInParts(input, options); // ParallelMesher.h; falls back to the below when small
+  }
+  return generateMeshSerially(input, options);
+}
+
+MeshOutput generateMeshSerially(const MeshInput& input, const MeshOptions& options)
 {
   const Clock clock;
   checkOptions(options);

@@ -59,6 +59,9 @@ enum class HoleRule : std::uint8_t
   // Triangle's meaning of a .poly file (-p): every face enclosed by segments
   // is meshed; only hole points make holes.
   Seeds = 1,
+  // Only the faces holding a region seed are meshed (each with its seed's
+  // attribute and area bound). The parts of a parallel run are given so.
+  RegionSeedsOnly = 2,
 };
 
 // How input segments enter the triangulation.
@@ -126,6 +129,10 @@ struct MeshInput
   std::vector<std::uint32_t> segments; // a0, b0, a1, b1, ... (indices into points)
   std::vector<double> holes;           // x0, y0, ... : hole seeds
   std::vector<RegionSeed> regions;
+  // Empty, or one flag per segment: 1 = never split (it keeps exactly the
+  // vertices the input gives it, as SegmentSplitting::NoSegmentSplits does
+  // for all segments). The interfaces between the parts of a parallel run.
+  std::vector<std::uint8_t> protectedSegments;
 };
 
 // Called now and then during long runs with a fraction in [0, 1] (a best
@@ -171,7 +178,11 @@ struct MeshOptions
   // (kEngineBytesPerTriangle, 60). Callers that copy the mesh into bigger
   // structures give theirs (vtkRuppertMeshFilter: its output grid).
   double bytesPerTriangle = 0.0;
-  ProgressCallback progress;       // may be empty
+  // Threads for the refinement (ParallelMesher.h): 1 is the serial engine;
+  // N > 1 refines N parts of a coarse mesh at once when the size bounds ask
+  // for a large mesh. Deterministic for a given N.
+  int threads = 1;
+  ProgressCallback progress;       // may be empty; called from the calling thread only
 };
 
 // The minimum angle of each triangle, summarised.
@@ -292,7 +303,7 @@ public:
 MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options);
 
 const char* toString(DomainMode mode);
-const char* toString(HoleRule rule); // "nesting", "seeds"
+const char* toString(HoleRule rule); // "nesting", "seeds", "region-seeds-only"
 const char* toString(VertexKind kind);
 
 } // namespace ruppert

@@ -1,0 +1,49 @@
+// ParallelMesher.h — refinement in parts, on threads (MeshOptions::threads).
+//
+// A mesh that size bounds make large is refined by domain decomposition, in
+// the spirit of Linardakis & Chrisochoides' Delaunay decoupling (SIAM J. Sci.
+// Comput. 2006): the parts are separated by interfaces that are refined
+// before the parts are, so that no part ever needs to split an interface and
+// the parts need no communication at all.
+//
+//   1. The coarse mesh: the whole input meshed serially with the same angle
+//      bound and size bounds scaled up, to about 2000 triangles per part.
+//      Its triangles have the angle bound, so its edges meet at no angle
+//      below it (except at small input angles).
+//   2. The partition: the coarse triangles along the Hilbert curve through
+//      their centroids, cut into runs of equal expected work (the fine
+//      triangles the bounds ask for in each: its area over the area a fine
+//      triangle there will have).
+//   3. The interfaces: every coarse edge between two parts is split into
+//      pieces no longer than the edge a fine triangle there will have (0.75 x
+//      the side of the equilateral triangle of the bound), at points computed
+//      once, from the edge's own ends: both parts get the same points, bit for
+//      bit. The pieces are protected segments (MeshInput::protectedSegments)
+//      in both parts, so the two sides of an interface stay identical.
+//   4. The parts: each is meshed on its own thread by the serial engine, as
+//      a PSLG of its boundary (interface pieces, and the domain's boundary
+//      and input segments, which it may split), its input points, and a
+//      region seed in each of its faces (HoleRule::RegionSeedsOnly: nothing
+//      outside the part is meshed), with the same bounds.
+//   5. The union: the parts' meshes joined at their shared vertices (equal
+//      coordinates), one output as the serial engine gives it.
+// Deterministic for a given number of threads: the coarse mesh, the
+// partition and each part's mesh are. Small meshes (fewer than 20 000
+// expected triangles per part), a Steiner budget, conforming segments and
+// smoothing before the union are not split into parts: the serial engine
+// meshes them (threads = 1 is the serial engine, bit for bit).
+#pragma once
+
+#include "RuppertMesher.h"
+
+namespace ruppert
+{
+
+// The serial engine (RuppertMesher.cxx).
+MeshOutput generateMeshSerially(const MeshInput& input, const MeshOptions& options);
+
+// MeshOptions::threads > 1: the steps above, or the serial engine when the
+// mesh is too small to be worth it.
+MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& options);
+
+} // namespace ruppert
