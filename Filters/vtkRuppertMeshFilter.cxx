@@ -773,6 +773,7 @@ bool vtkRuppertMeshFilter::MeshWhole(
     this->ConformingSegments ? ruppert::SegmentMode::Conforming : ruppert::SegmentMode::Constrained;
   options.refine = this->Refine;
   options.smoothingIterations = this->SmoothingIterations;
+  options.threads = this->NumberOfThreads;
   options.placement =
     this->OffCenters ? ruppert::SteinerPlacement::OffCenter : ruppert::SteinerPlacement::Circumcenter;
   options.splitting = static_cast<ruppert::SegmentSplitting>(this->SegmentSplitting);
@@ -907,6 +908,7 @@ void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "Refine: " << (this->Refine ? "On" : "Off") << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "QuadraticTriangles: " << (this->QuadraticTriangles ? "On" : "Off") << "\n";
   os << indent << "Plane: " << this->GetPlaneAsString() << "\n";
   os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";

@@ -357,6 +357,19 @@ public:
 
   ///@{
   /**
+   * Threads for the refinement, 1 (default: the serial engine) to 256. When
+   * the size bounds (area, edge, size field) ask for a large mesh, N > 1
+   * refines N parts of a coarse mesh at once, joined along interfaces that
+   * both sides share vertex for vertex (ruppert::MeshOptions::threads,
+   * Filters/Engine/ParallelMesher.h); the mesh is deterministic for a given
+   * N and has about as many triangles as the serial one (0.1% more at 10 M).
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 1, 256);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
    * A size field: the name of a one-component point array giving the longest
    * edge wanted near each point (empty, the default: none). Read from the
    * optional third input, SizeField (any dataset: a background mesh, an
@@ -443,6 +456,7 @@ protected:
   int SegmentSplitting = SPLIT_SEGMENTS;
   bool Refine = true;
   int SmoothingIterations = 0;
+  int NumberOfThreads = 1;
   char* SizeArrayName = nullptr;
   bool QuadraticTriangles = false;
   int Plane = AUTO_PLANE;

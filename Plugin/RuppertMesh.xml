@@ -362,6 +362,24 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="NumberOfThreads"
+                         label="Number Of Threads"
+                         command="SetNumberOfThreads"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="256"/>
+        <Documentation>
+          Threads for the refinement; 1 (default) is the serial engine. When
+          the size bounds ask for a large mesh (tens of thousands of triangles
+          per thread and more), N threads refine N parts of a coarse mesh at
+          once, joined along interfaces both sides share vertex for vertex:
+          about 1.7-1.9x faster with 2 threads at 10 M triangles, about the
+          same number of triangles, the same bounds. Deterministic for a given
+          number of threads.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="QuadraticTriangles"
                          label="Quadratic Triangles"
                          command="SetQuadraticTriangles"

@@ -64,6 +64,8 @@ const char* const kUsage =
   "  -a, --max-area AREA     largest triangle area allowed (default 0: off)\n"
   "      --max-edge L        longest triangle edge allowed (default 0: off)\n"
   "  -S, --max-steiner N     at most N Steiner points (default: no limit)\n"
+  "  -j, --threads N         refine in N parts on N threads when the size bounds ask\n"
+  "                          for a large mesh (default 1: the serial engine)\n"
   "      --domain MODE       interior (default: inside closed loops, minus holes),\n"
   "                          hull (convex hull) or box (bounding square, 3x the span)\n"
   "      --holes RULE        which enclosed faces are holes: auto (default: seeds for\n"
@@ -130,6 +132,7 @@ struct Options
   int segmentSplitting = vtkRuppertMeshFilter::SPLIT_SEGMENTS;
   bool refine = true;
   int smooth = 0;
+  int threads = 1;
   bool quadratic = false;
   std::string statsFile;
   std::string sizeArray;
@@ -376,6 +379,15 @@ Options parseArguments(int argc, char* argv[])
         throw Failure{ argument + ": " + std::to_string(sweeps) + " is out of range [0, 100]", kExitUsage };
       }
       options.smooth = static_cast<int>(sweeps);
+    }
+    else if (argument == "-j" || argument == "--threads")
+    {
+      const long long count = parseCount(argument, value());
+      if (count < 1 || count > 256)
+      {
+        throw Failure{ argument + ": " + std::to_string(count) + " is out of range [1, 256]", kExitUsage };
+      }
+      options.threads = static_cast<int>(count);
     }
     else if (argument == "--size-array")
     {
@@ -725,7 +737,7 @@ void writeStatsJson(const Options& options, vtkFieldData* fieldData,
                                                                                             : "not-on-segments"))
        << ", \"refine\": " << (options.refine ? "true" : "false")
        << ", \"quadratic\": " << (options.quadratic ? "true" : "false")
-       << ", \"smooth\": " << options.smooth << ", \"size_array\": " << jsonString(options.sizeArray)
+       << ", \"smooth\": " << options.smooth << ", \"threads\": " << options.threads << ", \"size_array\": " << jsonString(options.sizeArray)
        << ", \"size_field\": " << jsonString(options.sizeField) << ", \"max_memory\": " << options.maxMemory
        << "},\n";
   if (fieldData->GetArray("SmoothingSweeps"))
@@ -911,6 +923,7 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   mesher->SetSegmentSplitting(options.segmentSplitting);
   mesher->SetRefine(options.refine);
   mesher->SetSmoothingIterations(options.smooth);
+  mesher->SetNumberOfThreads(options.threads);
   if (!options.sizeArray.empty())
   {
     mesher->SetSizeArrayName(options.sizeArray.c_str());

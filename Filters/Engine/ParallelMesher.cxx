@@ -13,6 +13,7 @@
 #include <numeric>
 #include <thread>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace ruppert
@@ -250,6 +251,182 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
     return it == otherSide.end() ? -1 : std::int64_t(it->second);
   };
 
+  // No interface near a small input angle: there the mesh grades down to
+  // the input's own features, and a protected interface through that
+  // grading would keep points from where they are needed (spokes meeting at
+  // 2 degrees). The triangles within 8 fine edge lengths of a vertex where
+  // input segments meet below 60 degrees all go to the part of one of them.
+  {
+    std::vector<std::vector<double>> directions(coarse.points.size() / 2);
+    for (std::size_t i = 0; i < coarse.segmentEdgeInputSegment.size(); ++i)
+    {
+      const std::uint32_t a = coarse.segmentEdges[2 * i], b = coarse.segmentEdges[2 * i + 1];
+      const double* pa = &coarse.points[2 * a];
+      const double* pb = &coarse.points[2 * b];
+      directions[a].push_back(std::atan2(pb[1] - pa[1], pb[0] - pa[0]));
+      directions[b].push_back(std::atan2(pa[1] - pb[1], pa[0] - pb[0]));
+    }
+    std::vector<std::vector<std::uint32_t>> trianglesAt(coarse.points.size() / 2);
+    for (std::size_t t = 0; t < triangles; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        trianglesAt[coarse.triangles[3 * t + k]].push_back(std::uint32_t(t));
+      }
+    }
+    const double pi = 3.14159265358979323846;
+    for (std::uint32_t v = 0; v < directions.size(); ++v)
+    {
+      std::vector<double>& d = directions[v];
+      if (d.size() < 2 || trianglesAt[v].empty())
+      {
+        continue;
+      }
+      std::sort(d.begin(), d.end());
+      bool acute = d.front() + 2.0 * pi - d.back() < pi / 3.0;
+      for (std::size_t i = 1; i < d.size() && !acute; ++i)
+      {
+        acute = d[i] - d[i - 1] < pi / 3.0;
+      }
+      if (!acute)
+      {
+        continue;
+      }
+      // Out to 8 fine edge lengths: the grading toward the input's feature
+      // ends about there.
+      const double* pv = &coarse.points[2 * v];
+      const double fine = fineTriangleArea(options, regionAreaBound(input, coarse.triangleRegion[trianglesAt[v].front()]),
+        pv[0], pv[1]);
+      const double reach = fine > 0.0 ? 8.0 * std::sqrt(fine / kSqrt3Over4) : 0.0;
+      const int part = partOf[trianglesAt[v].front()];
+      std::vector<std::uint32_t> stack(trianglesAt[v].begin(), trianglesAt[v].end());
+      std::unordered_set<std::uint32_t> taken(stack.begin(), stack.end());
+      while (!stack.empty())
+      {
+        const std::uint32_t t = stack.back();
+        stack.pop_back();
+        partOf[t] = part;
+        for (int k = 0; k < 3; ++k)
+        {
+          const std::uint32_t a = coarse.triangles[3 * t + k], b = coarse.triangles[3 * t + (k + 1) % 3];
+          const std::int64_t n = neighbour(a, b);
+          if (n < 0 || taken.count(std::uint32_t(n)))
+          {
+            continue;
+          }
+          const std::uint32_t* c = &coarse.triangles[3 * std::size_t(n)];
+          const double cx = (coarse.points[2 * c[0]] + coarse.points[2 * c[1]] + coarse.points[2 * c[2]]) / 3.0;
+          const double cy = (coarse.points[2 * c[0] + 1] + coarse.points[2 * c[1] + 1] + coarse.points[2 * c[2] + 1]) / 3.0;
+          if (std::hypot(cx - pv[0], cy - pv[1]) <= reach)
+          {
+            taken.insert(std::uint32_t(n));
+            stack.push_back(std::uint32_t(n));
+          }
+        }
+      }
+    }
+  }
+
+  // No acute corners on the interfaces. Where the triangles of one part
+  // around a coarse vertex make a wedge narrower than 75 degrees between
+  // two interfaces, or between an interface and the domain's boundary, the
+  // two sides of that corner are protected segments (or a boundary) close
+  // together, and points the part needs there would split them: that wedge's
+  // triangles go to the part next to them. A few sweeps settle it.
+  {
+    std::vector<std::vector<std::uint32_t>> around(coarse.points.size() / 2);
+    for (std::size_t t = 0; t < triangles; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        around[coarse.triangles[3 * t + k]].push_back(std::uint32_t(t));
+      }
+    }
+    auto angleAt = [&](std::uint32_t t, std::uint32_t v, std::uint32_t& next, std::uint32_t& previous) {
+      // The corner of triangle t at v (counter-clockwise), and its edges' far ends.
+      int k = 0;
+      while (coarse.triangles[3 * t + k] != v)
+      {
+        ++k;
+      }
+      next = coarse.triangles[3 * t + (k + 1) % 3];
+      previous = coarse.triangles[3 * t + (k + 2) % 3];
+      const double* o = &coarse.points[2 * v];
+      const double* p1 = &coarse.points[2 * next];
+      const double* p2 = &coarse.points[2 * previous];
+      return std::atan2((p1[0] - o[0]) * (p2[1] - o[1]) - (p1[1] - o[1]) * (p2[0] - o[0]),
+        (p1[0] - o[0]) * (p2[0] - o[0]) + (p1[1] - o[1]) * (p2[1] - o[1]));
+    };
+    const double narrow = 75.0 * 3.14159265358979323846 / 180.0;
+    for (int sweep = 0; sweep < 8; ++sweep)
+    {
+      bool changed = false;
+      for (std::uint32_t v = 0; v < around.size(); ++v)
+      {
+        // Walk each triangle's wedge counter-clockwise across edges of the
+        // same part; a wedge ends at an interface or at the boundary.
+        for (const std::uint32_t t0 : around[v])
+        {
+          const int part = partOf[t0];
+          std::uint32_t next, previous;
+          double wedge = angleAt(t0, v, next, previous);
+          // Extend both ways while the neighbour is of the same part.
+          std::vector<std::uint32_t> run{ t0 };
+          std::int64_t beyondNext = -1, beyondPrevious = -1;
+          bool closed = false;
+          for (std::uint32_t t = t0, far = previous;;)
+          {
+            const std::int64_t n = neighbour(far, v); // the triangle with edge v -> far: counter-clockwise
+            if (n < 0 || partOf[std::size_t(n)] != part)
+            {
+              beyondPrevious = n;
+              break;
+            }
+            if (std::uint32_t(n) == t0)
+            {
+              closed = true;
+              break;
+            }
+            std::uint32_t a, b;
+            wedge += angleAt(std::uint32_t(n), v, a, b);
+            run.push_back(std::uint32_t(n));
+            t = std::uint32_t(n);
+            far = b;
+          }
+          for (std::uint32_t t = t0, far = next; !closed;)
+          {
+            const std::int64_t n = neighbour(v, far); // the triangle with edge far -> v: clockwise
+            if (n < 0 || partOf[std::size_t(n)] != part)
+            {
+              beyondNext = n;
+              break;
+            }
+            std::uint32_t a, b;
+            wedge += angleAt(std::uint32_t(n), v, a, b);
+            run.push_back(std::uint32_t(n));
+            t = std::uint32_t(n);
+            far = a;
+          }
+          if (closed || wedge >= narrow || (beyondNext < 0 && beyondPrevious < 0))
+          {
+            continue;
+          }
+          // Give the wedge to the part on one of its interface sides.
+          const std::int64_t other = beyondPrevious >= 0 ? beyondPrevious : beyondNext;
+          for (const std::uint32_t t : run)
+          {
+            partOf[t] = partOf[std::size_t(other)];
+          }
+          changed = true;
+        }
+      }
+      if (!changed)
+      {
+        break;
+      }
+    }
+  }
+
   // 3 and 4. Each part's PSLG, built again for the parts whose interfaces
   // a repair round below cuts finer.
   std::unordered_map<PointKey, VertexKind, PointKeyHash> splitKind; // of the interface split points
@@ -323,6 +500,7 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
   // to split a piece there. The rest is cut evenly.
   std::unordered_map<std::uint64_t, double> pieceOf; // interface -> piece length
   std::unordered_map<std::uint32_t, double> shell;    // coarse vertex -> first-piece length
+  std::unordered_map<PointKey, std::vector<std::uint64_t>, PointKeyHash> interfacesAt; // coarse vertex -> its interfaces
   for (std::size_t t = 0; t < triangles; ++t)
   {
     for (int k = 0; k < 3; ++k)
@@ -344,6 +522,9 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
       pieceOf[edgeKey(u, v)] = piece;
       for (const std::uint32_t w : { u, v })
       {
+        interfacesAt[keyOf(&coarse.points[2 * w])].push_back(edgeKey(u, v));
+        // (A power of two, to match the engine's own shells around input
+        // vertices, was tried: measured worse, more repair rounds.)
         const double r = std::min(piece, 0.3 * length);
         auto [it, inserted] = shell.emplace(w, r);
         it->second = inserted ? r : std::min(it->second, r);
@@ -539,16 +720,19 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
 
   // Repair: a point a part could not insert because it would have split an
   // interface piece leaves a triangle below the bound next to it. Cut the
-  // interfaces at such triangles twice as fine and mesh the parts on both
-  // sides again (rare: at 33 degrees about one piece in a million).
+  // interfaces at such triangles twice as fine (at a split point: that
+  // interface's even pieces; at a coarse vertex: its shell) and mesh the
+  // parts on both sides again. Triangles below the bound away from every
+  // interface are the input's own (small input angles) and stay.
   const double sin2Bound = std::pow(std::sin(options.minAngleDegrees * 3.14159265358979323846 / 180.0), 2);
   for (int round = 0; round < 4; ++round)
   {
     std::vector<std::uint64_t> finer;
+    std::unordered_set<std::uint32_t> shrunk;
     for (const Part& part : parts)
     {
       const MeshOutput& m = part.output;
-      if (m.stats.pointsRefusedAtProtectedSegments == 0)
+      if (m.stats.converged && m.stats.pointsRefusedAtProtectedSegments == 0)
       {
         continue;
       }
@@ -572,6 +756,20 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
           if (e != splitEdge.end())
           {
             finer.push_back(e->second);
+          }
+          const auto at = interfacesAt.find(keyOf(corner));
+          if (at != interfacesAt.end())
+          {
+            // A coarse vertex: its shell, for all its interfaces.
+            const std::uint64_t edge = at->second.front();
+            const std::uint32_t u = std::uint32_t(edge >> 32), v = std::uint32_t(edge & 0xffffffffu);
+            const std::uint32_t w = keyOf(&coarse.points[2 * u]) == keyOf(corner) ? u : v;
+            if (!shrunk.count(w))
+            {
+              shell[w] *= 0.5;
+              shrunk.insert(w);
+            }
+            finer.insert(finer.end(), at->second.begin(), at->second.end());
           }
         }
       }

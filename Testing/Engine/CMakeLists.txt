@@ -9,6 +9,7 @@ add_executable(TestEngine
   TestInputRepair.cxx
   TestDomains.cxx
   TestNesting.cxx
+  TestParallelMesher.cxx
   TestRefinement.cxx
   TestDataInputs.cxx
   TestGrading.cxx

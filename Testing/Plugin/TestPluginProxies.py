@@ -34,7 +34,7 @@ failures.check(menu is not None and menu.GetAttribute("category") == "Mesh Gener
 
 properties = ["MinimumAngle", "MaximumArea", "MaximumEdgeLength", "MaximumSteinerPoints",
               "Domain", "HoleDetection", "ConformingSegments", "OffCenters", "SegmentSplitting", "Refine",
-              "QuadraticTriangles", "SmoothingIterations", "SizeArrayName", "Plane",
+              "QuadraticTriangles", "SmoothingIterations", "NumberOfThreads", "SizeArrayName", "Plane",
               "PlanarityTolerance", "MaximumMemory"]
 inputs = ["Input", "Seeds", "SizeField"]
 failures.check(sorted(mesher.ListProperties()) == sorted(properties + inputs),

@@ -1,0 +1,196 @@
+// TestParallelMesher.cxx — MeshOptions::threads: refinement in parts
+// (ParallelMesher.h) against the serial engine on the same inputs. Every
+// mesh goes through the independent verifier: valid, every input segment a
+// chain of edges, the angle and size bounds, the domain's area; and the
+// parts' union must have the serial mesh's triangle count to 3%, the same
+// area in every region, and be the same mesh on every run.
+#include "EngineTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+using namespace ruppert;
+
+namespace
+{
+
+struct ParallelCase
+{
+  std::string file;
+  double angle;
+  int threads;
+  // The bar: triangles in parts / serially within [lowest, highest]; cases
+  // outside [0.97, 1.03] say why.
+  double lowest = 0.97, highest = 1.03;
+  const char* why = "";
+};
+
+std::string caseName(const testing::TestParamInfo<ParallelCase>& info)
+{
+  std::string name = info.param.file.substr(0, info.param.file.size() - 5) + "_q" +
+    std::to_string(int(info.param.angle)) + "_j" + std::to_string(info.param.threads);
+  for (char& c : name)
+  {
+    c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  }
+  return name;
+}
+
+// Area per region attribute.
+std::map<double, double> regionAreas(const MeshOutput& out)
+{
+  std::map<double, double> areas;
+  for (std::size_t t = 0; t < out.triangles.size() / 3; ++t)
+  {
+    const double* a = &out.points[2 * out.triangles[3 * t]];
+    const double* b = &out.points[2 * out.triangles[3 * t + 1]];
+    const double* c = &out.points[2 * out.triangles[3 * t + 2]];
+    areas[out.triangleRegion[t]] += 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+  }
+  return areas;
+}
+
+class InParts : public testing::TestWithParam<ParallelCase>
+{
+};
+
+} // namespace
+
+TEST_P(InParts, MatchesTheSerialMeshAndPassesTheVerifier)
+{
+  const ParallelCase& c = GetParam();
+  const testsupport::DataInput d = testsupport::loadDataInput(c.file);
+  MeshOptions o;
+  o.minAngleDegrees = c.angle;
+  // About 30 000 triangles per thread: large enough to be split.
+  o.maxArea = d.area / (22000.0 * c.threads);
+  const MeshOutput serial = generateMesh(d.mesh, o);
+  o.threads = c.threads;
+  const MeshOutput parts = generateMesh(d.mesh, o);
+
+  const meshcheck::Report report = testsupport::verify(parts, d.mesh, o, d.area);
+  EXPECT_TRUE(report.ok) << report.summary();
+  EXPECT_EQ(report.trianglesBelowAngleBound, report.exemptTriangles) << "below the bound away from small input angles";
+  if (*c.why == 0)
+  {
+    EXPECT_EQ(parts.stats.converged, serial.stats.converged);
+  }
+  const double ratio = double(parts.stats.triangles) / double(serial.stats.triangles);
+  EXPECT_GE(ratio, c.lowest) << parts.stats.triangles << " in parts, " << serial.stats.triangles << " serially";
+  EXPECT_LE(ratio, c.highest) << parts.stats.triangles << " in parts, " << serial.stats.triangles << " serially";
+  EXPECT_GT(parts.stats.triangles, 20000u * std::uint32_t(c.threads)) << "the case should be large enough to split";
+  const std::map<double, double> serialRegions = regionAreas(serial), partRegions = regionAreas(parts);
+  ASSERT_EQ(partRegions.size(), serialRegions.size());
+  for (const auto& [attribute, area] : serialRegions)
+  {
+    EXPECT_NEAR(partRegions.at(attribute), area, 1e-9 * d.area) << "region " << attribute;
+  }
+  // Every input point inside the domain is a vertex, as serially.
+  for (std::size_t i = 0; i < serial.inputPointToVertex.size(); ++i)
+  {
+    EXPECT_EQ(parts.inputPointToVertex[i] == kNoVertex, serial.inputPointToVertex[i] == kNoVertex) << "point " << i;
+  }
+  std::printf("[ parts ] %-28s q=%2.0f j=%d serial %8u parts %8u ratio %.4f min %.2f\n", c.file.c_str(), c.angle,
+    c.threads, serial.stats.triangles, parts.stats.triangles, ratio, parts.stats.minAngleDegrees);
+}
+
+// At 33 degrees the count moves several percent either way with any change
+// of the run (serially too: the bound is near what refinement can reach),
+// and fewer triangles meeting the same bounds are no loss. Spokes at 2
+// degrees and crossings at 0.5 degrees grade the mesh far out; an interface
+// through that grading costs 6% and, for the spokes, refused points
+// (exempt: they sit at the small input angles).
+constexpr const char* kSmallInputAngles = "interfaces through the grading around 0.5-2 degree input angles";
+INSTANTIATE_TEST_SUITE_P(Corpus, InParts,
+  testing::Values(ParallelCase{ "square-with-holes.poly", 30, 2 },
+    ParallelCase{ "square-with-holes.poly", 33, 3, 0.94, 1.03 }, ParallelCase{ "lake-like.poly", 30, 2 },
+    ParallelCase{ "letter-a.poly", 33, 2, 0.94, 1.03 }, ParallelCase{ "map-enclaves.poly", 30, 3 },
+    ParallelCase{ "real-benelux.poly", 25, 2 }, ParallelCase{ "spokes.poly", 30, 2, 0.97, 1.07, kSmallInputAngles },
+    ParallelCase{ "crossing-segments.poly", 28, 2, 0.97, 1.07, kSmallInputAngles },
+    ParallelCase{ "random-pslg-3.poly", 33, 2, 0.94, 1.03 }, ParallelCase{ "grid-3x3.poly", 30, 4 },
+    ParallelCase{ "hole-by-point-only.poly", 20, 2 }, ParallelCase{ "nested-squares-d100.poly", 30, 2 }),
+  caseName);
+
+TEST(InParts, SameMeshOnEveryRun)
+{
+  const testsupport::DataInput d = testsupport::loadDataInput("lake-like.poly");
+  MeshOptions o;
+  o.minAngleDegrees = 30;
+  o.maxArea = d.area / 60000.0;
+  o.threads = 2;
+  const MeshOutput first = generateMesh(d.mesh, o);
+  const MeshOutput second = generateMesh(d.mesh, o);
+  EXPECT_EQ(first.points, second.points);
+  EXPECT_EQ(first.triangles, second.triangles);
+  EXPECT_GT(first.triangles.size() / 3, 40000u);
+}
+
+TEST(InParts, SizeFieldAndRegionBoundsAreHonoured)
+{
+  // A size field graded across the square, and a region with its own bound.
+  testsupport::DataInput d = testsupport::loadDataInput("square-with-holes.poly");
+  MeshOptions o;
+  o.minAngleDegrees = 30;
+  o.sizeField = [](double x, double) { return 0.03 + 0.01 * x; };
+  o.threads = 2;
+  const MeshOutput out = generateMesh(d.mesh, o);
+  EXPECT_TRUE(out.stats.converged);
+  EXPECT_GT(out.stats.triangles, 40000u);
+  const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area);
+  EXPECT_TRUE(r.ok) << r.summary();
+  std::uint32_t tooLong = 0;
+  for (std::size_t t = 0; t < out.triangles.size() / 3; ++t)
+  {
+    const double* p[3] = { &out.points[2 * out.triangles[3 * t]], &out.points[2 * out.triangles[3 * t + 1]],
+      &out.points[2 * out.triangles[3 * t + 2]] };
+    const double cx = (p[0][0] + p[1][0] + p[2][0]) / 3.0, cy = (p[0][1] + p[1][1] + p[2][1]) / 3.0;
+    double longest = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      longest = std::max(longest, std::hypot(p[k][0] - p[(k + 1) % 3][0], p[k][1] - p[(k + 1) % 3][1]));
+    }
+    tooLong += longest > o.sizeField(cx, cy) * (1 + 1e-9);
+  }
+  EXPECT_EQ(tooLong, 0u) << "triangles longer than the size field at their centroid";
+}
+
+TEST(InParts, SmallMeshesAndBudgetsStaySerialBitForBit)
+{
+  const testsupport::DataInput d = testsupport::loadDataInput("letter-a.poly");
+  MeshOptions o;
+  o.minAngleDegrees = 30;
+  o.maxArea = 0.05; // a few thousand triangles: not worth a thread
+  const MeshOutput serial = generateMesh(d.mesh, o);
+  o.threads = 4;
+  const MeshOutput small = generateMesh(d.mesh, o);
+  EXPECT_EQ(small.points, serial.points);
+  EXPECT_EQ(small.triangles, serial.triangles);
+  o.maxArea = d.area / 200000.0;
+  o.maxSteinerPoints = 1000;
+  const MeshOutput budget = generateMesh(d.mesh, o);
+  EXPECT_EQ(budget.stats.steinerPoints, 1000u);
+}
+
+TEST(InParts, AbortStopsEveryPart)
+{
+  const testsupport::DataInput d = testsupport::loadDataInput("lake-like.poly");
+  MeshOptions o;
+  o.minAngleDegrees = 30;
+  o.maxArea = d.area / 400000.0;
+  o.threads = 2;
+  int calls = 0;
+  o.progress = [&calls](double fraction, const char*) { return ++calls < 3 || fraction < 0.15; };
+  EXPECT_THROW(generateMesh(d.mesh, o), Aborted);
+}
+
+TEST(InParts, ThreadCountIsChecked)
+{
+  MeshInput in;
+  testsupport::addSquare(in, 0, 0, 1);
+  MeshOptions o;
+  o.threads = 0;
+  EXPECT_THROW(generateMesh(in, o), InputError);
+}
