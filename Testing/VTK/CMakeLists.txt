@@ -51,6 +51,7 @@ set(ruppert_cli_cases
   input-legacy-vtk      # a hand-written legacy .vtk polygon
   holes                 # --holes auto|nesting|seeds on two-surfaces.poly; the 3x3 grid: 18 triangles
   bad-holes             # --holes parity: a usage error
+  threads               # -j 2 against -j 1 on lake-like at 30 degrees; -j 0 a usage error
   too-large             # -a 1e-12 on letter-a: refused before refining, one line naming the estimate
   max-memory            # --max-memory 1M refuses, none / 2G / 0 allow; bad sizes are usage errors
   help                  # --help: usage on stdout, exit 0

@@ -564,6 +564,28 @@ elseif(CASE STREQUAL "max-memory")
     endif()
   endforeach()
 
+elseif(CASE STREQUAL "threads")
+  # -j 2 refines in two parts: about the same triangles as -j 1 (3%), the
+  # same bounds (the verifier's checks of it are in TestParallelMesher).
+  run("${DATA_DIR}/lake-like.poly" one.vtu -q 30 -a 0.0002 --stats one.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/one.json")
+  set(serial_triangles ${json_triangles})
+  run("${DATA_DIR}/lake-like.poly" two.vtu -q 30 -a 0.0002 -j 2 --stats two.json --quiet)
+  expect_success(TRUE)
+  read_stats("${WORK_DIR}/two.json")
+  string(JSON threads GET "${stats_text}" options threads)
+  if(NOT threads EQUAL 2 OR NOT json_converged)
+    fail("-j 2: options.threads ${threads}, converged ${json_converged}")
+  endif()
+  math(EXPR low "${serial_triangles} * 97 / 100")
+  math(EXPR high "${serial_triangles} * 103 / 100")
+  if(json_triangles LESS low OR json_triangles GREATER high OR json_min_angle LESS 29.999999)
+    fail("-j 2: ${json_triangles} triangles (serial ${serial_triangles}), min angle ${json_min_angle}")
+  endif()
+  run("${letter_a}" mesh.vtu -j 0)
+  expect_one_line_failure("-j: 0 is out of range")
+
 elseif(CASE STREQUAL "bad-holes")
   run("${letter_a}" mesh.vtu --holes parity)
   expect_one_line_failure("--holes: 'parity' is not one of auto, nesting, seeds")
@@ -573,7 +595,7 @@ elseif(CASE STREQUAL "help")
   if(NOT rc EQUAL 0 OR NOT err STREQUAL "")
     fail("--help should exit 0 and print nothing on stderr")
   endif()
-  foreach(word "usage: ruppert-mesh INPUT OUTPUT" "-q" "-a" "--max-edge" "-S" "--domain" "--holes"
+  foreach(word "usage: ruppert-mesh INPUT OUTPUT" "-q" "-a" "--max-edge" "-S" "--domain" "--holes" "--threads"
       "--conforming" "--circumcenters" "--no-boundary-steiner" "--no-segment-steiner" "--quadratic" "--smooth"
       "--stats" "--quiet" "--max-memory")
     string(FIND "${out}" "${word}" at)
