@@ -78,6 +78,7 @@ struct Case
   double maxArea = 0.0;   // 0: none (ours, ours-vtk)
   double maxEdge = 0.0;   // 0: none
   std::string writePoly;  // --write-poly: write the input with hole seeds and stop
+  int threads = 1;        // -j: MeshOptions::threads (ours), NumberOfThreads (ours-vtk)
 };
 
 // What every mesher reports.
@@ -147,6 +148,7 @@ Result runOurs(const ruppert::MeshInput& input, const Case& c)
   options.maxArea = c.maxArea;
   options.maxEdgeLength = c.maxEdge;
   options.holes = ruppert::HoleRule::Seeds;
+  options.threads = c.threads;
   const auto start = std::chrono::steady_clock::now();
   const ruppert::MeshOutput out = ruppert::generateMesh(input, options);
   Result r;
@@ -256,6 +258,7 @@ Result runOursVtk(const ruppert::MeshInput& input, const Case& c)
   vtkNew<vtkRuppertMeshFilter> filter;
   filter->SetInputData(pslg);
   filter->SetHoleDetectionToSeeds();
+  filter->SetNumberOfThreads(c.threads);
   filter->SetMinimumAngle(c.angle);
   filter->SetMaximumArea(c.maxArea);
   filter->SetMaximumEdgeLength(c.maxEdge);
@@ -288,7 +291,7 @@ Result runOursVtk(const ruppert::MeshInput& input, const Case& c)
   }
   std::fprintf(problem.empty() ? stdout : stderr,
     "usage: ruppert-bench --mesher ours|cgal|ours-vtk --input square-hole|FILE.poly [-q DEG] [-a AREA] "
-    "[--max-edge S]\n"
+    "[--max-edge S] [-j THREADS]\n"
     "       ruppert-bench --input square-hole|FILE.poly --write-poly OUT.poly\n");
   std::exit(problem.empty() ? 0 : 2);
 }
@@ -342,6 +345,10 @@ Case parseArguments(int argc, char** argv)
     else if (arg == "--write-poly")
     {
       c.writePoly = value;
+    }
+    else if (arg == "-j")
+    {
+      c.threads = std::max(1, int(number(value, "-j")));
     }
     else
     {
