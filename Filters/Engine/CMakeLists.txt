@@ -12,6 +12,8 @@ add_library(RuppertEngine STATIC
   Smoothing.cxx
   RuppertMesher.cxx
   ParallelMesher.cxx
+  PartPartition.cxx
+  PartUnion.cxx
   TrianglePolyFile.cxx
 )
 target_include_directories(RuppertEngine PUBLIC

@@ -2,6 +2,8 @@
 #include "ParallelMesher.h"
 
 #include "HilbertCurve.h"
+#include "PartPartition.h"
+#include "PartUnion.h"
 
 #include <algorithm>
 #include <atomic>
@@ -26,26 +28,6 @@ constexpr double kSqrt3Over4 = 0.4330127018922193;
 constexpr double kTrianglesPerPartWorthIt = 20000.0; // below this a part is not worth a thread
 constexpr double kCoarseTrianglesPerPart = 2000.0;
 constexpr double kInterfacePiece = 0.75; // of the side of the bound's equilateral triangle
-
-// Exact coordinates as a hash key: the parts' shared vertices are equal bit
-// for bit, never merely close.
-struct PointKey
-{
-  std::uint64_t x, y;
-  bool operator==(const PointKey& o) const { return x == o.x && y == o.y; }
-};
-struct PointKeyHash
-{
-  std::size_t operator()(const PointKey& k) const { return std::size_t(k.x * 0x9e3779b97f4a7c15ull ^ (k.y + (k.x >> 7))); }
-};
-PointKey keyOf(const double* p)
-{
-  PointKey k;
-  const double x = p[0] == 0.0 ? 0.0 : p[0], y = p[1] == 0.0 ? 0.0 : p[1]; // -0 is 0
-  std::memcpy(&k.x, &x, sizeof x);
-  std::memcpy(&k.y, &y, sizeof y);
-  return k;
-}
 
 // The smallest area bound among the region seeds with this attribute (an
 // output triangle knows its region's attribute only); 0 when none.
@@ -185,246 +167,23 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
   const std::size_t triangles = coarse.triangles.size() / 3;
   const std::vector<double> work = expectedWork(coarse, input, options);
 
-  // 2. The partition: runs of the Hilbert curve of equal work.
-  double box[4] = { HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
-  for (std::size_t i = 0; i < coarse.points.size(); i += 2)
-  {
-    box[0] = std::min(box[0], coarse.points[i]);
-    box[1] = std::min(box[1], coarse.points[i + 1]);
-    box[2] = std::max(box[2], coarse.points[i]);
-    box[3] = std::max(box[3], coarse.points[i + 1]);
-  }
-  const int order = 16;
-  const double cells = double(1u << order);
-  std::vector<std::uint64_t> curveKey(triangles);
-  for (std::size_t t = 0; t < triangles; ++t)
-  {
-    double c[2] = { 0.0, 0.0 };
-    for (int k = 0; k < 3; ++k)
-    {
-      c[0] += coarse.points[2 * coarse.triangles[3 * t + k]] / 3.0;
-      c[1] += coarse.points[2 * coarse.triangles[3 * t + k] + 1] / 3.0;
-    }
-    std::uint32_t g[2];
-    for (int j = 0; j < 2; ++j)
-    {
-      const double span = box[2 + j] - box[j];
-      g[j] = std::uint32_t(std::min(cells - 1.0, std::max(0.0, std::floor((c[j] - box[j]) / span * cells))));
-    }
-    curveKey[t] = (std::uint64_t(hilbertIndex(g[0], g[1], order)) << 32) | std::uint64_t(t);
-  }
-  std::vector<std::uint32_t> alongCurve(triangles);
-  std::iota(alongCurve.begin(), alongCurve.end(), 0u);
-  std::sort(alongCurve.begin(), alongCurve.end(),
-    [&](std::uint32_t a, std::uint32_t b) { return curveKey[a] < curveKey[b]; });
-  const double totalWork = std::accumulate(work.begin(), work.end(), 0.0);
-  std::vector<int> partOf(triangles);
-  double done = 0.0;
-  for (const std::uint32_t t : alongCurve)
-  {
-    partOf[t] = std::min(partCount - 1, int(partCount * (done + 0.5 * work[t]) / totalWork));
-    done += work[t];
-  }
+  // 2. The partition (PartPartition.h).
+  const CoarseAdjacency adjacency(coarse);
+  auto neighbour = [&adjacency](std::uint32_t u, std::uint32_t v) { return adjacency.neighbour(u, v); };
+  std::vector<int> partOf = partitionAlongCurve(coarse, work, partCount);
+  keepSmallInputAnglesInOnePart(coarse, adjacency, partOf, [&](std::uint32_t t, const double* p) {
+    // 8 fine edge lengths: the grading toward the input's feature ends about there.
+    const double fine = fineTriangleArea(options, regionAreaBound(input, coarse.triangleRegion[t]), p[0], p[1]);
+    return fine > 0.0 ? 8.0 * std::sqrt(fine / kSqrt3Over4) : 0.0;
+  });
+  widenAcuteInterfaceCorners(coarse, adjacency, partOf);
 
-  // Coarse edges: the triangles on each side, and the input segment on it.
-  auto edgeKey = [](std::uint32_t u, std::uint32_t v) {
-    return u < v ? (std::uint64_t(u) << 32) | v : (std::uint64_t(v) << 32) | u;
-  };
+  // The input segment on each coarse edge.
   std::unordered_map<std::uint64_t, std::uint32_t> inputSegmentOfEdge;
   for (std::size_t i = 0; i < coarse.segmentEdgeInputSegment.size(); ++i)
   {
     inputSegmentOfEdge[edgeKey(coarse.segmentEdges[2 * i], coarse.segmentEdges[2 * i + 1])] =
       coarse.segmentEdgeInputSegment[i];
-  }
-  std::unordered_map<std::uint64_t, std::uint32_t> otherSide; // directed edge u->v -> the triangle left of v->u
-  otherSide.reserve(3 * triangles);
-  for (std::size_t t = 0; t < triangles; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const std::uint32_t u = coarse.triangles[3 * t + k], v = coarse.triangles[3 * t + (k + 1) % 3];
-      otherSide[(std::uint64_t(u) << 32) | v] = std::uint32_t(t);
-    }
-  }
-  auto neighbour = [&](std::uint32_t u, std::uint32_t v) -> std::int64_t {
-    const auto it = otherSide.find((std::uint64_t(v) << 32) | u);
-    return it == otherSide.end() ? -1 : std::int64_t(it->second);
-  };
-
-  // No interface near a small input angle: there the mesh grades down to
-  // the input's own features, and a protected interface through that
-  // grading would keep points from where they are needed (spokes meeting at
-  // 2 degrees). The triangles within 8 fine edge lengths of a vertex where
-  // input segments meet below 60 degrees all go to the part of one of them.
-  {
-    std::vector<std::vector<double>> directions(coarse.points.size() / 2);
-    for (std::size_t i = 0; i < coarse.segmentEdgeInputSegment.size(); ++i)
-    {
-      const std::uint32_t a = coarse.segmentEdges[2 * i], b = coarse.segmentEdges[2 * i + 1];
-      const double* pa = &coarse.points[2 * a];
-      const double* pb = &coarse.points[2 * b];
-      directions[a].push_back(std::atan2(pb[1] - pa[1], pb[0] - pa[0]));
-      directions[b].push_back(std::atan2(pa[1] - pb[1], pa[0] - pb[0]));
-    }
-    std::vector<std::vector<std::uint32_t>> trianglesAt(coarse.points.size() / 2);
-    for (std::size_t t = 0; t < triangles; ++t)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        trianglesAt[coarse.triangles[3 * t + k]].push_back(std::uint32_t(t));
-      }
-    }
-    const double pi = 3.14159265358979323846;
-    for (std::uint32_t v = 0; v < directions.size(); ++v)
-    {
-      std::vector<double>& d = directions[v];
-      if (d.size() < 2 || trianglesAt[v].empty())
-      {
-        continue;
-      }
-      std::sort(d.begin(), d.end());
-      bool acute = d.front() + 2.0 * pi - d.back() < pi / 3.0;
-      for (std::size_t i = 1; i < d.size() && !acute; ++i)
-      {
-        acute = d[i] - d[i - 1] < pi / 3.0;
-      }
-      if (!acute)
-      {
-        continue;
-      }
-      // Out to 8 fine edge lengths: the grading toward the input's feature
-      // ends about there.
-      const double* pv = &coarse.points[2 * v];
-      const double fine = fineTriangleArea(options, regionAreaBound(input, coarse.triangleRegion[trianglesAt[v].front()]),
-        pv[0], pv[1]);
-      const double reach = fine > 0.0 ? 8.0 * std::sqrt(fine / kSqrt3Over4) : 0.0;
-      const int part = partOf[trianglesAt[v].front()];
-      std::vector<std::uint32_t> stack(trianglesAt[v].begin(), trianglesAt[v].end());
-      std::unordered_set<std::uint32_t> taken(stack.begin(), stack.end());
-      while (!stack.empty())
-      {
-        const std::uint32_t t = stack.back();
-        stack.pop_back();
-        partOf[t] = part;
-        for (int k = 0; k < 3; ++k)
-        {
-          const std::uint32_t a = coarse.triangles[3 * t + k], b = coarse.triangles[3 * t + (k + 1) % 3];
-          const std::int64_t n = neighbour(a, b);
-          if (n < 0 || taken.count(std::uint32_t(n)))
-          {
-            continue;
-          }
-          const std::uint32_t* c = &coarse.triangles[3 * std::size_t(n)];
-          const double cx = (coarse.points[2 * c[0]] + coarse.points[2 * c[1]] + coarse.points[2 * c[2]]) / 3.0;
-          const double cy = (coarse.points[2 * c[0] + 1] + coarse.points[2 * c[1] + 1] + coarse.points[2 * c[2] + 1]) / 3.0;
-          if (std::hypot(cx - pv[0], cy - pv[1]) <= reach)
-          {
-            taken.insert(std::uint32_t(n));
-            stack.push_back(std::uint32_t(n));
-          }
-        }
-      }
-    }
-  }
-
-  // No acute corners on the interfaces. Where the triangles of one part
-  // around a coarse vertex make a wedge narrower than 75 degrees between
-  // two interfaces, or between an interface and the domain's boundary, the
-  // two sides of that corner are protected segments (or a boundary) close
-  // together, and points the part needs there would split them: that wedge's
-  // triangles go to the part next to them. A few sweeps settle it.
-  {
-    std::vector<std::vector<std::uint32_t>> around(coarse.points.size() / 2);
-    for (std::size_t t = 0; t < triangles; ++t)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        around[coarse.triangles[3 * t + k]].push_back(std::uint32_t(t));
-      }
-    }
-    auto angleAt = [&](std::uint32_t t, std::uint32_t v, std::uint32_t& next, std::uint32_t& previous) {
-      // The corner of triangle t at v (counter-clockwise), and its edges' far ends.
-      int k = 0;
-      while (coarse.triangles[3 * t + k] != v)
-      {
-        ++k;
-      }
-      next = coarse.triangles[3 * t + (k + 1) % 3];
-      previous = coarse.triangles[3 * t + (k + 2) % 3];
-      const double* o = &coarse.points[2 * v];
-      const double* p1 = &coarse.points[2 * next];
-      const double* p2 = &coarse.points[2 * previous];
-      return std::atan2((p1[0] - o[0]) * (p2[1] - o[1]) - (p1[1] - o[1]) * (p2[0] - o[0]),
-        (p1[0] - o[0]) * (p2[0] - o[0]) + (p1[1] - o[1]) * (p2[1] - o[1]));
-    };
-    const double narrow = 75.0 * 3.14159265358979323846 / 180.0;
-    for (int sweep = 0; sweep < 8; ++sweep)
-    {
-      bool changed = false;
-      for (std::uint32_t v = 0; v < around.size(); ++v)
-      {
-        // Walk each triangle's wedge counter-clockwise across edges of the
-        // same part; a wedge ends at an interface or at the boundary.
-        for (const std::uint32_t t0 : around[v])
-        {
-          const int part = partOf[t0];
-          std::uint32_t next, previous;
-          double wedge = angleAt(t0, v, next, previous);
-          // Extend both ways while the neighbour is of the same part.
-          std::vector<std::uint32_t> run{ t0 };
-          std::int64_t beyondNext = -1, beyondPrevious = -1;
-          bool closed = false;
-          for (std::uint32_t t = t0, far = previous;;)
-          {
-            const std::int64_t n = neighbour(far, v); // the triangle with edge v -> far: counter-clockwise
-            if (n < 0 || partOf[std::size_t(n)] != part)
-            {
-              beyondPrevious = n;
-              break;
-            }
-            if (std::uint32_t(n) == t0)
-            {
-              closed = true;
-              break;
-            }
-            std::uint32_t a, b;
-            wedge += angleAt(std::uint32_t(n), v, a, b);
-            run.push_back(std::uint32_t(n));
-            t = std::uint32_t(n);
-            far = b;
-          }
-          for (std::uint32_t t = t0, far = next; !closed;)
-          {
-            const std::int64_t n = neighbour(v, far); // the triangle with edge far -> v: clockwise
-            if (n < 0 || partOf[std::size_t(n)] != part)
-            {
-              beyondNext = n;
-              break;
-            }
-            std::uint32_t a, b;
-            wedge += angleAt(std::uint32_t(n), v, a, b);
-            run.push_back(std::uint32_t(n));
-            t = std::uint32_t(n);
-            far = a;
-          }
-          if (closed || wedge >= narrow || (beyondNext < 0 && beyondPrevious < 0))
-          {
-            continue;
-          }
-          // Give the wedge to the part on one of its interface sides.
-          const std::int64_t other = beyondPrevious >= 0 ? beyondPrevious : beyondNext;
-          for (const std::uint32_t t : run)
-          {
-            partOf[t] = partOf[std::size_t(other)];
-          }
-          changed = true;
-        }
-      }
-      if (!changed)
-      {
-        break;
-      }
-    }
   }
 
   // 3 and 4. Each part's PSLG, built again for the parts whose interfaces
@@ -800,174 +559,13 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
   }
 
   // 5. The union.
-  MeshOutput out;
-  out.stats = coarse.stats; // input repair and domain are the coarse run's
-  out.warnings = coarse.warnings;
-  std::unordered_map<PointKey, std::uint32_t, PointKeyHash> vertexAt;
-  std::unordered_map<PointKey, VertexKind, PointKeyHash> coarseKind;
-  for (std::size_t v = 0; v < coarse.vertexKinds.size(); ++v)
+  std::vector<PartMesh> meshes;
+  for (Part& part : parts)
   {
-    coarseKind.emplace(keyOf(&coarse.points[2 * v]), coarse.vertexKinds[v]);
+    meshes.push_back({ &part.output, &part.segmentInputId });
   }
-  out.stats.converged = true;
-  out.stats.trianglesBelowBoundAtSmallInputAngles = 0;
-  out.stats.pointsRefusedAtProtectedSegments = 0;
-  // Vertices: first those a part has as input points (coarse vertices,
-  // interface split points), the only ones another part can have too — a
-  // part's Steiner points lie inside it or on segments only it has, since
-  // interfaces are never split — looked up by their coordinates; then each
-  // part's own vertices, in a block of its own, copied by its own thread.
-  std::vector<std::vector<std::uint32_t>> globalOf(parts.size());
-  for (std::size_t p = 0; p < parts.size(); ++p)
-  {
-    const MeshOutput& m = parts[p].output;
-    std::vector<std::uint32_t>& global = globalOf[p];
-    global.assign(m.points.size() / 2, kNoVertex);
-    for (const std::uint32_t v : m.inputPointToVertex)
-    {
-      if (v == kNoVertex || global[v] != kNoVertex)
-      {
-        continue;
-      }
-      const PointKey key = keyOf(&m.points[2 * v]);
-      auto [it, inserted] = vertexAt.emplace(key, std::uint32_t(out.points.size() / 2));
-      if (inserted)
-      {
-        out.points.push_back(m.points[2 * v]);
-        out.points.push_back(m.points[2 * v + 1]);
-        // A coarse vertex keeps its kind there; an interface split point is
-        // in a triangle of the coarse mesh (a triangle split) or on an input
-        // segment (a segment split).
-        const auto c = coarseKind.find(key);
-        const auto split = splitKind.find(key);
-        out.vertexKinds.push_back(c != coarseKind.end()
-            ? c->second
-            : (split != splitKind.end() ? split->second : VertexKind::TriangleSplit));
-      }
-      global[v] = it->second;
-    }
-  }
-  std::vector<std::size_t> firstVertex(parts.size() + 1), firstTriangle(parts.size() + 1);
-  firstVertex[0] = out.points.size() / 2;
-  firstTriangle[0] = 0;
-  for (std::size_t p = 0; p < parts.size(); ++p)
-  {
-    const std::size_t own = std::size_t(std::count(globalOf[p].begin(), globalOf[p].end(), kNoVertex));
-    firstVertex[p + 1] = firstVertex[p] + own;
-    firstTriangle[p + 1] = firstTriangle[p] + parts[p].output.triangles.size() / 3;
-  }
-  out.points.resize(2 * firstVertex.back());
-  out.vertexKinds.resize(firstVertex.back());
-  out.triangles.resize(3 * firstTriangle.back());
-  out.triangleRegion.resize(firstTriangle.back());
-  threads.clear();
-  for (std::size_t p = 0; p < parts.size(); ++p)
-  {
-    threads.emplace_back([&, p] {
-      const MeshOutput& m = parts[p].output;
-      std::vector<std::uint32_t>& global = globalOf[p];
-      std::uint32_t next = std::uint32_t(firstVertex[p]);
-      for (std::size_t v = 0; v < global.size(); ++v)
-      {
-        if (global[v] == kNoVertex)
-        {
-          global[v] = next;
-          out.points[2 * std::size_t(next)] = m.points[2 * v];
-          out.points[2 * std::size_t(next) + 1] = m.points[2 * v + 1];
-          out.vertexKinds[next] = m.vertexKinds[v];
-          ++next;
-        }
-      }
-      std::uint32_t* triangle = &out.triangles[3 * firstTriangle[p]];
-      for (std::size_t i = 0; i < m.triangles.size(); ++i)
-      {
-        triangle[i] = global[m.triangles[i]];
-      }
-      std::copy(m.triangleRegion.begin(), m.triangleRegion.end(), out.triangleRegion.begin() + std::ptrdiff_t(firstTriangle[p]));
-    });
-  }
-  for (std::thread& thread : threads)
-  {
-    thread.join();
-  }
-  for (std::size_t p = 0; p < parts.size(); ++p)
-  {
-    const Part& part = parts[p];
-    const MeshOutput& m = part.output;
-    const std::vector<std::uint32_t>& global = globalOf[p];
-    for (std::size_t i = 0; i < m.segmentEdgeInputSegment.size(); ++i)
-    {
-      const std::uint32_t s = part.segmentInputId[m.segmentEdgeInputSegment[i]];
-      if (s == kNoVertex)
-      {
-        continue; // an interface that is no input segment
-      }
-      // Interface pieces on an input segment come from both sides: once.
-      const std::uint32_t a = global[m.segmentEdges[2 * i]], b = global[m.segmentEdges[2 * i + 1]];
-      out.segmentEdges.push_back(a);
-      out.segmentEdges.push_back(b);
-      out.segmentEdgeInputSegment.push_back(s);
-    }
-    out.warnings.insert(out.warnings.end(), m.warnings.begin(), m.warnings.end());
-    out.stats.converged = out.stats.converged && m.stats.converged;
-    out.stats.trianglesBelowBoundAtSmallInputAngles += m.stats.trianglesBelowBoundAtSmallInputAngles;
-    out.stats.pointsRefusedAtProtectedSegments += m.stats.pointsRefusedAtProtectedSegments;
-    out.stats.smoothingMoves += m.stats.smoothingMoves;
-    out.stats.smoothedVertices += m.stats.smoothedVertices;
-    out.stats.smoothingFreeVertices += m.stats.smoothingFreeVertices;
-    out.stats.smoothingSweeps = std::max(out.stats.smoothingSweeps, m.stats.smoothingSweeps);
-  }
-  // Segment edges on interfaces were listed by both parts: keep each once.
-  {
-    std::vector<std::size_t> order(out.segmentEdgeInputSegment.size());
-    std::iota(order.begin(), order.end(), std::size_t(0));
-    auto key = [&](std::size_t i) { return edgeKey(out.segmentEdges[2 * i], out.segmentEdges[2 * i + 1]); };
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
-    std::vector<std::uint32_t> edges, ids;
-    for (std::size_t j = 0; j < order.size(); ++j)
-    {
-      if (j > 0 && key(order[j]) == key(order[j - 1]))
-      {
-        continue;
-      }
-      edges.push_back(out.segmentEdges[2 * order[j]]);
-      edges.push_back(out.segmentEdges[2 * order[j] + 1]);
-      ids.push_back(out.segmentEdgeInputSegment[order[j]]);
-    }
-    out.segmentEdges.swap(edges);
-    out.segmentEdgeInputSegment.swap(ids);
-  }
-  std::sort(out.warnings.begin(), out.warnings.end());
-  out.warnings.erase(std::unique(out.warnings.begin(), out.warnings.end()), out.warnings.end());
-  out.inputPointToVertex.assign(input.points.size() / 2, kNoVertex);
-  for (std::size_t i = 0; i < out.inputPointToVertex.size(); ++i)
-  {
-    const auto it = vertexAt.find(keyOf(&input.points[2 * i]));
-    out.inputPointToVertex[i] = it == vertexAt.end() ? kNoVertex : it->second;
-  }
-
-  // The statistics of the union.
+  MeshOutput out = joinParts(meshes, coarse, splitKind, input);
   MeshStats& s = out.stats;
-  s.outputVertices = std::uint32_t(out.points.size() / 2);
-  s.triangles = std::uint32_t(out.triangles.size() / 3);
-  s.segmentSplitVertices = s.triangleSplitVertices = s.intersectionVertices = 0;
-  for (const VertexKind k : out.vertexKinds)
-  {
-    s.segmentSplitVertices += k == VertexKind::SegmentSplit;
-    s.triangleSplitVertices += k == VertexKind::TriangleSplit;
-    s.intersectionVertices += k == VertexKind::SegmentIntersection;
-  }
-  s.steinerPoints = s.segmentSplitVertices + s.triangleSplitVertices;
-  s.minAngleDegrees = 180.0;
-  s.maxAngleDegrees = 0.0;
-  for (const Part& part : parts)
-  {
-    if (!part.output.triangles.empty())
-    {
-      s.minAngleDegrees = std::min(s.minAngleDegrees, part.output.stats.minAngleDegrees);
-      s.maxAngleDegrees = std::max(s.maxAngleDegrees, part.output.stats.maxAngleDegrees);
-    }
-  }
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.progress && !options.progress(1.0, "done"))
   {

@@ -1,0 +1,59 @@
+// PartUnion.h — the union of the parts of a parallel refinement
+// (ParallelMesher.h): one output, as the serial engine gives it, from the
+// parts' meshes, which share the vertices of their interfaces bit for bit.
+#pragma once
+
+#include "RuppertMesher.h"
+
+#include <cstdint>
+#include <cstring>
+#include <unordered_map>
+#include <vector>
+
+namespace ruppert
+{
+
+// Exact coordinates as a hash key: the parts' shared vertices are equal bit
+// for bit, never merely close.
+struct PointKey
+{
+  std::uint64_t x, y;
+  bool operator==(const PointKey& o) const { return x == o.x && y == o.y; }
+};
+struct PointKeyHash
+{
+  std::size_t operator()(const PointKey& k) const { return std::size_t(k.x * 0x9e3779b97f4a7c15ull ^ (k.y + (k.x >> 7))); }
+};
+inline PointKey keyOf(const double* p)
+{
+  PointKey k;
+  const double x = p[0] == 0.0 ? 0.0 : p[0], y = p[1] == 0.0 ? 0.0 : p[1]; // -0 is 0
+  std::memcpy(&k.x, &x, sizeof x);
+  std::memcpy(&k.y, &y, sizeof y);
+  return k;
+}
+
+// An undirected edge between two vertices as one number.
+inline std::uint64_t edgeKey(std::uint32_t u, std::uint32_t v)
+{
+  return u < v ? (std::uint64_t(u) << 32) | v : (std::uint64_t(v) << 32) | u;
+}
+
+// One part's mesh and, per segment of its input, the input segment it lies
+// on (kNoVertex for an interface that is no input segment).
+struct PartMesh
+{
+  const MeshOutput* mesh;
+  const std::vector<std::uint32_t>* segmentInputId;
+};
+
+// The union: vertices a part has as input points (coarse vertices and
+// interface split points, the only ones two parts can share) found by their
+// coordinates, every other vertex copied in a block per part (on the part's
+// own thread); the vertex kinds of the coarse mesh and of the interface split
+// points (splitKind); segment edges once; the input points' vertices; the
+// statistics of the union (the input repair and domain ones: the coarse run's).
+MeshOutput joinParts(const std::vector<PartMesh>& parts, const MeshOutput& coarse,
+  const std::unordered_map<PointKey, VertexKind, PointKeyHash>& splitKind, const MeshInput& input);
+
+} // namespace ruppert
