@@ -277,6 +277,22 @@ ruppert::HoleRule holeRuleFor(int holeDetection, vtkPolyData* input)
   return fromTriangleFile ? ruppert::HoleRule::Seeds : ruppert::HoleRule::Nesting;
 }
 
+// The piece of the output the pipeline asks for (one piece, no ghosts when
+// it says nothing).
+struct RequestedPiece
+{
+  explicit RequestedPiece(vtkInformation* outInfo)
+  {
+    using Pipeline = vtkStreamingDemandDrivenPipeline;
+    pieces = outInfo->Has(Pipeline::UPDATE_NUMBER_OF_PIECES()) ? outInfo->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()) : 1;
+    piece = outInfo->Has(Pipeline::UPDATE_PIECE_NUMBER()) ? outInfo->Get(Pipeline::UPDATE_PIECE_NUMBER()) : 0;
+    ghostLevels = outInfo->Has(Pipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+      ? outInfo->Get(Pipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+      : 0;
+  }
+  int pieces, piece, ghostLevels;
+};
+
 // The message of a vtkErrorMacro's ErrorEvent without the "ERROR: In file,
 // line N / class (address): " header and the trailing blank lines.
 std::string errorText(const std::string& event)
@@ -494,12 +510,8 @@ int vtkRuppertMeshFilter::RequestUpdateExtent(
   // for, whatever piece of the output is. Never ghost levels upstream: the
   // mesh makes its own.
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-    : 1;
-  const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-    : 0;
+  const RequestedPiece requested(outInfo);
+  const int pieces = requested.pieces, piece = requested.piece;
   const bool distributed = vtkRuppertDistributed::isDistributed(this->Controller, pieces);
   for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
   {
@@ -641,15 +653,8 @@ int vtkRuppertMeshFilter::RequestData(
   vtkDataSet* sizeInput = inputVector[2]->GetNumberOfInformationObjects() > 0
     ? vtkDataSet::GetData(inputVector[2], 0)
     : nullptr;
-  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-    : 1;
-  const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-    : 0;
-  const int ghostLevels = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
-    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
-    : 0;
+  const RequestedPiece requested(outInfo);
+  const int pieces = requested.pieces, piece = requested.piece, ghostLevels = requested.ghostLevels;
 
   if (!vtkRuppertDistributed::isDistributed(this->Controller, pieces))
   {

@@ -1,7 +1,8 @@
 // TestDomainRules.cxx — the domain a user means, through the VTK pipeline:
 // regions given as VTK polygons with shared edges, the hole rule chosen by
 // HoleDetection (Auto: Triangle's meaning for .poly files), seeds as marked
-// vertices that follow a Transform, and the errors around them. Every mesh is
+// vertices that follow a Transform, and the errors around them (old field
+// data seeds: TestRuppertMeshFilter's HolePointsAndRegionSeedsFromFieldData). Every mesh is
 // read back out of the vtkUnstructuredGrid and checked by the independent
 // verifier with the area the rule promises.
 #include "vtkRuppertMeshFilter.h"
@@ -395,25 +396,4 @@ TEST(DomainRules, SeedUsedByALineAndUnknownSeedKindAreErrors)
   mesher->Update();
   EXPECT_EQ(messages.errors, 2);
   EXPECT_NE(messages.lastError.find("SeedKind 7"), std::string::npos) << messages.lastError;
-}
-
-TEST(DomainRules, OldFieldDataSeedsStillWorkWithAWarning)
-{
-  // A .vtp saved from the old reader: HolePoints in field data, no SeedKind.
-  PolyBuilder input;
-  std::vector<vtkIdType> outer, inner;
-  input.square(0, 0, 4, 4, outer);
-  input.polygon(outer);
-  input.square(1, 1, 2, 2, inner);
-  input.polygon(inner);
-  input.hole(1.5, 1.5);
-  vtkNew<vtkRuppertMeshFilter> mesher;
-  MessageCounter messages(mesher);
-  mesher->SetInputData(input.polyData);
-  mesher->SetHoleDetectionToSeeds();
-  mesher->Update();
-  ASSERT_EQ(messages.errors, 0) << messages.lastError;
-  EXPECT_EQ(messages.warnings, 1);
-  EXPECT_NE(messages.lastWarning.find("do not follow a transform"), std::string::npos) << messages.lastWarning;
-  expectValid(mesher->GetOutput(), input.pslg, 15.0, 20.0);
 }

@@ -323,6 +323,10 @@ TEST(RuppertMeshFilter, HolePointsAndRegionSeedsFromFieldData)
     ASSERT_EQ(region->GetComponent(c, 0), 7.0) << "cell " << c;
   }
   EXPECT_GE(fieldValue(grid, "HolesFromSeeds"), 1.0);
+  // Field data seeds are an older reader's: they work, with one warning
+  // that they do not follow transforms (seeds as SeedKind vertices do).
+  EXPECT_EQ(messages.warnings, 1);
+  EXPECT_NE(messages.lastWarning.find("do not follow a transform"), std::string::npos) << messages.lastWarning;
 }
 
 TEST(RuppertMeshFilter, NonFiniteCoordinateIsAnErrorWithEmptyOutput)
