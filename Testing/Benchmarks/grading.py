@@ -5,8 +5,8 @@ Usage: grading.py [--binary build/bin/ruppert-mesh] [--png Testing/Images/gradin
                   [--angle 20] [--no-triangle] [--no-png]
 
 The input (Fig. 21) is a unit square centred in a square of side d; the annulus
-between them is meshed (the same layout as Data/nested-squares-d*.poly: by loop
-nesting the unit square is a hole). For d = 10^1 .. 10^6 every half decade, plus
+between them is meshed (the same layout as Data/nested-squares-d*.poly: a hole
+point at the origin makes the unit square a hole for ours and for Triangle). For d = 10^1 .. 10^6 every half decade, plus
 the d where the manual construction is exact (see below), it meshes the input at
 20 degrees with `ruppert-mesh` twice (default off-centers, and --circumcenters,
 the paper's placement) and with Triangle 1.6 (PyPI `triangle`, `pq20`, a hole
@@ -64,13 +64,13 @@ PAPER_FACTOR = 4.0
 
 
 def nested_squares_poly(d):
-    """Data/nested-squares-d*.poly layout: outer square of side d, then the unit square; no hole point."""
+    """Data/nested-squares-d*.poly layout: outer square of side d, then the unit square, a hole point at the origin."""
     h = d / 2.0
     pts = [(-h, -h), (h, -h), (h, h), (-h, h), (-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)]
     segs = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4)]
     lines = ["# unit square centred in a square of side %r (Ruppert 1995, Fig. 21)" % d, "8 2 0 0"]
     lines += ["%d %r %r" % (i, x, y) for i, (x, y) in enumerate(pts)]
-    lines += ["8 0"] + ["%d %d %d" % (i, a, b) for i, (a, b) in enumerate(segs)] + ["0"]
+    lines += ["8 0"] + ["%d %d %d" % (i, a, b) for i, (a, b) in enumerate(segs)] + ["1", "0 0.0 0.0"]
     return "\n".join(lines) + "\n", pts, segs
 
 
