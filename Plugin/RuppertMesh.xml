@@ -374,7 +374,7 @@
           the size bounds ask for a large mesh (tens of thousands of triangles
           per thread and more), N threads refine N parts of a coarse mesh at
           once, joined along interfaces both sides share vertex for vertex:
-          about 1.7-1.9x faster with 2 threads at 10 M triangles, about the
+          about 1.6-1.7x faster with 2 threads at 10-100 M triangles, about the
           same number of triangles, the same bounds. Deterministic for a given
           number of threads.
         </Documentation>

@@ -106,9 +106,14 @@ def main():
     parser.add_argument("--sizes", default="10M,100M")
     parser.add_argument("--no-mpi", action="store_true")
     parser.add_argument("--plot")
+    parser.add_argument("--results", help="write the measurements as JSON here")
+    parser.add_argument("--plot-from", help="draw --plot from the JSON of an earlier run instead of measuring")
     args = parser.parse_args()
     rows = []
-    for size in args.sizes.split(","):
+    if args.plot_from:
+        with open(args.plot_from) as stream:
+            rows = [tuple(row) for row in json.load(stream)]
+    for size in ([] if args.plot_from else args.sizes.split(",")):
         area = SIZES[size]
         for threads in (1, 2):
             r = bench_threads(args.build, area, threads)
@@ -123,6 +128,9 @@ def main():
                       (size, ranks, r["seconds"], r["triangles"], r["cells"],
                        ", ".join("%.0f" % m for m in r["rss_mb"])), flush=True)
 
+    if args.results:
+        with open(args.results, "w") as stream:
+            json.dump(rows, stream, indent=1)
     print("\n| how | size | N | triangles | seconds | M triangles/s | speed-up vs N = 1 | peak RSS per process (MB) |")
     print("|---|---|---|---|---|---|---|---|")
     base = {}
