@@ -488,4 +488,63 @@ TEST(RandomPslgs, EveryOutputIsVerifiedOrAOneLineError)
   EXPECT_GT(meshed, (only ? 1 : count) * 8 / 10);
 }
 
+// Refinement in parts (MeshOptions::threads, ParallelMesher.h) on random
+// PSLGs of every family, large enough to be split (an area bound for about
+// 50 000 triangles), at the angle each case drew (up to 30 degrees): every
+// output verified, the triangle count against the serial engine's.
+TEST(RandomPslgs, InPartsAgainstTheSerialEngine)
+{
+  const int count = std::max(8, std::min(caseCount() / 10, 48)); // 30 in the sanitizer job
+  int compared = 0, failures = 0;
+  double sumLog = 0.0, worst = 1.0;
+  std::string worstName;
+  for (int i = 0; i < count; ++i)
+  {
+    property::Case c = makeCase(std::uint64_t(i));
+    if (!std::isfinite(c.expectedArea) || c.run.options.segmentMode == ruppert::SegmentMode::Conforming)
+    {
+      continue;
+    }
+    c.run.options.minAngleDegrees = std::min(c.run.options.minAngleDegrees, 30.0);
+    c.run.options.maxSteinerPoints = -1;
+    c.run.options.maxArea = c.expectedArea / 35000.0;
+    c.run.options.threads = 1;
+    ruppert::MeshOutput serial;
+    try
+    {
+      serial = ruppert::generateMesh(c.run.input, c.run.options);
+    }
+    catch (const ruppert::InputError&)
+    {
+      continue; // the property test covers the one-line errors
+    }
+    c.run.options.threads = 2;
+    c.name += ", 2 threads";
+    const property::Outcome o = property::checkCase(c);
+    if (!o.ok)
+    {
+      ++failures;
+      ADD_FAILURE() << o.problem;
+      continue;
+    }
+    const ruppert::MeshOutput parts = ruppert::generateMesh(c.run.input, c.run.options);
+    const double ratio = double(parts.stats.triangles) / double(std::max<std::uint32_t>(serial.stats.triangles, 1));
+    ++compared;
+    sumLog += std::log(ratio);
+    if (std::abs(std::log(ratio)) > std::abs(std::log(worst)))
+    {
+      worst = ratio;
+      worstName = c.name;
+    }
+    EXPECT_NEAR(ratio, 1.0, 0.08) << c.name << ": " << parts.stats.triangles << " in parts, " << serial.stats.triangles
+                                  << " serially";
+  }
+  const double mean = compared ? std::exp(sumLog / compared) : 1.0;
+  std::printf("random PSLGs in parts: %d compared, %d failures, triangles in parts / serial: geometric mean %.4f, "
+              "farthest %.4f (%s)\n",
+    compared, failures, mean, worst, worstName.c_str());
+  EXPECT_GT(compared, count / 3);
+  EXPECT_NEAR(mean, 1.0, 0.03);
+}
+
 } // namespace
