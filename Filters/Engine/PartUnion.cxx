@@ -8,7 +8,7 @@
 namespace ruppert
 {
 
-MeshOutput joinParts(const std::vector<PartMesh>& parts, const MeshOutput& coarse,
+MeshOutput joinParts(std::vector<PartMesh>& parts, const MeshOutput& coarse,
   const std::unordered_map<PointKey, VertexKind, PointKeyHash>& splitKind, const MeshInput& input)
 {
   MeshOutput out;
@@ -23,13 +23,41 @@ MeshOutput joinParts(const std::vector<PartMesh>& parts, const MeshOutput& coars
   out.stats.converged = true;
   out.stats.trianglesBelowBoundAtSmallInputAngles = 0;
   out.stats.pointsRefusedAtProtectedSegments = 0;
-  // Vertices: first those a part has as input points (coarse vertices,
-  // interface split points), the only ones another part can have too — a
-  // part's Steiner points lie inside it or on segments only it has, since
-  // interfaces are never split — looked up by their coordinates; then each
-  // part's own vertices, in a block of its own, copied by its own thread.
+  // Vertices. The first part's mesh is the start of the union as it is
+  // (its arrays are moved, not copied): its vertices keep their numbers.
+  // Then each other part's input points (coarse vertices, interface split
+  // points: the only vertices two parts can share, since a part's Steiner
+  // points lie inside it or on segments only it has — interfaces are never
+  // split) are looked up by their coordinates, and its own vertices are
+  // copied into a block of their own by the part's own thread.
+  auto kindOfSharedPoint = [&](const PointKey& key) {
+    // A coarse vertex keeps its kind there; an interface split point is in
+    // a triangle of the coarse mesh (a triangle split) or on an input
+    // segment (a segment split).
+    const auto c = coarseKind.find(key);
+    const auto split = splitKind.find(key);
+    return c != coarseKind.end() ? c->second : (split != splitKind.end() ? split->second : VertexKind::TriangleSplit);
+  };
   std::vector<std::vector<std::uint32_t>> globalOf(parts.size());
-  for (std::size_t p = 0; p < parts.size(); ++p)
+  std::uint32_t nextShared = 0;
+  if (!parts.empty())
+  {
+    MeshOutput& first = *parts[0].mesh;
+    globalOf[0].resize(first.points.size() / 2);
+    std::iota(globalOf[0].begin(), globalOf[0].end(), 0u);
+    for (const std::uint32_t v : first.inputPointToVertex)
+    {
+      if (v != kNoVertex)
+      {
+        const PointKey key = keyOf(&first.points[2 * v]);
+        vertexAt.emplace(key, v);
+        first.vertexKinds[v] = kindOfSharedPoint(key);
+      }
+    }
+    nextShared = std::uint32_t(first.points.size() / 2);
+  }
+  std::vector<std::pair<std::uint32_t, std::pair<std::size_t, std::uint32_t>>> newShared; // id -> (part, vertex)
+  for (std::size_t p = 1; p < parts.size(); ++p)
   {
     const MeshOutput& m = *parts[p].mesh;
     std::vector<std::uint32_t>& global = globalOf[p];
@@ -40,39 +68,44 @@ MeshOutput joinParts(const std::vector<PartMesh>& parts, const MeshOutput& coars
       {
         continue;
       }
-      const PointKey key = keyOf(&m.points[2 * v]);
-      auto [it, inserted] = vertexAt.emplace(key, std::uint32_t(out.points.size() / 2));
+      auto [it, inserted] = vertexAt.emplace(keyOf(&m.points[2 * v]), nextShared);
       if (inserted)
       {
-        out.points.push_back(m.points[2 * v]);
-        out.points.push_back(m.points[2 * v + 1]);
-        // A coarse vertex keeps its kind there; an interface split point is
-        // in a triangle of the coarse mesh (a triangle split) or on an input
-        // segment (a segment split).
-        const auto c = coarseKind.find(key);
-        const auto split = splitKind.find(key);
-        out.vertexKinds.push_back(c != coarseKind.end()
-            ? c->second
-            : (split != splitKind.end() ? split->second : VertexKind::TriangleSplit));
+        newShared.push_back({ nextShared++, { p, v } });
       }
       global[v] = it->second;
     }
   }
-  std::vector<std::size_t> firstVertex(parts.size() + 1), firstTriangle(parts.size() + 1);
-  firstVertex[0] = out.points.size() / 2;
-  firstTriangle[0] = 0;
-  for (std::size_t p = 0; p < parts.size(); ++p)
+  std::vector<std::size_t> firstVertex(parts.size() + 1, 0), firstTriangle(parts.size() + 1, 0);
+  firstVertex[1] = nextShared;
+  firstTriangle[1] = parts.empty() ? 0 : parts[0].mesh->triangles.size() / 3;
+  for (std::size_t p = 1; p < parts.size(); ++p)
   {
     const std::size_t own = std::size_t(std::count(globalOf[p].begin(), globalOf[p].end(), kNoVertex));
     firstVertex[p + 1] = firstVertex[p] + own;
     firstTriangle[p + 1] = firstTriangle[p] + parts[p].mesh->triangles.size() / 3;
   }
+  if (!parts.empty())
+  {
+    MeshOutput& first = *parts[0].mesh;
+    out.points = std::move(first.points);
+    out.vertexKinds = std::move(first.vertexKinds);
+    out.triangles = std::move(first.triangles);
+    out.triangleRegion = std::move(first.triangleRegion);
+  }
   out.points.resize(2 * firstVertex.back());
   out.vertexKinds.resize(firstVertex.back());
   out.triangles.resize(3 * firstTriangle.back());
   out.triangleRegion.resize(firstTriangle.back());
+  for (const auto& [id, where] : newShared)
+  {
+    const MeshOutput& m = *parts[where.first].mesh;
+    out.points[2 * std::size_t(id)] = m.points[2 * where.second];
+    out.points[2 * std::size_t(id) + 1] = m.points[2 * where.second + 1];
+    out.vertexKinds[id] = kindOfSharedPoint(keyOf(&m.points[2 * where.second]));
+  }
   std::vector<std::thread> threads;
-  for (std::size_t p = 0; p < parts.size(); ++p)
+  for (std::size_t p = 1; p < parts.size(); ++p)
   {
     threads.emplace_back([&, p] {
       const MeshOutput& m = *parts[p].mesh;
@@ -173,7 +206,7 @@ MeshOutput joinParts(const std::vector<PartMesh>& parts, const MeshOutput& coars
   s.maxAngleDegrees = 0.0;
   for (const PartMesh& part : parts)
   {
-    if (!part.mesh->triangles.empty())
+    if (part.mesh->stats.triangles > 0) // (the first part's arrays are the union's now)
     {
       s.minAngleDegrees = std::min(s.minAngleDegrees, part.mesh->stats.minAngleDegrees);
       s.maxAngleDegrees = std::max(s.maxAngleDegrees, part.mesh->stats.maxAngleDegrees);

@@ -43,17 +43,18 @@ inline std::uint64_t edgeKey(std::uint32_t u, std::uint32_t v)
 // on (kNoVertex for an interface that is no input segment).
 struct PartMesh
 {
-  const MeshOutput* mesh;
+  MeshOutput* mesh; // the first part's points, kinds, triangles and regions are moved into the union
   const std::vector<std::uint32_t>* segmentInputId;
 };
 
-// The union: vertices a part has as input points (coarse vertices and
-// interface split points, the only ones two parts can share) found by their
+// The union: the first part's mesh as it is (moved, not copied), then each
+// other part's vertices: its input points (coarse vertices and interface
+// split points, the only ones two parts can share) found by their
 // coordinates, every other vertex copied in a block per part (on the part's
 // own thread); the vertex kinds of the coarse mesh and of the interface split
 // points (splitKind); segment edges once; the input points' vertices; the
 // statistics of the union (the input repair and domain ones: the coarse run's).
-MeshOutput joinParts(const std::vector<PartMesh>& parts, const MeshOutput& coarse,
+MeshOutput joinParts(std::vector<PartMesh>& parts, const MeshOutput& coarse,
   const std::unordered_map<PointKey, VertexKind, PointKeyHash>& splitKind, const MeshInput& input);
 
 } // namespace ruppert
