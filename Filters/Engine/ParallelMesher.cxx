@@ -124,20 +124,134 @@ struct Part
   std::atomic<double> progress{ 0.0 };
 };
 
+// This rank's part with one numbering of the vertices over all parts: the
+// parts' input points first (coarse vertices and interface split points, the
+// only vertices two parts share), numbered in part order from every part's
+// input, which every process builds alike; then each part's own vertices in
+// a block, after those of the parts before it (one exchange of the counts).
+template <class BuildPart>
+void numberRankPart(const MeshInput& input, std::vector<Part>& parts, const PartExchange* exchange,
+  const MeshOutput& coarse, const std::unordered_map<PointKey, VertexKind, PointKeyHash>& splitKind,
+  BuildPart& buildPart, RankPart& result)
+{
+  const int rank = exchange->rank;
+  std::unordered_map<PointKey, std::pair<std::uint64_t, int>, PointKeyHash> shared; // id, lowest part
+  for (int p = 0; p < int(parts.size()); ++p)
+  {
+    if (p != rank)
+    {
+      buildPart(p);
+    }
+    const std::vector<double>& points = parts[std::size_t(p)].input.points;
+    for (std::size_t i = 0; i < points.size(); i += 2)
+    {
+      shared.emplace(keyOf(&points[i]), std::make_pair(std::uint64_t(shared.size()), p));
+    }
+  }
+  std::unordered_map<PointKey, VertexKind, PointKeyHash> coarseKind;
+  for (std::size_t v = 0; v < coarse.vertexKinds.size(); ++v)
+  {
+    coarseKind.emplace(keyOf(&coarse.points[2 * v]), coarse.vertexKinds[v]);
+  }
+  Part& part = parts[std::size_t(rank)];
+  MeshOutput& m = part.output;
+  const std::size_t vertices = m.points.size() / 2;
+  result.globalVertexIds.assign(vertices, ~std::uint64_t(0));
+  result.ownsVertex.assign(vertices, 1);
+  result.sharedVertex.assign(vertices, 0);
+  std::uint64_t own = 0;
+  for (std::size_t v = 0; v < vertices; ++v)
+  {
+    const PointKey key = keyOf(&m.points[2 * v]);
+    const auto s = shared.find(key);
+    if (s != shared.end())
+    {
+      result.globalVertexIds[v] = s->second.first;
+      result.ownsVertex[v] = s->second.second == rank ? 1 : 0;
+      result.sharedVertex[v] = 1;
+      const auto c = coarseKind.find(key);
+      const auto split = splitKind.find(key);
+      m.vertexKinds[v] = c != coarseKind.end() ? c->second
+                                                : (split != splitKind.end() ? split->second : VertexKind::TriangleSplit);
+    }
+    else
+    {
+      ++own;
+    }
+  }
+  const std::vector<std::uint64_t> counts =
+    exchange->allGather({ own, m.triangles.size() / 3, m.stats.converged ? 1u : 0u });
+  std::uint64_t next = shared.size();
+  result.totalVertices = shared.size();
+  for (int q = 0; q < int(parts.size()); ++q)
+  {
+    if (q < rank)
+    {
+      next += counts[3 * std::size_t(q)];
+    }
+    result.totalVertices += counts[3 * std::size_t(q)];
+    result.totalTriangles += counts[3 * std::size_t(q) + 1];
+    result.allConverged = result.allConverged && counts[3 * std::size_t(q) + 2] == 1;
+  }
+  for (std::uint64_t& id : result.globalVertexIds)
+  {
+    id = id == ~std::uint64_t(0) ? next++ : id;
+  }
+  // The whole input's points, and the segment edges on input segments.
+  std::unordered_map<PointKey, std::uint32_t, PointKeyHash> vertexAt;
+  for (std::size_t v = 0; v < vertices; ++v)
+  {
+    vertexAt.emplace(keyOf(&m.points[2 * v]), std::uint32_t(v));
+  }
+  m.inputPointToVertex.assign(input.points.size() / 2, kNoVertex);
+  for (std::size_t i = 0; i < m.inputPointToVertex.size(); ++i)
+  {
+    const auto it = vertexAt.find(keyOf(&input.points[2 * i]));
+    m.inputPointToVertex[i] = it == vertexAt.end() ? kNoVertex : it->second;
+  }
+  std::vector<std::uint32_t> edges, ids;
+  for (std::size_t i = 0; i < m.segmentEdgeInputSegment.size(); ++i)
+  {
+    const std::uint32_t s = part.segmentInputId[m.segmentEdgeInputSegment[i]];
+    if (s != kNoVertex)
+    {
+      edges.insert(edges.end(), { m.segmentEdges[2 * i], m.segmentEdges[2 * i + 1] });
+      ids.push_back(s);
+    }
+  }
+  m.segmentEdges.swap(edges);
+  m.segmentEdgeInputSegment.swap(ids);
+  m.stats.inputVertices = coarse.stats.inputVertices;
+  m.stats.inputSegments = coarse.stats.inputSegments;
+  result.mesh = std::move(m);
+}
+
 } // namespace
 
-MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& options)
+namespace
+{
+
+// The parts: all of them on this process's threads (exchange null; the
+// union is returned), or the one of this rank (exchange given: `rankPart`
+// filled, `split` false when not worth it, nothing returned).
+MeshOutput meshInParts(const MeshInput& input, const MeshOptions& options, const PartExchange* exchange,
+  RankPart* rankPart, bool& split)
 {
   const auto start = std::chrono::steady_clock::now();
-  const int partCount = options.threads;
+  const int partCount = exchange ? exchange->ranks : options.threads;
   MeshOptions serial = options;
   serial.threads = 1;
+  split = true;
+  auto whole = [&] {
+    split = false;
+    return exchange ? MeshOutput() : generateMeshSerially(input, serial);
+  };
   const bool anySizeBound = options.maxArea > 0.0 || options.maxEdgeLength > 0.0 || options.sizeField ||
     std::any_of(input.regions.begin(), input.regions.end(), [](const RegionSeed& r) { return r.maxArea > 0.0; });
   if (!options.refine || !anySizeBound || options.maxSteinerPoints >= 0 ||
     options.segmentMode == SegmentMode::Conforming || options.domain != DomainMode::Interior)
   {
-    return generateMeshSerially(input, serial);
+    return whole();
   }
 
   // How large: the domain's triangulation, and the fine triangles it asks for.
@@ -149,7 +263,7 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
   const double expected = std::accumulate(domainWork.begin(), domainWork.end(), 0.0);
   if (expected < kTrianglesPerPartWorthIt * partCount)
   {
-    return generateMeshSerially(input, serial);
+    return whole();
   }
 
   // 1. The coarse mesh, about kCoarseTrianglesPerPart triangles per part.
@@ -465,17 +579,34 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
     {
       thread.join();
     }
+    // A failure on one process is a failure on all (the others would wait
+    // in the next exchange otherwise).
+    std::exception_ptr failure;
     for (const int p : which)
     {
-      if (parts[std::size_t(p)].failure)
+      failure = failure ? failure : parts[std::size_t(p)].failure;
+    }
+    if (exchange)
+    {
+      const std::vector<std::uint64_t> failed = exchange->allGather({ failure ? 1u : 0u });
+      const auto firstFailed = std::find(failed.begin(), failed.end(), 1u);
+      if (!failure && firstFailed != failed.end())
       {
-        std::rethrow_exception(parts[std::size_t(p)].failure);
+        throw InputError("meshing failed on rank " + std::to_string(firstFailed - failed.begin()));
       }
     }
+    if (failure)
+    {
+      std::rethrow_exception(failure);
+    }
   };
-  std::vector<int> all(parts.size());
-  std::iota(all.begin(), all.end(), 0);
-  meshParts(all);
+  std::vector<int> mine(parts.size());
+  std::iota(mine.begin(), mine.end(), 0);
+  if (exchange)
+  {
+    mine.assign(1, exchange->rank);
+  }
+  meshParts(mine);
 
   // Repair: a point a part could not insert because it would have split an
   // interface piece leaves a triangle below the bound next to it. Cut the
@@ -486,8 +617,11 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
   const double sin2Bound = std::pow(std::sin(options.minAngleDegrees * 3.14159265358979323846 / 180.0), 2);
   for (int round = 0; round < 4; ++round)
   {
+    // Requests: an interface (its edge key) to cut finer, or a coarse
+    // vertex (kShellRequest | vertex) whose shell to halve. Gathered before
+    // any is applied, so that every process applies the same ones.
+    constexpr std::uint64_t kShellRequest = std::uint64_t(1) << 63;
     std::vector<std::uint64_t> finer;
-    std::unordered_set<std::uint32_t> shrunk;
     for (const Part& part : parts)
     {
       const MeshOutput& m = part.output;
@@ -523,15 +657,14 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
             const std::uint64_t edge = at->second.front();
             const std::uint32_t u = std::uint32_t(edge >> 32), v = std::uint32_t(edge & 0xffffffffu);
             const std::uint32_t w = keyOf(&coarse.points[2 * u]) == keyOf(corner) ? u : v;
-            if (!shrunk.count(w))
-            {
-              shell[w] *= 0.5;
-              shrunk.insert(w);
-            }
-            finer.insert(finer.end(), at->second.begin(), at->second.end());
+            finer.push_back(kShellRequest | w);
           }
         }
       }
+    }
+    if (exchange)
+    {
+      finer = exchange->allGather(finer); // every process cuts the same interfaces
     }
     if (finer.empty())
     {
@@ -539,8 +672,25 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
     }
     std::sort(finer.begin(), finer.end());
     finer.erase(std::unique(finer.begin(), finer.end()), finer.end());
+    std::vector<std::uint64_t> edges;
+    for (const std::uint64_t request : finer)
+    {
+      if (request & kShellRequest)
+      {
+        const std::uint32_t w = std::uint32_t(request & ~kShellRequest);
+        shell[w] *= 0.5;
+        const auto& at = interfacesAt[keyOf(&coarse.points[2 * w])];
+        edges.insert(edges.end(), at.begin(), at.end());
+      }
+      else
+      {
+        edges.push_back(request);
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     std::vector<int> again;
-    for (const std::uint64_t edge : finer)
+    for (const std::uint64_t edge : edges)
     {
       piecesOf[edge] *= 2;
       parametersOf.erase(edge);
@@ -555,7 +705,18 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
     }
     std::sort(again.begin(), again.end());
     again.erase(std::unique(again.begin(), again.end()), again.end());
+    if (exchange)
+    {
+      const bool mineAgain = std::binary_search(again.begin(), again.end(), exchange->rank);
+      again.assign(mineAgain ? 1 : 0, exchange->rank);
+    }
     meshParts(again);
+  }
+
+  if (exchange)
+  {
+    numberRankPart(input, parts, exchange, coarse, splitKind, buildPart, *rankPart);
+    return MeshOutput();
   }
 
   // 5. The union.
@@ -572,6 +733,23 @@ MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& option
     throw Aborted("meshing aborted at the end");
   }
   return out;
+}
+
+} // namespace
+
+MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& options)
+{
+  bool split = false;
+  return meshInParts(input, options, nullptr, nullptr, split);
+}
+
+bool generateMeshOfRank(const MeshInput& input, const MeshOptions& options, const PartExchange& exchange,
+  RankPart& result)
+{
+  bool split = false;
+  result = RankPart();
+  meshInParts(input, options, &exchange, &result, split);
+  return split;
 }
 
 } // namespace ruppert

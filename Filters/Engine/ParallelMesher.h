@@ -36,6 +36,10 @@
 
 #include "RuppertMesher.h"
 
+#include <cstdint>
+#include <functional>
+#include <vector>
+
 namespace ruppert
 {
 
@@ -45,5 +49,38 @@ MeshOutput generateMeshSerially(const MeshInput& input, const MeshOptions& optio
 // MeshOptions::threads > 1: the steps above, or the serial engine when the
 // mesh is too small to be worth it.
 MeshOutput generateMeshInParts(const MeshInput& input, const MeshOptions& options);
+
+// The same parts spread over processes (MPI ranks): each process, given the
+// same input and options, computes the same coarse mesh, partition and
+// interfaces, refines part `rank` only, and takes part in the collective
+// exchanges: the repair rounds' interfaces to cut finer, failures (an error
+// on one process is an error on all, never a hang), and the numbering.
+struct PartExchange
+{
+  int rank = 0;
+  int ranks = 1;
+  // The concatenation, in rank order, of every process's `mine`. Collective:
+  // every process calls it the same number of times.
+  std::function<std::vector<std::uint64_t>(const std::vector<std::uint64_t>& mine)> allGather;
+};
+
+// This process's part of the whole mesh.
+struct RankPart
+{
+  MeshOutput mesh;                            // its triangles; inputPointToVertex for the whole input
+  std::vector<std::uint64_t> globalVertexIds; // per vertex of `mesh`: one numbering over all parts
+  std::vector<std::uint8_t> ownsVertex;       // 1: the lowest part that has the vertex is this one
+  std::vector<std::uint8_t> sharedVertex;     // 1: other parts may have it too (an interface or coarse vertex)
+  std::uint64_t totalTriangles = 0;           // over all parts
+  std::uint64_t totalVertices = 0;
+  bool allConverged = true;
+};
+
+// False (and nothing exchanged) when the mesh is not worth splitting (as for
+// threads: small meshes, a Steiner budget, conforming segments, hull or box
+// domains): the caller meshes the whole input itself. Throws InputError or
+// Aborted on every process alike.
+bool generateMeshOfRank(const MeshInput& input, const MeshOptions& options, const PartExchange& exchange,
+  RankPart& result);
 
 } // namespace ruppert

@@ -5,10 +5,14 @@
 // parts' union must have the serial mesh's triangle count to 3%, the same
 // area in every region, and be the same mesh on every run.
 #include "EngineTestSupport.h"
+#include "ParallelMesher.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 #include <map>
 #include <string>
 
@@ -193,4 +197,139 @@ TEST(InParts, ThreadCountIsChecked)
   MeshOptions o;
   o.threads = 0;
   EXPECT_THROW(generateMesh(in, o), InputError);
+}
+
+namespace
+{
+
+// Processes simulated by threads: an all-gather through a barrier, as the
+// filter's MPI controller gives it.
+class SimulatedRanks
+{
+public:
+  explicit SimulatedRanks(int ranks) : ranks_(ranks), deposits_(std::size_t(ranks)) {}
+
+  std::vector<std::uint64_t> allGather(int rank, const std::vector<std::uint64_t>& mine)
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const std::uint64_t round = round_;
+    deposits_[std::size_t(rank)] = mine;
+    if (++arrived_ == ranks_)
+    {
+      gathered_.clear();
+      for (const auto& d : deposits_)
+      {
+        gathered_.insert(gathered_.end(), d.begin(), d.end());
+      }
+      arrived_ = 0;
+      ++round_;
+      changed_.notify_all();
+    }
+    else
+    {
+      changed_.wait(lock, [&] { return round_ != round; });
+    }
+    return gathered_; // read before anyone can start the next round: they wait for us below
+  }
+
+private:
+  int ranks_;
+  std::vector<std::vector<std::uint64_t>> deposits_;
+  std::vector<std::uint64_t> gathered_;
+  int arrived_ = 0;
+  std::uint64_t round_ = 0;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+};
+
+} // namespace
+
+TEST(InRanks, TheRanksPartsMakeTheThreadsMesh)
+{
+  // Each simulated rank refines only its part; joined by their global vertex
+  // ids the parts are the mesh that as many threads make, triangle for
+  // triangle, and the union passes the verifier.
+  const testsupport::DataInput d = testsupport::loadDataInput("map-enclaves.poly");
+  MeshOptions o;
+  o.minAngleDegrees = 30;
+  o.maxArea = d.area / 80000.0;
+  for (const int ranks : { 2, 3 })
+  {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    // One gather at a time per round: a fresh barrier for every run.
+    SimulatedRanks world(ranks);
+    std::vector<RankPart> results(static_cast<std::size_t>(ranks));
+    std::vector<char> split(std::size_t(ranks), 0);
+    std::vector<std::thread> processes;
+    for (int r = 0; r < ranks; ++r)
+    {
+      processes.emplace_back([&, r] {
+        PartExchange exchange;
+        exchange.rank = r;
+        exchange.ranks = ranks;
+        exchange.allGather = [&world, r](const std::vector<std::uint64_t>& mine) { return world.allGather(r, mine); };
+        split[std::size_t(r)] = generateMeshOfRank(d.mesh, o, exchange, results[std::size_t(r)]);
+      });
+    }
+    for (std::thread& p : processes)
+    {
+      p.join();
+    }
+    ASSERT_TRUE(split[0]) << "large enough to split";
+    // The union by global ids.
+    const std::uint64_t vertices = results[0].totalVertices;
+    std::vector<double> points(2 * vertices, std::nan(""));
+    std::vector<std::uint32_t> triangles;
+    std::vector<int> owners(vertices, 0);
+    std::uint64_t triangleCount = 0;
+    for (const RankPart& part : results)
+    {
+      EXPECT_EQ(part.totalTriangles, results[0].totalTriangles);
+      for (std::size_t v = 0; v < part.globalVertexIds.size(); ++v)
+      {
+        const std::uint64_t g = part.globalVertexIds[v];
+        ASSERT_LT(g, vertices);
+        if (!std::isnan(points[2 * g]))
+        {
+          EXPECT_EQ(points[2 * g], part.mesh.points[2 * v]) << "global vertex " << g << " differs between ranks";
+        }
+        points[2 * g] = part.mesh.points[2 * v];
+        points[2 * g + 1] = part.mesh.points[2 * v + 1];
+        owners[g] += part.ownsVertex[v];
+      }
+      for (const std::uint32_t v : part.mesh.triangles)
+      {
+        triangles.push_back(std::uint32_t(part.globalVertexIds[v]));
+      }
+      triangleCount += part.mesh.triangles.size() / 3;
+    }
+    EXPECT_EQ(triangleCount, results[0].totalTriangles);
+    for (std::uint64_t g = 0; g < vertices; ++g)
+    {
+      if (!std::isnan(points[2 * g]))
+      {
+        EXPECT_EQ(owners[g], 1) << "global vertex " << g << " should have exactly one owner";
+      }
+    }
+    // Unused shared numbers (an interface point no triangle uses) get a
+    // far-away point the verifier ignores: no triangle refers to them.
+    for (std::uint64_t g = 0; g < vertices; ++g)
+    {
+      if (std::isnan(points[2 * g]))
+      {
+        points[2 * g] = 1e6 + double(g);
+        points[2 * g + 1] = 1e6;
+      }
+    }
+    meshcheck::Criteria c;
+    c.minAngleDegrees = 30;
+    c.maxArea = o.maxArea;
+    c.expectedArea = d.area;
+    const meshcheck::Report r = meshcheck::verifyMesh(points, triangles, testsupport::verifierInput(d.mesh, false), c);
+    EXPECT_TRUE(r.ok) << r.summary();
+    MeshOptions threaded = o;
+    threaded.threads = ranks;
+    const MeshOutput same = generateMesh(d.mesh, threaded);
+    EXPECT_EQ(same.stats.triangles, triangleCount) << "the threads' parts are the ranks' parts";
+  }
 }
