@@ -9,6 +9,7 @@
 #include "vtkCellData.h"
 #include "vtkCommunicator.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkType.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
@@ -21,6 +22,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <unordered_map>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -444,6 +446,209 @@ void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevel
     outCellData->AddArray(cellGhosts);
   }
   out->GetFieldData()->ShallowCopy(whole->GetFieldData());
+}
+
+ruppert::PartExchange partExchange(vtkMultiProcessController* controller)
+{
+  ruppert::PartExchange exchange;
+  exchange.rank = controller->GetLocalProcessId();
+  exchange.ranks = controller->GetNumberOfProcesses();
+  exchange.allGather = [controller](const std::vector<std::uint64_t>& mine) {
+    const int ranks = controller->GetNumberOfProcesses();
+    const vtkIdType count = static_cast<vtkIdType>(mine.size());
+    std::vector<vtkIdType> counts(static_cast<std::size_t>(ranks));
+    controller->AllGather(&count, counts.data(), 1);
+    std::vector<vtkIdType> offsets(static_cast<std::size_t>(ranks), 0);
+    vtkIdType total = 0;
+    for (int r = 0; r < ranks; ++r)
+    {
+      offsets[std::size_t(r)] = total;
+      total += counts[std::size_t(r)];
+    }
+    std::vector<vtkTypeUInt64> all(static_cast<std::size_t>(total));
+    std::vector<vtkTypeUInt64> send(mine.begin(), mine.end());
+    controller->AllGatherV(send.data(), all.data(), count, counts.data(), offsets.data());
+    return std::vector<std::uint64_t>(all.begin(), all.end());
+  };
+  return exchange;
+}
+
+void finishRankPart(vtkMultiProcessController* controller, const ruppert::RankPart& part, int ghostLevels,
+  vtkUnstructuredGrid* grid)
+{
+  const vtkIdType points = grid->GetNumberOfPoints();
+  const bool laidOut = points == static_cast<vtkIdType>(part.globalVertexIds.size());
+  vtkNew<vtkIdTypeArray> globalIds;
+  globalIds->SetName("GlobalIds");
+  vtkNew<vtkUnsignedCharArray> pointGhosts;
+  pointGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  for (vtkIdType p = 0; laidOut && p < points; ++p)
+  {
+    globalIds->InsertNextValue(static_cast<vtkIdType>(part.globalVertexIds[std::size_t(p)]));
+    pointGhosts->InsertNextValue(part.ownsVertex[std::size_t(p)] ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
+  }
+  // The ranks' triangles one after the other.
+  const vtkIdType mine = laidOut ? grid->GetNumberOfCells() : 0;
+  std::vector<vtkIdType> counts(static_cast<std::size_t>(controller->GetNumberOfProcesses()));
+  controller->AllGather(&mine, counts.data(), 1);
+  vtkIdType first = 0;
+  for (int r = 0; r < controller->GetLocalProcessId(); ++r)
+  {
+    first += counts[std::size_t(r)];
+  }
+  if (laidOut)
+  {
+    grid->GetPointData()->SetGlobalIds(globalIds);
+    grid->GetPointData()->AddArray(pointGhosts);
+    vtkNew<vtkIdTypeArray> cellIds;
+    cellIds->SetName("GlobalCellIds");
+    for (vtkIdType c = 0; c < mine; ++c)
+    {
+      cellIds->InsertNextValue(first + c);
+    }
+    grid->GetCellData()->SetGlobalIds(cellIds);
+    // The whole mesh's counts, as without parts.
+    vtkFieldData* fields = grid->GetFieldData();
+    if (vtkDataArray* triangles = fields->GetArray("Triangles"))
+    {
+      triangles->SetComponent(0, 0, static_cast<double>(part.totalTriangles));
+    }
+    if (vtkDataArray* vertices = fields->GetArray("OutputVertices"))
+    {
+      vertices->SetComponent(0, 0, static_cast<double>(part.totalVertices));
+    }
+    if (vtkDataArray* converged = fields->GetArray("Converged"))
+    {
+      converged->SetComponent(0, 0, part.allConverged ? 1.0 : 0.0);
+    }
+  }
+  if (ghostLevels <= 0)
+  {
+    return;
+  }
+
+  // One layer of ghost cells. Two ranks' triangles share only the parts'
+  // shared vertices, so each rank sends the triangles at its shared
+  // vertices, and keeps of the others' those with a point it has.
+  vtkNew<vtkUnstructuredGrid> border;
+  std::vector<vtkIdType> borderCells;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; laidOut && c < grid->GetNumberOfCells(); ++c)
+  {
+    grid->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      if (part.sharedVertex[std::size_t(ids->GetId(k))])
+      {
+        borderCells.push_back(c);
+        break;
+      }
+    }
+  }
+  {
+    // The border cells with their points, point and cell data.
+    std::vector<vtkIdType> newId(static_cast<std::size_t>(points), -1);
+    vtkNew<vtkPoints> borderPoints;
+    borderPoints->SetDataTypeToDouble();
+    border->GetPointData()->CopyGlobalIdsOn(); // the ids join the pieces
+    border->GetCellData()->CopyGlobalIdsOn();
+    border->GetPointData()->CopyAllocate(grid->GetPointData());
+    border->GetCellData()->CopyAllocate(grid->GetCellData());
+    border->Allocate(static_cast<vtkIdType>(borderCells.size()) + 1);
+    std::vector<vtkIdType> corners;
+    for (const vtkIdType c : borderCells)
+    {
+      grid->GetCellPoints(c, ids);
+      corners.clear();
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        vtkIdType& id = newId[std::size_t(ids->GetId(k))];
+        if (id < 0)
+        {
+          id = borderPoints->InsertNextPoint(grid->GetPoint(ids->GetId(k)));
+          border->GetPointData()->CopyData(grid->GetPointData(), ids->GetId(k), id);
+        }
+        corners.push_back(id);
+      }
+      const vtkIdType nc = border->InsertNextCell(grid->GetCellType(c), static_cast<vtkIdType>(corners.size()), corners.data());
+      border->GetCellData()->CopyData(grid->GetCellData(), c, nc);
+    }
+    border->SetPoints(borderPoints);
+  }
+  std::vector<vtkSmartPointer<vtkDataObject>> borders;
+  controller->AllGather(border, borders);
+  if (!laidOut)
+  {
+    return;
+  }
+  std::unordered_map<vtkIdType, vtkIdType> localOf; // global point id -> this grid's point
+  for (vtkIdType p = 0; p < points; ++p)
+  {
+    localOf.emplace(globalIds->GetValue(p), p);
+  }
+  vtkNew<vtkUnsignedCharArray> cellGhosts;
+  cellGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  cellGhosts->SetNumberOfValues(grid->GetNumberOfCells());
+  cellGhosts->Fill(0);
+  vtkPointData* pointData = grid->GetPointData();
+  vtkCellData* cellData = grid->GetCellData();
+  // Tuple j of `from`'s arrays into tuple i of `to`'s, array by array name.
+  auto copyTuple = [](vtkFieldData* to, vtkIdType i, vtkFieldData* from, vtkIdType j) {
+    for (int a = 0; a < to->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* target = to->GetAbstractArray(a);
+      vtkAbstractArray* source = target && target->GetName() ? from->GetAbstractArray(target->GetName()) : nullptr;
+      if (source && source->GetNumberOfComponents() == target->GetNumberOfComponents())
+      {
+        target->InsertTuple(i, j, source);
+      }
+    }
+  };
+  for (int r = 0; r < int(borders.size()); ++r)
+  {
+    auto* other = vtkUnstructuredGrid::SafeDownCast(borders[std::size_t(r)]);
+    if (r == controller->GetLocalProcessId() || !other || other->GetNumberOfCells() == 0)
+    {
+      continue;
+    }
+    auto* otherIds = vtkIdTypeArray::SafeDownCast(other->GetPointData()->GetArray("GlobalIds"));
+    if (!otherIds)
+    {
+      continue;
+    }
+    vtkNew<vtkIdList> theirs;
+    std::vector<vtkIdType> corners;
+    for (vtkIdType c = 0; c < other->GetNumberOfCells(); ++c)
+    {
+      other->GetCellPoints(c, theirs);
+      bool touches = false;
+      for (vtkIdType k = 0; k < theirs->GetNumberOfIds() && !touches; ++k)
+      {
+        touches = localOf.count(otherIds->GetValue(theirs->GetId(k))) > 0;
+      }
+      if (!touches)
+      {
+        continue;
+      }
+      corners.clear();
+      for (vtkIdType k = 0; k < theirs->GetNumberOfIds(); ++k)
+      {
+        const vtkIdType q = theirs->GetId(k);
+        auto [it, inserted] = localOf.emplace(otherIds->GetValue(q), grid->GetNumberOfPoints());
+        if (inserted)
+        {
+          const vtkIdType id = grid->GetPoints()->InsertNextPoint(other->GetPoint(q));
+          copyTuple(pointData, id, other->GetPointData(), q); // GlobalIds included
+          pointGhosts->InsertValue(id, vtkDataSetAttributes::DUPLICATEPOINT);
+        }
+        corners.push_back(it->second);
+      }
+      const vtkIdType nc = grid->InsertNextCell(other->GetCellType(c), static_cast<vtkIdType>(corners.size()), corners.data());
+      copyTuple(cellData, nc, other->GetCellData(), c);
+      cellGhosts->InsertValue(nc, vtkDataSetAttributes::DUPLICATECELL);
+    }
+  }
+  cellData->AddArray(cellGhosts);
 }
 
 } // namespace vtkRuppertDistributed

@@ -18,12 +18,17 @@
 //      with the point array GlobalIds (the point's index in the whole mesh,
 //      set as the GlobalIds attribute) and, when the pipeline asks for ghost
 //      levels, layers of ghost cells (vtkGhostType).
+// A large size-bounded mesh is instead refined in parts, one per rank
+// (ruppert::generateMeshOfRank, Filters/Engine/ParallelMesher.h): every rank
+// computes the same coarse mesh and interfaces and refines only its part;
+// finishRankPart numbers and joins the parts.
 // After meshing, one AllReduce of a success flag makes an error on one rank
 // an error on all (every rank then gives an empty output), never a deadlock:
 // every rank takes part in each collective call exactly once per execution.
 // A private header of the RuppertMesh::RuppertMeshFilters module.
 #pragma once
 
+#include "ParallelMesher.h"
 #include "vtkSmartPointer.h"
 
 #include <string>
@@ -64,5 +69,21 @@ std::string firstFailure(vtkMultiProcessController* controller, const std::strin
 // owned by the lowest piece whose own triangles use it). Cell arrays and
 // field data are kept. `whole` is left unchanged.
 void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevels, vtkUnstructuredGrid* out);
+
+// Refinement in parts across the ranks (ruppert::generateMeshOfRank): the
+// engine's exchanges on the controller (an all-gather of 64-bit values).
+ruppert::PartExchange partExchange(vtkMultiProcessController* controller);
+
+// After a rank's part was laid out as a grid (one point per part vertex, in
+// order): the point array GlobalIds (the engine's numbering over all parts),
+// point ghost marks where another rank owns the point, GlobalCellIds (the
+// ranks' triangles one after the other), the whole mesh's Triangles,
+// OutputVertices and Converged in the field data, and, when the pipeline
+// asks for ghost levels, one layer of ghost cells: the other ranks'
+// triangles that share a point with this rank's, with their point and cell
+// data. Collective (call it on every rank, with an empty grid where the
+// part could not be laid out).
+void finishRankPart(vtkMultiProcessController* controller, const ruppert::RankPart& part, int ghostLevels,
+  vtkUnstructuredGrid* grid);
 
 } // namespace vtkRuppertDistributed

@@ -17,6 +17,7 @@
 // conversion vtkRuppertQuadraticTriangles.cxx; this file keeps the class.
 #include "vtkRuppertMeshFilter.h"
 
+#include "ParallelMesher.h"
 #include "RuppertMesher.h"
 #include "vtkRuppertDistributed.h"
 #include "vtkRuppertPlanarInput.h"
@@ -694,6 +695,7 @@ int vtkRuppertMeshFilter::RequestData(
   }
   vtkNew<vtkUnstructuredGrid> whole;
   std::string failure;
+  bool meshedInParts = false;
   {
     // The error text of this rank, to tell the others.
     vtkNew<vtkCallbackCommand> capture;
@@ -705,7 +707,9 @@ int vtkRuppertMeshFilter::RequestData(
     // below, when every rank knows how the others did.
     capture->AbortFlagOnExecuteOn();
     const unsigned long tag = this->AddObserver(vtkCommand::ErrorEvent, capture, 1000.0f);
-    const bool ok = this->MeshWhole(wholeInput, seedPoints, wholeSize, whole);
+    bool inParts = false;
+    const bool ok = this->MeshWhole(wholeInput, seedPoints, wholeSize, whole, this->Controller, ghostLevels, &inParts);
+    meshedInParts = inParts;
     this->RemoveObserver(tag);
     if (!ok && failure.empty())
     {
@@ -723,12 +727,19 @@ int vtkRuppertMeshFilter::RequestData(
     vtkErrorMacro("meshing failed on " << first);
     return 1;
   }
-  vtkRuppertDistributed::keepPiece(whole, piece, pieces, ghostLevels, output);
+  if (meshedInParts)
+  {
+    output->ShallowCopy(whole); // this rank's part already
+  }
+  else
+  {
+    vtkRuppertDistributed::keepPiece(whole, piece, pieces, ghostLevels, output);
+  }
   return 1;
 }
 
-bool vtkRuppertMeshFilter::MeshWhole(
-  vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput, vtkUnstructuredGrid* output)
+bool vtkRuppertMeshFilter::MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput,
+  vtkUnstructuredGrid* output, vtkMultiProcessController* partsController, int ghostLevels, bool* meshedInParts)
 {
   output->Initialize();
 
@@ -868,9 +879,31 @@ bool vtkRuppertMeshFilter::MeshWhole(
   };
 
   ruppert::MeshOutput mesh;
-  if (!meshOrReport([&] { mesh = ruppert::generateMesh(graph.input, options); }))
+  ruppert::RankPart rankPart;
+  bool inParts = false;
+  if (!meshOrReport([&] {
+        // Under MPI, a large mesh in parts: every rank refines its own
+        // (ParallelMesher.h); the engine's exchanges run on the controller.
+        if (partsController && !this->QuadraticTriangles)
+        {
+          inParts = ruppert::generateMeshOfRank(
+            graph.input, options, vtkRuppertDistributed::partExchange(partsController), rankPart);
+        }
+        if (inParts)
+        {
+          mesh = std::move(rankPart.mesh);
+        }
+        else
+        {
+          mesh = ruppert::generateMesh(graph.input, options);
+        }
+      }))
   {
     return false;
+  }
+  if (meshedInParts)
+  {
+    *meshedInParts = inParts;
   }
   for (const std::string& warning : mesh.warnings)
   {
@@ -878,9 +911,18 @@ bool vtkRuppertMeshFilter::MeshWhole(
   }
   // Carrying point data over may run the engine once more (the input's own
   // triangulation); an abort there also leaves an empty output.
-  if (!meshOrReport([&] { fillGrid(mesh, graph, input, options, output); }))
+  const bool filled = meshOrReport([&] { fillGrid(mesh, graph, input, options, output); });
+  if (!filled)
   {
     output->Initialize();
+  }
+  if (inParts)
+  {
+    // Collective, so every rank takes part, filled or not.
+    vtkRuppertDistributed::finishRankPart(partsController, rankPart, ghostLevels, output);
+  }
+  if (!filled)
+  {
     return false;
   }
   if (this->QuadraticTriangles && vtkRuppertQuadraticTriangles::Convert(output) < 0)

@@ -442,8 +442,12 @@ protected:
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   // Mesh one whole input into `output`; false when it reported an error (or
-  // was aborted), with an empty output.
-  bool MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput, vtkUnstructuredGrid* output);
+  // was aborted), with an empty output. With `partsController` (under MPI,
+  // every rank with the same input) a large size-bounded mesh is refined in
+  // parts, one per rank, and `output` is this rank's part (*meshedInParts
+  // set); otherwise the whole mesh.
+  bool MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput, vtkUnstructuredGrid* output,
+    vtkMultiProcessController* partsController = nullptr, int ghostLevels = 0, bool* meshedInParts = nullptr);
 
   double MinimumAngle = 20.0;
   double MaximumArea = 0.0;

@@ -4,6 +4,7 @@
 #include "vtkCellArray.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -395,7 +396,20 @@ void transferPointData(vtkPointData* inputData, const PlanarGraph& graph,
   const ruppert::MeshOptions& options, const ruppert::MeshOutput& mesh,
   const std::vector<vtkIdType>& vertexInputIds, vtkPointData* outputData)
 {
-  if (!inputData || inputData->GetNumberOfArrays() == 0)
+  if (!inputData)
+  {
+    return;
+  }
+  // The seeds' marks (SeedKind, RegionAttribute, RegionMaxArea) describe the
+  // seed vertices, which are not mesh vertices: they are not carried.
+  vtkNew<vtkPointData> carried;
+  carried->ShallowCopy(inputData);
+  for (const char* name : { "SeedKind", "RegionAttribute", "RegionMaxArea" })
+  {
+    carried->RemoveArray(name);
+  }
+  inputData = carried;
+  if (inputData->GetNumberOfArrays() == 0)
   {
     return;
   }

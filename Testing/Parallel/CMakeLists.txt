@@ -20,6 +20,8 @@ set(ruppert_parallel_cases
   "SliceNp2     slice  2     1            loop           25     close"
   "SliceNp3     slice  3     0            loop           25     close"
   "PolyNp3      poly   3     1            32.856         30     exact"
+  "BoundedNp2   bounded 2    1            0.96           30     parts"
+  "BoundedNp3   bounded 3    0            0.96           30     parts"
   "ErrorNp3     error  3     0            0              0      -")
 foreach(entry IN LISTS ruppert_parallel_cases)
   string(REGEX REPLACE " +" ";" fields "${entry}")

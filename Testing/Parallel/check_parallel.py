@@ -11,7 +11,9 @@ segments, whose area is computed here by walking it (shoelace). Checks
   * "exact" (the input pieces together are the reference input, as when one
     rank reads a file): the own cells together are the reference mesh, bit
     for bit (compared by exact point coordinates), and GlobalIds are the
-    reference's point ids. "close" (a source that computes the points on
+    reference's point ids. "parts" (refinement in parts, one per rank): the
+    own cells together are the reference mesh made with as many threads, bit
+    for bit; the numbering is the parts' own. "close" (a source that computes the points on
     its piece boundaries once per piece, not always bit for bit alike, e.g.
     Sphere -> Slice): the union is a mesh of the pieces' input as the ranks
     gathered it, with the reference's area to 1e-9 and its triangle count
@@ -41,7 +43,9 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLUnstructuredGridRead
 import plugin_test_support as support
 
 serial_dir, parallel_dir, expected_area, min_angle, ghosts, mode = sys.argv[1:7]
-min_angle, ghosts, exact = float(min_angle), int(ghosts), mode == "exact"
+min_angle, ghosts = float(min_angle), int(ghosts)
+exact = mode in ("exact", "parts")
+same_numbering = mode == "exact"
 failures = support.Failures()
 
 
@@ -130,6 +134,7 @@ def gathered_input(directory):
 
 serial = read(os.path.join(serial_dir, "piece-0.vtu"), vtkXMLUnstructuredGridReader)
 source = read(os.path.join(serial_dir, "input-0.vtp"), vtkXMLPolyDataReader)
+seed_kind = source.GetPointData().GetArray("SeedKind")
 gathered = gathered_input(parallel_dir)
 expected_area = loop_area(gathered) if expected_area == "loop" else float(expected_area)
 failures.check(expected_area == expected_area, "the expected area is known (%r)" % expected_area)
@@ -161,7 +166,7 @@ for rank in range(ranks):
         if gid in point_of_id and point_of_id[gid] != piece.GetPoint(p):
             mismatched += 1
         point_of_id[gid] = piece.GetPoint(p)
-        if exact and (not (0 <= gid < serial.GetNumberOfPoints()) or serial.GetPoint(gid) != piece.GetPoint(p)):
+        if same_numbering and (not (0 <= gid < serial.GetNumberOfPoints()) or serial.GetPoint(gid) != piece.GetPoint(p)):
             mismatched += 1
     failures.check(mismatched == 0, "rank %d: every point's GlobalIds names the same coordinates bit for bit on "
                    "every piece%s (%d differ)" % (rank, " and in the reference" if exact else "", mismatched))

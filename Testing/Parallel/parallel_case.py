@@ -2,13 +2,16 @@
 one case of the Ruppert Mesh filter on distributed input, each rank writing
 its piece of the mesh (and rank 0 the input PSLG) for check_parallel.py.
 
-    [mpiexec -np N] pvbatch [--symmetric] parallel_case.py PLUGIN DATA CASE OUTDIR GHOSTS
+    [mpiexec -np N] pvbatch [--symmetric] parallel_case.py PLUGIN DATA CASE OUTDIR GHOSTS [THREADS]
 
 CASE:
   slice   Sphere (64 x 64) -> Slice (normal z) -> Ruppert Mesh (25 degrees):
           under MPI every rank's slice is an open arc of the circle
   poly    Data/letter-a.poly (the reader gives everything to rank 0, the
           other ranks have empty input) at 30 degrees, area bound 0.05
+  bounded the unit square with a square hole (rank 0's piece) at 30 degrees
+          and an area bound for ~70 000 triangles: refinement in parts,
+          each rank refining its own (the reference: as many threads)
   error   a Programmable Source whose rank 1 piece has a NaN point: every
           rank must report it and give an empty output, none may hang
 Each rank asks for piece rank of N with GHOSTS ghost levels and writes
@@ -28,6 +31,7 @@ from vtkmodules.vtkParallelCore import vtkMultiProcessController
 
 plugin, data, case, outdir, ghosts = sys.argv[1:6]
 ghosts = int(ghosts)
+threads = int(sys.argv[6]) if len(sys.argv) > 6 else 1  # the reference run of "bounded": as many threads as ranks
 LoadPlugin(plugin, remote=False, ns=globals())
 controller = vtkMultiProcessController.GetGlobalController()
 rank = controller.GetLocalProcessId() if controller else 0
@@ -35,14 +39,43 @@ ranks = controller.GetNumberOfProcesses() if controller else 1
 os.makedirs(outdir, exist_ok=True)
 
 if case == "slice":
-    source = Slice(Input=Sphere(ThetaResolution=64, PhiResolution=64))
-    source.SliceType.Normal = [0, 0, 1]
-    mesh = RuppertMesh(Input=source, MinimumAngle=25)
+    pipeline_input = Slice(Input=Sphere(ThetaResolution=64, PhiResolution=64))
+    pipeline_input.SliceType.Normal = [0, 0, 1]
+    mesh = RuppertMesh(Input=pipeline_input, MinimumAngle=25)
 elif case == "poly":
-    source = OpenDataFile(os.path.join(data, "letter-a.poly"))
-    mesh = RuppertMesh(Input=source, MinimumAngle=30, MaximumArea=0.05)
+    pipeline_input = OpenDataFile(os.path.join(data, "letter-a.poly"))
+    mesh = RuppertMesh(Input=pipeline_input, MinimumAngle=30, MaximumArea=0.05)
+elif case == "bounded":
+    # A size bound large enough for refinement in parts across the ranks:
+    # the unit square with a square hole (a hole point, as a seed vertex),
+    # given on rank 0 only.
+    pipeline_input = ProgrammableSource(OutputDataSetType="vtkPolyData", Script="""
+from vtkmodules.vtkCommonCore import vtkIntArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+c = vtkMultiProcessController.GetGlobalController()
+out = self.GetPolyDataOutput()
+if c is None or c.GetLocalProcessId() == 0:
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    for x, y in [(0, 0), (1, 0), (1, 1), (0, 1), (0.4, 0.4), (0.6, 0.4), (0.6, 0.6), (0.4, 0.6), (0.5, 0.5)]:
+        points.InsertNextPoint(x, y, 0)
+    kind = vtkIntArray()
+    kind.SetName("SeedKind")
+    for k in [0] * 8 + [1]:
+        kind.InsertNextValue(k)
+    lines, verts = vtkCellArray(), vtkCellArray()
+    lines.InsertNextCell(5, [0, 1, 2, 3, 0])
+    lines.InsertNextCell(5, [4, 5, 6, 7, 4])
+    verts.InsertNextCell(1, [8])
+    out.SetPoints(points)
+    out.SetLines(lines)
+    out.SetVerts(verts)
+    out.GetPointData().AddArray(kind)
+""")
+    mesh = RuppertMesh(Input=pipeline_input, MinimumAngle=30, MaximumArea=2e-5, NumberOfThreads=threads)
 elif case == "error":
-    source = ProgrammableSource(OutputDataSetType="vtkPolyData", Script="""
+    pipeline_input = ProgrammableSource(OutputDataSetType="vtkPolyData", Script="""
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
@@ -60,7 +93,7 @@ out = self.GetPolyDataOutput()
 out.SetPoints(points)
 out.SetLines(lines)
 """)
-    mesh = RuppertMesh(Input=source, MinimumAngle=25)
+    mesh = RuppertMesh(Input=pipeline_input, MinimumAngle=25)
 else:
     sys.exit("unknown case " + case)
 
@@ -89,7 +122,7 @@ with open(os.path.join(outdir, "status-%d.txt" % rank), "w") as stream:
 
 if case != "error":
     # Each rank's piece of the input too, for the verifier.
-    poly = source.GetClientSideObject().GetOutputDataObject(0)
+    poly = pipeline_input.GetClientSideObject().GetOutputDataObject(0)
     if poly.GetNumberOfPoints() > 0:
         input_writer = vtkXMLPolyDataWriter()
         input_writer.SetDataModeToBinary()
