@@ -18,6 +18,7 @@ process) and, with --plot and matplotlib importable, draws the speed-ups.
 
 import argparse
 import json
+import re
 import os
 import subprocess
 import sys
@@ -93,7 +94,8 @@ def bench_ranks(build, area, ranks):
                    script, plugin, repr(area)])
     finally:
         os.unlink(script)
-    results = [json.loads(line[len("RESULT "):]) for line in out.splitlines() if line.startswith("RESULT ")]
+    # The ranks print at once: their lines may interleave, the objects not.
+    results = [json.loads(found) for found in re.findall(r"RESULT (\{[^{}]*\})", out)]
     results.sort(key=lambda r: r["rank"])
     return {"seconds": max(r["seconds"] for r in results), "triangles": results[0]["triangles"],
             "rss_mb": [r["peak_rss_kb"] / 1024.0 for r in results],
