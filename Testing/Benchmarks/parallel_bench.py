@@ -24,39 +24,21 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Parallel"))
+import square_hole  # noqa: E402 (the input, shared with Testing/Parallel)
+
 SIZES = {"10M": 1.4e-7, "100M": 1.4e-8}
 
 PVBATCH_SCRIPT = r'''
 import json, resource, sys, time
+SQUARE_HOLE = %r
 from paraview.simple import LoadPlugin, ProgrammableSource
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
 LoadPlugin(sys.argv[1], remote=False, ns=globals())
 area = float(sys.argv[2])
 c = vtkMultiProcessController.GetGlobalController()
 rank, ranks = c.GetLocalProcessId(), c.GetNumberOfProcesses()
-source = ProgrammableSource(OutputDataSetType="vtkPolyData", Script="""
-from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray
-from vtkmodules.vtkCommonDataModel import vtkCellArray
-from vtkmodules.vtkParallelCore import vtkMultiProcessController
-c = vtkMultiProcessController.GetGlobalController()
-out = self.GetPolyDataOutput()
-if c is None or c.GetLocalProcessId() == 0:
-    points = vtkPoints()
-    for x, y in [(0, 0), (1, 0), (1, 1), (0, 1), (0.4, 0.4), (0.6, 0.4), (0.6, 0.6), (0.4, 0.6), (0.5, 0.5)]:
-        points.InsertNextPoint(x, y, 0)
-    kind = vtkIntArray()
-    kind.SetName("SeedKind")
-    for k in [0] * 8 + [1]:
-        kind.InsertNextValue(k)
-    lines, verts = vtkCellArray(), vtkCellArray()
-    lines.InsertNextCell(5, [0, 1, 2, 3, 0])
-    lines.InsertNextCell(5, [4, 5, 6, 7, 4])
-    verts.InsertNextCell(1, [8])
-    out.SetPoints(points)
-    out.SetLines(lines)
-    out.SetVerts(verts)
-    out.GetPointData().AddArray(kind)
-""")
+source = ProgrammableSource(OutputDataSetType="vtkPolyData", Script=SQUARE_HOLE)
 mesh = RuppertMesh(Input=source, MinimumAngle=30, MaximumArea=area, MaximumMemory=-1)
 algorithm = mesh.GetClientSideObject()
 start = time.time()
@@ -87,7 +69,7 @@ def bench_threads(build, area, threads):
 def bench_ranks(build, area, ranks):
     plugin = os.path.join(build, "lib", "paraview-5.11", "plugins", "RuppertMesh", "RuppertMesh.so")
     with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as stream:
-        stream.write(PVBATCH_SCRIPT)
+        stream.write(PVBATCH_SCRIPT % square_hole.SCRIPT)
         script = stream.name
     try:
         out = run(["mpiexec", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), "pvbatch", "--symmetric",

@@ -22,6 +22,7 @@ appended data) and OUTDIR/status-<rank>.txt (cells, errors).
 import os
 import sys
 
+import square_hole  # noqa: E402 (this script's folder is on sys.path)
 from paraview.simple import LoadPlugin, OpenDataFile, ProgrammableSource, Slice, Sphere
 
 from vtkmodules.util.misc import calldata_type
@@ -49,30 +50,7 @@ elif case == "bounded":
     # A size bound large enough for refinement in parts across the ranks:
     # the unit square with a square hole (a hole point, as a seed vertex),
     # given on rank 0 only.
-    pipeline_input = ProgrammableSource(OutputDataSetType="vtkPolyData", Script="""
-from vtkmodules.vtkCommonCore import vtkIntArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray
-from vtkmodules.vtkParallelCore import vtkMultiProcessController
-c = vtkMultiProcessController.GetGlobalController()
-out = self.GetPolyDataOutput()
-if c is None or c.GetLocalProcessId() == 0:
-    points = vtkPoints()
-    points.SetDataTypeToDouble()
-    for x, y in [(0, 0), (1, 0), (1, 1), (0, 1), (0.4, 0.4), (0.6, 0.4), (0.6, 0.6), (0.4, 0.6), (0.5, 0.5)]:
-        points.InsertNextPoint(x, y, 0)
-    kind = vtkIntArray()
-    kind.SetName("SeedKind")
-    for k in [0] * 8 + [1]:
-        kind.InsertNextValue(k)
-    lines, verts = vtkCellArray(), vtkCellArray()
-    lines.InsertNextCell(5, [0, 1, 2, 3, 0])
-    lines.InsertNextCell(5, [4, 5, 6, 7, 4])
-    verts.InsertNextCell(1, [8])
-    out.SetPoints(points)
-    out.SetLines(lines)
-    out.SetVerts(verts)
-    out.GetPointData().AddArray(kind)
-""")
+    pipeline_input = ProgrammableSource(OutputDataSetType="vtkPolyData", Script=square_hole.SCRIPT)
     mesh = RuppertMesh(Input=pipeline_input, MinimumAngle=30, MaximumArea=2e-5, NumberOfThreads=threads)
 elif case == "error":
     pipeline_input = ProgrammableSource(OutputDataSetType="vtkPolyData", Script="""
