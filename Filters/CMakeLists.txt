@@ -12,12 +12,14 @@ vtk_module_add_module(RuppertMesh::RuppertMeshFilters
   # the size field, and the gathering and spreading of pieces under MPI.
   SOURCES
     vtkRuppertDistributed.cxx
+    vtkRuppertOutputGrid.cxx
     vtkRuppertPlanarInput.cxx
     vtkRuppertPointData.cxx
     vtkRuppertQuadraticTriangles.cxx
     vtkRuppertSizeField.cxx
   PRIVATE_HEADERS
     vtkRuppertDistributed.h
+    vtkRuppertOutputGrid.h
     vtkRuppertPlanarInput.h
     vtkRuppertPointData.h
     vtkRuppertQuadraticTriangles.h
