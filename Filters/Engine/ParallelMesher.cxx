@@ -159,10 +159,17 @@ void numberRankPart(const MeshInput& input, std::vector<Part>& parts, const Part
   result.globalVertexIds.assign(vertices, ~std::uint64_t(0));
   result.ownsVertex.assign(vertices, 1);
   result.sharedVertex.assign(vertices, 0);
-  std::uint64_t own = 0;
-  for (std::size_t v = 0; v < vertices; ++v)
+  // Only the part's input points can be shared (its Steiner points lie
+  // inside it or on segments only it has): look those up, count the rest.
+  std::unordered_map<PointKey, std::uint32_t, PointKeyHash> vertexAtInputPoint;
+  for (const std::uint32_t v : m.inputPointToVertex)
   {
+    if (v == kNoVertex || result.globalVertexIds[v] != ~std::uint64_t(0))
+    {
+      continue;
+    }
     const PointKey key = keyOf(&m.points[2 * v]);
+    vertexAtInputPoint.emplace(key, v);
     const auto s = shared.find(key);
     if (s != shared.end())
     {
@@ -174,11 +181,9 @@ void numberRankPart(const MeshInput& input, std::vector<Part>& parts, const Part
       m.vertexKinds[v] = c != coarseKind.end() ? c->second
                                                 : (split != splitKind.end() ? split->second : VertexKind::TriangleSplit);
     }
-    else
-    {
-      ++own;
-    }
   }
+  const std::uint64_t own = std::uint64_t(
+    std::count(result.globalVertexIds.begin(), result.globalVertexIds.end(), ~std::uint64_t(0)));
   const std::vector<std::uint64_t> counts =
     exchange->allGather({ own, m.triangles.size() / 3, m.stats.converged ? 1u : 0u });
   std::uint64_t next = shared.size();
@@ -197,17 +202,13 @@ void numberRankPart(const MeshInput& input, std::vector<Part>& parts, const Part
   {
     id = id == ~std::uint64_t(0) ? next++ : id;
   }
-  // The whole input's points, and the segment edges on input segments.
-  std::unordered_map<PointKey, std::uint32_t, PointKeyHash> vertexAt;
-  for (std::size_t v = 0; v < vertices; ++v)
-  {
-    vertexAt.emplace(keyOf(&m.points[2 * v]), std::uint32_t(v));
-  }
+  // The whole input's points (those in this part are among its input
+  // points), and the segment edges on input segments.
   m.inputPointToVertex.assign(input.points.size() / 2, kNoVertex);
   for (std::size_t i = 0; i < m.inputPointToVertex.size(); ++i)
   {
-    const auto it = vertexAt.find(keyOf(&input.points[2 * i]));
-    m.inputPointToVertex[i] = it == vertexAt.end() ? kNoVertex : it->second;
+    const auto it = vertexAtInputPoint.find(keyOf(&input.points[2 * i]));
+    m.inputPointToVertex[i] = it == vertexAtInputPoint.end() ? kNoVertex : it->second;
   }
   std::vector<std::uint32_t> edges, ids;
   for (std::size_t i = 0; i < m.segmentEdgeInputSegment.size(); ++i)
