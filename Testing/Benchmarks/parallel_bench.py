@@ -10,8 +10,8 @@ and 1.4e-8 (about 100 M). Each case runs in its own process:
   * threads: build/bin/ruppert-bench --mesher ours -j 1 and -j 2 (the
     engine alone: seconds of generateMesh, peak RSS of the process);
   * ranks: mpiexec -np 1 and -np 2 pvbatch --symmetric with the same PSLG
-    through the Ruppert Mesh filter (wall seconds of the filter's update on
-    rank 0, peak RSS of each rank), 10 M only.
+    through the Ruppert Mesh filter (wall seconds of the filter's update, the
+    slowest rank; peak RSS of each rank), at --mpi-sizes (default 10M).
 It prints a table (seconds, M triangles/s, speed-up against 1, peak RSS per
 process) and, with --plot and matplotlib importable, draws the speed-ups.
 """
@@ -89,6 +89,7 @@ def main():
     parser.add_argument("--build", default="build")
     parser.add_argument("--sizes", default="10M,100M")
     parser.add_argument("--no-mpi", action="store_true")
+    parser.add_argument("--mpi-sizes", default="10M", help="sizes run through MPI too (each rank holds its part)")
     parser.add_argument("--plot")
     parser.add_argument("--results", help="write the measurements as JSON here")
     parser.add_argument("--plot-from", help="draw --plot from the JSON of an earlier run instead of measuring")
@@ -104,7 +105,7 @@ def main():
             rows.append(("threads", size, threads, r))
             print("threads %-4s -j %d: %.2f s, %d triangles, peak RSS %s MB" %
                   (size, threads, r["seconds"], r["triangles"], ", ".join("%.0f" % m for m in r["rss_mb"])), flush=True)
-        if not args.no_mpi and size == "10M":
+        if not args.no_mpi and size in args.mpi_sizes.split(","):
             for ranks in (1, 2):
                 r = bench_ranks(args.build, area, ranks)
                 rows.append(("ranks", size, ranks, r))
