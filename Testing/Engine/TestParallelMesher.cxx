@@ -14,6 +14,7 @@
 #include <mutex>
 #include <thread>
 #include <map>
+#include <ostream>
 #include <string>
 
 using namespace ruppert;
@@ -31,6 +32,12 @@ struct ParallelCase
   double lowest = 0.97, highest = 1.03;
   const char* why = "";
 };
+
+// For gtest's messages (instead of the struct's bytes).
+void PrintTo(const ParallelCase& c, std::ostream* os)
+{
+  *os << c.file << " at " << c.angle << " degrees with " << c.threads << " threads";
+}
 
 std::string caseName(const testing::TestParamInfo<ParallelCase>& info)
 {
