@@ -81,7 +81,7 @@ void ConstraintInserter::insertSegment(std::uint32_t u, std::uint32_t w, std::ui
       // piece: the segment goes through it. Trace both halves afresh.
       work_.push_back({ reached, b, piece.s, piece.lineA, piece.lineB });
       work_.push_back({ a, reached, piece.s, piece.lineA, piece.lineB });
-      ++pointsOnSegments;
+      pointsOnSegments += piece.s != kBoundarySegment; // the hull's or box's own edges are no input segments
       continue;
     }
     if (!crossings_.empty())
@@ -96,9 +96,9 @@ void ConstraintInserter::insertSegment(std::uint32_t u, std::uint32_t w, std::ui
     restoreDelaunay();
     if (reached != b)
     {
-      if (kinds_[reached] == VertexKind::Input)
+      if (kinds_[reached] == VertexKind::Input && piece.s != kBoundarySegment)
       {
-        ++pointsOnSegments;
+        ++pointsOnSegments; // (a hull edge through collinear input points is no input segment)
       }
       work_.push_back({ reached, b, piece.s, piece.lineA, piece.lineB });
     }

@@ -42,7 +42,7 @@ public:
   void insertSegment(std::uint32_t u, std::uint32_t w, std::uint32_t s);
 
   std::uint32_t intersectionsInserted = 0;
-  std::uint32_t pointsOnSegments = 0;   // input vertices found inside segments
+  std::uint32_t pointsOnSegments = 0;   // input vertices found inside input segments
   // Crossings whose rounded point fell off the crossed edge (inserted where
   // they lie) or onto an endpoint of either piece (to the rounding).
   std::uint32_t offEdgeIntersections = 0;

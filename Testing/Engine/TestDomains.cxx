@@ -91,6 +91,24 @@ TEST(Domains, NoClosedLoopMeshesTheConvexHullWithAWarning)
   EXPECT_TRUE(r.ok) << r.summary();
 }
 
+TEST(Domains, HullEdgesThroughCollinearPointsAreNoPointsOnSegments)
+{
+  // The differential suite saw spokes-open.poly (no closed loop: its hull is
+  // meshed) report 2 "points splitting segments": the hull edges passing
+  // through collinear input points, which are no input segments.
+  const testsupport::DataInput d = testsupport::loadDataInput("spokes-open.poly");
+  MeshOptions o;
+  const MeshOutput out = generateMesh(d.mesh, o);
+  EXPECT_EQ(out.stats.pointsSplittingSegments, 0u);
+  MeshInput in;
+  in.points = { 0, 0, 1, 0, 2, 0, 2, 2, 0, 2, 1, 1 }; // (1, 0) on the hull edge from (0, 0) to (2, 0)
+  in.segments = { 5, 3 };
+  const MeshOutput square = generateMesh(in, o);
+  EXPECT_EQ(square.stats.pointsSplittingSegments, 0u);
+  const meshcheck::Report r = testsupport::verify(square, in, o, 4.0, true);
+  EXPECT_TRUE(r.ok) << r.summary();
+}
+
 TEST(Domains, ConvexHullModeIgnoresNesting)
 {
   const MeshInput in = nestedSquares();
