@@ -144,7 +144,8 @@ void assignNestingDepths(const Triangulation& mesh, Faces& faces, std::uint32_t 
   }
 }
 
-Faces labelFaces(const Triangulation& mesh, std::uint32_t outsideVertex)
+// With `nesting` false only the faces (hasClosedLoop needs no depths).
+Faces labelFaces(const Triangulation& mesh, std::uint32_t outsideVertex, bool nesting = true)
 {
   Faces faces;
   const std::uint32_t slots = mesh.triangleSlots();
@@ -187,7 +188,7 @@ Faces labelFaces(const Triangulation& mesh, std::uint32_t outsideVertex)
   }
 
   faces.depth.assign(faceCount, kUnvisited);
-  if (faces.outside == kUnvisited)
+  if (faces.outside == kUnvisited || !nesting)
   {
     return faces;
   }
@@ -211,9 +212,11 @@ std::uint32_t locateFrom(const Triangulation& mesh, const double* p)
 
 bool hasClosedLoop(const Triangulation& mesh, std::uint32_t outsideVertex)
 {
-  const Faces faces = labelFaces(mesh, outsideVertex);
-  return std::any_of(faces.depth.begin(), faces.depth.end(),
-    [](std::uint32_t d) { return d != kUnvisited && d >= 1; });
+  // Every face but the outside is bounded by a loop (nesting gives each a
+  // depth of 1 or more): the segments close a loop exactly when they cut the
+  // plane into more than one face.
+  const Faces faces = labelFaces(mesh, outsideVertex, false);
+  return faces.outside != kUnvisited && faces.depth.size() > 1;
 }
 
 DomainResult carveDomain(Triangulation& mesh, DomainMode mode, HoleRule rule, std::uint32_t outsideVertex,

@@ -3,6 +3,7 @@
 
 #include "HilbertCurve.h"
 #include "PartPartition.h"
+#include "Predicates.h"
 #include "PartUnion.h"
 
 #include <algorithm>
@@ -73,11 +74,6 @@ double fineTriangleArea(const MeshOptions& o, double regionBound, double x, doub
   return area;
 }
 
-double triangleArea(const double* a, const double* b, const double* c)
-{
-  return 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-}
-
 // Expected fine triangles in each triangle of `mesh` (1.4 fine triangles per
 // bound area, as MeshEstimate measured); 0 where no size bound applies.
 std::vector<double> expectedWork(const MeshOutput& mesh, const MeshInput& input, const MeshOptions& o)
@@ -90,7 +86,7 @@ std::vector<double> expectedWork(const MeshOutput& mesh, const MeshInput& input,
     const double* c = &mesh.points[2 * mesh.triangles[3 * t + 2]];
     const double fine = fineTriangleArea(o, regionAreaBound(input, mesh.triangleRegion[t]),
       (a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0);
-    work[t] = fine > 0.0 ? 1.4 * triangleArea(a, b, c) / fine : 1.0;
+    work[t] = fine > 0.0 ? 1.4 * 0.5 * signedArea2(a, b, c) / fine : 1.0;
   }
   return work;
 }
@@ -637,7 +633,7 @@ MeshOutput meshInParts(const MeshInput& input, const MeshOptions& options, const
         const double l[3] = { std::pow(q[0][0] - q[1][0], 2) + std::pow(q[0][1] - q[1][1], 2),
           std::pow(q[1][0] - q[2][0], 2) + std::pow(q[1][1] - q[2][1], 2),
           std::pow(q[2][0] - q[0][0], 2) + std::pow(q[2][1] - q[0][1], 2) };
-        const double cross = 2.0 * triangleArea(q[0], q[1], q[2]);
+        const double cross = signedArea2(q[0], q[1], q[2]);
         const double lmin = std::min({ l[0], l[1], l[2] }), lmax = std::max({ l[0], l[1], l[2] });
         const double sin2 = cross * cross / ((l[0] + l[1] + l[2] - lmin - lmax) * lmax);
         if (!(sin2 < sin2Bound))

@@ -11,7 +11,7 @@
 namespace ruppert
 {
 
-CoarseAdjacency::CoarseAdjacency(const MeshOutput& coarse)
+CoarseAdjacency::CoarseAdjacency(const MeshOutput& coarse) : trianglesAt_(coarse.points.size() / 2)
 {
   const std::size_t triangles = coarse.triangles.size() / 3;
   otherSide_.reserve(3 * triangles);
@@ -21,6 +21,7 @@ CoarseAdjacency::CoarseAdjacency(const MeshOutput& coarse)
     {
       const std::uint32_t u = coarse.triangles[3 * t + k], v = coarse.triangles[3 * t + (k + 1) % 3];
       otherSide_[(std::uint64_t(u) << 32) | v] = std::uint32_t(t);
+      trianglesAt_[u].push_back(std::uint32_t(t));
     }
   }
 }
@@ -96,14 +97,7 @@ void keepSmallInputAnglesInOnePart(const MeshOutput& coarse, const CoarseAdjacen
       directions[a].push_back(std::atan2(pb[1] - pa[1], pb[0] - pa[0]));
       directions[b].push_back(std::atan2(pa[1] - pb[1], pa[0] - pb[0]));
     }
-    std::vector<std::vector<std::uint32_t>> trianglesAt(coarse.points.size() / 2);
-    for (std::size_t t = 0; t < triangles; ++t)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        trianglesAt[coarse.triangles[3 * t + k]].push_back(std::uint32_t(t));
-      }
-    }
+    const auto& trianglesAt = adjacency.trianglesAt();
     const double pi = 3.14159265358979323846;
     for (std::uint32_t v = 0; v < directions.size(); ++v)
     {
@@ -165,14 +159,7 @@ void widenAcuteInterfaceCorners(const MeshOutput& coarse, const CoarseAdjacency&
   // together, and points the part needs there would split them: that wedge's
   // triangles go to the part next to them. A few sweeps settle it.
   {
-    std::vector<std::vector<std::uint32_t>> around(coarse.points.size() / 2);
-    for (std::size_t t = 0; t < triangles; ++t)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        around[coarse.triangles[3 * t + k]].push_back(std::uint32_t(t));
-      }
-    }
+    const auto& around = adjacency.trianglesAt();
     auto angleAt = [&](std::uint32_t t, std::uint32_t v, std::uint32_t& next, std::uint32_t& previous) {
       // The corner of triangle t at v (counter-clockwise), and its edges' far ends.
       int k = 0;
@@ -201,43 +188,32 @@ void widenAcuteInterfaceCorners(const MeshOutput& coarse, const CoarseAdjacency&
           const int part = partOf[t0];
           std::uint32_t next, previous;
           double wedge = angleAt(t0, v, next, previous);
-          // Extend both ways while the neighbour is of the same part.
+          // Extend both ways while the neighbour is of the same part: the
+          // triangle across v -> far (counter-clockwise, its far end is the
+          // next corner's previous) or across far -> v (clockwise).
           std::vector<std::uint32_t> run{ t0 };
-          std::int64_t beyondNext = -1, beyondPrevious = -1;
           bool closed = false;
-          for (std::uint32_t t = t0, far = previous;;)
-          {
-            const std::int64_t n = adjacency.neighbour(far, v); // the triangle with edge v -> far: counter-clockwise
-            if (n < 0 || partOf[std::size_t(n)] != part)
+          auto extend = [&](std::uint32_t far, bool counterClockwise) -> std::int64_t {
+            for (;;)
             {
-              beyondPrevious = n;
-              break;
+              const std::int64_t n = counterClockwise ? adjacency.neighbour(far, v) : adjacency.neighbour(v, far);
+              if (n < 0 || partOf[std::size_t(n)] != part)
+              {
+                return n; // the interface's other side, or the boundary
+              }
+              if (std::uint32_t(n) == t0)
+              {
+                closed = true; // all around v: no wedge
+                return n;
+              }
+              std::uint32_t a, b;
+              wedge += angleAt(std::uint32_t(n), v, a, b);
+              run.push_back(std::uint32_t(n));
+              far = counterClockwise ? b : a;
             }
-            if (std::uint32_t(n) == t0)
-            {
-              closed = true;
-              break;
-            }
-            std::uint32_t a, b;
-            wedge += angleAt(std::uint32_t(n), v, a, b);
-            run.push_back(std::uint32_t(n));
-            t = std::uint32_t(n);
-            far = b;
-          }
-          for (std::uint32_t t = t0, far = next; !closed;)
-          {
-            const std::int64_t n = adjacency.neighbour(v, far); // the triangle with edge far -> v: clockwise
-            if (n < 0 || partOf[std::size_t(n)] != part)
-            {
-              beyondNext = n;
-              break;
-            }
-            std::uint32_t a, b;
-            wedge += angleAt(std::uint32_t(n), v, a, b);
-            run.push_back(std::uint32_t(n));
-            t = std::uint32_t(n);
-            far = a;
-          }
+          };
+          const std::int64_t beyondPrevious = extend(previous, true);
+          const std::int64_t beyondNext = closed ? -1 : extend(next, false);
           if (closed || wedge >= narrow || (beyondNext < 0 && beyondPrevious < 0))
           {
             continue;

@@ -20,9 +20,12 @@ public:
   // The triangle on the other side of the directed edge u -> v (the one with
   // the edge v -> u), or -1 on the domain's boundary.
   std::int64_t neighbour(std::uint32_t u, std::uint32_t v) const;
+  // The triangles at each vertex.
+  const std::vector<std::vector<std::uint32_t>>& trianglesAt() const { return trianglesAt_; }
 
 private:
   std::unordered_map<std::uint64_t, std::uint32_t> otherSide_; // directed edge u->v -> its triangle
+  std::vector<std::vector<std::uint32_t>> trianglesAt_;
 };
 
 // The triangles along the Hilbert curve through their centroids, cut into
