@@ -144,11 +144,7 @@ void numberRankPart(const MeshInput& input, std::vector<Part>& parts, const Part
       shared.emplace(keyOf(&points[i]), std::make_pair(std::uint64_t(shared.size()), p));
     }
   }
-  std::unordered_map<PointKey, VertexKind, PointKeyHash> coarseKind;
-  for (std::size_t v = 0; v < coarse.vertexKinds.size(); ++v)
-  {
-    coarseKind.emplace(keyOf(&coarse.points[2 * v]), coarse.vertexKinds[v]);
-  }
+  const SharedPointKinds kindOfSharedPoint(coarse, splitKind);
   Part& part = parts[std::size_t(rank)];
   MeshOutput& m = part.output;
   const std::size_t vertices = m.points.size() / 2;
@@ -172,10 +168,7 @@ void numberRankPart(const MeshInput& input, std::vector<Part>& parts, const Part
       result.globalVertexIds[v] = s->second.first;
       result.ownsVertex[v] = s->second.second == rank ? 1 : 0;
       result.sharedVertex[v] = 1;
-      const auto c = coarseKind.find(key);
-      const auto split = splitKind.find(key);
-      m.vertexKinds[v] = c != coarseKind.end() ? c->second
-                                                : (split != splitKind.end() ? split->second : VertexKind::TriangleSplit);
+      m.vertexKinds[v] = kindOfSharedPoint(key);
     }
   }
   const std::uint64_t own = std::uint64_t(

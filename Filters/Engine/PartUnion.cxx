@@ -15,11 +15,6 @@ MeshOutput joinParts(std::vector<PartMesh>& parts, const MeshOutput& coarse,
   out.stats = coarse.stats; // input repair and domain are the coarse run's
   out.warnings = coarse.warnings;
   std::unordered_map<PointKey, std::uint32_t, PointKeyHash> vertexAt;
-  std::unordered_map<PointKey, VertexKind, PointKeyHash> coarseKind;
-  for (std::size_t v = 0; v < coarse.vertexKinds.size(); ++v)
-  {
-    coarseKind.emplace(keyOf(&coarse.points[2 * v]), coarse.vertexKinds[v]);
-  }
   out.stats.converged = true;
   out.stats.trianglesBelowBoundAtSmallInputAngles = 0;
   out.stats.pointsRefusedAtProtectedSegments = 0;
@@ -30,14 +25,7 @@ MeshOutput joinParts(std::vector<PartMesh>& parts, const MeshOutput& coarse,
   // points lie inside it or on segments only it has — interfaces are never
   // split) are looked up by their coordinates, and its own vertices are
   // copied into a block of their own by the part's own thread.
-  auto kindOfSharedPoint = [&](const PointKey& key) {
-    // A coarse vertex keeps its kind there; an interface split point is in
-    // a triangle of the coarse mesh (a triangle split) or on an input
-    // segment (a segment split).
-    const auto c = coarseKind.find(key);
-    const auto split = splitKind.find(key);
-    return c != coarseKind.end() ? c->second : (split != splitKind.end() ? split->second : VertexKind::TriangleSplit);
-  };
+  const SharedPointKinds kindOfSharedPoint(coarse, splitKind);
   std::vector<std::vector<std::uint32_t>> globalOf(parts.size());
   std::uint32_t nextShared = 0;
   if (!parts.empty())

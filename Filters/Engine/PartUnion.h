@@ -39,6 +39,36 @@ inline std::uint64_t edgeKey(std::uint32_t u, std::uint32_t v)
   return u < v ? (std::uint64_t(u) << 32) | v : (std::uint64_t(v) << 32) | u;
 }
 
+// The kind of a vertex two parts share: a coarse vertex keeps its kind
+// there; an interface split point lies in a triangle of the coarse mesh (a
+// triangle split) or on an input segment (a segment split, splitKind says).
+class SharedPointKinds
+{
+public:
+  SharedPointKinds(const MeshOutput& coarse, const std::unordered_map<PointKey, VertexKind, PointKeyHash>& splitKind)
+    : splitKind_(splitKind)
+  {
+    for (std::size_t v = 0; v < coarse.vertexKinds.size(); ++v)
+    {
+      coarseKind_.emplace(keyOf(&coarse.points[2 * v]), coarse.vertexKinds[v]);
+    }
+  }
+  VertexKind operator()(const PointKey& key) const
+  {
+    const auto c = coarseKind_.find(key);
+    if (c != coarseKind_.end())
+    {
+      return c->second;
+    }
+    const auto split = splitKind_.find(key);
+    return split != splitKind_.end() ? split->second : VertexKind::TriangleSplit;
+  }
+
+private:
+  std::unordered_map<PointKey, VertexKind, PointKeyHash> coarseKind_;
+  const std::unordered_map<PointKey, VertexKind, PointKeyHash>& splitKind_;
+};
+
 // One part's mesh and, per segment of its input, the input segment it lies
 // on (kNoVertex for an interface that is no input segment).
 struct PartMesh
