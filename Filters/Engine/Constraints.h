@@ -18,7 +18,7 @@
 //     Delaunay again by Lawson flips.
 #pragma once
 
-#include "RuppertMesher.h"
+#include "MeshTypes.h"
 #include "Triangulation.h"
 
 #include <cstdint>

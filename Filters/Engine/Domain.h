@@ -34,7 +34,7 @@
 // and every bounded face is meshed (hole seeds still remove theirs).
 #pragma once
 
-#include "RuppertMesher.h"
+#include "MeshTypes.h"
 #include "Triangulation.h"
 
 #include <cstdint>

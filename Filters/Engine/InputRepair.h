@@ -8,7 +8,7 @@
 // find them without an all-pairs search.
 #pragma once
 
-#include "RuppertMesher.h"
+#include "MeshTypes.h"
 
 #include <cstdint>
 #include <vector>

@@ -20,7 +20,7 @@
 #pragma once
 
 #include "Refinement.h"
-#include "RuppertMesher.h"
+#include "MeshTypes.h"
 #include "Triangulation.h"
 
 #include <cstdint>

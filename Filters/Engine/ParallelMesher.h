@@ -34,7 +34,7 @@
 // meshes them (threads = 1 is the serial engine, bit for bit).
 #pragma once
 
-#include "RuppertMesher.h"
+#include "MeshTypes.h"
 
 #include <cstdint>
 #include <functional>

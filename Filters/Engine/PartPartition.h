@@ -2,7 +2,7 @@
 // (ParallelMesher.h) into parts whose interfaces the parts can live with.
 #pragma once
 
-#include "RuppertMesher.h"
+#include "MeshTypes.h"
 
 #include <cstdint>
 #include <functional>

@@ -3,7 +3,7 @@
 // parts' meshes, which share the vertices of their interfaces bit for bit.
 #pragma once
 
-#include "RuppertMesher.h"
+#include "MeshTypes.h"
 
 #include <cstdint>
 #include <cstring>

@@ -24,7 +24,7 @@
 
 #include "BadTriangleQueue.h"
 #include "Domain.h"
-#include "RuppertMesher.h"
+#include "MeshTypes.h"
 #include "SteinerPoints.h"
 #include "Triangulation.h"
 

@@ -56,7 +56,7 @@
 #pragma once
 
 #include "Domain.h"
-#include "RuppertMesher.h"
+#include "MeshTypes.h"
 #include "Triangulation.h"
 
 #include <cstdint>

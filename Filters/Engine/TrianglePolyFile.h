@@ -18,7 +18,7 @@
 // Counts are never trusted for allocation: storage grows with what is read.
 #pragma once
 
-#include "RuppertMesher.h"
+#include "MeshTypes.h"
 
 #include <cstdint>
 #include <string>
