@@ -14,13 +14,13 @@
 namespace ruppert
 {
 
-MeshEstimate estimateMesh(const Triangulation& mesh, const RefinementSettings& settings)
+MeshEstimate estimateMesh(const Triangulation& mesh, const QualityBounds& bounds, std::int64_t maxSteinerPoints)
 {
   // Per triangle of the carved mesh, the area each bound allows one output
   // triangle there; the smallest decides how many the triangle's area holds.
   const double equilateral = std::sqrt(3.0) / 4.0;
-  const double edgeArea = settings.maxEdgeLength > 0.0
-    ? equilateral * settings.maxEdgeLength * settings.maxEdgeLength
+  const double edgeArea = bounds.maxEdgeLength > 0.0
+    ? equilateral * bounds.maxEdgeLength * bounds.maxEdgeLength
     : 0.0;
   MeshEstimate estimate;
   double graded = 0.0;
@@ -37,11 +37,11 @@ MeshEstimate estimateMesh(const Triangulation& mesh, const RefinementSettings& s
     const double* p1 = mesh.point(c[1]);
     const double* p2 = mesh.point(c[2]);
     const double area = 0.5 * signedArea2(p0, p1, p2);
-    double maxArea = settings.maxArea;
+    double maxArea = bounds.maxArea;
     bool fromRegion = false;
-    if (settings.regions != nullptr && t < mesh.region.size())
+    if (bounds.regions != nullptr && t < mesh.region.size())
     {
-      const double regionArea = (*settings.regions)[mesh.region[t]].maxArea;
+      const double regionArea = (*bounds.regions)[mesh.region[t]].maxArea;
       if (regionArea > 0.0 && (maxArea <= 0.0 || regionArea < maxArea))
       {
         maxArea = regionArea;
@@ -49,9 +49,9 @@ MeshEstimate estimateMesh(const Triangulation& mesh, const RefinementSettings& s
       }
     }
     double fieldArea = 0.0;
-    if (settings.sizeField)
+    if (bounds.sizeField)
     {
-      const double h = settings.sizeField((p0[0] + p1[0] + p2[0]) / 3.0, (p0[1] + p1[1] + p2[1]) / 3.0);
+      const double h = bounds.sizeField((p0[0] + p1[0] + p2[0]) / 3.0, (p0[1] + p1[1] + p2[1]) / 3.0);
       fieldArea = h > 0.0 ? equilateral * h * h : 0.0;
     }
     // The bound with the most triangles here: count over the bound's area,
@@ -71,11 +71,11 @@ MeshEstimate estimateMesh(const Triangulation& mesh, const RefinementSettings& s
     estimate.fieldTriangles += byField;
   }
   estimate.triangles = std::max(graded, double(live));
-  if (settings.maxSteinerPoints >= 0)
+  if (maxSteinerPoints >= 0)
   {
     // A Steiner point adds two triangles (one where it splits a boundary
     // edge): the budget caps the mesh whatever the bounds ask for.
-    estimate.triangles = std::min(estimate.triangles, double(live) + 2.0 * double(settings.maxSteinerPoints));
+    estimate.triangles = std::min(estimate.triangles, double(live) + 2.0 * double(maxSteinerPoints));
   }
   const double area = kAreaBoundGrading * estimate.areaBoundTriangles;
   const double region = kAreaBoundGrading * estimate.regionBoundTriangles;

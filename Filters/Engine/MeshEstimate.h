@@ -19,8 +19,8 @@
 // bounds, RegionSeed::maxArea) and the size field sampled at its centroid.
 #pragma once
 
-#include "Refinement.h"
 #include "MeshTypes.h"
+#include "QualityBounds.h"
 #include "Triangulation.h"
 
 #include <cstdint>
@@ -74,10 +74,12 @@ struct MeshEstimate
   const char* bound = "";
 };
 
-// The estimate for `mesh` (carved, before refinement) under the bounds of
-// `settings` (the triangulation's units; settings.regions indexed by
-// mesh.region).
-MeshEstimate estimateMesh(const Triangulation& mesh, const RefinementSettings& settings);
+// The estimate for `mesh` (carved, before refinement) under the size bounds
+// of `bounds` (the triangulation's units; bounds.regions indexed by
+// mesh.region; the angle bounds are not counted: the grading factors above
+// stand for them), capped by a Steiner point budget
+// (MeshOptions::maxSteinerPoints; < 0: none).
+MeshEstimate estimateMesh(const Triangulation& mesh, const QualityBounds& bounds, std::int64_t maxSteinerPoints);
 
 // The memory the machine has available, in bytes: MemAvailable of
 // /proc/meminfo (Linux); 0 when it cannot be read.

@@ -23,8 +23,8 @@
 #pragma once
 
 #include "BadTriangleQueue.h"
-#include "Domain.h"
 #include "MeshTypes.h"
+#include "QualityBounds.h"
 #include "SteinerPoints.h"
 #include "Triangulation.h"
 
@@ -37,15 +37,10 @@
 namespace ruppert
 {
 
-struct RefinementSettings
+// The bounds every triangle must meet (QualityBounds.h), and how to get
+// there.
+struct RefinementSettings : QualityBounds
 {
-  double minAngleDegrees = 20.0;
-  double maxAngleDegrees = 0.0; // 0 or >= 180: no maximum angle bound
-  double maxArea = 0.0;       // in the triangulation's (scaled) units; <= 0 off
-  double maxEdgeLength = 0.0; // idem
-  // Longest edge wanted at a point, both in the triangulation's scaled units;
-  // null: none (MeshOptions::sizeField, scaled by MeshingRun).
-  std::function<double(double, double)> sizeField;
   std::int64_t maxSteinerPoints = -1;
   // When no budget is given: a safety stop far above any mesh the bounds can
   // ask for, reached only when the angle bound is unreachable (e.g. above
@@ -64,7 +59,6 @@ struct RefinementSettings
   const std::vector<std::uint8_t>* protectedSegments = nullptr;
   double resolutionLimit = 0.0; // subsegments and circumradii below this are not split
   double expectedVertices = 0.0; // from the size bounds (0: none): sizes the queue's tiles
-  const std::vector<RegionInfo>* regions = nullptr;
   const ProgressCallback* progress = nullptr;
   const TraceCallback* trace = nullptr; // samples in the triangulation's units (angles do not scale)
 };

@@ -462,7 +462,7 @@ RefinementSettings MeshingRun::refinementSettings()
 
   // What the size bounds ask for, before any of it is built: a request that
   // cannot fit in memory is refused here, at once (MeshEstimate.h).
-  const MeshEstimate estimate = estimateMesh(mesh_, settings);
+  const MeshEstimate estimate = estimateMesh(mesh_, settings, settings.maxSteinerPoints);
   if (estimate.sizeBoundTriangles > 0.0)
   {
     stats_.estimatedTriangles = estimate.triangles;

@@ -55,8 +55,8 @@
 // longer be Delaunay edges).
 #pragma once
 
-#include "Domain.h"
 #include "MeshTypes.h"
+#include "QualityBounds.h"
 #include "Triangulation.h"
 
 #include <cstdint>
@@ -66,18 +66,11 @@
 namespace ruppert
 {
 
-struct SmoothingSettings
+// The bounds are the refinement's (QualityBounds.h); a move keeps them as the
+// guarantee above says.
+struct SmoothingSettings : QualityBounds
 {
   int iterations = 0;
-  double minAngleDegrees = 0.0; // the refinement's angle bound (0: none)
-  double maxAngleDegrees = 0.0; // the refinement's maximum angle bound (0 or >= 180: none)
-  double maxArea = 0.0;         // scaled units, as in RefinementSettings; <= 0 off
-  double maxEdgeLength = 0.0;   // idem
-  const std::vector<RegionInfo>* regions = nullptr; // per-region area bounds
-  // Longest edge wanted at a point (scaled units, as in RefinementSettings);
-  // null: none. A move may not leave a triangle longer than the field at its
-  // centroid unless it already was and does not grow.
-  std::function<double(double, double)> sizeField;
   // Asked after every sweep (fraction 1: refinement is done); false throws Aborted.
   const ProgressCallback* progress = nullptr;
 };
