@@ -51,10 +51,11 @@ if(RUPPERT_INSTALL_CXX_PACKAGE)
   # cmake/RuppertMeshConfig.cmake.in finds threads and ParaView's VTK for them.
   install(TARGETS RuppertEngine EXPORT RuppertMeshTargets
     ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
-  install(FILES
-      Filters/Engine/RuppertMesher.h
-      Filters/Engine/TrianglePolyFile.h
-    DESTINATION "${RUPPERT_INSTALL_INCLUDEDIR}")
+  # The engine's public headers are the folder Filters/Engine/include, all of
+  # it (Filters/Engine/CMakeLists.txt says which and why).
+  install(DIRECTORY Filters/Engine/include/
+    DESTINATION "${RUPPERT_INSTALL_INCLUDEDIR}"
+    FILES_MATCHING PATTERN "*.h")
   if(NOT TARGET RuppertMesh::RuppertMeshFilters)
     # Without the VTK module nobody else installs the export set; with it,
     # vtk_module_build (Filters/VTK.cmake) exports and installs the same set

@@ -28,3 +28,7 @@ vtk_module_add_module(RuppertMesh::RuppertMeshFilters
     vtkRuppertSizeField.h
     vtkRuppertTraceFile.h)
 vtk_module_link(RuppertMesh::RuppertMeshFilters PRIVATE RuppertEngine)
+# Linking the engine gives its public headers (Filters/Engine/include); the
+# filter also drives the parallel refinement itself (ParallelMesher.h, under
+# MPI with HilbertCurve.h), which are the engine's private headers.
+vtk_module_include(RuppertMesh::RuppertMeshFilters PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Engine")

@@ -22,9 +22,22 @@ add_library(RuppertEngine STATIC
   PartUnion.cxx
   TrianglePolyFile.cxx
 )
-target_include_directories(RuppertEngine PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/RuppertMesh>)
+# Two kinds of headers. include/ holds the public ones, exactly what
+# `cmake --install` puts in <prefix>/include/RuppertMesh (the top-level
+# CMakeLists.txt installs the folder): RuppertMesher.h (the pipeline),
+# MeshTypes.h (its types) and TrianglePolyFile.h (.poly/.node files). They
+# include only each other and the standard library. Every other header here
+# is private to the engine: whoever links RuppertEngine sees include/ only.
+# A target that needs the engine's insides (the engine's tests, the VTK
+# module's parallel driver) adds this folder, ${PROJECT_SOURCE_DIR}/Filters/Engine,
+# to its own PRIVATE include directories, by name, so that every such use
+# can be found with grep.
+target_include_directories(RuppertEngine
+  PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${RUPPERT_INSTALL_INCLUDEDIR}>
+  PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR})
 # The error-free transformations (Two-Sum, Two-Product) are exact only if
 # the compiler evaluates them as written: no contraction of a * b + c into a
 # fused multiply-add other than the std::fma asked for.

@@ -18,5 +18,8 @@ add_executable(TestEngine
   EngineTestSupport.cxx
 )
 target_link_libraries(TestEngine PRIVATE RuppertEngine MeshVerifier GTest::gtest_main)
+# The tests reach into the engine (Predicates.h, Triangulation.h,
+# MeshEstimate.h, ...): its private headers, beside its sources.
+target_include_directories(TestEngine PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Engine")
 target_compile_definitions(TestEngine PRIVATE RUPPERT_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 gtest_discover_tests(TestEngine DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,4 +1,4 @@
-# Triangle .poly/.node reading and writing (Filters/Engine/TrianglePolyFile.h).
+# Triangle .poly/.node reading and writing (Filters/Engine/include/TrianglePolyFile.h).
 add_executable(TestTrianglePolyFile TestTrianglePolyFile.cxx)
 target_link_libraries(TestTrianglePolyFile PRIVATE RuppertEngine GTest::gtest_main)
 gtest_discover_tests(TestTrianglePolyFile)

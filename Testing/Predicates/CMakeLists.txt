@@ -6,4 +6,7 @@ find_package(CGAL REQUIRED)
 
 add_executable(TestPredicatesOracle TestPredicatesOracle.cxx)
 target_link_libraries(TestPredicatesOracle PRIVATE RuppertEngine CGAL::CGAL GTest::gtest_main)
+# The oracle tests the engine's private Predicates.h and WideRangePredicates.h,
+# which are beside its sources.
+target_include_directories(TestPredicatesOracle PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Engine")
 gtest_discover_tests(TestPredicatesOracle DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
