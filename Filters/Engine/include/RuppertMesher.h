@@ -1,4 +1,4 @@
-// RuppertMesher.h — the public surface of the RuppertMesh engine.
+// RuppertMesher.h — the RuppertMesh engine's pipeline: generateMesh.
 //
 // The engine turns a planar straight-line graph (PSLG: points, segments, hole
 // and region seeds) into a quality triangle mesh with Ruppert's Delaunay
