@@ -69,10 +69,14 @@ add_library(RuppertMeshTool STATIC
   "${PROJECT_SOURCE_DIR}/Tools/CommandLine.cxx"
   "${PROJECT_SOURCE_DIR}/Tools/InputReaders.cxx"
   "${PROJECT_SOURCE_DIR}/Tools/StatsReport.cxx"
+  "${PROJECT_SOURCE_DIR}/Tools/TableDescription.cxx"
   "${PROJECT_SOURCE_DIR}/Tools/VtkMessages.cxx")
 target_include_directories(RuppertMeshTool PUBLIC "${PROJECT_SOURCE_DIR}/Tools")
 target_link_libraries(RuppertMeshTool
   PUBLIC RuppertMesh::RuppertMeshFilters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  # MeshOptionTable.h (CommandLine.h's defaults) and MeshStatisticTable.h:
+  # the options and statistics the tool spells.
+  RuppertEngine
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json VTK::IOLegacy VTK::IOXML)
 add_executable(ruppert-mesh "${PROJECT_SOURCE_DIR}/Tools/ruppert-mesh.cxx")
 target_link_libraries(ruppert-mesh PRIVATE

@@ -20,6 +20,8 @@
 // vtkRuppertQuadraticTriangles.cxx; this file keeps the class.
 #include "vtkRuppertMeshFilter.h"
 
+#include "MeshOptionTable.h"
+
 #include "ParallelMesher.h"
 #include "RuppertMesher.h"
 #include "vtkRuppertDistributed.h"
@@ -133,10 +135,119 @@ std::string errorText(const std::string& event)
 
 vtkCxxSetObjectMacro(vtkRuppertMeshFilter, Controller, vtkMultiProcessController);
 
+// Every property's default is MeshOptionTable.h's, and every clamped
+// setter clamps to its range: the tool, the plugin and ruppertmesh read the
+// same table.
 vtkRuppertMeshFilter::vtkRuppertMeshFilter()
 {
+  namespace option = ruppert::option;
+  this->Plane = static_cast<int>(option::Plane.defaultValue);
+  this->PlanarityTolerance = static_cast<double>(option::PlanarityTolerance.defaultValue);
+  this->MinimumAngle = static_cast<double>(option::MinAngle.defaultValue);
+  this->MaximumArea = static_cast<double>(option::MaxArea.defaultValue);
+  this->MaximumEdgeLength = static_cast<double>(option::MaxEdge.defaultValue);
+  this->MaximumSteinerPoints = static_cast<vtkIdType>(option::MaxSteiner.defaultValue);
+  this->Domain = static_cast<int>(option::Domain.defaultValue);
+  this->HoleDetection = static_cast<int>(option::HoleRule.defaultValue);
+  this->SteinerPlacement = static_cast<int>(option::Placement.defaultValue);
+  this->MaximumAngle = static_cast<double>(option::MaxAngle.defaultValue);
+  this->SegmentSplitting = static_cast<int>(option::SegmentSplitting.defaultValue);
+  this->SmoothingIterations = static_cast<int>(option::Smooth.defaultValue);
+  this->NumberOfThreads = static_cast<int>(option::Threads.defaultValue);
+  this->MaximumMemory = static_cast<double>(option::MaxMemory.defaultValue);
+  this->ConformingSegments = option::Conforming.defaultValue != 0.0;
+  this->RelocateSteinerPoints = option::Relocate.defaultValue != 0.0;
+  this->OffCenters = option::OffCenters.defaultValue != 0.0;
+  this->QuadraticTriangles = option::Quadratic.defaultValue != 0.0;
+  this->Refine = option::Refine.defaultValue != 0.0;
   this->SetNumberOfInputPorts(3);
   this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+namespace
+{
+namespace option = ruppert::option;
+} // namespace
+
+template <typename T>
+void vtkRuppertMeshFilter::SetClamped(T& property, T value, const ruppert::OptionSpec& spec)
+{
+  const T clamped = static_cast<T>(option::clampToRange(spec, static_cast<double>(value)));
+  if (property != clamped)
+  {
+    property = clamped;
+    this->Modified();
+  }
+}
+
+void vtkRuppertMeshFilter::SetPlane(int value)
+{
+  this->SetClamped(this->Plane, value, option::Plane);
+}
+
+void vtkRuppertMeshFilter::SetPlanarityTolerance(double value)
+{
+  this->SetClamped(this->PlanarityTolerance, value, option::PlanarityTolerance);
+}
+
+void vtkRuppertMeshFilter::SetMinimumAngle(double value)
+{
+  this->SetClamped(this->MinimumAngle, value, option::MinAngle);
+}
+
+void vtkRuppertMeshFilter::SetMaximumArea(double value)
+{
+  this->SetClamped(this->MaximumArea, value, option::MaxArea);
+}
+
+void vtkRuppertMeshFilter::SetMaximumEdgeLength(double value)
+{
+  this->SetClamped(this->MaximumEdgeLength, value, option::MaxEdge);
+}
+
+void vtkRuppertMeshFilter::SetMaximumSteinerPoints(vtkIdType value)
+{
+  this->SetClamped(this->MaximumSteinerPoints, value, option::MaxSteiner);
+}
+
+void vtkRuppertMeshFilter::SetDomain(int value)
+{
+  this->SetClamped(this->Domain, value, option::Domain);
+}
+
+void vtkRuppertMeshFilter::SetHoleDetection(int value)
+{
+  this->SetClamped(this->HoleDetection, value, option::HoleRule);
+}
+
+void vtkRuppertMeshFilter::SetSteinerPlacement(int value)
+{
+  this->SetClamped(this->SteinerPlacement, value, option::Placement);
+}
+
+void vtkRuppertMeshFilter::SetMaximumAngle(double value)
+{
+  this->SetClamped(this->MaximumAngle, value, option::MaxAngle);
+}
+
+void vtkRuppertMeshFilter::SetSegmentSplitting(int value)
+{
+  this->SetClamped(this->SegmentSplitting, value, option::SegmentSplitting);
+}
+
+void vtkRuppertMeshFilter::SetSmoothingIterations(int value)
+{
+  this->SetClamped(this->SmoothingIterations, value, option::Smooth);
+}
+
+void vtkRuppertMeshFilter::SetNumberOfThreads(int value)
+{
+  this->SetClamped(this->NumberOfThreads, value, option::Threads);
+}
+
+void vtkRuppertMeshFilter::SetMaximumMemory(double value)
+{
+  this->SetClamped(this->MaximumMemory, value, option::MaxMemory);
 }
 
 vtkRuppertMeshFilter::~vtkRuppertMeshFilter()

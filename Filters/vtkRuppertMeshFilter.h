@@ -136,6 +136,11 @@
 #include "RuppertMeshFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+namespace ruppert
+{
+struct OptionSpec;
+}
+
 class vtkAlgorithmOutput;
 class vtkDataObject;
 class vtkDataSet;
@@ -191,7 +196,7 @@ public:
    * an axis plane when a coordinate is constant), XY, YZ or XZ (the dropped
    * coordinate must then be constant within PlanarityTolerance).
    */
-  vtkSetClampMacro(Plane, int, AUTO_PLANE, XZ_PLANE);
+  virtual void SetPlane(int value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(Plane, int);
   void SetPlaneToAuto() { this->SetPlane(AUTO_PLANE); }
   void SetPlaneToXY() { this->SetPlane(XY_PLANE); }
@@ -206,7 +211,7 @@ public:
    * diagonal of the input points' bounding box; farther is an error.
    * Default 1e-6.
    */
-  vtkSetClampMacro(PlanarityTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  virtual void SetPlanarityTolerance(double value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(PlanarityTolerance, double);
   ///@}
 
@@ -219,7 +224,7 @@ public:
    * refinement stops at its internal limit with a warning. At most 45.
    * Default 20.
    */
-  vtkSetClampMacro(MinimumAngle, double, 0.0, 45.0);
+  virtual void SetMinimumAngle(double value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(MinimumAngle, double);
   ///@}
 
@@ -227,7 +232,7 @@ public:
   /**
    * Upper bound on triangle area; 0 (the default) turns it off.
    */
-  vtkSetClampMacro(MaximumArea, double, 0.0, VTK_DOUBLE_MAX);
+  virtual void SetMaximumArea(double value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(MaximumArea, double);
   ///@}
 
@@ -236,7 +241,7 @@ public:
    * Upper bound on the longest edge of every triangle; 0 (the default)
    * turns it off.
    */
-  vtkSetClampMacro(MaximumEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  virtual void SetMaximumEdgeLength(double value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(MaximumEdgeLength, double);
   ///@}
 
@@ -245,7 +250,7 @@ public:
    * Most Steiner points refinement may insert; -1 (the default) for no
    * limit. When the budget runs out the output field array `Converged` is 0.
    */
-  vtkSetClampMacro(MaximumSteinerPoints, vtkIdType, -1, VTK_ID_MAX);
+  virtual void SetMaximumSteinerPoints(vtkIdType value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(MaximumSteinerPoints, vtkIdType);
   ///@}
 
@@ -254,7 +259,7 @@ public:
    * The part of the plane that is meshed: Interior (default), ConvexHull or
    * BoundingBox; see DomainModes.
    */
-  vtkSetClampMacro(Domain, int, INTERIOR, BOUNDING_BOX);
+  virtual void SetDomain(int value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(Domain, int);
   void SetDomainToInterior() { this->SetDomain(INTERIOR); }
   void SetDomainToConvexHull() { this->SetDomain(CONVEX_HULL); }
@@ -275,7 +280,7 @@ public:
    * meaning of a .poly file). Hole seeds remove and region seeds keep their
    * face under both rules.
    */
-  vtkSetClampMacro(HoleDetection, int, AUTO_HOLES, SEEDS_HOLES);
+  virtual void SetHoleDetection(int value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(HoleDetection, int);
   void SetHoleDetectionToAuto() { this->SetHoleDetection(AUTO_HOLES); }
   void SetHoleDetectionToNesting() { this->SetHoleDetection(NESTING_HOLES); }
@@ -317,7 +322,7 @@ public:
    * OffCenters Off means CIRCUMCENTER (see OffCenters). The placement applied
    * is the output's field data SteinerPlacement.
    */
-  vtkSetClampMacro(SteinerPlacement, int, OFF_CENTER, LOCALLY_OPTIMAL);
+  virtual void SetSteinerPlacement(int value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(SteinerPlacement, int);
   void SetSteinerPlacementToOffCenter() { this->SetSteinerPlacement(OFF_CENTER); }
   void SetSteinerPlacementToCircumcenter() { this->SetSteinerPlacement(CIRCUMCENTER); }
@@ -367,7 +372,7 @@ public:
    * triangle has an angle of 60 degrees or more, so a bound in (0, 60] is an
    * error; 90 to 120 is the useful range (no obtuse triangles at 90).
    */
-  vtkSetClampMacro(MaximumAngle, double, 0.0, 180.0);
+  virtual void SetMaximumAngle(double value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(MaximumAngle, double);
   ///@}
 
@@ -408,7 +413,7 @@ public:
     NO_BOUNDARY_STEINER_POINTS = 1,
     NO_SEGMENT_STEINER_POINTS = 2,
   };
-  vtkSetClampMacro(SegmentSplitting, int, SPLIT_SEGMENTS, NO_SEGMENT_STEINER_POINTS);
+  virtual void SetSegmentSplitting(int value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(SegmentSplitting, int);
   ///@}
 
@@ -447,7 +452,7 @@ public:
    * and keeps the size bounds. Same triangles and connectivity; the mesh may
    * no longer be exactly Delaunay.
    */
-  vtkSetClampMacro(SmoothingIterations, int, 0, 100);
+  virtual void SetSmoothingIterations(int value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(SmoothingIterations, int);
   ///@}
 
@@ -460,7 +465,7 @@ public:
    * Filters/Engine/ParallelMesher.h); the mesh is deterministic for a given
    * N and has about as many triangles as the serial one (0.1% more at 10 M).
    */
-  vtkSetClampMacro(NumberOfThreads, int, 1, 256);
+  virtual void SetNumberOfThreads(int value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
@@ -506,7 +511,7 @@ public:
    * has available (Linux MemAvailable; no check where unknown); -1: no check.
    * Memory that runs out anyway is the same kind of one-line error.
    */
-  vtkSetClampMacro(MaximumMemory, double, -1.0, VTK_DOUBLE_MAX);
+  virtual void SetMaximumMemory(double value); // clamped to the range of MeshOptionTable.h
   vtkGetMacro(MaximumMemory, double);
   ///@}
 
@@ -545,30 +550,34 @@ protected:
   bool MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput, vtkUnstructuredGrid* output,
     vtkMultiProcessController* partsController = nullptr, int ghostLevels = 0, bool* meshedInParts = nullptr);
 
-  double MinimumAngle = 20.0;
-  double MaximumArea = 0.0;
-  double MaximumEdgeLength = 0.0;
-  vtkIdType MaximumSteinerPoints = -1;
-  int Domain = INTERIOR;
-  int HoleDetection = AUTO_HOLES;
-  bool ConformingSegments = false;
-  int SteinerPlacement = LOCALLY_OPTIMAL;
-  bool RelocateSteinerPoints = true;
-  bool OffCenters = true;
-  double MaximumAngle = 0.0;
+  double MinimumAngle; // MeshOptionTable.h's default (the constructor)
+  double MaximumArea; // MeshOptionTable.h's default (the constructor)
+  double MaximumEdgeLength; // MeshOptionTable.h's default (the constructor)
+  vtkIdType MaximumSteinerPoints; // MeshOptionTable.h's default (the constructor)
+  int Domain; // MeshOptionTable.h's default (the constructor)
+  int HoleDetection; // MeshOptionTable.h's default (the constructor)
+  bool ConformingSegments; // MeshOptionTable.h's default (the constructor)
+  int SteinerPlacement; // MeshOptionTable.h's default (the constructor)
+  bool RelocateSteinerPoints; // MeshOptionTable.h's default (the constructor)
+  bool OffCenters; // MeshOptionTable.h's default (the constructor)
+  double MaximumAngle; // MeshOptionTable.h's default (the constructor)
   char* TraceFile = nullptr;
-  int SegmentSplitting = SPLIT_SEGMENTS;
-  bool Refine = true;
-  int SmoothingIterations = 0;
-  int NumberOfThreads = 1;
+  int SegmentSplitting; // MeshOptionTable.h's default (the constructor)
+  bool Refine; // MeshOptionTable.h's default (the constructor)
+  int SmoothingIterations; // MeshOptionTable.h's default (the constructor)
+  int NumberOfThreads; // MeshOptionTable.h's default (the constructor)
   char* SizeArrayName = nullptr;
-  bool QuadraticTriangles = false;
-  int Plane = AUTO_PLANE;
-  double PlanarityTolerance = 1e-6;
-  double MaximumMemory = 0.0;
+  bool QuadraticTriangles; // MeshOptionTable.h's default (the constructor)
+  int Plane; // MeshOptionTable.h's default (the constructor)
+  double PlanarityTolerance; // MeshOptionTable.h's default (the constructor)
+  double MaximumMemory; // MeshOptionTable.h's default (the constructor)
   vtkMultiProcessController* Controller = nullptr;
 
 private:
+  // property = value clamped to spec's range; Modified() if it changed.
+  template <typename T>
+  void SetClamped(T& property, T value, const ruppert::OptionSpec& spec);
+
   vtkRuppertMeshFilter(const vtkRuppertMeshFilter&) = delete;
   void operator=(const vtkRuppertMeshFilter&) = delete;
 };

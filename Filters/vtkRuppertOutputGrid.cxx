@@ -3,6 +3,8 @@
 
 #include "vtkRuppertPointData.h"
 
+#include "MeshStatisticTable.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -166,64 +168,51 @@ void addText(vtkFieldData* fieldData, const char* name, const char* value)
   fieldData->AddArray(array);
 }
 
-void addStatistics(vtkFieldData* fieldData, const ruppert::MeshStats& stats)
+// Every statistic of MeshStatisticTable.h as a field data array of its
+// name (the smoothing ones when smoothing ran); the first refusals' places
+// are addRefusalPlaces's, in 3D.
+void addStatistics(vtkFieldData* fieldData, const ruppert::MeshStats& stats, const ruppert::MeshOptions& options)
 {
-  addCount(fieldData, "InputVertices", stats.inputVertices);
-  addCount(fieldData, "InputSegments", stats.inputSegments);
-  addCount(fieldData, "MergedDuplicatePoints", stats.mergedDuplicatePoints);
-  addCount(fieldData, "DroppedZeroLengthSegments", stats.droppedZeroLengthSegments);
-  addCount(fieldData, "DroppedRepeatedSegments", stats.droppedRepeatedSegments);
-  addCount(fieldData, "SegmentIntersections", stats.segmentIntersections);
-  addCount(fieldData, "PointsSplittingSegments", stats.pointsSplittingSegments);
-  addCount(fieldData, "ClosedLoopFaces", stats.closedLoopFaces);
-  addCount(fieldData, "HolesFromNesting", stats.holesFromNesting);
-  addCount(fieldData, "HolesFromSeeds", stats.holesFromSeeds);
-  addText(fieldData, "HoleRule", ruppert::toString(stats.holeRule));
-  addCount(fieldData, "OutputVertices", stats.outputVertices);
-  addCount(fieldData, "Triangles", stats.triangles);
-  addCount(fieldData, "SegmentSplitVertices", stats.segmentSplitVertices);
-  addCount(fieldData, "TriangleSplitVertices", stats.triangleSplitVertices);
-  addCount(fieldData, "IntersectionVertices", stats.intersectionVertices);
-  addCount(fieldData, "SteinerPoints", stats.steinerPoints);
-  addReal(fieldData, "MinAngleReached", stats.minAngleDegrees);
-  addReal(fieldData, "MaxAngleReached", stats.maxAngleDegrees);
-  addCount(fieldData, "TrianglesBelowBoundAtSmallInputAngles",
-    stats.trianglesBelowBoundAtSmallInputAngles);
-  addCount(fieldData, "PointsRefusedAtProtectedSegments", stats.pointsRefusedAtProtectedSegments);
-  addCount(fieldData, "Relocations", stats.relocations);
-  addCount(fieldData, "TrianglesAboveMaxAngleAtInputAngles", stats.trianglesAboveMaxAngleAtInputAngles);
-  addCount(fieldData, "RefusedAtResolutionLimit", stats.refusedAtResolutionLimit);
-  addCount(fieldData, "RefusedThinFan", stats.refusedThinFan);
-  addCount(fieldData, "RefusedBoundaryRounding", stats.refusedBoundaryRounding);
-  auto converged = vtkSmartPointer<vtkIntArray>::New();
-  converged->SetName("Converged");
-  converged->InsertNextValue(stats.converged ? 1 : 0);
-  fieldData->AddArray(converged);
-  addReal(fieldData, "Seconds", stats.seconds);
-  if (stats.smoothingSweeps > 0)
+  for (const ruppert::StatisticSpec& spec : ruppert::statisticTable())
   {
-    addCount(fieldData, "SmoothingFreeVertices", stats.smoothingFreeVertices);
-    addCount(fieldData, "SmoothedVertices", stats.smoothedVertices);
-    addCount(fieldData, "SmoothingMoves", stats.smoothingMoves);
-    addCount(fieldData, "SmoothingSweeps", stats.smoothingSweeps);
-    addReal(fieldData, "SmoothingSeconds", stats.smoothingSeconds);
-    addReal(fieldData, "MinAngleBeforeSmoothing", stats.anglesBeforeSmoothing.minAngleDegrees);
-    addReal(fieldData, "MinAngleAfterSmoothing", stats.anglesAfterSmoothing.minAngleDegrees);
-    addReal(fieldData, "MeanMinAngleBeforeSmoothing", stats.anglesBeforeSmoothing.meanMinAngleDegrees);
-    addReal(fieldData, "MeanMinAngleAfterSmoothing", stats.anglesAfterSmoothing.meanMinAngleDegrees);
-    for (const auto& [name, distribution] :
-      { std::pair<const char*, const ruppert::AngleDistribution*>{ "MinAngleHistogramBeforeSmoothing",
-          &stats.anglesBeforeSmoothing },
-        { "MinAngleHistogramAfterSmoothing", &stats.anglesAfterSmoothing } })
+    if (spec.onlyWithSmoothing && stats.smoothingSweeps == 0)
     {
-      // One tuple per 5-degree bin: [0, 5), [5, 10), ..., [55, 60].
-      auto histogram = vtkSmartPointer<vtkIdTypeArray>::New();
-      histogram->SetName(name);
-      for (const std::uint32_t count : distribution->histogram)
+      continue;
+    }
+    const ruppert::StatisticValue value = spec.read(stats, options);
+    switch (spec.kind)
+    {
+      case ruppert::StatisticKind::Count:
+        addCount(fieldData, spec.vtkArray, static_cast<std::uint64_t>(value.number));
+        break;
+      case ruppert::StatisticKind::Real:
+        addReal(fieldData, spec.vtkArray, value.number);
+        break;
+      case ruppert::StatisticKind::Flag:
       {
-        histogram->InsertNextValue(static_cast<vtkIdType>(count));
+        auto flag = vtkSmartPointer<vtkIntArray>::New();
+        flag->SetName(spec.vtkArray);
+        flag->InsertNextValue(value.number != 0.0 ? 1 : 0);
+        fieldData->AddArray(flag);
+        break;
       }
-      fieldData->AddArray(histogram);
+      case ruppert::StatisticKind::Text:
+        addText(fieldData, spec.vtkArray, value.text);
+        break;
+      case ruppert::StatisticKind::Histogram:
+      {
+        // One tuple per 5-degree bin: [0, 5), [5, 10), ..., [55, 60].
+        auto histogram = vtkSmartPointer<vtkIdTypeArray>::New();
+        histogram->SetName(spec.vtkArray);
+        for (std::size_t i = 0; i < value.binCount; ++i)
+        {
+          histogram->InsertNextValue(static_cast<vtkIdType>(value.bins[i]));
+        }
+        fieldData->AddArray(histogram);
+        break;
+      }
+      case ruppert::StatisticKind::Places:
+        break;
     }
   }
 }
@@ -248,15 +237,6 @@ void addRefusalPlaces(
   }
   fieldData->AddArray(places);
   fieldData->AddArray(causes);
-}
-
-// The options the engine was given that are not a property's value as set:
-// OffCenters may change the placement, and MaximumAngle 0 or 180 is none.
-void addAppliedOptions(vtkFieldData* fieldData, const ruppert::MeshOptions& options)
-{
-  addText(fieldData, "SteinerPlacement", ruppert::toString(options.placement));
-  const bool maxAngleBound = options.maxAngleDegrees > 0.0 && options.maxAngleDegrees < 180.0;
-  addReal(fieldData, "MaximumAngleBound", maxAngleBound ? options.maxAngleDegrees : 0.0);
 }
 
 void addVector(vtkFieldData* fieldData, const char* name, const std::array<double, 3>& value)
@@ -416,9 +396,8 @@ void fillGrid(ruppert::MeshOutput& mesh, const vtkRuppertPlanarInput::PlanarGrap
   grid->GetPointData()->AddArray(inputIds);
 
   vtkFieldData* fieldData = grid->GetFieldData();
-  addStatistics(fieldData, mesh.stats);
+  addStatistics(fieldData, mesh.stats, options);
   addRefusalPlaces(fieldData, mesh.stats, graph.frame);
-  addAppliedOptions(fieldData, options);
   auto segmentEdges = vtkSmartPointer<vtkIdTypeArray>::New();
   segmentEdges->SetName("SegmentEdges");
   segmentEdges->SetNumberOfComponents(2);

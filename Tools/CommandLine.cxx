@@ -16,6 +16,8 @@
 
 #include "ToolFailure.h"
 
+#include "MeshOptionTable.h"
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -32,77 +34,137 @@
 namespace ruppert_mesh
 {
 
-const char* const kUsage =
-  "usage: ruppert-mesh INPUT OUTPUT [options]\n"
-  "\n"
-  "Mesh the planar straight-line graph in INPUT with Ruppert's Delaunay refinement\n"
-  "and write the quality triangle mesh to OUTPUT.\n"
-  "\n"
-  "  INPUT   .poly or .node (Triangle's formats), .vtp (VTK XML polydata) or\n"
-  "          .vtk (legacy VTK polydata): lines, polylines and polygon edges are\n"
-  "          segments, vertices are isolated points\n"
-  "  OUTPUT  .vtu (VTK XML unstructured grid) or .vtk (legacy VTK)\n"
-  "\n"
-  "options:\n"
-  "  -q, --min-angle DEG     smallest angle allowed, 0..45 degrees (default 20; 0: off)\n"
-  "      --max-angle DEG     largest angle allowed, above 60 degrees (default 0: off;\n"
-  "                          90..120 is the useful range), except where the input\n"
-  "                          makes a larger one\n"
-  "  -a, --max-area AREA     largest triangle area allowed (default 0: off)\n"
-  "      --max-edge L        longest triangle edge allowed (default 0: off)\n"
-  "  -S, --max-steiner N     at most N Steiner points (default: no limit)\n"
-  "  -j, --threads N         refine in N parts on N threads when the size bounds ask\n"
-  "                          for a large mesh (default 1: the serial engine)\n"
-  "      --domain MODE       interior (default: inside closed loops, minus holes),\n"
-  "                          hull (convex hull) or box (bounding square, 3x the span)\n"
-  "      --holes RULE        which enclosed faces are holes: auto (default: seeds for\n"
-  "                          .poly/.node, nesting otherwise), nesting (loops inside\n"
-  "                          a face are one deeper, even depths are holes; regions\n"
-  "                          sharing borders are one depth) or seeds (Triangle's -p:\n"
-  "                          only hole points make holes)\n"
-  "      --conforming        recover segments by splitting them (conforming Delaunay)\n"
-  "                          instead of inserting them as constraints\n"
-  "      --no-boundary-steiner  no Steiner points on the domain's boundary (outer\n"
-  "                          boundary and holes keep the input's vertices)\n"
-  "      --no-segment-steiner   no Steiner points on any segment\n"
-  "      --placement WHERE   where skinny triangles are split: locally-optimal\n"
-  "                          (default; Erten and Ungor's points: fewest triangles,\n"
-  "                          converges up to ~40 degrees), off-center (Ungor's\n"
-  "                          off-centers, up to ~34) or circumcenter (Ruppert's paper)\n"
-  "      --circumcenters     the same as --placement circumcenter\n"
-  "      --no-relocation     insert a point for every skinny triangle, never move\n"
-  "                          a Steiner point instead (with relocation: fewer\n"
-  "                          triangles, and convergence up to 40 degrees)\n"
-  "      --no-refine         output the (constrained) Delaunay triangulation only\n"
-  "      --size-array NAME   a size field: the input's point array NAME gives the\n"
-  "                          longest edge wanted near each input point, interpolated\n"
-  "                          along and between the input lines (e.g. Attribute0 of a\n"
-  "                          .poly file's vertex attributes)\n"
-  "      --size-field FILE   read the --size-array NAME from FILE instead: a background\n"
-  "                          dataset (.vtu, .vti, .vtp, .vts, .vtr or legacy .vtk: a\n"
-  "                          mesh, an image) whose point array NAME is interpolated at\n"
-  "                          triangle centroids; outside it, no size is asked for\n"
-  "      --smooth N          N sweeps (0..100, default 0: off) of smoothing after\n"
-  "                          refinement: free Steiner points move toward their\n"
-  "                          optimal-Delaunay position, never lowering the smallest\n"
-  "                          angle nor breaking a bound; input points and points on\n"
-  "                          segments stay put\n"
-  "      --quadratic         write quadratic triangles (VTK_QUADRATIC_TRIANGLE): the\n"
-  "                          same mesh with a shared node at every edge's midpoint\n"
-  "      --max-memory SIZE   refuse at once, before refining, a request whose mesh\n"
-  "                          would need more memory than SIZE (bytes, or with K, M,\n"
-  "                          G, T: powers of 1024, e.g. 800M, 2G, 1.5T); 0 (default):\n"
-  "                          the memory available; none: no check\n"
-  "      --stats FILE.json   write the mesh statistics as JSON\n"
-  "      --trace FILE.csv    write the refinement's progress as CSV, one row per\n"
-  "                          sample: steiner_points,triangles,min_angle_deg,\n"
-  "                          encroached_queue,bad_queue (serial engine only)\n"
-  "      --quiet             print neither statistics nor progress\n"
-  "  -h, --help              print this help\n"
-  "\n"
-  "On success the exit status is 0 and a statistics summary is printed on stdout.\n"
-  "On bad usage or bad input the exit status is non-zero and one line on stderr\n"
-  "names the problem.\n";
+namespace
+{
+
+namespace option = ruppert::option;
+
+// "20", "0.000001", "inf": a table value as the help prints it.
+std::string printed(double value)
+{
+  if (value == option::kUnbounded)
+  {
+    return "inf";
+  }
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+// "(default 20; 0..45)", "(default interior; interior, hull, box)", "(on by
+// default)": what the table says of an option, for the help.
+std::string defaultAndRange(const ruppert::OptionSpec& spec)
+{
+  switch (spec.kind)
+  {
+    case ruppert::OptionKind::Flag:
+      return "(off by default)";
+    case ruppert::OptionKind::Text:
+      return "(default: none)";
+    case ruppert::OptionKind::Choice:
+    {
+      std::string names;
+      for (const ruppert::OptionChoice& choice : spec)
+      {
+        names += (names.empty() ? "" : ", ") + std::string(choice.name);
+      }
+      return "(default " + std::string(option::choiceName(spec, static_cast<int>(spec.defaultValue))) + "; " +
+        names + ")";
+    }
+    default:
+      break;
+  }
+  const std::string high = spec.maximum >= option::kLargestCount ? "inf" : printed(spec.maximum);
+  return "(default " + printed(spec.defaultValue) + "; " + printed(spec.minimum) + ".." + high + ")";
+}
+
+// "  -q, --min-angle DEG" padded to the help's column, then the meaning and
+// the default wrapped at 80 characters.
+std::string helpLine(const std::string& flags, const std::string& text)
+{
+  std::string spelled = "  " + flags;
+  for (std::size_t comma = spelled.find(','); comma != std::string::npos; comma = spelled.find(',', comma + 2))
+  {
+    spelled.insert(comma + 1, " ");
+  }
+  if (spelled.rfind("  --", 0) == 0)
+  {
+    spelled.insert(2, "    "); // long-only options line up under the short ones' long spellings
+  }
+  constexpr std::size_t kColumn = 26;
+  std::string out = spelled;
+  std::string line = spelled.size() < kColumn ? spelled + std::string(kColumn - spelled.size(), ' ') : "";
+  if (line.empty())
+  {
+    out += "\n";
+    line = std::string(kColumn, ' ');
+  }
+  else
+  {
+    out.clear();
+  }
+  std::istringstream words(text);
+  std::string word;
+  bool first = true;
+  while (words >> word)
+  {
+    if (!first && line.size() + 1 + word.size() > 80)
+    {
+      out += line + "\n";
+      line = std::string(kColumn, ' ');
+      first = true;
+    }
+    line += (first ? "" : " ") + word;
+    first = false;
+  }
+  return out + line + "\n";
+}
+
+} // namespace
+
+std::string usage()
+{
+  std::string text =
+    "usage: ruppert-mesh INPUT OUTPUT [options]\n"
+    "\n"
+    "Mesh the planar straight-line graph in INPUT with Ruppert's Delaunay refinement\n"
+    "and write the quality triangle mesh to OUTPUT.\n"
+    "\n"
+    "  INPUT   .poly or .node (Triangle's formats), .vtp (VTK XML polydata) or\n"
+    "          .vtk (legacy VTK polydata): lines, polylines and polygon edges are\n"
+    "          segments, vertices are isolated points\n"
+    "  OUTPUT  .vtu (VTK XML unstructured grid) or .vtk (legacy VTK)\n"
+    "\n"
+    "options (the same as the filter's properties and ruppertmesh.mesh()'s keywords;\n"
+    "ruppert-mesh --describe prints them all as JSON):\n";
+  for (const ruppert::OptionSpec* spec : option::kAll)
+  {
+    const std::string flags = spec->toolFlags;
+    if (!flags.empty())
+    {
+      const bool turnsOff = spec->kind == ruppert::OptionKind::Flag && spec->defaultValue != 0.0;
+      text += turnsOff ? helpLine(flags, std::string("turns off (on by default): ") + spec->meaning)
+                       : helpLine(flags, std::string(spec->meaning) + " " + defaultAndRange(*spec));
+    }
+  }
+  text += helpLine("--no-boundary-steiner", "the same as --segment-splitting not-on-boundary");
+  text += helpLine("--no-segment-steiner", "the same as --segment-splitting not-on-segments");
+  text += helpLine("--size-field FILE",
+    "read the --size-array NAME from FILE instead: a background dataset (.vtu, .vti, .vtp, .vts, .vtr or legacy "
+    ".vtk) whose point array NAME is interpolated at triangle centroids; outside it, no size is asked for");
+  text += helpLine("--stats FILE.json", "write the mesh statistics as JSON");
+  text += helpLine("--quiet", "print neither statistics nor progress");
+  text += helpLine("--describe", "print every option and statistic (names on every face, defaults, ranges) as JSON");
+  text += helpLine("-h,--help", "print this help");
+  text += "\n"
+          "--max-memory takes bytes, or K, M, G, T (powers of 1024: 800M, 2G), 0 for the\n"
+          "memory available, none for no check. --max-angle must be above 60 (0: none).\n"
+          "\n"
+          "On success the exit status is 0 and a statistics summary is printed on stdout.\n"
+          "On bad usage or bad input the exit status is non-zero and one line on stderr\n"
+          "names the problem.\n";
+  return text;
+}
 
 std::string lowerExtension(const std::string& path)
 {
@@ -119,47 +181,31 @@ std::string lowerExtension(const std::string& path)
 }
 
 // The names of the filter's enumerations on the command line and in the
-// stats JSON, each in the order of the enumeration's values
-// (vtkRuppertMeshFilter::DomainModes, HoleDetectionModes, SteinerPlacements
-// (the engine's own names, ruppert::toString), SegmentSplittingModes).
-namespace
-{
-
-using Names = std::vector<const char*>;
-const Names kDomains = { "interior", "hull", "box" };
-const Names kHoleRules = { "auto", "nesting", "seeds" };
-const Names kPlacements = { "off-center", "circumcenter", "locally-optimal" };
-const Names kSegmentSplittings = { "allowed", "not-on-boundary", "not-on-segments" };
-
-const char* nameOf(const Names& names, int value)
-{
-  return names[static_cast<std::size_t>(std::clamp(value, 0, static_cast<int>(names.size()) - 1))];
-}
-
-} // namespace
-
+// stats JSON: MeshOptionTable.h's.
 const char* domainName(int domain)
 {
-  return nameOf(kDomains, domain);
+  return option::choiceName(option::Domain, domain);
 }
 
 const char* holesName(int holes)
 {
-  return nameOf(kHoleRules, holes);
+  return option::choiceName(option::HoleRule, holes);
 }
 
 const char* placementName(int placement)
 {
-  return nameOf(kPlacements, placement);
+  return option::choiceName(option::Placement, placement);
 }
 
 const char* segmentSplittingName(int splitting)
 {
-  return nameOf(kSegmentSplittings, splitting);
+  return option::choiceName(option::SegmentSplitting, splitting);
 }
 
 namespace
 {
+
+constexpr double kUnbounded = std::numeric_limits<double>::max(); // printed as "inf)" in a range
 
 double parseReal(const std::string& option, const std::string& text, double low, double high)
 {
@@ -185,35 +231,6 @@ double parseReal(const std::string& option, const std::string& text, double low,
     throw Failure{ message.str(), kExitUsage };
   }
   return value;
-}
-
-long long parseCount(const std::string& option, const std::string& text)
-{
-  char* end = nullptr;
-  errno = 0;
-  const long long value = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
-  {
-    throw Failure{ option + ": '" + text + "' is not an integer", kExitUsage };
-  }
-  if (value < 0)
-  {
-    throw Failure{ option + ": " + text + " is negative", kExitUsage };
-  }
-  return value;
-}
-
-// A count in [low, high].
-int parseCountIn(const std::string& option, const std::string& text, long long low, long long high)
-{
-  const long long count = parseCount(option, text);
-  if (count < low || count > high)
-  {
-    throw Failure{ option + ": " + std::to_string(count) + " is out of range [" + std::to_string(low) + ", " +
-        std::to_string(high) + "]",
-      kExitUsage };
-  }
-  return static_cast<int>(count);
 }
 
 // --max-memory: bytes, or a number with K, M, G or T (powers of 1024;
@@ -265,22 +282,47 @@ long long parseMemory(const std::string& option, const std::string& text)
   return value > 0.0 ? std::max(1LL, static_cast<long long>(bytes)) : 0;
 }
 
-// One of `names` (in the order of the filter's enumeration values).
-int parseChoice(const std::string& option, const std::string& text, const Names& names)
+// One of the choices of `spec`, by name; its value (the filter's
+// enumeration value).
+int parseChoice(const std::string& option, const std::string& text, const ruppert::OptionSpec& spec)
 {
-  for (std::size_t i = 0; i < names.size(); ++i)
+  if (const ruppert::OptionChoice* choice = option::choiceNamed(spec, text.c_str()))
   {
-    if (text == names[i])
-    {
-      return static_cast<int>(i);
-    }
+    return choice->value;
   }
   std::string list;
-  for (const char* name : names)
+  for (const ruppert::OptionChoice& choice : spec)
   {
-    list += (list.empty() ? "" : ", ") + std::string(name);
+    list += (list.empty() ? "" : ", ") + std::string(choice.name);
   }
   throw Failure{ option + ": '" + text + "' is not one of " + list, kExitUsage };
+}
+
+// A number within spec's range; a Real's upper bound may be unbounded.
+double parseInRange(const std::string& option, const std::string& text, const ruppert::OptionSpec& spec)
+{
+  return parseReal(option, text, spec.minimum, spec.maximum == option::kUnbounded ? kUnbounded : spec.maximum);
+}
+
+// A whole number within spec's range.
+long long parseCountInRange(const std::string& option, const std::string& text, const ruppert::OptionSpec& spec)
+{
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
+  {
+    throw Failure{ option + ": '" + text + "' is not an integer", kExitUsage };
+  }
+  if (!option::inRange(spec, static_cast<double>(value)))
+  {
+    const std::string high =
+      spec.maximum >= option::kLargestCount ? "inf)" : std::to_string(static_cast<long long>(spec.maximum)) + "]";
+    throw Failure{ option + ": " + text + " is out of range [" +
+        std::to_string(static_cast<long long>(spec.minimum)) + ", " + high,
+      kExitUsage };
+  }
+  return value;
 }
 
 // The options as CLI11 sees them: every spelling of every option is a CLI11
@@ -356,55 +398,71 @@ private:
   std::vector<std::string> Spellings;
 };
 
-constexpr double kUnbounded = std::numeric_limits<double>::max(); // printed as "inf)" in a range
+// The spellings of spec's tool flags, without the value's placeholder:
+// "-q,--min-angle" of "-q,--min-angle DEG".
+std::string spellings(const ruppert::OptionSpec& spec)
+{
+  const std::string flags = spec.toolFlags;
+  return flags.substr(0, flags.find(' '));
+}
 
+// Each option of MeshOptionTable.h the tool has, with the table's range
+// and names; then the tool's own (files, output, --help).
 void declareOptions(OptionTable& table, Options& options)
 {
   table.flag("-h,--help", [&] { options.help = true; });
-  table.value("-q,--min-angle", [&](const std::string& name, const std::string& text) {
-    options.minAngle = parseReal(name, text, 0.0, 45.0);
-  });
-  // Only a number here: whether a maximum angle can be met (above 60
+  table.flag("--describe", [&] { options.describe = true; });
+  auto real = [&](const ruppert::OptionSpec& spec, double& value) {
+    table.value(spellings(spec), [&value, &spec](const std::string& name, const std::string& text) {
+      value = parseInRange(name, text, spec);
+    });
+  };
+  auto count = [&](const ruppert::OptionSpec& spec, auto& value) {
+    table.value(spellings(spec), [&value, &spec](const std::string& name, const std::string& text) {
+      value = static_cast<std::remove_reference_t<decltype(value)>>(parseCountInRange(name, text, spec));
+    });
+  };
+  auto choice = [&](const ruppert::OptionSpec& spec, int& value) {
+    table.value(spellings(spec), [&value, &spec](const std::string& name, const std::string& text) {
+      value = parseChoice(name, text, spec);
+    });
+  };
+  auto flip = [&](const ruppert::OptionSpec& spec, bool& value) {
+    table.flag(spellings(spec), [&value, &spec] { value = spec.defaultValue == 0.0; });
+  };
+  auto name = [&](const ruppert::OptionSpec& spec, std::string& value) {
+    table.value(spellings(spec), [&value](const std::string&, const std::string& text) { value = text; });
+  };
+  real(option::MinAngle, options.minAngle);
+  // Only the range here: whether a maximum angle can be met (above 60
   // degrees) is the engine's to say, in its own words.
-  table.value("--max-angle", [&](const std::string& name, const std::string& text) {
-    options.maxAngle = parseReal(name, text, 0.0, 180.0);
-  });
-  table.value("-a,--max-area", [&](const std::string& name, const std::string& text) {
-    options.maxArea = parseReal(name, text, 0.0, kUnbounded);
-  });
-  table.value("--max-edge", [&](const std::string& name, const std::string& text) {
-    options.maxEdge = parseReal(name, text, 0.0, kUnbounded);
-  });
-  table.value("-S,--max-steiner",
-    [&](const std::string& name, const std::string& text) { options.maxSteiner = parseCount(name, text); });
-  table.value("--domain",
-    [&](const std::string& name, const std::string& text) { options.domain = parseChoice(name, text, kDomains); });
-  table.value("--holes",
-    [&](const std::string& name, const std::string& text) { options.holes = parseChoice(name, text, kHoleRules); });
-  table.flag("--conforming", [&] { options.conforming = true; });
+  real(option::MaxAngle, options.maxAngle);
+  real(option::MaxArea, options.maxArea);
+  real(option::MaxEdge, options.maxEdge);
+  count(option::MaxSteiner, options.maxSteiner);
+  choice(option::Domain, options.domain);
+  choice(option::HoleRule, options.holes);
+  flip(option::Conforming, options.conforming);
+  choice(option::Placement, options.placement);
+  flip(option::Relocate, options.relocate);
+  flip(option::Refine, options.refine);
+  count(option::Smooth, options.smooth);
+  choice(option::SegmentSplitting, options.segmentSplitting);
   table.flag("--no-boundary-steiner",
     [&] { options.segmentSplitting = vtkRuppertMeshFilter::NO_BOUNDARY_STEINER_POINTS; });
   table.flag("--no-segment-steiner",
     [&] { options.segmentSplitting = vtkRuppertMeshFilter::NO_SEGMENT_STEINER_POINTS; });
-  table.value("--placement", [&](const std::string& name, const std::string& text) {
-    options.placement = parseChoice(name, text, kPlacements);
-  });
-  table.flag("--circumcenters", [&] { options.placement = vtkRuppertMeshFilter::CIRCUMCENTER; });
-  table.flag("--no-relocation", [&] { options.relocate = false; });
-  table.flag("--no-refine", [&] { options.refine = false; });
-  table.value("--smooth", [&](const std::string& name, const std::string& text) {
-    options.smooth = parseCountIn(name, text, 0, 100);
-  });
-  table.value("-j,--threads", [&](const std::string& name, const std::string& text) {
-    options.threads = parseCountIn(name, text, 1, 256);
-  });
-  table.value("--size-array", [&](const std::string&, const std::string& text) { options.sizeArray = text; });
+  count(option::Threads, options.threads);
+  table.value(spellings(option::MaxMemory),
+    [&](const std::string& spelling, const std::string& text) { options.maxMemory = parseMemory(spelling, text); });
+  flip(option::Quadratic, options.quadratic);
+  name(option::SizeArray, options.sizeArray);
+  name(option::Trace, options.traceFile);
+  // --circumcenters (the table's OffCenters off) sets the placement, as it
+  // always has: the last of it and --placement wins.
+  table.flag(spellings(option::OffCenters), [&] { options.placement = vtkRuppertMeshFilter::CIRCUMCENTER; });
   table.value("--size-field", [&](const std::string&, const std::string& text) { options.sizeField = text; });
-  table.flag("--quadratic", [&] { options.quadratic = true; });
-  table.value("--max-memory",
-    [&](const std::string& name, const std::string& text) { options.maxMemory = parseMemory(name, text); });
   table.value("--stats", [&](const std::string&, const std::string& text) { options.statsFile = text; });
-  table.value("--trace", [&](const std::string&, const std::string& text) { options.traceFile = text; });
   table.flag("--quiet", [&] { options.quiet = true; });
 }
 
@@ -449,7 +507,7 @@ Options parseArguments(int argc, char* argv[])
     const std::size_t equals = extra.rfind("--", 0) == 0 ? extra.find('=') : std::string::npos;
     throw Failure{ "unknown option " + extra.substr(0, equals) + " (see ruppert-mesh --help)", kExitUsage };
   }
-  if (options.help)
+  if (options.help || options.describe)
   {
     return options;
   }

@@ -9,6 +9,7 @@
 // ruppert-mesh --help)"); --help returns Options with help set.
 #pragma once
 
+#include "MeshOptionTable.h"
 #include "vtkRuppertMeshFilter.h"
 
 #include <string>
@@ -16,36 +17,38 @@
 namespace ruppert_mesh
 {
 
+// What the user asked for; the defaults are MeshOptionTable.h's.
 struct Options
 {
   std::string input;
   std::string output;
-  double minAngle = 20.0;
-  double maxArea = 0.0;
-  double maxEdge = 0.0;
-  double maxAngle = 0.0; // 0: no maximum angle bound
-  long long maxSteiner = -1;
-  int domain = vtkRuppertMeshFilter::INTERIOR;
-  int holes = vtkRuppertMeshFilter::AUTO_HOLES;
-  bool conforming = false;
-  int placement = vtkRuppertMeshFilter::LOCALLY_OPTIMAL; // vtkRuppertMeshFilter::SteinerPlacements
-  bool relocate = true;
-  int segmentSplitting = vtkRuppertMeshFilter::SPLIT_SEGMENTS;
-  bool refine = true;
-  int smooth = 0;
-  int threads = 1;
-  bool quadratic = false;
+  double minAngle = ruppert::option::MinAngle.defaultValue;
+  double maxArea = ruppert::option::MaxArea.defaultValue;
+  double maxEdge = ruppert::option::MaxEdge.defaultValue;
+  double maxAngle = ruppert::option::MaxAngle.defaultValue; // 0: no maximum angle bound
+  long long maxSteiner = static_cast<long long>(ruppert::option::MaxSteiner.defaultValue);
+  int domain = static_cast<int>(ruppert::option::Domain.defaultValue);    // vtkRuppertMeshFilter::DomainModes
+  int holes = static_cast<int>(ruppert::option::HoleRule.defaultValue);   // vtkRuppertMeshFilter::HoleDetectionModes
+  bool conforming = ruppert::option::Conforming.defaultValue != 0.0;
+  int placement = static_cast<int>(ruppert::option::Placement.defaultValue); // vtkRuppertMeshFilter::SteinerPlacements
+  bool relocate = ruppert::option::Relocate.defaultValue != 0.0;
+  int segmentSplitting = static_cast<int>(ruppert::option::SegmentSplitting.defaultValue);
+  bool refine = ruppert::option::Refine.defaultValue != 0.0;
+  int smooth = static_cast<int>(ruppert::option::Smooth.defaultValue);
+  int threads = static_cast<int>(ruppert::option::Threads.defaultValue);
+  bool quadratic = ruppert::option::Quadratic.defaultValue != 0.0;
   std::string statsFile;
   std::string traceFile;
   std::string sizeArray;
   std::string sizeField; // a background dataset holding sizeArray
-  long long maxMemory = 0; // bytes; 0: the available memory; -1: no check
+  long long maxMemory = static_cast<long long>(ruppert::option::MaxMemory.defaultValue); // bytes; 0: available; -1: none
   bool quiet = false;
   bool help = false;
+  bool describe = false; // --describe: print the option and statistic tables as JSON
 };
 
-// The --help text.
-extern const char* const kUsage;
+// The --help text: the options of MeshOptionTable.h the tool has, then its own.
+std::string usage();
 
 // Throws Failure (kExitUsage) on bad usage.
 Options parseArguments(int argc, char* argv[]);

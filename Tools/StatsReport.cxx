@@ -3,6 +3,9 @@
 
 #include "ToolFailure.h"
 
+#include "MeshOptionTable.h"
+#include "MeshStatisticTable.h"
+
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkStringArray.h"
@@ -22,43 +25,6 @@ namespace
 
 // Keys in the order they are added, so the file reads like the summary.
 using Json = nlohmann::ordered_json;
-
-// The statistics the filter leaves in its output's field data, with the
-// JSON key each is written under.
-struct StatisticField
-{
-  const char* json;
-  const char* array;
-};
-const StatisticField kStatistics[] = {
-  { "input_vertices", "InputVertices" },
-  { "input_segments", "InputSegments" },
-  { "merged_duplicate_points", "MergedDuplicatePoints" },
-  { "dropped_zero_length_segments", "DroppedZeroLengthSegments" },
-  { "dropped_repeated_segments", "DroppedRepeatedSegments" },
-  { "segment_intersections", "SegmentIntersections" },
-  { "points_splitting_segments", "PointsSplittingSegments" },
-  { "closed_loop_faces", "ClosedLoopFaces" },
-  { "holes_from_nesting", "HolesFromNesting" },
-  { "holes_from_seeds", "HolesFromSeeds" },
-  { "output_vertices", "OutputVertices" },
-  { "triangles", "Triangles" },
-  { "segment_split_vertices", "SegmentSplitVertices" },
-  { "triangle_split_vertices", "TriangleSplitVertices" },
-  { "intersection_vertices", "IntersectionVertices" },
-  { "steiner_points", "SteinerPoints" },
-  { "min_angle", "MinAngleReached" },
-  { "max_angle", "MaxAngleReached" },
-  { "triangles_below_bound_at_small_input_angles", "TrianglesBelowBoundAtSmallInputAngles" },
-  { "points_refused_at_protected_segments", "PointsRefusedAtProtectedSegments" },
-  { "relocations", "Relocations" },
-  { "triangles_above_max_angle_at_input_angles", "TrianglesAboveMaxAngleAtInputAngles" },
-  { "refused_at_resolution_limit", "RefusedAtResolutionLimit" },
-  { "refused_thin_fan", "RefusedThinFan" },
-  { "refused_boundary_rounding", "RefusedBoundaryRounding" },
-  { "converged", "Converged" },
-  { "seconds", "Seconds" },
-};
 
 vtkDataArray* statisticArray(vtkFieldData* fieldData, const char* name)
 {
@@ -132,65 +98,82 @@ std::vector<RefusalPlace> refusalPlaces(vtkFieldData* fieldData)
   return list;
 }
 
+// What was asked for, under MeshOptionTable.h's keys (the table's options
+// the tool has), then the tool's own size_field.
 Json optionsJson(const Options& options)
 {
+  namespace option = ruppert::option;
   Json json;
-  json["min_angle"] = options.minAngle;
-  json["max_angle"] = options.maxAngle;
-  json["max_area"] = options.maxArea;
-  json["max_edge"] = options.maxEdge;
-  json["max_steiner_points"] = options.maxSteiner;
-  json["domain"] = domainName(options.domain);
-  json["holes"] = holesName(options.holes);
-  json["conforming"] = options.conforming;
-  json["placement"] = placementName(options.placement);
-  json["relocate"] = options.relocate;
-  // The old key: true unless Ruppert's plain circumcenters were asked for.
-  json["off_centers"] = options.placement != vtkRuppertMeshFilter::CIRCUMCENTER;
-  json["segment_steiner_points"] = segmentSplittingName(options.segmentSplitting);
-  json["refine"] = options.refine;
-  json["quadratic"] = options.quadratic;
-  json["smooth"] = options.smooth;
-  json["threads"] = options.threads;
-  json["size_array"] = options.sizeArray;
+  json[option::MinAngle.key] = options.minAngle;
+  json[option::MaxAngle.key] = options.maxAngle;
+  json[option::MaxArea.key] = options.maxArea;
+  json[option::MaxEdge.key] = options.maxEdge;
+  json[option::MaxSteiner.key] = options.maxSteiner;
+  json[option::Domain.key] = domainName(options.domain);
+  json[option::HoleRule.key] = holesName(options.holes);
+  json[option::Conforming.key] = options.conforming;
+  json[option::Placement.key] = placementName(options.placement);
+  json[option::Relocate.key] = options.relocate;
+  json[option::Refine.key] = options.refine;
+  json[option::Smooth.key] = options.smooth;
+  json[option::SegmentSplitting.key] = segmentSplittingName(options.segmentSplitting);
+  json[option::Threads.key] = options.threads;
+  json[option::MaxMemory.key] = options.maxMemory;
+  json[option::Quadratic.key] = options.quadratic;
+  json[option::SizeArray.key] = options.sizeArray;
+  json[option::Trace.key] = options.traceFile;
+  // --circumcenters is OffCenters off: true unless Ruppert's plain
+  // circumcenters were asked for.
+  json[option::OffCenters.key] = options.placement != vtkRuppertMeshFilter::CIRCUMCENTER;
   json["size_field"] = options.sizeField;
-  json["max_memory"] = options.maxMemory;
-  json["trace"] = options.traceFile;
   return json;
 }
 
-// The angle distribution before and after smoothing: minimum angles,
-// histograms of the triangles' minimum angles in 5-degree bins [0, 5), ...,
-// [55, 60].
-Json smoothingJson(vtkFieldData* fieldData)
+// The place in `json` a statistic's path names ("smoothing.before.min_angle"),
+// made as needed.
+Json& at(Json& json, const std::string& path)
 {
-  auto histogram = [&](const char* name) {
-    Json bins = Json::array();
-    vtkDataArray* array = statisticArray(fieldData, name);
-    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+  Json* node = &json;
+  std::size_t start = 0;
+  for (std::size_t dot = path.find('.'); dot != std::string::npos; dot = path.find('.', start))
+  {
+    node = &(*node)[path.substr(start, dot - start)];
+    start = dot + 1;
+  }
+  return (*node)[path.substr(start)];
+}
+
+// One statistic of the table, read back from the filter's field data.
+Json statisticJson(vtkFieldData* fieldData, const ruppert::StatisticSpec& spec)
+{
+  switch (spec.kind)
+  {
+    case ruppert::StatisticKind::Text:
+      return fieldString(fieldData, spec.vtkArray);
+    case ruppert::StatisticKind::Flag:
+      return statisticArray(fieldData, spec.vtkArray)->GetComponent(0, 0) != 0.0;
+    case ruppert::StatisticKind::Histogram:
     {
-      bins.push_back(number(array, i));
+      Json bins = Json::array();
+      vtkDataArray* array = statisticArray(fieldData, spec.vtkArray);
+      for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+      {
+        bins.push_back(number(array, i));
+      }
+      return bins;
     }
-    return bins;
-  };
-  auto distribution = [&](const char* minAngle, const char* meanMinAngle, const char* bins) {
-    Json json;
-    json["min_angle"] = number(statisticArray(fieldData, minAngle));
-    json["mean_min_angle"] = number(statisticArray(fieldData, meanMinAngle));
-    json["min_angle_histogram_5deg"] = histogram(bins);
-    return json;
-  };
-  Json json;
-  json["free_vertices"] = number(statisticArray(fieldData, "SmoothingFreeVertices"));
-  json["moved_vertices"] = number(statisticArray(fieldData, "SmoothedVertices"));
-  json["moves"] = number(statisticArray(fieldData, "SmoothingMoves"));
-  json["sweeps"] = number(statisticArray(fieldData, "SmoothingSweeps"));
-  json["seconds"] = number(statisticArray(fieldData, "SmoothingSeconds"));
-  json["before"] =
-    distribution("MinAngleBeforeSmoothing", "MeanMinAngleBeforeSmoothing", "MinAngleHistogramBeforeSmoothing");
-  json["after"] =
-    distribution("MinAngleAfterSmoothing", "MeanMinAngleAfterSmoothing", "MinAngleHistogramAfterSmoothing");
-  return json;
+    case ruppert::StatisticKind::Places:
+    {
+      Json places = Json::array();
+      for (const RefusalPlace& place : refusalPlaces(fieldData))
+      {
+        places.push_back(Json{ { "x", place.x }, { "y", place.y }, { "z", place.z }, { "cause", place.cause } });
+      }
+      return places;
+    }
+    default:
+      return number(statisticArray(fieldData, spec.vtkArray));
+  }
 }
 
 // "(x, y)", or "(x, y, z)" for an input off the plane z = 0.
@@ -243,33 +226,17 @@ void writeStatsJson(const Options& options, vtkUnstructuredGrid* mesh, const std
   Json json;
   json["input"] = options.input;
   json["output"] = options.output;
-  for (const StatisticField& field : kStatistics)
+  // Every statistic of MeshStatisticTable.h, under its key; the smoothing
+  // ones when smoothing ran.
+  const bool smoothed = fieldData->GetArray("SmoothingSweeps") != nullptr;
+  for (const ruppert::StatisticSpec& spec : ruppert::statisticTable())
   {
-    vtkDataArray* array = statisticArray(fieldData, field.array);
-    if (std::string(field.json) == "converged")
+    if (!spec.onlyWithSmoothing || smoothed)
     {
-      json[field.json] = array->GetComponent(0, 0) != 0.0;
-    }
-    else
-    {
-      json[field.json] = number(array);
+      at(json, spec.key) = statisticJson(fieldData, spec);
     }
   }
-  Json places = Json::array();
-  for (const RefusalPlace& place : refusalPlaces(fieldData))
-  {
-    places.push_back(Json{ { "x", place.x }, { "y", place.y }, { "z", place.z }, { "cause", place.cause } });
-  }
-  json["first_refusals"] = places;
-  // What the engine applied (options says what was asked for).
-  json["hole_rule"] = fieldString(fieldData, "HoleRule");
-  json["placement"] = fieldString(fieldData, "SteinerPlacement");
-  json["max_angle_bound"] = number(statisticArray(fieldData, "MaximumAngleBound"));
   json["options"] = optionsJson(options);
-  if (fieldData->GetArray("SmoothingSweeps"))
-  {
-    json["smoothing"] = smoothingJson(fieldData);
-  }
   json["warnings"] = warnings;
 
   std::ofstream file(options.statsFile);

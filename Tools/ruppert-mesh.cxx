@@ -11,6 +11,7 @@
 #include "CommandLine.h"
 #include "InputReaders.h"
 #include "StatsReport.h"
+#include "TableDescription.h"
 #include "ToolFailure.h"
 #include "VtkMessages.h"
 
@@ -108,7 +109,12 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   const Options options = parseArguments(argc, argv);
   if (options.help)
   {
-    std::cout << kUsage;
+    std::cout << usage();
+    return 0;
+  }
+  if (options.describe)
+  {
+    describeTables(std::cout);
     return 0;
   }
   if (!std::ifstream(options.input))

@@ -17,6 +17,7 @@ add_library(RuppertEngine STATIC
   MeshEstimate.cxx
   Smoothing.cxx
   RuppertMesher.cxx
+  MeshStatisticTable.cxx
   ParallelMesher.cxx
   PartPartition.cxx
   PartUnion.cxx

@@ -8,6 +8,7 @@
 #include "HilbertCurve.h"
 #include "InputRepair.h"
 #include "MeshEstimate.h"
+#include "MeshOptionTable.h"
 #include "Predicates.h"
 #include "Refinement.h"
 #include "Smoothing.h"
@@ -62,13 +63,13 @@ const char* toString(VertexKind kind)
     case VertexKind::Input:
       return "input";
     case VertexKind::SegmentSplit:
-      return "segment split";
+      return "segment-split";
     case VertexKind::TriangleSplit:
-      return "triangle split";
+      return "triangle-split";
     case VertexKind::SegmentIntersection:
-      return "segment intersection";
+      return "segment-intersection";
     case VertexKind::BoundingBoxCorner:
-      return "bounding box corner";
+      return "bounding-box-corner";
   }
   return "unknown";
 }
@@ -104,29 +105,34 @@ const char* toString(RefusalCause cause)
 namespace
 {
 
+// The options against MeshOptionTable.h's ranges, in the table's words:
+// every face that checks them itself checks the same ranges.
 void checkOptions(const MeshOptions& o)
 {
-  if (!(o.minAngleDegrees >= 0.0) || !(o.minAngleDegrees < 60.0))
-  {
-    throw InputError("minimum angle must be in [0, 60) degrees, got " + std::to_string(o.minAngleDegrees));
-  }
-  if (std::isnan(o.maxArea) || std::isnan(o.maxEdgeLength))
-  {
-    throw InputError("maximum area and maximum edge length must be numbers");
-  }
-  if (std::isnan(o.maxAngleDegrees) || (o.maxAngleDegrees != 0.0 && o.maxAngleDegrees < 180.0 && !(o.maxAngleDegrees > 60.0)))
+  auto rangeText = [](const OptionSpec& spec) {
+    std::ostringstream text;
+    text << "[" << spec.minimum << ", " << spec.maximum << "]";
+    return text.str();
+  };
+  auto check = [&](const OptionSpec& spec, double value, const char* what) {
+    if (!option::inRange(spec, value))
+    {
+      std::ostringstream message;
+      message << what << " (" << spec.key << ") must be in " << rangeText(spec) << ", got " << value;
+      throw InputError(message.str());
+    }
+  };
+  check(option::MinAngle, o.minAngleDegrees, "the minimum angle in degrees");
+  check(option::MaxArea, o.maxArea, "the maximum area");
+  check(option::MaxEdge, o.maxEdgeLength, "the maximum edge length");
+  check(option::MaxAngle, o.maxAngleDegrees, "the maximum angle in degrees");
+  if (o.maxAngleDegrees != 0.0 && o.maxAngleDegrees < 180.0 && !(o.maxAngleDegrees > 60.0))
   {
     throw InputError("maximum angle must be above 60 degrees (every triangle has an angle of 60 or more), or 0 for "
                      "none, got " + std::to_string(o.maxAngleDegrees));
   }
-  if (o.smoothingIterations < 0)
-  {
-    throw InputError("smoothing iterations must be 0 or more, got " + std::to_string(o.smoothingIterations));
-  }
-  if (o.threads < 1 || o.threads > 1024)
-  {
-    throw InputError("the number of threads must be 1 to 1024, got " + std::to_string(o.threads));
-  }
+  check(option::Smooth, o.smoothingIterations, "the smoothing sweeps");
+  check(option::Threads, o.threads, "the number of threads");
   if (o.splitting != SegmentSplitting::Allowed && o.segmentMode == SegmentMode::Conforming)
   {
     throw InputError("conforming segments are recovered by splitting them; they cannot be combined with a ban on "

@@ -45,6 +45,19 @@ def read_section(data, keyword, start=0):
     return data[position:end].decode(), end + 1
 
 
+def bounding_box_area(path):
+    """The area of the bounding box of a .vtk file's points (x, y)."""
+    import struct
+    data = open(path, "rb").read()
+    header, offset = read_section(data, b"POINTS")
+    count = int(header.split()[1])
+    double = header.split()[2] == "double"
+    values = struct.unpack(">%d%s" % (3 * count, "d" if double else "f"),
+                           data[offset:offset + 3 * count * (8 if double else 4)])
+    xs, ys = values[0::3], values[1::3]
+    return (max(xs) - min(xs)) * (max(ys) - min(ys))
+
+
 def fingerprint(path):
     data = open(path, "rb").read()
     digest = hashlib.sha256()
@@ -75,14 +88,14 @@ def fingerprint(path):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tool", required=True, help="the ruppert-mesh binary")
-    parser.add_argument("--threads", action="store_true", help="also every set with -j 2 and an area bound")
+    parser.add_argument("--threads", action="store_true",
+                        help="also -q 30 -j 2 with an area bound of the input's bounding box / 100 000 (large enough "
+                             "a mesh to be refined in two parts)")
     arguments = parser.parse_args()
-    sets = list(OPTION_SETS)
-    if arguments.threads:
-        sets += [["-q", "30", "-a", "2e-6", "-j", "2"]]
     with tempfile.TemporaryDirectory() as scratch:
         output = os.path.join(scratch, "mesh.vtk")
         for name in INPUTS:
+            sets = list(OPTION_SETS)
             for options in sets:
                 command = [arguments.tool, os.path.join(ROOT, "Data", name), output, "--quiet"] + options
                 run = subprocess.run(command, capture_output=True, text=True)
@@ -93,6 +106,9 @@ def main():
                 triangles, digest = fingerprint(output)
                 print(label, triangles, digest)
                 sys.stdout.flush()
+                if arguments.threads and not options:
+                    box = bounding_box_area(output)
+                    sets.append(["-q", "30", "-a", "%.6g" % (box / 100000.0), "-j", "2"])
 
 
 if __name__ == "__main__":
