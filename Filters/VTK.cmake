@@ -46,14 +46,15 @@ vtk_module_build(
   CMAKE_DESTINATION   "${RUPPERT_INSTALL_CMAKEDIR}"
   ENABLE_WRAPPING     ON)
 
-# Python: the package `ruppertmesh` (vtkRuppertMeshFilter, vtkTrianglePolyReader),
+# Python: the package `vtkruppertmesh` (vtkRuppertMeshFilter, vtkTrianglePolyReader;
+# not `ruppertmesh`, the pip package's name, which it would hide or be hidden by),
 # importable from pvpython, or from the Python ParaView was built for with
 # ParaView's site-packages on its path. The module library is static, so the
 # Python extension module is a shared library with the module's classes (and
 # the engine) linked into it; ParaView's VTK comes from its shared libraries.
-# It lands in <build>/<RUPPERT_PYTHON_SITE_PACKAGES>/ruppertmesh/ and installs
-# to <prefix>/<RUPPERT_PYTHON_SITE_PACKAGES>/ruppertmesh/.
-option(RUPPERT_WRAP_PYTHON "Build the Python package ruppertmesh" ON)
+# It lands in <build>/<RUPPERT_PYTHON_SITE_PACKAGES>/vtkruppertmesh/ and installs
+# to <prefix>/<RUPPERT_PYTHON_SITE_PACKAGES>/vtkruppertmesh/.
+option(RUPPERT_WRAP_PYTHON "Build the Python package vtkruppertmesh (the VTK classes)" ON)
 if(RUPPERT_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
   include("${PROJECT_SOURCE_DIR}/cmake/RuppertMeshPython.cmake")
 endif()

@@ -1,7 +1,13 @@
-# cmake/RuppertMeshPython.cmake — the Python package `ruppertmesh`, included by
-# Filters/VTK.cmake after vtk_module_build when VTK's Python wrapping is there.
+# cmake/RuppertMeshPython.cmake — the Python package `vtkruppertmesh` (the VTK
+# wrapping of the filter module), included by Filters/VTK.cmake after
+# vtk_module_build when VTK's Python wrapping is there.
 #
-#   from ruppertmesh import vtkRuppertMeshFilter, vtkTrianglePolyReader
+#   from vtkruppertmesh import vtkRuppertMeshFilter, vtkTrianglePolyReader
+#
+# Not `ruppertmesh`: that is the pip package (pyproject.toml, python/), and
+# two packages of one name hide each other on sys.path (issue 20). A user of
+# pvpython may want both: `ruppertmesh.mesh(...)` on numpy arrays and these
+# classes in a VTK pipeline.
 #
 # The package folder sits where ParaView keeps its own Python modules
 # (VTK_PYTHONPATH, lib/python3/dist-packages), so that installing to ParaView's
@@ -12,7 +18,7 @@ else()
   vtk_module_python_default_destination(ruppert_default_python_dir)
 endif()
 set(RUPPERT_PYTHON_SITE_PACKAGES "${ruppert_default_python_dir}" CACHE STRING
-  "Folder, relative to the build tree and to the install prefix, that holds the Python package ruppertmesh")
+  "Folder, relative to the build tree and to the install prefix, that holds the Python package vtkruppertmesh")
 mark_as_advanced(RUPPERT_PYTHON_SITE_PACKAGES)
 
 # vtk_module_wrap_python makes one target per VTK module, named
@@ -27,7 +33,7 @@ function(ruppert_wrap_python)
   vtk_module_wrap_python(
     MODULES             RuppertMesh::RuppertMeshFilters
     TARGET              RuppertMesh::RuppertMeshPythonModules
-    PYTHON_PACKAGE      ruppertmesh
+    PYTHON_PACKAGE      vtkruppertmesh
     MODULE_DESTINATION  "${RUPPERT_PYTHON_SITE_PACKAGES}"
     BUILD_STATIC        OFF
     INSTALL_HEADERS     OFF
@@ -38,11 +44,24 @@ function(ruppert_wrap_python)
 endfunction()
 ruppert_wrap_python()
 
-# The package's __init__.py (cmake/ruppertmesh-init.py.in): the classes at
+# A build tree configured before the rename still holds the old package
+# folder <site-packages>/ruppertmesh (its __init__.py imports
+# .RuppertMeshFilters): it would hide the pip package for every test that puts
+# the build's site-packages on PYTHONPATH, so it goes.
+set(ruppert_old_package_dir "${PROJECT_BINARY_DIR}/${RUPPERT_PYTHON_SITE_PACKAGES}/ruppertmesh")
+if(EXISTS "${ruppert_old_package_dir}/__init__.py")
+  file(READ "${ruppert_old_package_dir}/__init__.py" ruppert_old_init)
+  if(ruppert_old_init MATCHES "from \\.RuppertMeshFilters import")
+    message(STATUS "Removing the VTK wrapping's old package folder ${ruppert_old_package_dir} (now vtkruppertmesh)")
+    file(REMOVE_RECURSE "${ruppert_old_package_dir}")
+  endif()
+endif()
+
+# The package's __init__.py (cmake/vtkruppertmesh-init.py.in): the classes at
 # the package level.
-set(ruppert_python_package_dir "${PROJECT_BINARY_DIR}/${RUPPERT_PYTHON_SITE_PACKAGES}/ruppertmesh")
-configure_file("${CMAKE_CURRENT_LIST_DIR}/ruppertmesh-init.py.in"
+set(ruppert_python_package_dir "${PROJECT_BINARY_DIR}/${RUPPERT_PYTHON_SITE_PACKAGES}/vtkruppertmesh")
+configure_file("${CMAKE_CURRENT_LIST_DIR}/vtkruppertmesh-init.py.in"
   "${ruppert_python_package_dir}/__init__.py" @ONLY)
 install(FILES "${ruppert_python_package_dir}/__init__.py"
-  DESTINATION "${RUPPERT_PYTHON_SITE_PACKAGES}/ruppertmesh"
+  DESTINATION "${RUPPERT_PYTHON_SITE_PACKAGES}/vtkruppertmesh"
   COMPONENT python)

@@ -1,5 +1,5 @@
 # Projects outside RuppertMesh: the CMake package (find_package(RuppertMesh)) and
-# the Python package ruppertmesh, each used the way a user would.
+# the Python package vtkruppertmesh, each used the way a user would.
 #
 # Consumer.Install installs this build into a throw-away prefix of the build
 # tree; Consumer.InstalledPackage then configures, builds and runs Project/
@@ -34,7 +34,7 @@ add_test(NAME Consumer.BuildTreePackage
     "-DPACKAGE_DIR=${PROJECT_BINARY_DIR}/${RUPPERT_INSTALL_CMAKEDIR}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunConsumer.cmake")
 
-# The Python package ruppertmesh (cmake/RuppertMeshPython.cmake), when built:
+# The Python package vtkruppertmesh (cmake/RuppertMeshPython.cmake), when built:
 # TestPythonPackage.py imports it, meshes a polygon with a hole and a .poly
 # file, and checks the meshes. It runs under pvpython from the build tree and
 # from the install prefix, and under the plain Python the package was built for

@@ -1,10 +1,12 @@
-"""The Python package ruppertmesh, used from outside the project.
+"""The Python package vtkruppertmesh (the VTK wrapping of the filter module),
+used from outside the project.
 
 Run as
-    <python> TestPythonPackage.py <folder that must hold ruppertmesh> <Data directory>
+    <python> TestPythonPackage.py <folder that must hold vtkruppertmesh> <Data directory>
 with that folder (and, for a plain Python, ParaView's site-packages) on
 PYTHONPATH: pvpython, or the Python ParaView was built for. Checks:
-  - `ruppertmesh` is imported from the given folder, not from anywhere else;
+  - `vtkruppertmesh` is imported from the given folder, not from anywhere else,
+    and that folder holds no package `ruppertmesh` (the pip package's name);
   - vtkRuppertMeshFilter on a 4 x 4 square with a 1 x 1 square hole, built
     here as vtkPolyData: triangles only, each angle between the bound and
     180 - 2 * bound (from the points, and the filter's MinAngle array agrees),
@@ -15,12 +17,13 @@ PYTHONPATH: pvpython, or the Python ParaView was built for. Checks:
 Exits non-zero when a check fails.
 """
 
+import importlib.machinery
 import math
 import os
 import sys
 
-import ruppertmesh
-from ruppertmesh import vtkRuppertMeshFilter, vtkTrianglePolyReader
+import vtkruppertmesh
+from vtkruppertmesh import vtkRuppertMeshFilter, vtkTrianglePolyReader
 
 from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import (
@@ -79,10 +82,13 @@ def polygons(loops):
 
 
 def check_package_location(expected_folder):
-    found = os.path.realpath(os.path.dirname(os.path.dirname(ruppertmesh.__file__)))
+    found = os.path.realpath(os.path.dirname(os.path.dirname(vtkruppertmesh.__file__)))
     check(found == os.path.realpath(expected_folder),
-          "ruppertmesh imported from %s, expected %s" % (found, expected_folder))
-    print("ruppertmesh %s from %s" % (ruppertmesh.__version__, ruppertmesh.__file__))
+          "vtkruppertmesh imported from %s, expected %s" % (found, expected_folder))
+    clash = importlib.machinery.PathFinder.find_spec("ruppertmesh", [expected_folder])
+    check(clash is None, "%s also holds a package ruppertmesh (%s), which would hide the pip package"
+          % (expected_folder, clash and clash.origin))
+    print("vtkruppertmesh %s from %s" % (vtkruppertmesh.__version__, vtkruppertmesh.__file__))
 
 
 def check_square_with_hole():
@@ -172,7 +178,7 @@ def check_bad_input():
 
 def main():
     if len(sys.argv) != 3:
-        raise SystemExit("usage: TestPythonPackage.py <folder holding ruppertmesh> <Data directory>")
+        raise SystemExit("usage: TestPythonPackage.py <folder holding vtkruppertmesh> <Data directory>")
     check_package_location(sys.argv[1])
     check_square_with_hole()
     check_reader_pipeline(sys.argv[2])

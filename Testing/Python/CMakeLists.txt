@@ -50,3 +50,18 @@ if(RUPPERT_BUILD_VTK AND ruppert_pvpython)
     TIMEOUT 120
     LABELS "python")
 endif()
+
+# Issue 20: the pip package `ruppertmesh` and the build's VTK wrapping
+# `vtkruppertmesh` (cmake/RuppertMeshPython.cmake) in one pvpython, the
+# build's site-packages first on sys.path and the venv's last: each is the
+# right one, and neither folder holds the other's name.
+if(RUPPERT_BUILD_VTK AND ruppert_pvpython AND TARGET RuppertMeshFiltersPython)
+  add_test(NAME Python.BothPackages
+    COMMAND ${ruppert_pvpython} ${CMAKE_CURRENT_SOURCE_DIR}/pvpython_both_packages.py
+      "${PROJECT_BINARY_DIR}/${RUPPERT_PYTHON_SITE_PACKAGES}" ${ruppert_python_site} ${PROJECT_SOURCE_DIR}/Data)
+  set_tests_properties(Python.BothPackages PROPERTIES
+    FIXTURES_REQUIRED python-venv
+    SKIP_RETURN_CODE 77
+    TIMEOUT 120
+    LABELS "python")
+endif()
