@@ -6,8 +6,10 @@
 # parity_cases.py holds the inputs, the option sets and each face's spelling).
 #
 # Parity.Defaults gives every face no option at all: it holds the faces'
-# defaults to one another. Parity.Options: every other option set, each with
-# an explicit minimum angle. Both need the pip package's venv (fixture
+# defaults to one another (it fails while ruppertmesh.mesh() and
+# ruppertmesh.vtk.mesh() default to min_angle=30 and the rest to 20; with
+# mesh()'s default at 20 it passes). Parity.Options: every other option set,
+# each with an explicit minimum angle. About 10 s and 35 s. Both need the pip package's venv (fixture
 # python-venv of Testing/Python) and are SKIPPED (77) without it. No
 # rendering, so no xvfb lock; the pvpython run is one process per test.
 if(NOT TARGET ruppert-mesh OR NOT TARGET verify-mesh OR NOT TARGET RuppertMesh OR NOT ruppert_pvpython)
@@ -27,7 +29,7 @@ vtk_module_autoinit(TARGETS ruppert-parity-filter MODULES
 # that directory is not seen here.
 set(ruppert_parity_venv "${CMAKE_BINARY_DIR}/python-venv")
 set(ruppert_parity_all_sets
-  q20 q30-area off-center hull max-angle-110 no-relocation smooth-5 nesting no-boundary-steiner conforming)
+  q20 q30-area off-center hull box max-angle-110 no-relocation smooth-5 nesting no-boundary-steiner conforming)
 string(JOIN "," ruppert_parity_sets ${ruppert_parity_all_sets})
 foreach(test Defaults Options)
   if(test STREQUAL "Defaults")

@@ -61,6 +61,7 @@ OPTION_SETS = {
     "q30-area": {"min_angle": 30.0, "max_area": "auto"},
     "off-center": {"min_angle": 30.0, "steiner": "off-center"},
     "hull": {"min_angle": 20.0, "domain": "hull"},
+    "box": {"min_angle": 20.0, "domain": "box"},
     "max-angle-110": {"min_angle": 20.0, "max_angle": 110.0},
     "no-relocation": {"min_angle": 30.0, "relocate": False},
     "smooth-5": {"min_angle": 25.0, "smooth": 5},

@@ -296,6 +296,26 @@ def compare(reference, other):
     return "; ".join(problems) or None
 
 
+def comparator_self_check(case):
+    """The comparison is not vacuous: the tool's mesh of the case against
+    itself with one Steiner point moved by one ulp in x, with one triangle's
+    orientation flipped, and with one triangle dropped. Returns a problem or None."""
+    points, triangles = case.meshes["tool"]
+    reference = canonical((points, triangles))
+    if compare(reference, canonical((points, triangles))) is not None:
+        return "comparator self-check: a mesh differs from itself"
+    moved = np.array(points, dtype=np.float64)
+    k = len(moved) - 1
+    moved[k, 0] = np.nextafter(moved[k, 0], np.inf)
+    flipped = np.array(triangles)
+    flipped[0] = flipped[0, ::-1]
+    for what, mesh in (("a point moved by one ulp", (moved, triangles)), ("a triangle flipped", (points, flipped)),
+                       ("a triangle dropped", (points, triangles[1:]))):
+        if compare(reference, canonical(mesh)) is None:
+            return "comparator self-check: %s is not seen" % what
+    return None
+
+
 def verify(args, case, face):
     points, triangles = case.meshes[face]
     source = case.input
@@ -364,6 +384,13 @@ def main():
 
     start = time.time()
     failures = 0
+    checked = next((c for c in all_cases if "tool" in c.meshes), None)
+    problem = comparator_self_check(checked) if checked else "no tool mesh at all"
+    if problem:
+        print("FAIL " + problem)
+        failures += 1
+    else:
+        print("comparator self-check (%s): one ulp, a flipped and a dropped triangle are all seen" % checked.tag)
     raw_same = {}
     not_spelled = {}
     for index, case in enumerate(all_cases):
@@ -410,7 +437,7 @@ def main():
     if not_spelled:
         print("triangulate has no switches for: %s" % ", ".join(sorted(not_spelled)))
     print("time: %s; total %.1f s" % (", ".join("%s %.1f s" % item for item in timings.items()), time.time() - begin))
-    print("%d passed, %d failed" % (len(all_cases) - failures, failures))
+    print("%d passed, %d failed" % (len(all_cases) - min(failures, len(all_cases)), failures))
     return 1 if failures else 0
 
 
