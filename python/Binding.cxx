@@ -14,6 +14,8 @@
 // Ctrl-C aborts the run and raises KeyboardInterrupt.
 #include "PointLocation.h"
 
+#include "MeshOptionTable.h"
+#include "MeshStatisticTable.h"
 #include "RuppertMesher.h"
 #include "TrianglePolyFile.h"
 
@@ -56,118 +58,190 @@ auto flatten(const Array& array, std::size_t width)
   return std::vector<Value>(data, data + array.shape(0) * width);
 }
 
-ruppert::DomainMode domainNamed(const std::string& name)
+// The value of the choice of `spec` named `name` (MeshOptionTable.h; old
+// spellings accepted), or a ValueError in the table's words.
+int choiceValue(const ruppert::OptionSpec& spec, const std::string& name)
 {
-  if (name == "interior")
-    return ruppert::DomainMode::Interior;
-  if (name == "hull")
-    return ruppert::DomainMode::ConvexHull;
-  if (name == "box")
-    return ruppert::DomainMode::BoundingBox;
-  throw nb::value_error(("domain must be 'interior', 'hull' or 'box', got '" + name + "'").c_str());
+  if (const ruppert::OptionChoice* choice = ruppert::option::choiceNamed(spec, name.c_str()))
+  {
+    return choice->value;
+  }
+  std::string names;
+  for (const ruppert::OptionChoice& choice : spec)
+  {
+    names += (names.empty() ? "'" : ", '") + std::string(choice.name) + "'";
+  }
+  throw nb::value_error((std::string(spec.key) + " must be one of " + names + ", got '" + name + "'").c_str());
 }
 
+// The table's choice values are the filter's enumerations; the engine's
+// differ only for the hole rule (auto is nesting here: arrays carry no
+// file format).
 ruppert::HoleRule holeRuleNamed(const std::string& name)
 {
-  if (name == "nesting")
-    return ruppert::HoleRule::Nesting;
-  if (name == "seeds")
-    return ruppert::HoleRule::Seeds;
-  throw nb::value_error(("hole_rule must be 'nesting' or 'seeds', got '" + name + "'").c_str());
+  return choiceValue(ruppert::option::HoleRule, name) == 2 ? ruppert::HoleRule::Seeds : ruppert::HoleRule::Nesting;
 }
 
-ruppert::SteinerPlacement placementNamed(const std::string& name)
+// One statistic's value as Python has it.
+nb::object statisticObject(const ruppert::StatisticSpec& spec, const ruppert::MeshStats& stats,
+  const ruppert::MeshOptions& options)
 {
-  if (name == "off-center")
-    return ruppert::SteinerPlacement::OffCenter;
-  if (name == "circumcenter")
-    return ruppert::SteinerPlacement::Circumcenter;
-  if (name == "locally-optimal")
-    return ruppert::SteinerPlacement::LocallyOptimal;
-  throw nb::value_error(
-    ("steiner must be 'off-center', 'circumcenter' or 'locally-optimal', got '" + name + "'").c_str());
+  const ruppert::StatisticValue value = spec.read(stats, options);
+  switch (spec.kind)
+  {
+    case ruppert::StatisticKind::Count:
+      return nb::int_(static_cast<long long>(value.number));
+    case ruppert::StatisticKind::Real:
+      return nb::float_(value.number);
+    case ruppert::StatisticKind::Flag:
+      return nb::bool_(value.number != 0.0);
+    case ruppert::StatisticKind::Text:
+      return nb::str(value.text);
+    case ruppert::StatisticKind::Histogram:
+      return nb::cast(std::vector<std::uint32_t>(value.bins, value.bins + value.binCount));
+    case ruppert::StatisticKind::Places:
+    {
+      nb::list places;
+      for (const ruppert::Refusal& r : stats.firstRefusals)
+      {
+        places.append(nb::make_tuple(r.x, r.y, std::string(ruppert::toString(r.cause))));
+      }
+      return places;
+    }
+  }
+  return nb::none();
 }
 
-ruppert::SegmentSplitting splittingNamed(const std::string& name)
-{
-  if (name == "allowed")
-    return ruppert::SegmentSplitting::Allowed;
-  if (name == "no-boundary")
-    return ruppert::SegmentSplitting::NoBoundarySplits;
-  if (name == "none")
-    return ruppert::SegmentSplitting::NoSegmentSplits;
-  throw nb::value_error(
-    ("split_segments must be 'allowed', 'no-boundary' or 'none', got '" + name + "'").c_str());
-}
-
-nb::dict angleDistribution(const ruppert::AngleDistribution& d)
+// MeshStats as a dict: every row of MeshStatisticTable.h under its key, a
+// path like "smoothing.before.min_angle" as nested dicts (the keys and
+// nesting of ruppert-mesh's --stats JSON).
+nb::dict statsDict(const ruppert::MeshStats& stats, const ruppert::MeshOptions& options)
 {
   nb::dict out;
-  out["min_angle"] = d.minAngleDegrees;
-  out["mean_min_angle"] = d.meanMinAngleDegrees;
-  out["min_angle_histogram_5deg"] = std::vector<std::uint32_t>(d.histogram.begin(), d.histogram.end());
+  for (const ruppert::StatisticSpec& spec : ruppert::statisticTable())
+  {
+    if (spec.onlyWithSmoothing && stats.smoothingSweeps == 0)
+    {
+      continue;
+    }
+    nb::dict node = out;
+    std::string path = spec.key;
+    for (std::size_t dot = path.find('.'); dot != std::string::npos; dot = path.find('.'))
+    {
+      const nb::str part(path.substr(0, dot).c_str());
+      if (!node.contains(part))
+      {
+        node[part] = nb::dict();
+      }
+      node = nb::borrow<nb::dict>(node[part]);
+      path = path.substr(dot + 1);
+    }
+    node[path.c_str()] = statisticObject(spec, stats, options);
+  }
   return out;
 }
 
-// MeshStats as a dict; the keys are those of ruppert-mesh's --stats JSON
-// where it has them.
-nb::dict statsDict(const ruppert::MeshStats& s)
+const char* kindName(ruppert::OptionKind kind)
 {
-  nb::dict out;
-  out["input_vertices"] = s.inputVertices;
-  out["input_segments"] = s.inputSegments;
-  out["merged_duplicate_points"] = s.mergedDuplicatePoints;
-  out["dropped_zero_length_segments"] = s.droppedZeroLengthSegments;
-  out["dropped_repeated_segments"] = s.droppedRepeatedSegments;
-  out["segment_intersections"] = s.segmentIntersections;
-  out["points_splitting_segments"] = s.pointsSplittingSegments;
-  out["closed_loop_faces"] = s.closedLoopFaces;
-  out["hole_rule"] = std::string(ruppert::toString(s.holeRule));
-  out["holes_from_nesting"] = s.holesFromNesting;
-  out["holes_from_seeds"] = s.holesFromSeeds;
-  out["output_vertices"] = s.outputVertices;
-  out["triangles"] = s.triangles;
-  out["segment_split_vertices"] = s.segmentSplitVertices;
-  out["triangle_split_vertices"] = s.triangleSplitVertices;
-  out["intersection_vertices"] = s.intersectionVertices;
-  out["steiner_points"] = s.steinerPoints;
-  out["min_angle"] = s.minAngleDegrees;
-  out["max_angle"] = s.maxAngleDegrees;
-  out["triangles_below_bound_at_small_input_angles"] = s.trianglesBelowBoundAtSmallInputAngles;
-  out["points_refused_at_protected_segments"] = s.pointsRefusedAtProtectedSegments;
-  out["relocations"] = s.relocations;
-  out["triangles_above_max_angle_at_input_angles"] = s.trianglesAboveMaxAngleAtInputAngles;
-  out["refused_at_resolution_limit"] = s.refusedAtResolutionLimit;
-  out["refused_thin_fan"] = s.refusedThinFan;
-  out["refused_boundary_rounding"] = s.refusedBoundaryRounding;
-  nb::list refusals;
-  for (const ruppert::Refusal& r : s.firstRefusals)
+  switch (kind)
   {
-    refusals.append(nb::make_tuple(r.x, r.y, std::string(ruppert::toString(r.cause))));
+    case ruppert::OptionKind::Real:
+      return "real";
+    case ruppert::OptionKind::Integer:
+      return "integer";
+    case ruppert::OptionKind::Flag:
+      return "flag";
+    case ruppert::OptionKind::Choice:
+      return "choice";
+    case ruppert::OptionKind::Text:
+      return "text";
   }
-  out["first_refusals"] = refusals;
-  out["converged"] = s.converged;
-  out["estimated_triangles"] = s.estimatedTriangles;
-  out["seconds"] = s.seconds;
-  if (s.smoothingSweeps > 0)
+  return "unknown";
+}
+
+const char* kindName(ruppert::StatisticKind kind)
+{
+  switch (kind)
   {
-    nb::dict smoothing;
-    smoothing["free_vertices"] = s.smoothingFreeVertices;
-    smoothing["moved_vertices"] = s.smoothedVertices;
-    smoothing["moves"] = s.smoothingMoves;
-    smoothing["sweeps"] = s.smoothingSweeps;
-    smoothing["seconds"] = s.smoothingSeconds;
-    smoothing["before"] = angleDistribution(s.anglesBeforeSmoothing);
-    smoothing["after"] = angleDistribution(s.anglesAfterSmoothing);
-    out["smoothing"] = smoothing;
+    case ruppert::StatisticKind::Count:
+      return "count";
+    case ruppert::StatisticKind::Real:
+      return "real";
+    case ruppert::StatisticKind::Flag:
+      return "flag";
+    case ruppert::StatisticKind::Text:
+      return "text";
+    case ruppert::StatisticKind::Histogram:
+      return "histogram";
+    case ruppert::StatisticKind::Places:
+      return "places";
   }
-  return out;
+  return "unknown";
+}
+
+// MeshOptionTable.h as a list of dicts (the keys of ruppert-mesh --describe).
+nb::list optionTable()
+{
+  nb::list rows;
+  for (const ruppert::OptionSpec* spec : ruppert::option::kAll)
+  {
+    nb::dict row;
+    row["key"] = spec->key;
+    row["kind"] = kindName(spec->kind);
+    row["default"] = spec->defaultValue;
+    row["minimum"] = spec->minimum;
+    row["maximum"] = spec->maximum;
+    row["tool_flags"] = spec->toolFlags;
+    row["vtk_property"] = spec->vtkProperty;
+    row["triangle_switch"] = spec->triangleSwitch;
+    nb::list choices;
+    for (const ruppert::OptionChoice& choice : *spec)
+    {
+      nb::dict c;
+      c["name"] = choice.name;
+      c["label"] = choice.label;
+      c["value"] = choice.value;
+      c["alias"] = choice.alias;
+      choices.append(c);
+    }
+    row["choices"] = choices;
+    row["meaning"] = spec->meaning;
+    rows.append(row);
+  }
+  return rows;
+}
+
+// MeshStatisticTable.h as a list of dicts.
+nb::list statisticTable()
+{
+  nb::list rows;
+  for (const ruppert::StatisticSpec& spec : ruppert::statisticTable())
+  {
+    nb::dict row;
+    row["key"] = spec.key;
+    row["vtk_array"] = spec.vtkArray;
+    row["kind"] = kindName(spec.kind);
+    row["only_with_smoothing"] = spec.onlyWithSmoothing;
+    row["meaning"] = spec.meaning;
+    rows.append(row);
+  }
+  return rows;
+}
+
+std::vector<std::string> vertexKinds()
+{
+  std::vector<std::string> names;
+  for (const char* name : ruppert::vertexKindNames())
+  {
+    names.emplace_back(name);
+  }
+  return names;
 }
 
 nb::dict generateMesh(const PointArray& points, const PairArray& segments, const PointArray& holes,
   const RegionArray& regions, double minAngle, double maxArea, double maxEdge, std::int64_t maxSteiner,
-  const std::string& domain, const std::string& holeRule, bool conforming, const std::string& steiner,
-  bool refine, int smooth, const std::string& splitSegments, int threads, std::int64_t maxMemory,
+  const std::string& domain, const std::string& holeRule, bool conforming, const std::string& placement,
+  bool refine, int smooth, const std::string& segmentSplitting, int threads, std::int64_t maxMemory,
   double maxAngle, bool relocate)
 {
   ruppert::MeshInput input;
@@ -185,14 +259,15 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   options.maxArea = maxArea;
   options.maxEdgeLength = maxEdge;
   options.maxSteinerPoints = maxSteiner;
-  options.domain = domainNamed(domain);
+  options.domain = static_cast<ruppert::DomainMode>(choiceValue(ruppert::option::Domain, domain));
   options.holes = holeRuleNamed(holeRule);
   options.segmentMode = conforming ? ruppert::SegmentMode::Conforming : ruppert::SegmentMode::Constrained;
-  options.placement = placementNamed(steiner);
+  options.placement = static_cast<ruppert::SteinerPlacement>(choiceValue(ruppert::option::Placement, placement));
   options.relocateSteinerPoints = relocate;
   options.refine = refine;
   options.smoothingIterations = smooth;
-  options.splitting = splittingNamed(splitSegments);
+  options.splitting =
+    static_cast<ruppert::SegmentSplitting>(choiceValue(ruppert::option::SegmentSplitting, segmentSplitting));
   options.threads = threads;
   options.maxMemoryBytes = maxMemory;
   options.maxAngleDegrees = maxAngle;
@@ -252,7 +327,7 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   out["segment_edge_input"] = toNumpy(std::move(mesh.segmentEdgeInputSegment), { edgeCount });
   out["input_point_to_vertex"] = toNumpy(std::move(mesh.inputPointToVertex), { inputCount });
   out["warnings"] = mesh.warnings;
-  out["stats"] = statsDict(mesh.stats);
+  out["stats"] = statsDict(mesh.stats, options);
   return out;
 }
 
@@ -338,10 +413,15 @@ NB_MODULE(_core, m)
   m.def("generate_mesh", &generateMesh, nb::arg("points"), nb::arg("segments"), nb::arg("holes"),
     nb::arg("regions"), nb::arg("min_angle"), nb::arg("max_area"), nb::arg("max_edge"),
     nb::arg("max_steiner"), nb::arg("domain"), nb::arg("hole_rule"), nb::arg("conforming"),
-    nb::arg("steiner"), nb::arg("refine"), nb::arg("smooth"), nb::arg("split_segments"),
+    nb::arg("placement"), nb::arg("refine"), nb::arg("smooth"), nb::arg("segment_splitting"),
     nb::arg("threads"), nb::arg("max_memory"), nb::arg("max_angle"), nb::arg("relocate"),
     "Mesh a PSLG; a dict of arrays (points, triangles, vertex_kinds, region, segment_edges, "
     "segment_edge_input, input_point_to_vertex), warnings and stats. ValueError on bad input.");
+  m.def("option_table", &optionTable,
+    "MeshOptionTable.h: every option's key, kind, default, range, choices and spelling on every face.");
+  m.def("statistic_table", &statisticTable,
+    "MeshStatisticTable.h: every statistic's key (the stats dict's), field data array name and kind.");
+  m.def("vertex_kinds", &vertexKinds, "The names of the engine's VertexKind values, by value.");
   m.def("locate", &locate, nb::arg("points"), nb::arg("triangles"), nb::arg("queries"),
     "For each query, the index of the triangle holding it (-1 if none) and its barycentric coordinates.");
   m.def("read_poly", &readPoly, nb::arg("path"),

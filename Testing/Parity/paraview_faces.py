@@ -82,6 +82,13 @@ def main():
             lines.InsertCellPoint(int(a))
             lines.InsertCellPoint(int(b))
         polydata.SetLines(lines)
+        # Every vertex of the file is a point of the PSLG (as
+        # vtkTrianglePolyReader makes them: vertex cells), isolated or not.
+        verts = vtkCellArray()
+        for i in range(len(xy)):
+            verts.InsertNextCell(1)
+            verts.InsertCellPoint(i)
+        polydata.SetVerts(verts)
         return polydata, tri
 
     for job in jobs:
@@ -109,7 +116,7 @@ def main():
                     polydata = read_vtp(source)
                 points, triangles = grid_arrays(ruppertmesh.vtk.mesh(polydata, **kwargs))
             elif face == "graph":
-                points3d, segments = ruppertmesh.vtk.planar_graph(read_vtp(source))
+                points3d, segments, _ = ruppertmesh.vtk.planar_graph(read_vtp(source))
                 np.savez(output, points=points3d[:, :2].copy(), segments=segments)
                 continue
             else:

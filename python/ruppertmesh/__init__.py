@@ -6,6 +6,8 @@
                                          (also delaunay, convex_hull, plot, compare, load)
     ruppertmesh.read_poly(path)          a .poly/.node file as such a dictionary
     ruppertmesh.mesh(points, segments=..., min_angle=30, max_area=...)
+    ruppertmesh.OPTIONS, STATISTICS   the one table of options and of statistics
+                                      every face (tool, filter, plugin, Python) reads
                                          keywords in, a MeshResult out
     ruppertmesh.vtk.mesh(polydata)       vtkPolyData in, vtkUnstructuredGrid out
     ruppertmesh.pyvista.mesh(polydata)   pyvista.PolyData in, UnstructuredGrid out
@@ -15,7 +17,7 @@ The vtk, pyvista and meshio adapters are pure Python and import those
 packages only when used.
 """
 
-from ._engine import VERTEX_KINDS
+from ._engine import OPTIONS, STATISTICS, VERTEX_KINDS
 from ._mesh import MeshResult, mesh
 from ._quality import triangle_quality
 from ._plot import compare, plot
@@ -23,7 +25,7 @@ from ._polyfile import load, read_poly
 from ._triangle import convex_hull, delaunay, triangulate
 
 __version__ = "0.1.0"
-__all__ = ["triangulate", "delaunay", "convex_hull", "plot", "compare", "load", "read_poly", "mesh", "MeshResult", "VERTEX_KINDS", "triangle_quality", "to_meshio"]
+__all__ = ["triangulate", "delaunay", "convex_hull", "plot", "compare", "load", "read_poly", "mesh", "MeshResult", "VERTEX_KINDS", "OPTIONS", "STATISTICS", "triangle_quality", "to_meshio"]
 
 
 def to_meshio(result):

@@ -14,8 +14,65 @@ from . import _core
 
 NO_VERTEX = 0xFFFFFFFF  # ruppert::kNoVertex: an input point outside the domain
 
-# ruppert::VertexKind, by value.
-VERTEX_KINDS = ("input", "segment-split", "triangle-split", "segment-intersection", "bounding-box-corner")
+# ruppert::VertexKind, by value (the engine's names, MeshStatisticTable.h).
+VERTEX_KINDS = tuple(_core.vertex_kinds())
+
+# MeshOptionTable.h: every option's key, kind, default, range and names, the
+# same table the tool, the filter and the plugin read.
+OPTIONS = {row["key"]: row for row in _core.option_table()}
+
+# MeshStatisticTable.h: every statistic's key and field data array name.
+STATISTICS = tuple(_core.statistic_table())
+
+
+def default(key):
+    """The table's default of an option as ruppertmesh.mesh() takes it: a
+    choice by name, a flag as a bool, an integer as an int, and None for the
+    numbers whose default means "no bound" (0 for areas, edges and the
+    maximum angle, -1 for the Steiner budget)."""
+    row = OPTIONS[key]
+    value = row["default"]
+    if row["kind"] == "choice":
+        return next(c["name"] for c in row["choices"] if c["value"] == value)
+    if row["kind"] == "flag":
+        return bool(value)
+    if key in _NONE_MEANS:
+        return None if value == _NONE_MEANS[key] else value
+    if row["kind"] == "integer":
+        return int(value)
+    return value
+
+
+# Options whose "no bound" value Python spells None, and that value.
+_NONE_MEANS = {"max_area": 0.0, "max_edge": 0.0, "max_angle": 0.0, "max_steiner": -1.0}
+
+
+def checked(key, value):
+    """value of option key, checked against the table's range or choices
+    (ValueError naming the keyword), in the engine's spelling: None as the
+    "no bound" value, a choice's old alias as its name."""
+    row = OPTIONS[key]
+    if row["kind"] == "choice":
+        for choice in row["choices"]:
+            if value in (choice["name"], choice["alias"] or None):
+                return choice["name"]
+        raise ValueError("%s must be one of %s, got %r" % (
+            key, ", ".join(repr(c["name"]) for c in row["choices"]), value))
+    if row["kind"] == "flag":
+        return bool(value)
+    if value is None and key in _NONE_MEANS:
+        value = _NONE_MEANS[key]
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise ValueError("%s: %r is not a number" % (key, value)) from None
+    if not (row["minimum"] <= number <= row["maximum"]):
+        raise ValueError("%s: %r is out of range [%g, %g]" % (key, value, row["minimum"], row["maximum"]))
+    if row["kind"] == "integer":
+        if number != int(number):
+            raise ValueError("%s: %r is not an integer" % (key, value))
+        return int(number)
+    return number
 
 
 def points_array(value, name, columns=2, allow_empty=True):
@@ -75,23 +132,29 @@ def indices_out(array):
     return wide
 
 
-def run(points, segments=None, holes=None, regions=None, min_angle=20.0, max_area=None, max_edge=None,
-        max_steiner=None, domain="interior", hole_rule="nesting", conforming=False, steiner="locally-optimal",
-        refine=True, smooth=0, split_segments="allowed", threads=1, max_memory=0, max_angle=None,
-        relocate=True):
-    """The engine's raw output (a dict, see Binding.cxx) for checked arrays."""
+def run(points, segments=None, holes=None, regions=None, min_angle=default("min_angle"),
+        max_area=default("max_area"), max_edge=default("max_edge"), max_steiner=default("max_steiner"),
+        domain=default("domain"), hole_rule=default("hole_rule"), conforming=default("conforming"),
+        placement=default("placement"), refine=default("refine"), smooth=default("smooth"),
+        segment_splitting=default("segment_splitting"), threads=default("threads"), max_memory=default("max_memory"),
+        max_angle=default("max_angle"), relocate=default("relocate")):
+    """The engine's raw output (a dict, see Binding.cxx) for checked arrays
+    and options (MeshOptionTable.h's ranges and names)."""
     points = points_array(points, "points", allow_empty=False)
     segments = index_array(segments, "segments", len(points))
     holes = points_array(holes, "holes")
     regions = regions_array(regions)
     return _core.generate_mesh(
         points, segments, holes, regions,
-        min_angle=float(min_angle or 0.0), max_area=float(max_area or 0.0), max_edge=float(max_edge or 0.0),
-        max_steiner=-1 if max_steiner is None else int(max_steiner), domain=domain, hole_rule=hole_rule,
-        conforming=bool(conforming), steiner=steiner, refine=bool(refine), smooth=int(smooth),
-        split_segments=split_segments, threads=int(threads),
-        max_memory=-1 if max_memory is None else int(max_memory), max_angle=float(max_angle or 0.0),
-        relocate=bool(relocate))
+        min_angle=checked("min_angle", 0.0 if min_angle is None else min_angle),
+        max_area=checked("max_area", max_area), max_edge=checked("max_edge", max_edge),
+        max_steiner=checked("max_steiner", max_steiner), domain=checked("domain", domain),
+        hole_rule=checked("hole_rule", hole_rule), conforming=checked("conforming", conforming),
+        placement=checked("placement", placement), refine=checked("refine", refine),
+        smooth=checked("smooth", smooth), segment_splitting=checked("segment_splitting", segment_splitting),
+        threads=checked("threads", threads),
+        max_memory=-1 if max_memory is None else checked("max_memory", max_memory),
+        max_angle=checked("max_angle", max_angle), relocate=checked("relocate", relocate))
 
 
 def regions_array(regions):

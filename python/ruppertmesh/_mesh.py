@@ -1,6 +1,7 @@
 """ruppertmesh.mesh: the engine's options as keywords, the mesh as a MeshResult."""
 
 from . import _engine
+from ._engine import default
 from ._quality import triangle_quality
 
 
@@ -57,10 +58,13 @@ class MeshResult:
             "" if self.stats["converged"] else ", not converged")
 
 
-def mesh(points, segments=None, holes=None, regions=None, min_angle=30.0, max_area=None, max_edge=None,
-         max_steiner=None, domain="interior", hole_rule="nesting", conforming=False, steiner="locally-optimal",
-         refine=True, smooth=0, split_segments="allowed", threads=1, max_memory=0, max_angle=None,
-         relocate=True):
+def mesh(points, segments=None, holes=None, regions=None, min_angle=default("min_angle"),
+         max_area=default("max_area"), max_edge=default("max_edge"), max_steiner=default("max_steiner"),
+         domain=default("domain"), hole_rule=default("hole_rule"), conforming=default("conforming"),
+         placement=default("placement"), refine=default("refine"), smooth=default("smooth"),
+         segment_splitting=default("segment_splitting"), threads=default("threads"),
+         max_memory=default("max_memory"), max_angle=default("max_angle"), relocate=default("relocate"),
+         steiner=None, split_segments=None):
     """Mesh a planar straight-line graph with Ruppert's Delaunay refinement.
 
     points      (n, 2) coordinates
@@ -69,7 +73,8 @@ def mesh(points, segments=None, holes=None, regions=None, min_angle=30.0, max_ar
     regions     (r, 4) rows x, y, attribute, max_area (<= 0 or NaN: none), or
                 (r, 3) without the area: the face each seed lies in is meshed
                 with that attribute (MeshResult.region) and area bound
-    min_angle   smallest angle wanted, degrees (0 to about 40; 0: no angle bound)
+    min_angle   smallest angle wanted, degrees (default 20; 0 to 45, converges up to
+                about 40; 0: no angle bound)
     max_area    largest triangle area (None: no bound)
     max_edge    longest triangle edge (None: no bound)
     max_steiner at most this many Steiner points (None: no limit); the stats
@@ -77,18 +82,20 @@ def mesh(points, segments=None, holes=None, regions=None, min_angle=30.0, max_ar
     domain      'interior' (inside closed loops of segments, minus holes),
                 'hull' (the convex hull of the points) or 'box' (the bounding
                 square, 3x the input's span)
-    hole_rule   'nesting' (a loop inside a meshed region is a hole, an island
+    hole_rule   'auto' (default: nesting, as arrays come from no file),
+                'nesting' (a loop inside a meshed region is a hole, an island
                 in it meshed again) or 'seeds' (Triangle's -p: only hole
-                points make holes); hole points make holes under both
+                points make holes); hole points make holes under all
     conforming  split segments until every piece is a Delaunay edge
                 (conforming Delaunay) instead of inserting them as constraints
-    steiner     where skinny triangles are split: 'locally-optimal' (default:
+    placement   where skinny triangles are split: 'locally-optimal' (default:
                 the fewest triangles, converges up to ~40 degrees),
                 'off-center' (faster, up to ~34) or 'circumcenter' (the paper)
     refine      False: stop after the constrained Delaunay triangulation
-    smooth      sweeps of smoothing of the free Steiner points (0: off)
-    split_segments 'allowed', 'no-boundary' (Triangle's -Y) or 'none' (-YY)
-    threads     refine in parts on this many threads (large meshes)
+    smooth      sweeps of smoothing of the free Steiner points (0 to 100; 0: off)
+    segment_splitting 'allowed', 'not-on-boundary' (Triangle's -Y) or
+                'not-on-segments' (-YY); 'no-boundary' and 'none' still work
+    threads     refine in parts on this many threads (large meshes; 1 to 256)
     max_memory  refuse requests whose mesh needs more bytes than this
                 (0: the memory available; None: no check)
     max_angle   largest angle wanted, degrees (above 60; None: no bound)
@@ -96,12 +103,22 @@ def mesh(points, segments=None, holes=None, regions=None, min_angle=30.0, max_ar
                 instead when that is a Steiner point and every triangle
                 around it then meets the bounds (False: insertion only)
 
+    The defaults, ranges and names are MeshOptionTable.h's, the same as
+    the tool's, the filter's and the plugin's (ruppertmesh.OPTIONS lists
+    them); a value out of range raises ValueError naming the keyword.
+    steiner= and split_segments= are the older names of placement= and
+    segment_splitting=.
+
     Returns a MeshResult. Bad input raises ValueError with a one-line message.
     The GIL is released while meshing.
     """
+    if steiner is not None:
+        placement = steiner
+    if split_segments is not None:
+        segment_splitting = split_segments
     raw = _engine.run(points, segments, holes, regions, min_angle=min_angle, max_area=max_area,
                       max_edge=max_edge, max_steiner=max_steiner, domain=domain, hole_rule=hole_rule,
-                      conforming=conforming, steiner=steiner, refine=refine, smooth=smooth,
-                      split_segments=split_segments, threads=threads, max_memory=max_memory,
+                      conforming=conforming, placement=placement, refine=refine, smooth=smooth,
+                      segment_splitting=segment_splitting, threads=threads, max_memory=max_memory,
                       max_angle=max_angle, relocate=relocate)
     return MeshResult(raw)

@@ -57,7 +57,7 @@ def parse_switches(opts):
                 except ValueError:
                     raise ValueError("switch %s: bad number %r" % (letter, number)) from None
             if letter == "q":
-                s["q"] = 20.0 if value is None else value
+                s["q"] = 20.0 if value is None else value  # Triangle's q alone (and the table's default)
             elif letter == "a":
                 if value is None:
                     s["a_regions"] = True
@@ -200,10 +200,10 @@ def triangulate(tri, opts=""):
                 regions[:, 3] = 0.0
     domain = "hull" if (sw["c"] or not sw["p"]) else "interior"
     refine = sw["q"] is not None or sw["a"] is not None or (regions is not None and (regions[:, 3] > 0).any())
-    split = ("allowed", "no-boundary", "none")[sw["Y"]]
+    split = ("allowed", "not-on-boundary", "not-on-segments")[sw["Y"]]
     raw = _engine.run(vertices, segments, holes, regions, min_angle=sw["q"] or 0.0, max_area=sw["a"],
                       max_steiner=sw["S"], domain=domain, hole_rule="seeds", conforming=sw["D"],
-                      refine=refine, split_segments=split)
+                      refine=refine, segment_splitting=split)
 
     # Triangle's numbering: vertex i < len(vertices) is input vertex i (also
     # when it is outside the domain or a duplicate, then in no triangle), the

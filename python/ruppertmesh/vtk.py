@@ -6,14 +6,19 @@ serve; nothing of VTK is compiled into ruppertmesh).
 
 The input is read as vtkRuppertMeshFilter reads it: lines and polylines are
 segments, polygon edges (the closing one too) are segments, vertices are
-isolated points. Its points must lie in one plane: in the xy plane they are
-meshed as they are (z kept); otherwise in an orthonormal frame of their
-best-fit plane, the Steiner points lifted back into it. The grid has the
+isolated points, points in no cell are left out; a Triangle file's hole
+points and region seeds (vtkTrianglePolyReader's field data) are used. Its
+points must lie in one plane, as the filter's Plane Auto chooses it: an axis
+plane when a coordinate is constant (meshed exactly as they are), otherwise
+their best-fit plane, the Steiner points lifted back into it, within the
+filter's PlanarityTolerance (MeshOptionTable.h). The options, their defaults
+and ranges are those of the filter and the tool. The grid has the
 filter's arrays (Filters/vtkRuppertOutputGrid.cxx): cell data MinAngle,
 MaxAngle (degrees), Area, RadiusEdgeRatio, Region; point data VertexKind,
 InputPointId (the first input point a vertex is, -1 for Steiner points;
 VertexKind as ruppertmesh.VERTEX_KINDS names them) and the input's numeric
-point arrays as float64 (interpolated as ruppertmesh._attributes explains); field data the statistics (InputVertices,
+point arrays as float64 (interpolated as ruppertmesh._attributes explains); field data every statistic of
+MeshStatisticTable.h under the filter's array name (InputVertices,
 Triangles, MinAngleReached, Converged, ...) and SegmentEdges.
 """
 
@@ -25,23 +30,11 @@ from vtkmodules.vtkCommonDataModel import VTK_TRIANGLE, vtkCellArray, vtkUnstruc
 from ._attributes import interpolate_vertex_attributes
 from ._mesh import mesh as _mesh
 
-# MeshStats keys (ruppertmesh.MeshResult.stats) -> the filter's field data names.
-STATISTICS = {
-    "input_vertices": "InputVertices", "input_segments": "InputSegments",
-    "merged_duplicate_points": "MergedDuplicatePoints",
-    "dropped_zero_length_segments": "DroppedZeroLengthSegments",
-    "dropped_repeated_segments": "DroppedRepeatedSegments", "segment_intersections": "SegmentIntersections",
-    "points_splitting_segments": "PointsSplittingSegments", "closed_loop_faces": "ClosedLoopFaces",
-    "holes_from_nesting": "HolesFromNesting", "holes_from_seeds": "HolesFromSeeds",
-    "output_vertices": "OutputVertices", "triangles": "Triangles",
-    "segment_split_vertices": "SegmentSplitVertices", "triangle_split_vertices": "TriangleSplitVertices",
-    "intersection_vertices": "IntersectionVertices", "steiner_points": "SteinerPoints",
-    "min_angle": "MinAngleReached", "max_angle": "MaxAngleReached",
-    "triangles_below_bound_at_small_input_angles": "TrianglesBelowBoundAtSmallInputAngles",
-    "points_refused_at_protected_segments": "PointsRefusedAtProtectedSegments",
-    "relocations": "Relocations",
-    "converged": "Converged", "seconds": "Seconds",
-}
+from . import _engine
+
+# The planarity tolerance, as a fraction of the points' bounding box
+# diagonal: the filter's PlanarityTolerance default (MeshOptionTable.h).
+PLANARITY_TOLERANCE = _engine.OPTIONS["planarity_tolerance"]["default"]
 
 
 def _cells(cell_array):
@@ -54,7 +47,11 @@ def _cells(cell_array):
 
 
 def planar_graph(polydata):
-    """(points3d (n, 3), segments (k, 2)) of a vtkPolyData."""
+    """(points3d (n, 3), segments (k, 2), used (n,)) of a vtkPolyData, as the
+    filter reads it: vertex cells are isolated points, lines and polylines
+    segments, polygon edges (the closing one too) segments; points in no
+    cell are left out. points3d are the used points, in input order; used
+    their ids in the polydata."""
     if polydata.GetPoints() is None or polydata.GetNumberOfPoints() == 0:
         raise ValueError("the input polydata has no points")
     points = numpy_support.vtk_to_numpy(polydata.GetPoints().GetData()).astype(np.float64).reshape(-1, 3)
@@ -65,33 +62,71 @@ def planar_graph(polydata):
         if len(poly) >= 2:
             pairs.extend(zip(poly, np.roll(poly, -1)))
     segments = np.array(pairs, dtype=np.int64).reshape(-1, 2)
-    return points, segments
+    isolated = [vertex for cell in _cells(polydata.GetVerts()) for vertex in cell]
+    used = np.unique(np.concatenate([segments.ravel(), np.array(isolated, dtype=np.int64)]))
+    if len(used) == 0:
+        raise ValueError("the input polydata has no vertices, lines or polygons")
+    renumber = np.full(len(points), -1, dtype=np.int64)
+    renumber[used] = np.arange(len(used))
+    return points[used], renumber[segments], used
 
 
 class _Frame:
-    """The plane the points lie in: xy (exact) or a best fit (SVD)."""
+    """The plane the points lie in, chosen as the filter's Plane Auto does:
+    an axis plane when a coordinate is the same everywhere (z, then x, then
+    y: (u, v) = (x, y), (y, z) or (x, z), exact), else the best fit (SVD).
+    A point farther from it than PLANARITY_TOLERANCE times the bounding box
+    diagonal is an error."""
 
-    def __init__(self, points):
-        self.z = None
-        if np.all(points[:, 2] == points[0, 2]):
-            self.z = points[0, 2]
-            return
+    _AXES = ((2, (0, 1)), (0, (1, 2)), (1, (0, 2)))  # (the constant axis, the kept ones)
+
+    def __init__(self, points, tolerance=PLANARITY_TOLERANCE):
+        self.kept = None
+        for axis, kept in self._AXES:
+            if np.all(points[:, axis] == points[0, axis]):
+                self.kept, self.axis, self.value = kept, axis, points[0, axis]
+                return
         self.origin = points.mean(axis=0)
-        _, singular, axes = np.linalg.svd(points - self.origin, full_matrices=False)
-        span = np.ptp(points, axis=0).max()
-        if singular[2] > 1e-9 * max(singular[0], 1e-300) and np.abs((points - self.origin) @ axes[2]).max() > 1e-9 * span:
-            raise ValueError("the input points do not lie in one plane")
+        _, _, axes = np.linalg.svd(points - self.origin, full_matrices=False)
+        diagonal = np.linalg.norm(np.ptp(points, axis=0))
+        distance = np.abs((points - self.origin) @ axes[2])
+        if distance.max() > tolerance * diagonal:
+            worst = int(np.argmax(distance))
+            raise ValueError("the input points do not lie in one plane: point %d is %.3g from the best-fit plane, "
+                             "more than %g of the bounding box diagonal" % (worst, distance[worst], tolerance))
         self.axes = axes[:2]
 
     def flatten(self, points):
-        if self.z is not None:
-            return np.ascontiguousarray(points[:, :2])
+        if self.kept is not None:
+            return np.ascontiguousarray(points[:, list(self.kept)])
         return (points - self.origin) @ self.axes.T
 
     def lift(self, uv):
-        if self.z is not None:
-            return np.column_stack([uv, np.full(len(uv), self.z)])
+        if self.kept is not None:
+            xyz = np.empty((len(uv), 3))
+            xyz[:, list(self.kept)] = uv
+            xyz[:, self.axis] = self.value
+            return xyz
         return self.origin + uv @ self.axes
+
+
+def _seeds_from_field_data(polydata):
+    """The hole points and region seeds a vtkTrianglePolyReader leaves in
+    its output's field data (HolePoints: x, y[, z]; RegionSeeds: x, y,
+    attribute, maximum area), and whether the input came from a Triangle
+    file (InputFormat 'triangle-...'), which makes the hole rule 'auto'
+    mean seeds, as in the filter."""
+    fields = polydata.GetFieldData()
+    holes = regions = None
+    if fields.GetArray("HolePoints") is not None:
+        holes = numpy_support.vtk_to_numpy(fields.GetArray("HolePoints")).reshape(
+            -1, fields.GetArray("HolePoints").GetNumberOfComponents())[:, :2]
+    if fields.GetArray("RegionSeeds") is not None:
+        regions = numpy_support.vtk_to_numpy(fields.GetArray("RegionSeeds")).reshape(-1, 4)
+    format_names = fields.GetAbstractArray("InputFormat")
+    from_triangle = (format_names is not None and format_names.GetNumberOfValues() > 0 and
+                     str(format_names.GetValue(0)).startswith("triangle-"))
+    return holes, regions, from_triangle
 
 
 def _double_array(name, values):
@@ -100,13 +135,20 @@ def _double_array(name, values):
     return array
 
 
-def mesh(polydata, **options):
-    """Mesh a vtkPolyData (keywords: those of ruppertmesh.mesh); a
-    vtkUnstructuredGrid of triangles with the filter's arrays."""
-    points3d, segments = planar_graph(polydata)
-    frame = _Frame(points3d)
+def mesh(polydata, planarity_tolerance=PLANARITY_TOLERANCE, **options):
+    """Mesh a vtkPolyData (keywords: those of ruppertmesh.mesh, and the
+    filter's planarity_tolerance); a vtkUnstructuredGrid of triangles with
+    the filter's arrays. The hole points and region seeds of a Triangle
+    file's reader output are used, and hole_rule 'auto' (the default) means
+    seeds for such input, nesting otherwise, as in the filter."""
+    points3d, segments, used = planar_graph(polydata)
+    frame = _Frame(points3d, planarity_tolerance)
     plane = frame.flatten(points3d)
-    result = _mesh(plane, segments, **options)
+    holes, regions, from_triangle = _seeds_from_field_data(polydata)
+    if options.get("hole_rule", "auto") == "auto":
+        options["hole_rule"] = "seeds" if from_triangle else "nesting"
+    result = _mesh(plane, segments, holes if "holes" not in options else options.pop("holes"),
+                   regions if "regions" not in options else options.pop("regions"), **options)
 
     # Input points come through exactly: take their 3D coordinates as given.
     xyz = frame.lift(result.points)
@@ -116,6 +158,7 @@ def mesh(polydata, **options):
     vertex, first = np.unique(to_vertex[inside], return_index=True)
     input_id[vertex] = inside[first]
     xyz[vertex] = points3d[input_id[vertex]]
+    input_id[vertex] = used[input_id[vertex]]  # the polydata's point ids
 
     grid = vtkUnstructuredGrid()
     vtk_points = vtkPoints()
@@ -142,7 +185,7 @@ def mesh(polydata, **options):
         array = source.GetArray(i)
         if array is None or not array.GetName():
             continue
-        values = numpy_support.vtk_to_numpy(array).astype(np.float64).reshape(len(points3d), -1)
+        values = numpy_support.vtk_to_numpy(array).astype(np.float64).reshape(polydata.GetNumberOfPoints(), -1)[used]
         mapped = interpolate_vertex_attributes(
             plane, segments, values, {"points": result.points, "input_point_to_vertex": _raw_map(to_vertex)})
         point_data.AddArray(_double_array(array.GetName(), mapped))
@@ -154,27 +197,59 @@ def mesh(polydata, **options):
     point_data.AddArray(ids)
 
     field_data = grid.GetFieldData()
-    for key, name in STATISTICS.items():
-        value = result.stats[key]
-        if isinstance(value, bool):
-            array = vtkIntArray()
-            array.InsertNextValue(int(value))
-        elif isinstance(value, float):
-            array = vtkDoubleArray()
-            array.InsertNextValue(value)
-        else:
-            array = vtkIdTypeArray()
-            array.InsertNextValue(int(value))
-        array.SetName(name)
-        field_data.AddArray(array)
-    rule = vtkStringArray()
-    rule.SetName("HoleRule")
-    rule.InsertNextValue(result.stats["hole_rule"])
-    field_data.AddArray(rule)
+    _add_statistics(field_data, result.stats, frame)
     edges = numpy_support.numpy_to_vtkIdTypeArray(np.ascontiguousarray(result.segments.astype(np.int64)), deep=1)
     edges.SetName("SegmentEdges")
     field_data.AddArray(edges)
     return grid
+
+
+def _statistic(stats, key):
+    """stats at a table path ("smoothing.before.min_angle"); None if absent."""
+    node = stats
+    for part in key.split("."):
+        if not isinstance(node, dict) or part not in node:
+            return None
+        node = node[part]
+    return node
+
+
+def _add_statistics(field_data, stats, frame):
+    """Every statistic of MeshStatisticTable.h as the filter's field data
+    array of its name and type (vtkRuppertOutputGrid.cxx), the first
+    refusals' places lifted into 3D."""
+    for row in _engine.STATISTICS:
+        value = _statistic(stats, row["key"])
+        if value is None:
+            continue  # the smoothing rows without smoothing
+        kind = row["kind"]
+        if kind == "places":
+            places = vtkDoubleArray()
+            places.SetName(row["vtk_array"])
+            places.SetNumberOfComponents(3)
+            causes = vtkStringArray()
+            causes.SetName("FirstRefusalCauses")
+            for x, y, cause in value:
+                places.InsertNextTuple(frame.lift(np.array([[x, y]]))[0])
+                causes.InsertNextValue(cause)
+            field_data.AddArray(places)
+            field_data.AddArray(causes)
+            continue
+        if kind == "text":
+            array = vtkStringArray()
+            array.InsertNextValue(value)
+        elif kind == "flag":
+            array = vtkIntArray()
+            array.InsertNextValue(int(value))
+        elif kind == "real":
+            array = vtkDoubleArray()
+            array.InsertNextValue(value)
+        else:  # count, histogram
+            array = vtkIdTypeArray()
+            for count in (value if kind == "histogram" else [value]):
+                array.InsertNextValue(int(count))
+        array.SetName(row["vtk_array"])
+        field_data.AddArray(array)
 
 
 def _raw_map(to_vertex):
