@@ -35,7 +35,6 @@
 #include "vtkCommand.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -43,6 +42,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -127,6 +127,251 @@ std::string errorText(const std::string& event)
     text.pop_back();
   }
   return text;
+}
+
+// Whatever happens in RequestData, an empty output is a valid empty grid
+// (points and cell arrays allocated): VTK's XML writers crash on a grid
+// without them under pvbatch, so SaveData of a failed mesh would take
+// ParaView down. Checked when RequestData returns, on every path.
+struct ValidWhenEmpty
+{
+  vtkUnstructuredGrid* grid;
+  ~ValidWhenEmpty()
+  {
+    if (!this->grid->GetPoints())
+    {
+      vtkNew<vtkPoints> none;
+      none->SetDataTypeToDouble();
+      this->grid->SetPoints(none);
+      this->grid->Allocate(1);
+    }
+  }
+};
+
+// The optional input on `port` (Seeds, SizeField), or null when nothing is
+// connected there.
+template <class Data>
+Data* optionalInput(vtkInformationVector** inputVector, int port)
+{
+  return inputVector[port]->GetNumberOfInformationObjects() > 0 ? Data::GetData(inputVector[port], 0) : nullptr;
+}
+
+// The steps of vtkRuppertMeshFilter::MeshWhole, in the order it takes them.
+// Each reports its own error on `filter` (the same vtkErrorMacro line the
+// filter reports) and returns false then.
+
+// 1. The input's cells as the engine's points and segments in the plane,
+// with the seeds: marked vertices, the field data of earlier readers, and
+// the Seeds port.
+bool collectInput(vtkRuppertMeshFilter* filter, vtkPolyData* input, vtkPointSet* seeds,
+  vtkRuppertPlanarInput::PlanarGraph& graph)
+{
+  try
+  {
+    graph = vtkRuppertPlanarInput::collectPlanarGraph(input, filter->GetPlane(), filter->GetPlanarityTolerance());
+    if (!graph.seedsAsPoints)
+    {
+      // Field data seeds of earlier readers: plane coordinates that no
+      // transform of the input has moved.
+      const std::size_t before = graph.input.holes.size() + graph.input.regions.size();
+      vtkRuppertPlanarInput::collectSeeds(input->GetFieldData(), graph.input);
+      if (graph.input.holes.size() + graph.input.regions.size() > before)
+      {
+        vtkWarningWithObjectMacro(filter,
+          "hole/region seeds taken from field data HolePoints/RegionSeeds as plane "
+          "coordinates: they do not follow a transform of the input (seeds as "
+          "vertices marked by the point array SeedKind do)");
+      }
+    }
+    vtkRuppertPlanarInput::collectSeedPoints(seeds, graph.frame, graph.input);
+  }
+  catch (const vtkRuppertPlanarInput::GraphError& error)
+  {
+    vtkErrorWithObjectMacro(filter, << error.message);
+    return false;
+  }
+  return true;
+}
+
+// 2. The properties as the engine's options (all but the size field, the
+// progress and the trace, which the steps below add).
+ruppert::MeshOptions engineOptions(vtkRuppertMeshFilter* filter, vtkPolyData* input)
+{
+  ruppert::MeshOptions options;
+  options.minAngleDegrees = filter->GetMinimumAngle();
+  options.maxArea = filter->GetMaximumArea();
+  options.maxEdgeLength = filter->GetMaximumEdgeLength();
+  options.maxSteinerPoints = static_cast<std::int64_t>(filter->GetMaximumSteinerPoints());
+  options.domain = static_cast<ruppert::DomainMode>(filter->GetDomain());
+  options.holes = holeRuleFor(filter->GetHoleDetection(), input);
+  options.segmentMode =
+    filter->GetConformingSegments() ? ruppert::SegmentMode::Conforming : ruppert::SegmentMode::Constrained;
+  options.refine = filter->GetRefine();
+  options.smoothingIterations = filter->GetSmoothingIterations();
+  options.threads = filter->GetNumberOfThreads();
+  options.placement = static_cast<ruppert::SteinerPlacement>(filter->GetAppliedSteinerPlacement());
+  options.relocateSteinerPoints = filter->GetRelocateSteinerPoints();
+  options.maxAngleDegrees = filter->GetMaximumAngle(); // the engine refuses (0, 60] with one line
+  options.splitting = static_cast<ruppert::SegmentSplitting>(filter->GetSegmentSplitting());
+  // MaximumMemory in MB; the check counts what the whole filter holds at its
+  // peak per triangle, the output grid with its arrays included.
+  const double megabytes = std::min(filter->GetMaximumMemory(), 8.0e12); // 8e12 MB still fits int64 bytes
+  options.maxMemoryBytes = megabytes < 0.0 ? -1
+    : megabytes == 0.0 ? 0
+                       : std::max<std::int64_t>(1, std::llround(megabytes * 1048576.0));
+  options.bytesPerTriangle = filter->GetQuadraticTriangles() ? kQuadraticBytesPerTriangle : kBytesPerTriangle;
+  return options;
+}
+
+// 3. The size field: a background dataset (the third input, or the input's
+// own triangulation carrying the array) probed at each triangle's centroid.
+// `sizeField` and `graph` must outlive the options' use of them.
+bool setUpSizeField(vtkRuppertMeshFilter* filter, vtkPolyData* input, vtkDataSet* sizeInput,
+  const vtkRuppertPlanarInput::PlanarGraph& graph, vtkRuppertSizeField& sizeField, ruppert::MeshOptions& options)
+{
+  const char* arrayName = filter->GetSizeArrayName();
+  const bool named = arrayName && *arrayName;
+  if (sizeInput && !named)
+  {
+    vtkErrorWithObjectMacro(filter, "a SizeField dataset is connected but SizeArrayName names none of its arrays");
+    return false;
+  }
+  if (!named || !filter->GetRefine())
+  {
+    return true; // no size field (without refinement it would ask for nothing)
+  }
+  vtkSmartPointer<vtkDataSet> background = sizeInput;
+  if (!background)
+  {
+    if (!input->GetPointData()->GetArray(arrayName))
+    {
+      vtkErrorWithObjectMacro(filter, "the input has no point array '" << arrayName << "' for the size field");
+      return false;
+    }
+    // The input's constrained Delaunay triangulation over its convex hull,
+    // the size array interpolated along and between the input lines.
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->ShallowCopy(input);
+    auto triangulation = vtkSmartPointer<vtkRuppertMeshFilter>::New();
+    triangulation->SetInputData(copy);
+    triangulation->SetRefine(false);
+    triangulation->SetDomain(vtkRuppertMeshFilter::CONVEX_HULL);
+    triangulation->SetController(nullptr); // the input is whole already
+    triangulation->SetPlane(filter->GetPlane());
+    triangulation->SetPlanarityTolerance(filter->GetPlanarityTolerance());
+    triangulation->Update();
+    background = triangulation->GetOutput();
+  }
+  const std::string problem = sizeField.Build(background, arrayName);
+  if (!problem.empty())
+  {
+    vtkErrorWithObjectMacro(filter, << problem);
+    return false;
+  }
+  options.sizeField = [&sizeField, &graph](double u, double v) {
+    double p[3];
+    graph.frame.lift(u, v, p);
+    return sizeField.Evaluate(p);
+  };
+  return true;
+}
+
+// Runs `work` (the engine, or the output grid), turning what it throws into
+// the filter's one error line (an abort: a debug line only). False when it
+// threw.
+template <class Work>
+bool reportFailures(vtkRuppertMeshFilter* filter, Work&& work)
+{
+  try
+  {
+    work();
+    return true;
+  }
+  catch (const ruppert::InputError& error)
+  {
+    vtkErrorWithObjectMacro(filter, << error.what());
+  }
+  catch (const ruppert::Aborted&)
+  {
+    vtkDebugWithObjectMacro(filter, "aborted, empty output");
+  }
+  catch (const std::bad_alloc&)
+  {
+    // Building the output grid (the engine reports its own).
+    vtkErrorWithObjectMacro(filter,
+      "out of memory while building the output grid; ask for fewer triangles (larger area or edge "
+      "bounds, a lower angle bound) or free memory");
+  }
+  catch (const std::exception& error)
+  {
+    vtkErrorWithObjectMacro(filter, "meshing failed: " << error.what());
+  }
+  filter->SetProgressText(nullptr);
+  return false;
+}
+
+// What refinement gives: the mesh, and under MPI in parts this rank's part
+// (rankPart, inParts set; its mesh moved into `mesh`).
+struct Refined
+{
+  ruppert::MeshOutput mesh;
+  ruppert::RankPart rankPart;
+  bool inParts = false;
+};
+
+// 4. The engine's refinement, with the TraceFile written around it. With
+// `partsController` (under MPI) a large mesh is refined in parts, every rank
+// its own (ParallelMesher.h), the engine's exchanges on the controller; the
+// engine decides whether the mesh is large enough for that.
+bool refine(vtkRuppertMeshFilter* filter, const vtkRuppertPlanarInput::PlanarGraph& graph,
+  ruppert::MeshOptions& options, vtkMultiProcessController* partsController, Refined& refined)
+{
+  // TraceFile: the serial engine's samples as CSV rows. Under MPI every rank
+  // meshes the same input, so the first rank alone writes the file.
+  vtkRuppertTraceFile trace;
+  const char* traceFile = filter->GetTraceFile();
+  vtkMultiProcessController* controller = filter->GetController();
+  const bool traced = traceFile && *traceFile && (!controller || controller->GetLocalProcessId() == 0);
+  if (traced)
+  {
+    const std::string problem = trace.Open(traceFile);
+    if (!problem.empty())
+    {
+      vtkErrorWithObjectMacro(filter, << problem);
+      return false;
+    }
+    options.trace = trace.Callback();
+  }
+  const bool quadratic = filter->GetQuadraticTriangles();
+  if (!reportFailures(filter, [&] {
+        if (partsController && !quadratic)
+        {
+          refined.inParts = ruppert::generateMeshOfRank(
+            graph.input, options, vtkRuppertDistributed::partExchange(partsController), refined.rankPart);
+        }
+        if (refined.inParts)
+        {
+          refined.mesh = std::move(refined.rankPart.mesh);
+        }
+        else
+        {
+          refined.mesh = ruppert::generateMesh(graph.input, options);
+        }
+      }))
+  {
+    return false;
+  }
+  options.trace = nullptr; // the trace is the refinement's; nothing below adds to it
+  if (traced)
+  {
+    const std::string problem = trace.Close();
+    if (!problem.empty())
+    {
+      vtkErrorWithObjectMacro(filter, << problem);
+      return false;
+    }
+  }
+  return true;
 }
 
 } // namespace
@@ -227,59 +472,30 @@ const char* vtkRuppertMeshFilter::GetDomainAsString()
   return ruppert::toString(static_cast<ruppert::DomainMode>(this->Domain));
 }
 
-vtkUnstructuredGrid* vtkRuppertMeshFilter::GetOutput()
-{
-  return this->GetOutput(0);
-}
-
-vtkUnstructuredGrid* vtkRuppertMeshFilter::GetOutput(int port)
-{
-  return vtkUnstructuredGrid::SafeDownCast(this->GetOutputDataObject(port));
-}
-
 int vtkRuppertMeshFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 1)
+  // The output port needs nothing here: vtkUnstructuredGridAlgorithm declares
+  // a vtkUnstructuredGrid, which the executive creates.
+  switch (port)
   {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-    return 1;
+    case 0:
+      // The PSLG to mesh: its lines, polygons and vertices
+      // (vtkRuppertPlanarInput.cxx reads them). Required.
+      info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+      return 1;
+    case 1:
+      // Seeds: only points are read, so any point set will do.
+      info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+      info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+      return 1;
+    case 2:
+      // SizeField: a background probed at triangle centroids, any dataset.
+      info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+      info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+      return 1;
+    default:
+      return 0;
   }
-  if (port == 2)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-    return 1;
-  }
-  return this->Superclass::FillInputPortInformation(port, info);
-}
-
-int vtkRuppertMeshFilter::FillOutputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkUnstructuredGrid");
-  return 1;
-}
-
-vtkTypeBool vtkRuppertMeshFilter::ProcessRequest(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
-  {
-    return this->RequestDataObject(request, inputVector, outputVector);
-  }
-  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
-}
-
-int vtkRuppertMeshFilter::RequestDataObject(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
-{
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  if (!vtkUnstructuredGrid::GetData(outInfo))
-  {
-    auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-    outInfo->Set(vtkDataObject::DATA_OBJECT(), grid);
-  }
-  return 1;
 }
 
 int vtkRuppertMeshFilter::RequestData(
@@ -293,55 +509,42 @@ int vtkRuppertMeshFilter::RequestData(
     return 0;
   }
   output->Initialize();
-  // Whatever happens below, an empty output is a valid empty grid (points and
-  // cell arrays allocated): VTK's XML writers crash on a grid without them
-  // under pvbatch, so SaveData of a failed mesh would take ParaView down.
-  struct ValidWhenEmpty
-  {
-    vtkUnstructuredGrid* grid;
-    ~ValidWhenEmpty()
-    {
-      if (!this->grid->GetPoints())
-      {
-        vtkNew<vtkPoints> none;
-        none->SetDataTypeToDouble();
-        this->grid->SetPoints(none);
-        this->grid->Allocate(1);
-      }
-    }
-  } validWhenEmpty{ output };
+  const ValidWhenEmpty validWhenEmpty{ output };
+  // The inputs as FillInputPortInformation declares them.
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPointSet* seeds = inputVector[1]->GetNumberOfInformationObjects() > 0
-    ? vtkPointSet::GetData(inputVector[1], 0)
-    : nullptr;
-  vtkDataSet* sizeInput = inputVector[2]->GetNumberOfInformationObjects() > 0
-    ? vtkDataSet::GetData(inputVector[2], 0)
-    : nullptr;
+  vtkPointSet* seeds = optionalInput<vtkPointSet>(inputVector, 1);
+  vtkDataSet* sizeInput = optionalInput<vtkDataSet>(inputVector, 2);
   const RequestedPiece requested(outInfo);
   const int pieces = requested.pieces, piece = requested.piece, ghostLevels = requested.ghostLevels;
 
-  if (!vtkRuppertDistributed::isDistributed(this->Controller, pieces))
+  if (vtkRuppertDistributed::isDistributed(this->Controller, pieces))
   {
-    // One process: the whole input came in (RequestUpdateExtent asked for
-    // it); a piece request on the output gets its part of the whole mesh.
-    if (!input)
-    {
-      vtkErrorMacro("needs a vtkPolyData input");
-      return 1;
-    }
-    if (pieces <= 1)
-    {
-      this->MeshWhole(input, seeds, sizeInput, output);
-      return 1;
-    }
-    vtkNew<vtkUnstructuredGrid> whole;
-    if (this->MeshWhole(input, seeds, sizeInput, whole))
-    {
-      vtkRuppertDistributed::keepPiece(whole, piece, pieces, ghostLevels, output);
-    }
+    this->MeshAcrossRanks(input, seeds, sizeInput, piece, pieces, ghostLevels, output);
     return 1;
   }
+  // One process: the whole input came in (RequestUpdateExtent asked for
+  // it); a piece request on the output gets its part of the whole mesh.
+  if (!input)
+  {
+    vtkErrorMacro("needs a vtkPolyData input");
+    return 1;
+  }
+  if (pieces <= 1)
+  {
+    this->MeshWhole(input, seeds, sizeInput, output);
+    return 1;
+  }
+  vtkNew<vtkUnstructuredGrid> whole;
+  if (this->MeshWhole(input, seeds, sizeInput, whole))
+  {
+    vtkRuppertDistributed::keepPiece(whole, piece, pieces, ghostLevels, output);
+  }
+  return 1;
+}
 
+void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput,
+  int piece, int pieces, int ghostLevels, vtkUnstructuredGrid* output)
+{
   // Under MPI (see vtkRuppertDistributed.h): gather the pieces, mesh the
   // same whole input on every rank, agree on success, keep this rank's part.
   // Every rank makes the same collective calls in the same order whatever
@@ -370,9 +573,8 @@ int vtkRuppertMeshFilter::RequestData(
     // below, when every rank knows how the others did.
     capture->AbortFlagOnExecuteOn();
     const unsigned long tag = this->AddObserver(vtkCommand::ErrorEvent, capture, 1000.0f);
-    bool inParts = false;
-    const bool ok = this->MeshWhole(wholeInput, seedPoints, wholeSize, whole, this->Controller, ghostLevels, &inParts);
-    meshedInParts = inParts;
+    const bool ok =
+      this->MeshWhole(wholeInput, seedPoints, wholeSize, whole, this->Controller, ghostLevels, &meshedInParts);
     this->RemoveObserver(tag);
     if (!ok && failure.empty())
     {
@@ -383,12 +585,12 @@ int vtkRuppertMeshFilter::RequestData(
   if (!failure.empty())
   {
     vtkErrorMacro(<< failure);
-    return 1;
+    return;
   }
   if (!first.empty())
   {
     vtkErrorMacro("meshing failed on " << first);
-    return 1;
+    return;
   }
   if (meshedInParts)
   {
@@ -398,7 +600,6 @@ int vtkRuppertMeshFilter::RequestData(
   {
     vtkRuppertDistributed::keepPiece(whole, piece, pieces, ghostLevels, output);
   }
-  return 1;
 }
 
 bool vtkRuppertMeshFilter::MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput,
@@ -406,28 +607,10 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtk
 {
   output->Initialize();
 
+  // The input's PSLG and seeds in the plane.
   vtkRuppertPlanarInput::PlanarGraph graph;
-  try
+  if (!collectInput(this, input, seeds, graph))
   {
-    graph = vtkRuppertPlanarInput::collectPlanarGraph(input, this->Plane, this->PlanarityTolerance);
-    if (!graph.seedsAsPoints)
-    {
-      // Field data seeds of earlier readers: plane coordinates that no
-      // transform of the input has moved.
-      const std::size_t before = graph.input.holes.size() + graph.input.regions.size();
-      vtkRuppertPlanarInput::collectSeeds(input->GetFieldData(), graph.input);
-      if (graph.input.holes.size() + graph.input.regions.size() > before)
-      {
-        vtkWarningMacro("hole/region seeds taken from field data HolePoints/RegionSeeds as plane "
-                        "coordinates: they do not follow a transform of the input (seeds as "
-                        "vertices marked by the point array SeedKind do)");
-      }
-    }
-    vtkRuppertPlanarInput::collectSeedPoints(seeds, graph.frame, graph.input);
-  }
-  catch (const vtkRuppertPlanarInput::GraphError& error)
-  {
-    vtkErrorMacro(<< error.message);
     return false;
   }
   if (graph.input.points.empty())
@@ -441,175 +624,48 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtk
                     "and polygons describe a PSLG");
   }
 
-  ruppert::MeshOptions options;
-  options.minAngleDegrees = this->MinimumAngle;
-  options.maxArea = this->MaximumArea;
-  options.maxEdgeLength = this->MaximumEdgeLength;
-  options.maxSteinerPoints = static_cast<std::int64_t>(this->MaximumSteinerPoints);
-  options.domain = static_cast<ruppert::DomainMode>(this->Domain);
-  options.holes = holeRuleFor(this->HoleDetection, input);
-  options.segmentMode =
-    this->ConformingSegments ? ruppert::SegmentMode::Conforming : ruppert::SegmentMode::Constrained;
-  options.refine = this->Refine;
-  options.smoothingIterations = this->SmoothingIterations;
-  options.threads = this->NumberOfThreads;
-  options.placement = static_cast<ruppert::SteinerPlacement>(this->GetAppliedSteinerPlacement());
-  options.relocateSteinerPoints = this->RelocateSteinerPoints;
-  options.maxAngleDegrees = this->MaximumAngle; // the engine refuses (0, 60] with one line
-  options.splitting = static_cast<ruppert::SegmentSplitting>(this->SegmentSplitting);
-  // MaximumMemory in MB; the check counts what the whole filter holds at its
-  // peak per triangle, the output grid with its arrays included.
-  const double megabytes = std::min(this->MaximumMemory, 8.0e12); // 8e12 MB still fits int64 bytes
-  options.maxMemoryBytes = megabytes < 0.0 ? -1
-    : megabytes == 0.0 ? 0
-                       : std::max<std::int64_t>(1, std::llround(megabytes * 1048576.0));
-  options.bytesPerTriangle = this->QuadraticTriangles ? kQuadraticBytesPerTriangle : kBytesPerTriangle;
-  // The size field: a background dataset (the third input, or the input's
-  // own triangulation carrying the array) probed at each triangle's centroid.
+  // What the engine is asked for: the properties, the size field, and the
+  // pipeline's progress and abort.
+  ruppert::MeshOptions options = engineOptions(this, input);
   vtkRuppertSizeField sizeField;
-  const bool sized = this->SizeArrayName && *this->SizeArrayName && this->Refine;
-  if (sizeInput && !(this->SizeArrayName && *this->SizeArrayName))
+  if (!setUpSizeField(this, input, sizeInput, graph, sizeField, options))
   {
-    vtkErrorMacro("a SizeField dataset is connected but SizeArrayName names none of its arrays");
     return false;
-  }
-  if (sized)
-  {
-    vtkSmartPointer<vtkDataSet> background = sizeInput;
-    if (!background)
-    {
-      if (!input->GetPointData()->GetArray(this->SizeArrayName))
-      {
-        vtkErrorMacro("the input has no point array '" << this->SizeArrayName << "' for the size field");
-        return false;
-      }
-      // The input's constrained Delaunay triangulation over its convex hull,
-      // the size array interpolated along and between the input lines.
-      auto copy = vtkSmartPointer<vtkPolyData>::New();
-      copy->ShallowCopy(input);
-      auto triangulation = vtkSmartPointer<vtkRuppertMeshFilter>::New();
-      triangulation->SetInputData(copy);
-      triangulation->SetRefine(false);
-      triangulation->SetDomain(CONVEX_HULL);
-      triangulation->SetController(nullptr); // the input is whole already
-      triangulation->SetPlane(this->Plane);
-      triangulation->SetPlanarityTolerance(this->PlanarityTolerance);
-      triangulation->Update();
-      background = triangulation->GetOutput();
-    }
-    const std::string problem = sizeField.Build(background, this->SizeArrayName);
-    if (!problem.empty())
-    {
-      vtkErrorMacro(<< problem);
-      return false;
-    }
-    options.sizeField = [&sizeField, &graph](double u, double v) {
-      double p[3];
-      graph.frame.lift(u, v, p);
-      return sizeField.Evaluate(p);
-    };
   }
   options.progress = [this](double fraction, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(std::min(1.0, std::max(0.0, fraction)));
     return !this->CheckAbort();
   };
-  auto meshOrReport = [this](auto&& work) {
-    try
-    {
-      work();
-      return true;
-    }
-    catch (const ruppert::InputError& error)
-    {
-      vtkErrorMacro(<< error.what());
-    }
-    catch (const ruppert::Aborted&)
-    {
-      vtkDebugMacro("aborted, empty output");
-    }
-    catch (const std::bad_alloc&)
-    {
-      // Building the output grid (the engine reports its own).
-      vtkErrorMacro("out of memory while building the output grid; ask for fewer triangles (larger area or edge "
-                    "bounds, a lower angle bound) or free memory");
-    }
-    catch (const std::exception& error)
-    {
-      vtkErrorMacro("meshing failed: " << error.what());
-    }
-    this->SetProgressText(nullptr);
-    return false;
-  };
 
-  // TraceFile: the serial engine's samples as CSV rows. Under MPI every rank
-  // meshes the same input, so the first rank alone writes the file.
-  vtkRuppertTraceFile trace;
-  const bool traced = this->TraceFile && *this->TraceFile &&
-    (!this->Controller || this->Controller->GetLocalProcessId() == 0);
-  if (traced)
-  {
-    const std::string problem = trace.Open(this->TraceFile);
-    if (!problem.empty())
-    {
-      vtkErrorMacro(<< problem);
-      return false;
-    }
-    options.trace = trace.Callback();
-  }
-
-  ruppert::MeshOutput mesh;
-  ruppert::RankPart rankPart;
-  bool inParts = false;
-  if (!meshOrReport([&] {
-        // Under MPI, a large mesh in parts: every rank refines its own
-        // (ParallelMesher.h); the engine's exchanges run on the controller.
-        if (partsController && !this->QuadraticTriangles)
-        {
-          inParts = ruppert::generateMeshOfRank(
-            graph.input, options, vtkRuppertDistributed::partExchange(partsController), rankPart);
-        }
-        if (inParts)
-        {
-          mesh = std::move(rankPart.mesh);
-        }
-        else
-        {
-          mesh = ruppert::generateMesh(graph.input, options);
-        }
-      }))
+  // The refinement (the engine does all the geometry).
+  Refined refined;
+  if (!refine(this, graph, options, partsController, refined))
   {
     return false;
-  }
-  options.trace = nullptr; // the trace is the refinement's; nothing below adds to it
-  if (traced)
-  {
-    const std::string problem = trace.Close();
-    if (!problem.empty())
-    {
-      vtkErrorMacro(<< problem);
-      return false;
-    }
   }
   if (meshedInParts)
   {
-    *meshedInParts = inParts;
+    *meshedInParts = refined.inParts;
   }
-  for (const std::string& warning : mesh.warnings)
+  for (const std::string& warning : refined.mesh.warnings)
   {
     vtkWarningMacro(<< warning);
   }
-  // Carrying point data over may run the engine once more (the input's own
-  // triangulation); an abort there also leaves an empty output.
-  const bool filled = meshOrReport([&] { vtkRuppertOutputGrid::fillGrid(mesh, graph, input, options, output); });
+
+  // The output grid. Carrying point data over may run the engine once more
+  // (the input's own triangulation); an abort there also leaves an empty
+  // output.
+  const bool filled = reportFailures(
+    this, [&] { vtkRuppertOutputGrid::fillGrid(refined.mesh, graph, input, options, output); });
   if (!filled)
   {
     output->Initialize();
   }
-  if (inParts)
+  if (refined.inParts)
   {
     // Collective, so every rank takes part, filled or not.
-    vtkRuppertDistributed::finishRankPart(partsController, rankPart, ghostLevels, output);
+    vtkRuppertDistributed::finishRankPart(partsController, refined.rankPart, ghostLevels, output);
   }
   if (!filled)
   {

@@ -134,20 +134,21 @@
 #pragma once
 
 #include "RuppertMeshFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkUnstructuredGridAlgorithm.h"
 
 class vtkAlgorithmOutput;
 class vtkDataObject;
 class vtkDataSet;
 class vtkMultiProcessController;
 class vtkPointSet;
+class vtkPolyData;
 class vtkUnstructuredGrid;
 
-class RUPPERTMESHFILTERS_EXPORT vtkRuppertMeshFilter : public vtkPolyDataAlgorithm
+class RUPPERTMESHFILTERS_EXPORT vtkRuppertMeshFilter : public vtkUnstructuredGridAlgorithm
 {
 public:
   static vtkRuppertMeshFilter* New();
-  vtkTypeMacro(vtkRuppertMeshFilter, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkRuppertMeshFilter, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   // Which part of the plane is meshed (the values of ruppert::DomainMode).
@@ -510,33 +511,25 @@ public:
   vtkGetMacro(MaximumMemory, double);
   ///@}
 
-  ///@{
-  /**
-   * The output mesh. The output port holds a vtkUnstructuredGrid, which the
-   * vtkPolyDataAlgorithm::GetOutput() of the base class would not return.
-   */
-  vtkUnstructuredGrid* GetOutput();
-  vtkUnstructuredGrid* GetOutput(int port);
-  ///@}
-
 protected:
   vtkRuppertMeshFilter();
   ~vtkRuppertMeshFilter() override;
 
+  // The data types the three input ports accept (see the class comment):
+  // the one place that says what the filter can mesh. The output port is
+  // the base class's vtkUnstructuredGrid, which the executive creates.
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
-  // vtkPolyDataAlgorithm does not dispatch REQUEST_DATA_OBJECT; this does, so
-  // that RequestDataObject can put a vtkUnstructuredGrid on the output port.
-  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
-  virtual int RequestDataObject(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector);
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
+  // Under MPI with the output asked for in one piece per rank: gather the
+  // input pieces, mesh the whole on every rank, agree on success and keep
+  // piece `piece` of `pieces` in `output`. Collective: every rank calls it.
+  void MeshAcrossRanks(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput, int piece, int pieces,
+    int ghostLevels, vtkUnstructuredGrid* output);
   // Mesh one whole input into `output`; false when it reported an error (or
   // was aborted), with an empty output. With `partsController` (under MPI,
   // every rank with the same input) a large size-bounded mesh is refined in

@@ -97,7 +97,7 @@ Delete(sphere)
 
 # --- Every property reaches the VTK filter ----------------------------------
 # The module is not Python-wrapped, so Python sees the filter object as a
-# vtkPolyDataAlgorithm without its getters; its PrintSelf (what str() of the
+# vtkUnstructuredGridAlgorithm without its getters; its PrintSelf (what str() of the
 # object prints) still runs, and lists every setting as "Name: value".
 def vtk_settings():
     settings = {}
