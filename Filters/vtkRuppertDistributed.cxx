@@ -260,15 +260,18 @@ std::string firstFailure(vtkMultiProcessController* controller, const std::strin
   return "rank " + std::to_string(lowest) + ": " + std::string(text.begin(), text.end());
 }
 
-void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevels, vtkUnstructuredGrid* out)
+namespace
 {
-  out->Initialize();
-  const vtkIdType cells = whole->GetNumberOfCells();
-  const vtkIdType points = whole->GetNumberOfPoints();
 
-  // The triangles in Hilbert-curve order of their centroids, on a 2^16 x 2^16
-  // grid over the mesh's bounding box (HilbertCurve.h). The mesh may lie in any plane, so the
-  // grid spans the two coordinates along which the bounds are widest.
+// The steps of keepPiece.
+
+// The triangles in Hilbert-curve order of their centroids, on a 2^16 x 2^16
+// grid over the mesh's bounding box (HilbertCurve.h). The mesh may lie in any
+// plane, so the grid spans the two coordinates along which the bounds are
+// widest.
+std::vector<vtkIdType> curveOrder(vtkUnstructuredGrid* whole)
+{
+  const vtkIdType cells = whole->GetNumberOfCells();
   double bounds[6];
   whole->GetBounds(bounds);
   int axes[3] = { 0, 1, 2 };
@@ -294,33 +297,53 @@ void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevel
     key[static_cast<std::size_t>(c)] =
       (std::uint64_t(ruppert::hilbertIndexInBox(centroid[axes[0]], centroid[axes[1]], box)) << 32) | std::uint64_t(c);
   }
-  std::vector<vtkIdType> curveOrder(static_cast<std::size_t>(cells));
-  std::iota(curveOrder.begin(), curveOrder.end(), vtkIdType(0));
-  std::sort(curveOrder.begin(), curveOrder.end(),
+  std::vector<vtkIdType> order(static_cast<std::size_t>(cells));
+  std::iota(order.begin(), order.end(), vtkIdType(0));
+  std::sort(order.begin(), order.end(),
     [&](vtkIdType a, vtkIdType b) { return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)]; });
+  return order;
+}
 
-  // Piece k owns the run [k * cells / pieces, (k + 1) * cells / pieces).
-  std::vector<int> ownerOfCell(static_cast<std::size_t>(cells));
+// Which piece owns each cell and each point: piece k owns the run
+// [k * cells / pieces, (k + 1) * cells / pieces) of the curve, and a point
+// belongs to the lowest piece whose own triangles use it.
+struct Owners
+{
+  std::vector<int> ofCell;
+  std::vector<int> ofPoint;
+};
+
+Owners ownersOfPieces(vtkUnstructuredGrid* whole, const std::vector<vtkIdType>& order, int pieces)
+{
+  const vtkIdType cells = whole->GetNumberOfCells();
+  Owners owners;
+  owners.ofCell.resize(static_cast<std::size_t>(cells));
   for (vtkIdType i = 0; i < cells; ++i)
   {
     const int owner = static_cast<int>((i * pieces) / std::max<vtkIdType>(cells, 1));
-    ownerOfCell[static_cast<std::size_t>(curveOrder[static_cast<std::size_t>(i)])] = std::min(owner, pieces - 1);
+    owners.ofCell[static_cast<std::size_t>(order[static_cast<std::size_t>(i)])] = std::min(owner, pieces - 1);
   }
-  // A point belongs to the lowest piece whose own triangles use it.
-  std::vector<int> ownerOfPoint(static_cast<std::size_t>(points), pieces);
+  owners.ofPoint.assign(static_cast<std::size_t>(whole->GetNumberOfPoints()), pieces);
+  vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < cells; ++c)
   {
     whole->GetCellPoints(c, ids);
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
     {
-      int& owner = ownerOfPoint[static_cast<std::size_t>(ids->GetId(k))];
-      owner = std::min(owner, ownerOfCell[static_cast<std::size_t>(c)]);
+      int& owner = owners.ofPoint[static_cast<std::size_t>(ids->GetId(k))];
+      owner = std::min(owner, owners.ofCell[static_cast<std::size_t>(c)]);
     }
   }
+  return owners;
+}
 
-  // Cells kept: level 0 = own, level g = sharing a point with level g - 1.
+// The cells `piece` keeps, by level: 0 its own, g a ghost sharing a point
+// with level g - 1 (up to ghostLevels), -1 not kept.
+std::vector<int> keptLevels(vtkUnstructuredGrid* whole, const std::vector<int>& ownerOfCell, int piece, int ghostLevels)
+{
+  const vtkIdType cells = whole->GetNumberOfCells();
   std::vector<int> level(static_cast<std::size_t>(cells), -1);
-  std::vector<char> pointReached(static_cast<std::size_t>(points), 0);
+  std::vector<char> pointReached(static_cast<std::size_t>(whole->GetNumberOfPoints()), 0);
   for (vtkIdType c = 0; c < cells; ++c)
   {
     if (ownerOfCell[static_cast<std::size_t>(c)] == piece)
@@ -328,6 +351,7 @@ void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevel
       level[static_cast<std::size_t>(c)] = 0;
     }
   }
+  vtkNew<vtkIdList> ids;
   for (int g = 1; g <= ghostLevels; ++g)
   {
     for (vtkIdType c = 0; c < cells; ++c)
@@ -358,10 +382,19 @@ void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevel
       }
     }
   }
+  return level;
+}
 
-  // Points: those of kept cells, in whole-mesh order.
+// The points of kept cells into `out`, in whole-mesh order, with their point
+// data, GlobalIds (whole-mesh ids) and ghost marks (another piece owns the
+// point). Returns each whole-mesh point's id in `out` (-1: not kept).
+std::vector<vtkIdType> keepPoints(vtkUnstructuredGrid* whole, const std::vector<int>& level,
+  const std::vector<int>& ownerOfPoint, int piece, int pieces, int ghostLevels, vtkUnstructuredGrid* out)
+{
+  const vtkIdType cells = whole->GetNumberOfCells();
+  const vtkIdType points = whole->GetNumberOfPoints();
   std::vector<vtkIdType> newId(static_cast<std::size_t>(points), -1);
-  vtkIdType kept = 0;
+  vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < cells; ++c)
   {
     if (level[static_cast<std::size_t>(c)] < 0)
@@ -384,6 +417,7 @@ void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevel
   globalIds->SetName("GlobalIds");
   vtkNew<vtkUnsignedCharArray> pointGhosts;
   pointGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  vtkIdType kept = 0;
   for (vtkIdType p = 0; p < points; ++p)
   {
     if (newId[static_cast<std::size_t>(p)] < 0)
@@ -403,7 +437,15 @@ void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevel
   {
     outPointData->AddArray(pointGhosts);
   }
+  return newId;
+}
 
+// The kept cells into `out`, in whole-mesh order, on the points `newId`
+// gives, with their cell data, GlobalCellIds and ghost marks (level > 0).
+void keepCells(vtkUnstructuredGrid* whole, const std::vector<int>& level, const std::vector<vtkIdType>& newId,
+  int pieces, int ghostLevels, vtkUnstructuredGrid* out)
+{
+  const vtkIdType cells = whole->GetNumberOfCells();
   vtkCellData* inCellData = whole->GetCellData();
   vtkCellData* outCellData = out->GetCellData();
   outCellData->CopyAllocate(inCellData);
@@ -412,6 +454,7 @@ void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevel
   vtkNew<vtkIdTypeArray> cellGlobalIds;
   cellGlobalIds->SetName("GlobalCellIds");
   out->Allocate(cells / std::max(pieces, 1) + 16);
+  vtkNew<vtkIdList> ids;
   std::vector<vtkIdType> corners;
   for (vtkIdType c = 0; c < cells; ++c)
   {
@@ -436,6 +479,19 @@ void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevel
   {
     outCellData->AddArray(cellGhosts);
   }
+}
+
+} // namespace
+
+void keepPiece(vtkUnstructuredGrid* whole, int piece, int pieces, int ghostLevels, vtkUnstructuredGrid* out)
+{
+  out->Initialize();
+  // Who owns what: runs of the Hilbert curve through the triangles.
+  const Owners owners = ownersOfPieces(whole, curveOrder(whole), pieces);
+  // What this piece keeps: its own cells and ghostLevels layers around them.
+  const std::vector<int> level = keptLevels(whole, owners.ofCell, piece, ghostLevels);
+  const std::vector<vtkIdType> newId = keepPoints(whole, level, owners.ofPoint, piece, pieces, ghostLevels, out);
+  keepCells(whole, level, newId, pieces, ghostLevels, out);
   out->GetFieldData()->ShallowCopy(whole->GetFieldData());
 }
 
@@ -464,19 +520,33 @@ ruppert::PartExchange partExchange(vtkMultiProcessController* controller)
   return exchange;
 }
 
-void finishRankPart(vtkMultiProcessController* controller, const ruppert::RankPart& part, int ghostLevels,
-  vtkUnstructuredGrid* grid)
+namespace
+{
+
+// The steps of finishRankPart.
+
+// The part's numbering on its grid: the point arrays GlobalIds and ghost
+// marks, the cell array GlobalCellIds (the ranks' triangles one after the
+// other: an AllGather of the counts, so collective) and the whole mesh's
+// counts in the field data. Returns the two point arrays (empty when the
+// part was not laid out), which the ghost layer extends.
+struct PointNumbering
+{
+  vtkSmartPointer<vtkIdTypeArray> globalIds;
+  vtkSmartPointer<vtkUnsignedCharArray> ghosts;
+};
+
+PointNumbering numberPart(
+  vtkMultiProcessController* controller, const ruppert::RankPart& part, bool laidOut, vtkUnstructuredGrid* grid)
 {
   const vtkIdType points = grid->GetNumberOfPoints();
-  const bool laidOut = points == static_cast<vtkIdType>(part.globalVertexIds.size());
-  vtkNew<vtkIdTypeArray> globalIds;
-  globalIds->SetName("GlobalIds");
-  vtkNew<vtkUnsignedCharArray> pointGhosts;
-  pointGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  PointNumbering numbering{ vtkSmartPointer<vtkIdTypeArray>::New(), vtkSmartPointer<vtkUnsignedCharArray>::New() };
+  numbering.globalIds->SetName("GlobalIds");
+  numbering.ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
   for (vtkIdType p = 0; laidOut && p < points; ++p)
   {
-    globalIds->InsertNextValue(static_cast<vtkIdType>(part.globalVertexIds[std::size_t(p)]));
-    pointGhosts->InsertNextValue(part.ownsVertex[std::size_t(p)] ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
+    numbering.globalIds->InsertNextValue(static_cast<vtkIdType>(part.globalVertexIds[std::size_t(p)]));
+    numbering.ghosts->InsertNextValue(part.ownsVertex[std::size_t(p)] ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
   }
   // The ranks' triangles one after the other.
   const vtkIdType mine = laidOut ? grid->GetNumberOfCells() : 0;
@@ -487,42 +557,45 @@ void finishRankPart(vtkMultiProcessController* controller, const ruppert::RankPa
   {
     first += counts[std::size_t(r)];
   }
-  if (laidOut)
+  if (!laidOut)
   {
-    grid->GetPointData()->SetGlobalIds(globalIds);
-    grid->GetPointData()->AddArray(pointGhosts);
-    vtkNew<vtkIdTypeArray> cellIds;
-    cellIds->SetName("GlobalCellIds");
-    for (vtkIdType c = 0; c < mine; ++c)
-    {
-      cellIds->InsertNextValue(first + c);
-    }
-    grid->GetCellData()->SetGlobalIds(cellIds);
-    // The whole mesh's counts, as without parts.
-    vtkFieldData* fields = grid->GetFieldData();
-    if (vtkDataArray* triangles = fields->GetArray("Triangles"))
-    {
-      triangles->SetComponent(0, 0, static_cast<double>(part.totalTriangles));
-    }
-    if (vtkDataArray* vertices = fields->GetArray("OutputVertices"))
-    {
-      vertices->SetComponent(0, 0, static_cast<double>(part.totalVertices));
-    }
-    if (vtkDataArray* converged = fields->GetArray("Converged"))
-    {
-      converged->SetComponent(0, 0, part.allConverged ? 1.0 : 0.0);
-    }
+    return numbering;
   }
-  if (ghostLevels <= 0)
+  grid->GetPointData()->SetGlobalIds(numbering.globalIds);
+  grid->GetPointData()->AddArray(numbering.ghosts);
+  vtkNew<vtkIdTypeArray> cellIds;
+  cellIds->SetName("GlobalCellIds");
+  for (vtkIdType c = 0; c < mine; ++c)
   {
-    return;
+    cellIds->InsertNextValue(first + c);
   }
+  grid->GetCellData()->SetGlobalIds(cellIds);
+  // The whole mesh's counts, as without parts.
+  vtkFieldData* fields = grid->GetFieldData();
+  if (vtkDataArray* triangles = fields->GetArray("Triangles"))
+  {
+    triangles->SetComponent(0, 0, static_cast<double>(part.totalTriangles));
+  }
+  if (vtkDataArray* vertices = fields->GetArray("OutputVertices"))
+  {
+    vertices->SetComponent(0, 0, static_cast<double>(part.totalVertices));
+  }
+  if (vtkDataArray* converged = fields->GetArray("Converged"))
+  {
+    converged->SetComponent(0, 0, part.allConverged ? 1.0 : 0.0);
+  }
+  return numbering;
+}
 
-  // One layer of ghost cells. Two ranks' triangles share only the parts'
-  // shared vertices, so each rank sends the triangles at its shared
-  // vertices, and keeps of the others' those with a point it has.
-  vtkNew<vtkUnstructuredGrid> border;
-  std::vector<vtkIdType> borderCells;
+// What this rank sends the others for their ghost layer: its triangles at
+// the parts' shared vertices (two ranks' triangles share only those), with
+// their points, point data (GlobalIds included) and cell data. An empty grid
+// when the part was not laid out.
+vtkSmartPointer<vtkUnstructuredGrid> borderCells(
+  const ruppert::RankPart& part, bool laidOut, vtkUnstructuredGrid* grid)
+{
+  auto border = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  std::vector<vtkIdType> atShared;
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; laidOut && c < grid->GetNumberOfCells(); ++c)
   {
@@ -531,51 +604,66 @@ void finishRankPart(vtkMultiProcessController* controller, const ruppert::RankPa
     {
       if (part.sharedVertex[std::size_t(ids->GetId(k))])
       {
-        borderCells.push_back(c);
+        atShared.push_back(c);
         break;
       }
     }
   }
+  std::vector<vtkIdType> newId(static_cast<std::size_t>(grid->GetNumberOfPoints()), -1);
+  vtkNew<vtkPoints> borderPoints;
+  borderPoints->SetDataTypeToDouble();
+  border->GetPointData()->CopyGlobalIdsOn(); // the ids join the pieces
+  border->GetCellData()->CopyGlobalIdsOn();
+  border->GetPointData()->CopyAllocate(grid->GetPointData());
+  border->GetCellData()->CopyAllocate(grid->GetCellData());
+  border->Allocate(static_cast<vtkIdType>(atShared.size()) + 1);
+  std::vector<vtkIdType> corners;
+  for (const vtkIdType c : atShared)
   {
-    // The border cells with their points, point and cell data.
-    std::vector<vtkIdType> newId(static_cast<std::size_t>(points), -1);
-    vtkNew<vtkPoints> borderPoints;
-    borderPoints->SetDataTypeToDouble();
-    border->GetPointData()->CopyGlobalIdsOn(); // the ids join the pieces
-    border->GetCellData()->CopyGlobalIdsOn();
-    border->GetPointData()->CopyAllocate(grid->GetPointData());
-    border->GetCellData()->CopyAllocate(grid->GetCellData());
-    border->Allocate(static_cast<vtkIdType>(borderCells.size()) + 1);
-    std::vector<vtkIdType> corners;
-    for (const vtkIdType c : borderCells)
+    grid->GetCellPoints(c, ids);
+    corners.clear();
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
     {
-      grid->GetCellPoints(c, ids);
-      corners.clear();
-      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      vtkIdType& id = newId[std::size_t(ids->GetId(k))];
+      if (id < 0)
       {
-        vtkIdType& id = newId[std::size_t(ids->GetId(k))];
-        if (id < 0)
-        {
-          id = borderPoints->InsertNextPoint(grid->GetPoint(ids->GetId(k)));
-          border->GetPointData()->CopyData(grid->GetPointData(), ids->GetId(k), id);
-        }
-        corners.push_back(id);
+        id = borderPoints->InsertNextPoint(grid->GetPoint(ids->GetId(k)));
+        border->GetPointData()->CopyData(grid->GetPointData(), ids->GetId(k), id);
       }
-      const vtkIdType nc = border->InsertNextCell(grid->GetCellType(c), static_cast<vtkIdType>(corners.size()), corners.data());
-      border->GetCellData()->CopyData(grid->GetCellData(), c, nc);
+      corners.push_back(id);
     }
-    border->SetPoints(borderPoints);
+    const vtkIdType nc = border->InsertNextCell(grid->GetCellType(c), static_cast<vtkIdType>(corners.size()), corners.data());
+    border->GetCellData()->CopyData(grid->GetCellData(), c, nc);
   }
-  std::vector<vtkSmartPointer<vtkDataObject>> borders;
-  controller->AllGather(border, borders);
-  if (!laidOut)
+  border->SetPoints(borderPoints);
+  return border;
+}
+
+// Tuple j of `from`'s arrays into tuple i of `to`'s, array by array name.
+void copyTuple(vtkFieldData* to, vtkIdType i, vtkFieldData* from, vtkIdType j)
+{
+  for (int a = 0; a < to->GetNumberOfArrays(); ++a)
   {
-    return;
+    vtkAbstractArray* target = to->GetAbstractArray(a);
+    vtkAbstractArray* source = target && target->GetName() ? from->GetAbstractArray(target->GetName()) : nullptr;
+    if (source && source->GetNumberOfComponents() == target->GetNumberOfComponents())
+    {
+      target->InsertTuple(i, j, source);
+    }
   }
+}
+
+// The ghost layer: of the other ranks' border cells (borders[rank] is ours,
+// skipped), those with a point this grid has, added with their points
+// (matched by GlobalIds, new ones marked as ghost points) and data; every
+// added cell is marked as a ghost cell.
+void addGhostCells(const std::vector<vtkSmartPointer<vtkDataObject>>& borders, int rank,
+  const PointNumbering& numbering, vtkUnstructuredGrid* grid)
+{
   std::unordered_map<vtkIdType, vtkIdType> localOf; // global point id -> this grid's point
-  for (vtkIdType p = 0; p < points; ++p)
+  for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
   {
-    localOf.emplace(globalIds->GetValue(p), p);
+    localOf.emplace(numbering.globalIds->GetValue(p), p);
   }
   vtkNew<vtkUnsignedCharArray> cellGhosts;
   cellGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
@@ -583,22 +671,10 @@ void finishRankPart(vtkMultiProcessController* controller, const ruppert::RankPa
   cellGhosts->Fill(0);
   vtkPointData* pointData = grid->GetPointData();
   vtkCellData* cellData = grid->GetCellData();
-  // Tuple j of `from`'s arrays into tuple i of `to`'s, array by array name.
-  auto copyTuple = [](vtkFieldData* to, vtkIdType i, vtkFieldData* from, vtkIdType j) {
-    for (int a = 0; a < to->GetNumberOfArrays(); ++a)
-    {
-      vtkAbstractArray* target = to->GetAbstractArray(a);
-      vtkAbstractArray* source = target && target->GetName() ? from->GetAbstractArray(target->GetName()) : nullptr;
-      if (source && source->GetNumberOfComponents() == target->GetNumberOfComponents())
-      {
-        target->InsertTuple(i, j, source);
-      }
-    }
-  };
   for (int r = 0; r < int(borders.size()); ++r)
   {
     auto* other = vtkUnstructuredGrid::SafeDownCast(borders[std::size_t(r)]);
-    if (r == controller->GetLocalProcessId() || !other || other->GetNumberOfCells() == 0)
+    if (r == rank || !other || other->GetNumberOfCells() == 0)
     {
       continue;
     }
@@ -630,7 +706,7 @@ void finishRankPart(vtkMultiProcessController* controller, const ruppert::RankPa
         {
           const vtkIdType id = grid->GetPoints()->InsertNextPoint(other->GetPoint(q));
           copyTuple(pointData, id, other->GetPointData(), q); // GlobalIds included
-          pointGhosts->InsertValue(id, vtkDataSetAttributes::DUPLICATEPOINT);
+          numbering.ghosts->InsertValue(id, vtkDataSetAttributes::DUPLICATEPOINT);
         }
         corners.push_back(it->second);
       }
@@ -640,6 +716,30 @@ void finishRankPart(vtkMultiProcessController* controller, const ruppert::RankPa
     }
   }
   cellData->AddArray(cellGhosts);
+}
+
+} // namespace
+
+void finishRankPart(vtkMultiProcessController* controller, const ruppert::RankPart& part, int ghostLevels,
+  vtkUnstructuredGrid* grid)
+{
+  // An empty grid (the part could not be laid out) still takes part in every
+  // collective call below.
+  const bool laidOut = grid->GetNumberOfPoints() == static_cast<vtkIdType>(part.globalVertexIds.size());
+  const PointNumbering numbering = numberPart(controller, part, laidOut, grid);
+  if (ghostLevels <= 0)
+  {
+    return;
+  }
+  // One layer of ghost cells: each rank sends the triangles at its shared
+  // vertices, and keeps of the others' those with a point it has.
+  vtkSmartPointer<vtkUnstructuredGrid> border = borderCells(part, laidOut, grid);
+  std::vector<vtkSmartPointer<vtkDataObject>> borders;
+  controller->AllGather(border, borders);
+  if (laidOut)
+  {
+    addGhostCells(borders, controller->GetLocalProcessId(), numbering, grid);
+  }
 }
 
 } // namespace vtkRuppertDistributed

@@ -20,52 +20,64 @@
 namespace vtkRuppertQuadraticTriangles
 {
 
-vtkIdType Convert(vtkUnstructuredGrid* grid)
+namespace
 {
-  if (!grid)
-  {
-    return -1;
-  }
+
+// The steps of Convert.
+
+// The corners, cell by cell, as a flat array: slot 3c + k holds corner k of
+// cell c, and is also the edge (corner k, corner k+1 mod 3). False when a
+// cell is not a VTK_TRIANGLE or names a point the grid does not have.
+bool triangleCorners(vtkUnstructuredGrid* grid, std::vector<vtkIdType>& corners)
+{
   const vtkIdType cellCount = grid->GetNumberOfCells();
+  const vtkIdType pointCount = grid->GetNumberOfPoints();
   for (vtkIdType c = 0; c < cellCount; ++c)
   {
     if (grid->GetCellType(c) != VTK_TRIANGLE)
     {
-      return -1;
+      return false;
     }
   }
-  if (cellCount == 0)
+  corners.assign(static_cast<std::size_t>(3 * cellCount), 0);
+  vtkCellArray* cells = grid->GetCells();
+  vtkNew<vtkIdList> scratch;
+  for (vtkIdType c = 0; c < cellCount; ++c)
   {
-    return 0;
-  }
-  const vtkIdType pointCount = grid->GetNumberOfPoints();
-
-  // The corners, cell by cell, as a flat array: slot 3c + k holds corner k
-  // of cell c, and is also the edge (corner k, corner k+1 mod 3).
-  std::vector<vtkIdType> corners(static_cast<std::size_t>(3 * cellCount));
-  {
-    vtkCellArray* cells = grid->GetCells();
-    vtkNew<vtkIdList> scratch;
-    for (vtkIdType c = 0; c < cellCount; ++c)
+    vtkIdType size = 0;
+    const vtkIdType* ids = nullptr;
+    cells->GetCellAtId(c, size, ids, scratch);
+    for (int k = 0; k < 3; ++k)
     {
-      vtkIdType size = 0;
-      const vtkIdType* ids = nullptr;
-      cells->GetCellAtId(c, size, ids, scratch);
-      for (int k = 0; k < 3; ++k)
+      if (ids[k] < 0 || ids[k] >= pointCount)
       {
-        if (ids[k] < 0 || ids[k] >= pointCount)
-        {
-          return -1;
-        }
-        corners[static_cast<std::size_t>(3 * c + k)] = ids[k];
+        return false;
       }
+      corners[static_cast<std::size_t>(3 * c + k)] = ids[k];
     }
   }
+  return true;
+}
 
-  // The edge map: every slot filed under the smaller id of its edge
-  // (a counting sort into one flat array), each vertex's bucket sorted by
-  // the larger id; equal (smaller, larger) pairs are one edge.
+// The mesh edges: mid-edge node e (id pointCount + e) is on the edge
+// (low[e], high[e]), low < high.
+struct Edges
+{
+  std::vector<vtkIdType> low;
+  std::vector<vtkIdType> high;
+};
+
+// Numbers the edges of the triangles `corners` and gives the quadratic
+// cells' connectivity: 3 corners, then the mid-edge nodes of the edges
+// (0,1), (1,2), (2,0). The edge map files every slot under the smaller id
+// of its edge (a counting sort into one flat array) and sorts each vertex's
+// bucket by the larger id: equal (smaller, larger) pairs are one edge, and
+// the edges come numbered by smaller, then larger id. The buckets are freed
+// on return, before the caller builds the new arrays.
+Edges numberEdges(const std::vector<vtkIdType>& corners, vtkIdType pointCount, vtkIdTypeArray* connectivity)
+{
   const std::size_t slots = corners.size();
+  const vtkIdType cellCount = static_cast<vtkIdType>(slots / 3);
   auto edgeEnds = [&](std::size_t slot) {
     const std::size_t cell = slot / 3;
     const vtkIdType a = corners[slot];
@@ -94,8 +106,6 @@ vtkIdType Convert(vtkUnstructuredGrid* grid)
     }
   }
 
-  // Connectivity of the quadratic cells: 3 corners, then 3 mid-edge nodes.
-  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
   connectivity->SetNumberOfValues(6 * cellCount);
   for (vtkIdType c = 0; c < cellCount; ++c)
   {
@@ -104,11 +114,9 @@ vtkIdType Convert(vtkUnstructuredGrid* grid)
       connectivity->SetValue(6 * c + k, corners[static_cast<std::size_t>(3 * c + k)]);
     }
   }
-  // Mid-edge node e (id pointCount + e) of edge (edgeLow[e], edgeHigh[e]).
-  std::vector<vtkIdType> edgeLow;
-  std::vector<vtkIdType> edgeHigh;
-  edgeLow.reserve(slots / 2 + 2);
-  edgeHigh.reserve(slots / 2 + 2);
+  Edges edges;
+  edges.low.reserve(slots / 2 + 2);
+  edges.high.reserve(slots / 2 + 2);
   for (std::size_t v = 0; v < static_cast<std::size_t>(pointCount); ++v)
   {
     const auto first = bucketed.begin() + bucketStart[v];
@@ -118,26 +126,24 @@ vtkIdType Convert(vtkUnstructuredGrid* grid)
     {
       if (entry == first || entry->first != (entry - 1)->first)
       {
-        edgeLow.push_back(static_cast<vtkIdType>(v));
-        edgeHigh.push_back(entry->first);
+        edges.low.push_back(static_cast<vtkIdType>(v));
+        edges.high.push_back(entry->first);
       }
       const vtkIdType slot = entry->second;
-      const vtkIdType node = pointCount + static_cast<vtkIdType>(edgeLow.size()) - 1;
+      const vtkIdType node = pointCount + static_cast<vtkIdType>(edges.low.size()) - 1;
       connectivity->SetValue(6 * (slot / 3) + 3 + slot % 3, node);
     }
   }
-  const vtkIdType edgeCount = static_cast<vtkIdType>(edgeLow.size());
-  const vtkIdType nodeCount = pointCount + edgeCount;
-  // The buckets are not needed any more: free them before the new arrays.
-  std::vector<std::pair<vtkIdType, vtkIdType>>().swap(bucketed);
-  std::vector<vtkIdType>().swap(bucketStart);
-  std::vector<vtkIdType>().swap(corners);
+  return edges;
+}
 
-  // Points: the corners as they were, then the edge midpoints.
+// Points: the corners as they were, then the edge midpoints.
+vtkSmartPointer<vtkPoints> withMidEdgePoints(vtkPoints* oldPoints, vtkIdType pointCount, const Edges& edges)
+{
+  const vtkIdType edgeCount = static_cast<vtkIdType>(edges.low.size());
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(nodeCount);
-  vtkPoints* oldPoints = grid->GetPoints();
+  points->SetNumberOfPoints(pointCount + edgeCount);
   for (vtkIdType v = 0; v < pointCount; ++v)
   {
     double p[3];
@@ -148,22 +154,28 @@ vtkIdType Convert(vtkUnstructuredGrid* grid)
   {
     double a[3];
     double b[3];
-    oldPoints->GetPoint(edgeLow[static_cast<std::size_t>(e)], a);
-    oldPoints->GetPoint(edgeHigh[static_cast<std::size_t>(e)], b);
+    oldPoints->GetPoint(edges.low[static_cast<std::size_t>(e)], a);
+    oldPoints->GetPoint(edges.high[static_cast<std::size_t>(e)], b);
     const double mid[3] = { 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) };
     points->SetPoint(pointCount + e, mid);
   }
+  return points;
+}
 
-  // Point data: the corners copied, the mid-edge nodes halfway along their
-  // edge; then the filter's own integer arrays get their mid-edge values.
-  vtkPointData* oldPointData = grid->GetPointData();
-  vtkNew<vtkPointData> pointData;
+// Point data: the corners copied, the mid-edge nodes halfway along their
+// edge; then the arrays VTK does not interpolate and the filter's VertexKind
+// get their mid-edge values.
+vtkSmartPointer<vtkPointData> withMidEdgeValues(vtkPointData* oldPointData, vtkIdType pointCount, const Edges& edges)
+{
+  const vtkIdType edgeCount = static_cast<vtkIdType>(edges.low.size());
+  const vtkIdType nodeCount = pointCount + edgeCount;
+  auto pointData = vtkSmartPointer<vtkPointData>::New();
   pointData->InterpolateAllocate(oldPointData, nodeCount);
   pointData->CopyData(oldPointData, 0, pointCount, 0);
   for (vtkIdType e = 0; e < edgeCount; ++e)
   {
-    pointData->InterpolateEdge(oldPointData, pointCount + e, edgeLow[static_cast<std::size_t>(e)],
-      edgeHigh[static_cast<std::size_t>(e)], 0.5);
+    pointData->InterpolateEdge(oldPointData, pointCount + e, edges.low[static_cast<std::size_t>(e)],
+      edges.high[static_cast<std::size_t>(e)], 0.5);
   }
   // Arrays VTK does not interpolate (vtkIdTypeArray, such as the filter's
   // InputPointId, and global or pedigree ids): the corners' values, and -1.
@@ -196,13 +208,35 @@ vtkIdType Convert(vtkUnstructuredGrid* grid)
       kinds->SetTuple1(pointCount + e, static_cast<double>(MidEdgeVertexKind));
     }
   }
+  return pointData;
+}
+
+} // namespace
+
+vtkIdType Convert(vtkUnstructuredGrid* grid)
+{
+  std::vector<vtkIdType> corners;
+  if (!grid || !triangleCorners(grid, corners))
+  {
+    return -1;
+  }
+  if (corners.empty())
+  {
+    return 0;
+  }
+  const vtkIdType pointCount = grid->GetNumberOfPoints();
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  const Edges edges = numberEdges(corners, pointCount, connectivity);
+  std::vector<vtkIdType>().swap(corners); // not needed any more: freed before the new arrays
+  vtkSmartPointer<vtkPoints> points = withMidEdgePoints(grid->GetPoints(), pointCount, edges);
+  vtkSmartPointer<vtkPointData> pointData = withMidEdgeValues(grid->GetPointData(), pointCount, edges);
 
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   cells->SetData(6, connectivity);
   grid->SetPoints(points);
   grid->SetCells(VTK_QUADRATIC_TRIANGLE, cells);
   grid->GetPointData()->ShallowCopy(pointData);
-  return edgeCount;
+  return static_cast<vtkIdType>(edges.low.size());
 }
 
 } // namespace vtkRuppertQuadraticTriangles

@@ -48,37 +48,48 @@ vtkSmartPointer<vtkDoubleArray> namedDoubleArray(const char* name, vtkIdType val
   return array;
 }
 
-// Lays the parsed file out as documented in the header.
-void fillPolyData(const ruppert::PolyFile& file, const char* formatName, vtkPolyData* output)
+// The steps of fillPolyData. Point ids: the file's vertices (0 ..
+// pointCount - 1), then its hole points, then its region seeds.
+struct PointLayout
 {
-  const ruppert::MeshInput& mesh = file.mesh;
-  const vtkIdType pointCount = static_cast<vtkIdType>(mesh.points.size() / 2);
-  const vtkIdType segmentCount = static_cast<vtkIdType>(mesh.segments.size() / 2);
-  const vtkIdType holeCount = static_cast<vtkIdType>(mesh.holes.size() / 2);
-  const vtkIdType regionCount = static_cast<vtkIdType>(mesh.regions.size());
-  // The file's vertices, then its hole points, then its region seeds.
-  const vtkIdType allPoints = pointCount + holeCount + regionCount;
+  explicit PointLayout(const ruppert::MeshInput& mesh)
+    : vertices(static_cast<vtkIdType>(mesh.points.size() / 2))
+    , holes(static_cast<vtkIdType>(mesh.holes.size() / 2))
+    , regions(static_cast<vtkIdType>(mesh.regions.size()))
+    , all(vertices + holes + regions)
+  {
+  }
+  vtkIdType vertices, holes, regions, all;
+};
 
+// The points: vertices, hole points and region seeds, in the plane z = 0.
+void addPoints(const ruppert::MeshInput& mesh, const PointLayout& layout, vtkPolyData* output)
+{
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(allPoints);
-  for (vtkIdType i = 0; i < pointCount; ++i)
+  points->SetNumberOfPoints(layout.all);
+  for (vtkIdType i = 0; i < layout.vertices; ++i)
   {
     points->SetPoint(i, mesh.points[2 * i], mesh.points[2 * i + 1], 0.0);
   }
-  for (vtkIdType h = 0; h < holeCount; ++h)
+  for (vtkIdType h = 0; h < layout.holes; ++h)
   {
-    points->SetPoint(pointCount + h, mesh.holes[2 * h], mesh.holes[2 * h + 1], 0.0);
+    points->SetPoint(layout.vertices + h, mesh.holes[2 * h], mesh.holes[2 * h + 1], 0.0);
   }
-  for (vtkIdType r = 0; r < regionCount; ++r)
+  for (vtkIdType r = 0; r < layout.regions; ++r)
   {
-    points->SetPoint(pointCount + holeCount + r, mesh.regions[r].x, mesh.regions[r].y, 0.0);
+    points->SetPoint(layout.vertices + layout.holes + r, mesh.regions[r].x, mesh.regions[r].y, 0.0);
   }
   output->SetPoints(points);
+}
 
-  // Isolated points are those no segment uses: they become vertex cells so
-  // that the mesher keeps them (it ignores points no cell refers to).
-  std::vector<bool> usedBySegment(static_cast<std::size_t>(pointCount), false);
+// The cells: one line per segment; a vertex cell per isolated point (one no
+// segment uses: the mesher ignores points no cell refers to) and per seed,
+// so that a Transform moves the seeds with the lines.
+void addCells(const ruppert::MeshInput& mesh, const PointLayout& layout, vtkPolyData* output)
+{
+  const vtkIdType segmentCount = static_cast<vtkIdType>(mesh.segments.size() / 2);
+  std::vector<bool> usedBySegment(static_cast<std::size_t>(layout.vertices), false);
   auto lines = vtkSmartPointer<vtkCellArray>::New();
   lines->AllocateExact(segmentCount, 2 * segmentCount);
   for (vtkIdType s = 0; s < segmentCount; ++s)
@@ -87,7 +98,7 @@ void fillPolyData(const ruppert::PolyFile& file, const char* formatName, vtkPoly
       static_cast<vtkIdType>(mesh.segments[2 * s + 1]) };
     for (vtkIdType end : ends)
     {
-      if (end >= 0 && end < pointCount)
+      if (end >= 0 && end < layout.vertices)
       {
         usedBySegment[static_cast<std::size_t>(end)] = true;
       }
@@ -95,27 +106,31 @@ void fillPolyData(const ruppert::PolyFile& file, const char* formatName, vtkPoly
     lines->InsertNextCell(2, ends);
   }
   auto verts = vtkSmartPointer<vtkCellArray>::New();
-  for (vtkIdType i = 0; i < pointCount; ++i)
+  for (vtkIdType i = 0; i < layout.vertices; ++i)
   {
     if (!usedBySegment[static_cast<std::size_t>(i)])
     {
       verts->InsertNextCell(1, &i);
     }
   }
-  // Seeds are vertices too, so that a Transform moves them with the lines.
-  for (vtkIdType i = pointCount; i < allPoints; ++i)
+  for (vtkIdType i = layout.vertices; i < layout.all; ++i)
   {
     verts->InsertNextCell(1, &i);
   }
   output->SetVerts(verts);
   output->SetLines(lines);
+}
 
-  vtkPointData* pointData = output->GetPointData();
+// The file's own vertex data, when it has it for every vertex: VertexId,
+// BoundaryMarker and Attribute0, 1, ...; seeds get -1, 0 and 0.
+void addVertexArrays(const ruppert::PolyFile& file, const PointLayout& layout, vtkPointData* pointData)
+{
+  const vtkIdType pointCount = layout.vertices;
   if (file.vertexIds.size() == static_cast<std::size_t>(pointCount))
   {
     auto ids = vtkSmartPointer<vtkIdTypeArray>::New();
     ids->SetName("VertexId");
-    ids->SetNumberOfValues(allPoints);
+    ids->SetNumberOfValues(layout.all);
     ids->Fill(-1); // seeds
     for (vtkIdType i = 0; i < pointCount; ++i)
     {
@@ -127,7 +142,7 @@ void fillPolyData(const ruppert::PolyFile& file, const char* formatName, vtkPoly
   {
     auto markers = vtkSmartPointer<vtkIntArray>::New();
     markers->SetName("BoundaryMarker");
-    markers->SetNumberOfValues(allPoints);
+    markers->SetNumberOfValues(layout.all);
     markers->Fill(0); // seeds: Triangle's "no marker"
     for (vtkIdType i = 0; i < pointCount; ++i)
     {
@@ -136,14 +151,13 @@ void fillPolyData(const ruppert::PolyFile& file, const char* formatName, vtkPoly
     pointData->AddArray(markers);
   }
   const std::size_t attributeCount = file.vertexAttributeCount;
-  if (attributeCount > 0 &&
-    file.vertexAttributes.size() == attributeCount * static_cast<std::size_t>(pointCount))
+  if (attributeCount > 0 && file.vertexAttributes.size() == attributeCount * static_cast<std::size_t>(pointCount))
   {
     for (std::size_t a = 0; a < attributeCount; ++a)
     {
       auto attribute = vtkSmartPointer<vtkDoubleArray>::New();
       attribute->SetName(("Attribute" + std::to_string(a)).c_str());
-      attribute->SetNumberOfValues(allPoints);
+      attribute->SetNumberOfValues(layout.all);
       attribute->Fill(0.0); // seeds carry no vertex attribute
       for (vtkIdType i = 0; i < pointCount; ++i)
       {
@@ -152,45 +166,59 @@ void fillPolyData(const ruppert::PolyFile& file, const char* formatName, vtkPoly
       pointData->AddArray(attribute);
     }
   }
+}
 
+// What marks the seeds (vtkRuppertMeshFilter reads them): SeedKind (0 a
+// vertex, 1 a hole, 2 a region seed), RegionAttribute and RegionMaxArea.
+void addSeedArrays(const ruppert::MeshInput& mesh, const PointLayout& layout, vtkPointData* pointData)
+{
   auto seedKind = vtkSmartPointer<vtkIntArray>::New();
   seedKind->SetName("SeedKind");
-  seedKind->SetNumberOfValues(allPoints);
-  auto regionAttribute = namedDoubleArray("RegionAttribute", allPoints);
-  auto regionMaxArea = namedDoubleArray("RegionMaxArea", allPoints);
-  for (vtkIdType i = 0; i < allPoints; ++i)
+  seedKind->SetNumberOfValues(layout.all);
+  auto regionAttribute = namedDoubleArray("RegionAttribute", layout.all);
+  auto regionMaxArea = namedDoubleArray("RegionMaxArea", layout.all);
+  for (vtkIdType i = 0; i < layout.all; ++i)
   {
-    const bool region = i >= pointCount + holeCount;
-    seedKind->SetValue(i, i < pointCount ? 0 : (region ? 2 : 1));
-    const ruppert::RegionSeed* seed = region ? &mesh.regions[i - pointCount - holeCount] : nullptr;
+    const bool region = i >= layout.vertices + layout.holes;
+    seedKind->SetValue(i, i < layout.vertices ? 0 : (region ? 2 : 1));
+    const ruppert::RegionSeed* seed = region ? &mesh.regions[i - layout.vertices - layout.holes] : nullptr;
     regionAttribute->SetValue(i, seed ? seed->attribute : 0.0);
     regionMaxArea->SetValue(i, seed ? seed->maxArea : 0.0);
   }
   pointData->AddArray(seedKind);
   pointData->AddArray(regionAttribute);
   pointData->AddArray(regionMaxArea);
+}
 
-  // Cell order in a vtkPolyData is verts, then lines: vertex cells first.
-  if (file.hasSegmentMarkers && file.segmentMarkers.size() == static_cast<std::size_t>(segmentCount))
+// The cell array SegmentMarker, when the file has a marker per segment.
+// Cell order in a vtkPolyData is verts, then lines: vertex cells (0) first.
+void addSegmentMarkers(const ruppert::PolyFile& file, vtkPolyData* output)
+{
+  const vtkIdType segmentCount = static_cast<vtkIdType>(file.mesh.segments.size() / 2);
+  if (!file.hasSegmentMarkers || file.segmentMarkers.size() != static_cast<std::size_t>(segmentCount))
   {
-    auto markers = vtkSmartPointer<vtkIntArray>::New();
-    markers->SetName("SegmentMarker");
-    const vtkIdType vertexCells = verts->GetNumberOfCells();
-    markers->SetNumberOfValues(vertexCells + segmentCount);
-    for (vtkIdType c = 0; c < vertexCells; ++c)
-    {
-      markers->SetValue(c, 0);
-    }
-    for (vtkIdType s = 0; s < segmentCount; ++s)
-    {
-      markers->SetValue(vertexCells + s, file.segmentMarkers[s]);
-    }
-    output->GetCellData()->AddArray(markers);
+    return;
   }
+  auto markers = vtkSmartPointer<vtkIntArray>::New();
+  markers->SetName("SegmentMarker");
+  const vtkIdType vertexCells = output->GetVerts()->GetNumberOfCells();
+  markers->SetNumberOfValues(vertexCells + segmentCount);
+  for (vtkIdType c = 0; c < vertexCells; ++c)
+  {
+    markers->SetValue(c, 0);
+  }
+  for (vtkIdType s = 0; s < segmentCount; ++s)
+  {
+    markers->SetValue(vertexCells + s, file.segmentMarkers[s]);
+  }
+  output->GetCellData()->AddArray(markers);
+}
 
-  // The same seeds as field data, as earlier versions wrote them, for code
-  // that reads them there; the mesh filter ignores them when SeedKind is
-  // present (they do not follow transforms).
+// The field data: the seeds again, as earlier versions wrote them, for code
+// that reads them there (the mesh filter ignores them when SeedKind is
+// present: they do not follow transforms), and what the file means.
+void addFieldData(const ruppert::MeshInput& mesh, const char* formatName, vtkFieldData* fieldData)
+{
   auto holes = vtkSmartPointer<vtkDoubleArray>::New();
   holes->SetName("HolePoints");
   holes->SetNumberOfComponents(2);
@@ -200,7 +228,7 @@ void fillPolyData(const ruppert::PolyFile& file, const char* formatName, vtkPoly
     holes->SetTypedComponent(static_cast<vtkIdType>(h / 2), 0, mesh.holes[h]);
     holes->SetTypedComponent(static_cast<vtkIdType>(h / 2), 1, mesh.holes[h + 1]);
   }
-  output->GetFieldData()->AddArray(holes);
+  fieldData->AddArray(holes);
 
   auto regions = vtkSmartPointer<vtkDoubleArray>::New();
   regions->SetName("RegionSeeds");
@@ -212,14 +240,25 @@ void fillPolyData(const ruppert::PolyFile& file, const char* formatName, vtkPoly
     const double tuple[4] = { seed.x, seed.y, seed.attribute, seed.maxArea };
     regions->SetTypedTuple(static_cast<vtkIdType>(r), tuple);
   }
-  output->GetFieldData()->AddArray(regions);
+  fieldData->AddArray(regions);
 
-  // What the file means: Triangle's -p domain (vtkRuppertMeshFilter's
-  // HoleDetection Auto reads this).
+  // Triangle's -p domain (vtkRuppertMeshFilter's HoleDetection Auto reads this).
   auto format = vtkSmartPointer<vtkStringArray>::New();
   format->SetName("InputFormat");
   format->InsertNextValue(formatName);
-  output->GetFieldData()->AddArray(format);
+  fieldData->AddArray(format);
+}
+
+// Lays the parsed file out as documented in the header.
+void fillPolyData(const ruppert::PolyFile& file, const char* formatName, vtkPolyData* output)
+{
+  const PointLayout layout(file.mesh);
+  addPoints(file.mesh, layout, output);
+  addCells(file.mesh, layout, output);
+  addVertexArrays(file, layout, output->GetPointData());
+  addSeedArrays(file.mesh, layout, output->GetPointData());
+  addSegmentMarkers(file, output);
+  addFieldData(file.mesh, formatName, output->GetFieldData());
 }
 
 } // namespace
