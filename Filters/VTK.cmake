@@ -58,32 +58,9 @@ if(RUPPERT_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
   include("${PROJECT_SOURCE_DIR}/cmake/RuppertMeshPython.cmake")
 endif()
 
-# The command line tool: reader -> vtkRuppertMeshFilter -> writer. Its
-# options are parsed with CLI11 and its --stats JSON written with
-# nlohmann/json (Debian's libcli11-dev and nlohmann-json3-dev, header-only).
-find_package(CLI11 2.1 REQUIRED CONFIG)
-find_package(nlohmann_json 3.10 REQUIRED CONFIG)
-# The tool's parts are a static library of their own so that tests
-# (Testing/VTK/TestToolReport.cxx) can call them; not installed.
-add_library(RuppertMeshTool STATIC
-  "${PROJECT_SOURCE_DIR}/Tools/CommandLine.cxx"
-  "${PROJECT_SOURCE_DIR}/Tools/InputReaders.cxx"
-  "${PROJECT_SOURCE_DIR}/Tools/StatsReport.cxx"
-  "${PROJECT_SOURCE_DIR}/Tools/VtkMessages.cxx")
-target_include_directories(RuppertMeshTool PUBLIC "${PROJECT_SOURCE_DIR}/Tools")
-target_link_libraries(RuppertMeshTool
-  PUBLIC RuppertMesh::RuppertMeshFilters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json VTK::IOLegacy VTK::IOXML)
-add_executable(ruppert-mesh "${PROJECT_SOURCE_DIR}/Tools/ruppert-mesh.cxx")
-target_link_libraries(ruppert-mesh PRIVATE
-  RuppertMeshTool
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::IOLegacy VTK::IOXML)
-vtk_module_autoinit(TARGETS ruppert-mesh MODULES
-  RuppertMesh::RuppertMeshFilters VTK::IOLegacy VTK::IOXML)
-set_target_properties(ruppert-mesh PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-install(TARGETS ruppert-mesh RUNTIME DESTINATION bin)
+# The command line tool ruppert-mesh and its library RuppertMeshTool
+# (Tools/CMakeLists.txt), which link the module above.
+add_subdirectory("${PROJECT_SOURCE_DIR}/Tools" "${PROJECT_BINARY_DIR}/Tools")
 
 # The ParaView plugin RuppertMesh (Plugin/paraview.plugin, Plugin/CMakeLists.txt):
 # paraview_plugin_build adds Plugin/ as a subdirectory, which turns

@@ -31,6 +31,10 @@ ruppert_vtk_gtest(TestSizeField)
 ruppert_vtk_gtest(TestRefinementOptions MeshVerifier)
 
 # ruppert-mesh's report (Tools/StatsReport.h) on refusals and non-convergence.
+# It reads the --stats JSON back with nlohmann/json, found here: the tool's own
+# find_package is in Tools/CMakeLists.txt, whose imported targets this folder
+# does not see.
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 ruppert_vtk_gtest(TestToolReport RuppertMeshTool MeshVerifier nlohmann_json::nlohmann_json)
 
 # The reader test compares against the engine's own parser, so it links the

@@ -1,0 +1,32 @@
+# Tools/: the command line tool ruppert-mesh, reader -> vtkRuppertMeshFilter
+# -> writer. Added by Filters/VTK.cmake once the VTK module
+# RuppertMesh::RuppertMeshFilters is built (the tool needs it).
+#
+# Its options are parsed with CLI11 and its --stats JSON written with
+# nlohmann/json (Debian's libcli11-dev and nlohmann-json3-dev, header-only).
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+
+# The tool's parts are a static library of their own so that tests
+# (Testing/VTK/TestToolReport.cxx) can call them; not installed.
+add_library(RuppertMeshTool STATIC
+  CommandLine.cxx
+  InputReaders.cxx
+  StatsReport.cxx
+  VtkMessages.cxx)
+target_include_directories(RuppertMeshTool PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(RuppertMeshTool
+  PUBLIC RuppertMesh::RuppertMeshFilters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json VTK::IOLegacy VTK::IOXML)
+
+add_executable(ruppert-mesh ruppert-mesh.cxx)
+target_link_libraries(ruppert-mesh PRIVATE
+  RuppertMeshTool
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  VTK::IOLegacy VTK::IOXML)
+vtk_module_autoinit(TARGETS ruppert-mesh MODULES
+  RuppertMesh::RuppertMeshFilters VTK::IOLegacy VTK::IOXML)
+# <build>/bin/ruppert-mesh, where the tests, the scripts and the README look.
+set_target_properties(ruppert-mesh PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+install(TARGETS ruppert-mesh RUNTIME DESTINATION bin)
