@@ -42,7 +42,7 @@ if(NOT CGAL_FOUND)
 endif()
 
 # Each folder is one concern; it is added when present.
-foreach(dir Verifier PolyFile Engine Predicates Fuzz Property Quality VTK CGAL Plugin Parallel Consumer Benchmarks Domain Python GUI Rendering)
+foreach(dir Verifier PolyFile Engine Predicates Fuzz Property Quality VTK CGAL Plugin Parallel Consumer Benchmarks Domain Python GUI Rendering Layout)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     if(dir MATCHES "^(VTK|Plugin|Parallel|Consumer|GUI|Rendering)$" AND NOT RUPPERT_BUILD_VTK)
       continue()

@@ -10,6 +10,10 @@ Exit 0 when VENV's python imports triangle and numpy (its versions printed);
 SKIP_CODE (77) with a line "SKIPPED: ..." when the venv cannot be made (no
 venv module, pip or the package index unavailable): the ctest is then
 skipped, never passed.
+
+usable() and ensure() take the packages and the import check as arguments,
+so that another venv of the test suite is made the same way
+(Testing/Layout/function_lengths.py: lizard).
 """
 
 import os
@@ -17,6 +21,7 @@ import subprocess
 import sys
 
 SKIP_CODE = 77
+PACKAGES = ["triangle", "numpy"]
 _CHECK = "import triangle, numpy; print('triangle', getattr(triangle, '__version__', '?'), 'numpy', numpy.__version__)"
 
 
@@ -24,15 +29,16 @@ def python_of(venv):
     return os.path.join(venv, "bin", "python")
 
 
-def usable(venv):
-    """(python, versions) when VENV imports triangle and numpy, else (None, why)."""
+def usable(venv, packages=PACKAGES, check=_CHECK):
+    """(python, versions) when VENV's python runs `check` (an import of
+    `packages` printing their versions), else (None, why)."""
     python = python_of(venv)
     if not os.path.exists(python):
         return None, "no virtual environment at %s" % venv
-    done = subprocess.run([python, "-c", _CHECK], capture_output=True, text=True)
+    done = subprocess.run([python, "-c", check], capture_output=True, text=True)
     if done.returncode != 0:
         last = (done.stderr.strip().splitlines() or ["exit status %d" % done.returncode])[-1]
-        return None, "%s cannot import triangle and numpy (%s)" % (python, last)
+        return None, "%s cannot import %s (%s)" % (python, " and ".join(packages), last)
     return python, done.stdout.strip()
 
 
@@ -49,13 +55,15 @@ def run_in_venv(venv, script, skip_hint):
     os.execv(python, [python, os.path.abspath(script)] + sys.argv[1:] + ["--in-venv"])
 
 
-def ensure(venv):
-    python, versions = usable(venv)
+def ensure(venv, packages=PACKAGES, check=_CHECK):
+    """Make VENV with `packages` from the package index unless it already
+    passes `check`: (python, versions), or (None, why) when it cannot."""
+    python, versions = usable(venv, packages, check)
     if python:
         return python, versions
-    print("setting up %s: %s -m venv, pip install triangle numpy" % (venv, sys.executable), flush=True)
+    print("setting up %s: %s -m venv, pip install %s" % (venv, sys.executable, " ".join(packages)), flush=True)
     steps = [[sys.executable, "-m", "venv", venv],
-             [python_of(venv), "-m", "pip", "install", "--quiet", "--disable-pip-version-check", "triangle", "numpy"]]
+             [python_of(venv), "-m", "pip", "install", "--quiet", "--disable-pip-version-check"] + list(packages)]
     for step in steps:
         try:
             done = subprocess.run(step, capture_output=True, text=True, timeout=240)
@@ -64,7 +72,7 @@ def ensure(venv):
         if done.returncode != 0:
             last = (done.stderr.strip().splitlines() or ["exit status %d" % done.returncode])[-1]
             return None, "`%s` failed (%s)" % (" ".join(step[:4]), last)
-    return usable(venv)
+    return usable(venv, packages, check)
 
 
 def main():
