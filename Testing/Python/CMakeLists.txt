@@ -36,6 +36,11 @@ set_tests_properties(Python.Tests PROPERTIES
   SKIP_RETURN_CODE 77
   TIMEOUT 300
   LABELS "python")
+# python/tests/test_contract.py holds the package to the tool's --describe
+# (the option and statistic tables, issue 20); without the tool it skips those.
+if(TARGET ruppert-mesh)
+  set_tests_properties(Python.Tests PROPERTIES ENVIRONMENT "RUPPERT_MESH_TOOL=$<TARGET_FILE:ruppert-mesh>")
+endif()
 
 # ruppertmesh.vtk under ParaView's pvpython and its VTK (the venv's
 # site-packages appended to its path): with the VTK build only.
