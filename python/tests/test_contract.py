@@ -172,11 +172,19 @@ def statistic(stats, key):
 
 
 def fits(kind, value):
-    number = isinstance(value, (int, float)) and not isinstance(value, bool)
-    return {"count": isinstance(value, int) and not isinstance(value, bool), "real": number,
-            "flag": isinstance(value, bool), "text": isinstance(value, str),
-            "histogram": isinstance(value, list) and len(value) == 12,
-            "places": isinstance(value, list) and all(len(p) == 3 for p in value)}[kind]
+    """Whether a stats dict value is of the Python type its kind says."""
+    if kind in ("count", "real"):
+        wanted = int if kind == "count" else (int, float)
+        return isinstance(value, wanted) and not isinstance(value, bool)
+    if kind == "flag":
+        return isinstance(value, bool)
+    if kind == "text":
+        return isinstance(value, str)
+    if kind == "histogram":
+        return isinstance(value, list) and len(value) == 12 and all(isinstance(n, int) for n in value)
+    if kind == "places":
+        return isinstance(value, list) and all(isinstance(p, tuple) and len(p) == 3 for p in value)
+    return False
 
 
 def statistic_rows(described=None):
