@@ -59,15 +59,22 @@ def as_json(row):
 def test_option_table_is_the_tools(described):
     binding = [as_json(row) for row in _core.option_table()]
     tool = described["options"]
-    assert [r["key"] for r in binding] == [r["key"] for r in tool]
-    for mine, theirs in zip(binding, tool):
-        assert mine == theirs, "option %s: the binding's row differs from the tool's --describe" % mine["key"]
+    mine, theirs = [r["key"] for r in binding], [r["key"] for r in tool]
+    assert mine == theirs, "options only in the binding: %s, only in the tool: %s" % (
+        sorted(set(mine) - set(theirs)), sorted(set(theirs) - set(mine)))
+    for row, other in zip(binding, tool):
+        assert row == other, "option %s: the binding's row differs from the tool's --describe in %s" % (
+            row["key"], sorted(k for k in set(row) | set(other) if row.get(k) != other.get(k)))
     assert [as_json(row) for row in ruppertmesh.OPTIONS.values()] == tool
 
 
 def test_statistic_table_is_the_tools(described):
-    assert list(_core.statistic_table()) == described["statistics"]
-    assert list(ruppertmesh.STATISTICS) == described["statistics"]
+    for rows in (list(_core.statistic_table()), list(ruppertmesh.STATISTICS)):
+        mine = [(r["key"], r["vtk_array"]) for r in rows]
+        theirs = [(r["key"], r["vtk_array"]) for r in described["statistics"]]
+        assert mine == theirs, "statistics only in the binding: %s, only in the tool: %s" % (
+            sorted(set(mine) - set(theirs)), sorted(set(theirs) - set(mine)))
+        assert rows == described["statistics"]
 
 
 def test_vertex_kinds(described):
@@ -166,7 +173,7 @@ def statistic(stats, key):
     node = stats
     for part in key.split("."):
         if not isinstance(node, dict) or part not in node:
-            raise KeyError(key)
+            raise KeyError("the stats dict has no %s" % key)
         node = node[part]
     return node
 
@@ -241,8 +248,11 @@ def test_vtk_adapter_field_data_has_every_statistic(smooth, request):
         assert array is not None, "the vtk adapter's grid has no %s (statistic %s)" % (row["vtk_array"], row["key"])
         if row["kind"] == "places":
             causes = field.GetAbstractArray("FirstRefusalCauses")
-            assert array.GetClassName() == "vtkDoubleArray" and array.GetNumberOfComponents() == 3
-            assert causes is not None and causes.GetClassName() == "vtkStringArray"
+            assert array.GetClassName() == "vtkDoubleArray" and array.GetNumberOfComponents() == 3, \
+                "%s is a %s of %d components, want a vtkDoubleArray of 3" % (
+                    row["vtk_array"], array.GetClassName(), array.GetNumberOfComponents())
+            assert causes is not None and causes.GetClassName() == "vtkStringArray", \
+                "no vtkStringArray FirstRefusalCauses next to %s" % row["vtk_array"]
             assert causes.GetNumberOfValues() == array.GetNumberOfTuples()
             continue
         assert array.GetClassName() == VTK_CLASS[row["kind"]], "%s is a %s, want %s" % (
