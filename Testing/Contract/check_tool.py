@@ -16,7 +16,7 @@ Checks, for every option of MeshOptionTable.h with tool flags:
     JSON's "options" reports the choice's name; a bogus name exits 2 with one
     line listing every name;
 and for the statistic table, a mesh of letter-a with --stats (and one with
---smooth 2): the JSON has every statistic's key path, of a JSON type that
+--smooth 2), not --quiet (the summary reads statistics by their names): the JSON has every statistic's key path, of a JSON type that
 fits its kind (smoothing rows only with smoothing), and its "options" object
 has exactly the keys of the options with tool flags plus "size_field", each
 the table's default when no option is given (a choice by name, a flag as a
@@ -110,16 +110,18 @@ def check_ranges(checks, tool, rows, poly, out):
                 check_refused(checks, run(tool, [poly, out, name, printed(value)]), what, name, ["out of range"])
 
 
-def mesh_stats(checks, tool, poly, work, label, args):
-    """The --stats JSON of one mesh of poly with args; None if the tool failed."""
+def mesh_stats(checks, tool, poly, work, label, args, quiet=True):
+    """The --stats JSON of one mesh of poly with args; None if the tool failed.
+    Not quiet: the summary is printed too (it reads statistics by name)."""
     out = os.path.join(work, label + ".vtu")
     stats = os.path.join(work, label + ".json")
     if os.path.exists(stats):
         os.remove(stats)
-    done = run(tool, [poly, out, "--quiet", "--stats", stats] + args)
-    if not checks.check(done.returncode == 0, "%s %s: exit %d: %s" % (os.path.basename(poly), " ".join(args),
-                                                                      done.returncode, done.stderr.strip())):
+    done = run(tool, [poly, out, "--stats", stats] + (["--quiet"] if quiet else []) + args)
+    if not checks.check(done.returncode == 0, "%s: ruppert-mesh %s %s: exit %d: %s" % (
+            label, os.path.basename(poly), " ".join(args) or "(no option)", done.returncode, done.stderr.strip())):
         return None
+    checks.check(quiet or "triangles" in done.stdout, "%s: no summary on stdout: %r" % (label, done.stdout))
     with open(stats) as f:
         return json.load(f)
 
@@ -185,7 +187,7 @@ def table_default(row):
 
 def check_statistics(checks, tool, table, rows, poly, work):
     for label, args, smoothed in (("defaults", [], False), ("smooth-2", ["--smooth", "2"], True)):
-        stats = mesh_stats(checks, tool, poly, work, label, args)
+        stats = mesh_stats(checks, tool, poly, work, label, args, quiet=False)
         if stats is None:
             continue
         for row in table["statistics"]:
