@@ -237,9 +237,16 @@ double parseReal(const std::string& option, const std::string& text, double low,
 // an optional B after it), 0 (the available memory) or none (-1).
 long long parseMemory(const std::string& option, const std::string& text)
 {
-  if (text == "none")
+  const ruppert::OptionSpec& spec = ruppert::option::MaxMemory;
+  if (text == "none" || text == "-1")
   {
-    return -1;
+    return static_cast<long long>(spec.minimum); // the table's "no check"
+  }
+  if (!text.empty() && text[0] == '-')
+  {
+    throw Failure{ option + ": " + text + " is out of range [-1 (none), " +
+        std::to_string(static_cast<long long>(spec.maximum)) + "]",
+      kExitUsage };
   }
   const std::string problem = option + ": '" + text +
     "' is not a size (bytes, or with K, M, G, T as in 800M; 0: the available memory; none: no check)";
@@ -274,9 +281,15 @@ long long parseMemory(const std::string& option, const std::string& text)
   errno = 0;
   const double value = std::strtod(number.c_str(), &stop);
   if (number.empty() || stop != number.c_str() + number.size() || errno == ERANGE || !std::isfinite(value) ||
-    value < 0.0 || !std::isdigit(static_cast<unsigned char>(number[0])) || value * unit > 9.0e18)
+    value < 0.0 || !std::isdigit(static_cast<unsigned char>(number[0])))
   {
     throw Failure{ problem, kExitUsage };
+  }
+  if (value * unit > spec.maximum)
+  {
+    throw Failure{ option + ": " + text + " is out of range [-1 (none), " +
+        std::to_string(static_cast<long long>(spec.maximum)) + "]",
+      kExitUsage };
   }
   const double bytes = std::round(value * unit);
   return value > 0.0 ? std::max(1LL, static_cast<long long>(bytes)) : 0;

@@ -22,10 +22,9 @@ has exactly the keys of the options with tool flags plus "size_field", each
 the table's default when no option is given (a choice by name, a flag as a
 bool).
 
-The tool's one spelling of its own: --max-memory takes sizes (800M, 2G), 0
-and "none" for the table's -1, and refuses negative numbers as "not a size"
-rather than "out of range"; for it the check is that "none" is accepted
-(the JSON reports -1), and -2 exits 2 with one line naming --max-memory.
+The tool's one spelling of its own: --max-memory also takes sizes (800M, 2G)
+and "none" for the table's -1; for it the check is also that "none" is
+accepted (the JSON reports -1), besides the table's range as for the rest.
 
 Exit 0 when all agree, 1 otherwise.
 """
@@ -91,9 +90,6 @@ def check_ranges(checks, tool, rows, poly, out):
                 got = stats.get("options", {}).get(row["key"])
                 checks.check(got == row["minimum"], "%s none: the --stats options say %s=%r, want the table's %r"
                              % (long_name, row["key"], got, row["minimum"]))
-            low = printed(row["minimum"] - 1)
-            check_refused(checks, run(tool, [poly, out, long_name, low]), "%s %s" % (long_name, low), long_name, [])
-            continue
         accepted = [row["minimum"]]
         refused = [row["minimum"] - 1]
         if not contract_table.unbounded_maximum(row):
