@@ -77,8 +77,19 @@ int choiceValue(const ruppert::OptionSpec& spec, const std::string& name)
 // The table's choice values are the filter's enumerations; the engine's
 // differ only for the hole rule (auto is nesting here: arrays carry no
 // file format).
+//
+// 'region-seeds-only' (HoleRule::RegionSeedsOnly: only the faces holding a
+// region seed are meshed) is deliberately NOT an option of the table and no
+// face offers it: it is private to ruppertmesh's refinement of a given mesh
+// (triangulate 'r', ruppertmesh.refine), which hands the engine the mesh's
+// constraint edges as segments and one region seed per connected set of its
+// triangles (ruppertmesh/_refine.py).
 ruppert::HoleRule holeRuleNamed(const std::string& name)
 {
+  if (name == "region-seeds-only")
+  {
+    return ruppert::HoleRule::RegionSeedsOnly;
+  }
   return choiceValue(ruppert::option::HoleRule, name) == 2 ? ruppert::HoleRule::Seeds : ruppert::HoleRule::Nesting;
 }
 

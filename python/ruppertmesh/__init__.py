@@ -3,12 +3,15 @@
 
     ruppertmesh.triangulate(tri, opts)   PyPI triangle's interface:
                                          `import ruppertmesh as triangle`
-                                         (also delaunay, convex_hull, plot, compare, load)
+                                         (also delaunay, convex_hull, voronoi, plot, compare, load;
+                                         'r' refines a mesh: tri['triangles'])
     ruppertmesh.read_poly(path)          a .poly/.node file as such a dictionary
     ruppertmesh.mesh(points, segments=..., min_angle=30, max_area=...)
-    ruppertmesh.OPTIONS, STATISTICS   the one table of options and of statistics
-                                      every face (tool, filter, plugin, Python) reads
                                          keywords in, a MeshResult out
+    ruppertmesh.refine(points, triangles, min_angle=..., triangle_max_area=...)
+                                         refine a mesh (Triangle's -r), a MeshResult out
+    ruppertmesh.OPTIONS, STATISTICS      the one table of options and of statistics
+                                         every face (tool, filter, plugin, Python) reads
     ruppertmesh.vtk.mesh(polydata)       vtkPolyData in, vtkUnstructuredGrid out
     ruppertmesh.pyvista.mesh(polydata)   pyvista.PolyData in, UnstructuredGrid out
     ruppertmesh.to_meshio(result)        a meshio.Mesh
@@ -18,14 +21,14 @@ packages only when used.
 """
 
 from ._engine import OPTIONS, STATISTICS, VERTEX_KINDS
-from ._mesh import MeshResult, mesh
+from ._mesh import MeshResult, mesh, refine
 from ._quality import triangle_quality
 from ._plot import compare, plot
 from ._polyfile import load, read_poly
-from ._triangle import convex_hull, delaunay, triangulate
+from ._triangle import convex_hull, delaunay, triangulate, voronoi
 
 __version__ = "0.1.0"
-__all__ = ["triangulate", "delaunay", "convex_hull", "plot", "compare", "load", "read_poly", "mesh", "MeshResult", "VERTEX_KINDS", "OPTIONS", "STATISTICS", "triangle_quality", "to_meshio"]
+__all__ = ["triangulate", "delaunay", "convex_hull", "voronoi", "refine", "plot", "compare", "load", "read_poly", "mesh", "MeshResult", "VERTEX_KINDS", "OPTIONS", "STATISTICS", "triangle_quality", "to_meshio"]
 
 
 def to_meshio(result):

@@ -21,6 +21,12 @@ VERTEX_KINDS = tuple(_core.vertex_kinds())
 # same table the tool, the filter and the plugin read.
 OPTIONS = {row["key"]: row for row in _core.option_table()}
 
+# A hole rule that is not an option of the table (no face offers it):
+# HoleRule::RegionSeedsOnly, only the faces holding a region seed are meshed.
+# Private to the refinement of a given mesh (_refine.py); Binding.cxx's
+# holeRuleNamed knows it by this name.
+REGION_SEEDS_ONLY = "region-seeds-only"
+
 # MeshStatisticTable.h: every statistic's key and field data array name.
 STATISTICS = tuple(_core.statistic_table())
 
@@ -149,7 +155,8 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
         min_angle=checked("min_angle", 0.0 if min_angle is None else min_angle),
         max_area=checked("max_area", max_area), max_edge=checked("max_edge", max_edge),
         max_steiner=checked("max_steiner", max_steiner), domain=checked("domain", domain),
-        hole_rule=checked("hole_rule", hole_rule), conforming=checked("conforming", conforming),
+        hole_rule=hole_rule if hole_rule == REGION_SEEDS_ONLY else checked("hole_rule", hole_rule),
+        conforming=checked("conforming", conforming),
         placement=checked("placement", placement), refine=checked("refine", refine),
         smooth=checked("smooth", smooth), segment_splitting=checked("segment_splitting", segment_splitting),
         threads=checked("threads", threads),

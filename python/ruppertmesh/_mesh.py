@@ -122,3 +122,60 @@ def mesh(points, segments=None, holes=None, regions=None, min_angle=default("min
                       segment_splitting=segment_splitting, threads=threads, max_memory=max_memory,
                       max_angle=max_angle, relocate=relocate)
     return MeshResult(raw)
+
+
+def refine(points, triangles, min_angle=default("min_angle"), max_area=default("max_area"),
+           triangle_max_area=None, segments=None, triangle_attributes=None, max_edge=default("max_edge"),
+           max_steiner=default("max_steiner"), conforming=default("conforming"), placement=default("placement"),
+           refine=default("refine"), smooth=default("smooth"), segment_splitting=default("segment_splitting"),
+           threads=default("threads"), max_memory=default("max_memory"), max_angle=default("max_angle"),
+           relocate=default("relocate"), steiner=None, split_segments=None):
+    """Refine a triangle mesh to the bounds (Triangle's -r).
+
+    points      (n, 2) the mesh's vertices
+    triangles   (m, 3) vertex indices, counter-clockwise: the starting mesh;
+                the domain is the union of the triangles (a hole where there
+                are none)
+    triangle_max_area (m,) an area bound per triangle (<= 0 or NaN: none): a
+                new triangle meets the bound of the old triangles it lies in
+    segments    (k, 2) edges of the mesh that must stay (split as needed)
+    triangle_attributes (m,) a number per triangle: MeshResult.region of
+                each new triangle is that of the old ones it lies in
+
+    The mesh's boundary edges, the segments and the edges between triangles
+    of different attributes or area bounds are constraints (split, never
+    flipped); every other edge may flip or split; every input vertex stays a
+    vertex (MeshResult.input_point_to_vertex; -1 for a vertex no triangle
+    uses). The other keywords are mesh()'s (min_angle, max_area, ... with
+    the same defaults and ranges; the domain and hole rule are the mesh's).
+    MeshResult.segment_input is the index into `segments` of each
+    constrained edge, -1 on the mesh's boundary and interfaces.
+    Bad meshes (clockwise or overlapping triangles, indices out of range,
+    per-triangle arrays of the wrong length) raise ValueError.
+    """
+    import numpy as np
+
+    from . import _refine
+    if steiner is not None:
+        placement = steiner
+    if split_segments is not None:
+        segment_splitting = split_segments
+    vertices = _engine.points_array(points, "points", allow_empty=False)
+    if triangle_attributes is not None:
+        triangle_attributes = np.asarray(triangle_attributes, dtype=np.float64)
+        if triangle_attributes.ndim == 2 and triangle_attributes.shape[1] == 1:
+            triangle_attributes = triangle_attributes[:, 0]
+        if triangle_attributes.ndim != 1:
+            raise ValueError("triangle_attributes: expected one number per triangle, got shape %s"
+                             % (triangle_attributes.shape,))
+    prepared = _refine.prepare(vertices, triangles, segments, triangle_attributes, triangle_max_area)
+    raw = _refine.run(vertices, prepared, min_angle=min_angle, max_area=max_area, max_edge=max_edge,
+                      max_steiner=max_steiner, conforming=conforming, placement=placement, refine=refine,
+                      smooth=smooth, segment_splitting=segment_splitting, threads=threads,
+                      max_memory=max_memory, max_angle=max_angle, relocate=relocate)
+    edge_input = raw["segment_edge_input"].astype(np.int64)
+    raw["segment_edge_input"] = np.where(edge_input < prepared.segment_count, edge_input,
+                                         _engine.NO_VERTEX).astype(np.uint32)
+    raw["region"] = (np.zeros(len(raw["component"])) if prepared.attributes is None
+                     else prepared.attributes[prepared.first[raw["component"]], 0].copy())
+    return MeshResult(raw)

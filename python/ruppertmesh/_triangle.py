@@ -35,6 +35,7 @@ import re
 import numpy as np
 
 from . import _engine
+from . import _refine
 from ._attributes import interpolate_vertex_attributes
 
 # One switch: its letter and, for q, a, S and o, the number that may follow.
@@ -45,8 +46,8 @@ def parse_switches(opts):
     """Triangle's switch string as a dict; ValueError for a switch we do not have."""
     if not isinstance(opts, str):
         raise ValueError("opts must be a string of Triangle switches, got %r" % (opts,))
-    s = {"p": False, "q": None, "a": None, "a_regions": False, "Y": 0, "c": False, "D": False, "o2": False,
-         "S": None, "A": False, "e": False, "n": False}
+    s = {"p": False, "r": False, "q": None, "a": None, "a_regions": False, "Y": 0, "c": False, "D": False,
+         "o2": False, "S": None, "A": False, "e": False, "n": False, "v": False}
     for m in _SWITCH.finditer(opts):
         letter, number, o2, yy, other = m.groups()
         if letter:
@@ -69,7 +70,7 @@ def parse_switches(opts):
             s["o2"] = True
         elif yy:
             s["Y"] = 2
-        elif other in "pcDAen":
+        elif other in "prcDAenv":
             s[other] = True
         elif other == "Y":
             s["Y"] = max(s["Y"], 1)
@@ -79,7 +80,7 @@ def parse_switches(opts):
             pass
         else:
             raise ValueError("switch '%s' is not supported by ruppertmesh.triangulate (supported: "
-                             "p q a Y YY c D o2 S A e n Q z)" % other)
+                             "p r q a Y YY c D o2 S A e n v Q z)" % other)
     return s
 
 
@@ -187,7 +188,17 @@ def triangulate(tri, opts=""):
 
     segments = holes = regions = None
     segment_markers_in = None
-    if sw["p"]:
+    prepared = None
+    if sw["r"]:
+        raw, prepared = _refine_mesh(tri, sw, vertices)
+        segments = prepared.segments
+        if sw["p"]:
+            holes = _engine.points_array(tri.get("holes"), "holes")
+            segment_markers_in = np.zeros(len(segments), dtype=np.int64)
+            if tri.get("segment_markers") is not None:
+                segment_markers_in[:prepared.segment_count] = _column(
+                    tri["segment_markers"], "segment_markers", prepared.segment_count, np.int64)[:, 0]
+    elif sw["p"]:
         segments = _engine.index_array(tri.get("segments"), "segments", n_in)
         if tri.get("segment_markers") is not None:
             segment_markers_in = _column(tri["segment_markers"], "segment_markers", len(segments), np.int64)[:, 0]
@@ -198,12 +209,12 @@ def triangulate(tri, opts=""):
                 regions[:, 2] = 0.0
             if not sw["a_regions"]:
                 regions[:, 3] = 0.0
-    domain = "hull" if (sw["c"] or not sw["p"]) else "interior"
-    refine = sw["q"] is not None or sw["a"] is not None or (regions is not None and (regions[:, 3] > 0).any())
-    split = ("allowed", "not-on-boundary", "not-on-segments")[sw["Y"]]
-    raw = _engine.run(vertices, segments, holes, regions, min_angle=sw["q"] or 0.0, max_area=sw["a"],
-                      max_steiner=sw["S"], domain=domain, hole_rule="seeds", conforming=sw["D"],
-                      refine=refine, segment_splitting=split)
+    if not sw["r"]:
+        domain = "hull" if (sw["c"] or not sw["p"]) else "interior"
+        refine = sw["q"] is not None or sw["a"] is not None or (regions is not None and (regions[:, 3] > 0).any())
+        raw = _engine.run(vertices, segments, holes, regions, min_angle=sw["q"] or 0.0, max_area=sw["a"],
+                          max_steiner=sw["S"], domain=domain, hole_rule="seeds", conforming=sw["D"],
+                          refine=refine, segment_splitting=_SPLITTING[sw["Y"]])
 
     # Triangle's numbering: vertex i < len(vertices) is input vertex i (also
     # when it is outside the domain or a duplicate, then in no triangle), the
@@ -222,6 +233,11 @@ def triangulate(tri, opts=""):
     # Segments: the pieces of input segments, then with c the hull edges
     # that are not on one.
     seg, seg_input = _segments_in_input_order(raw, vertices, segments)
+    if prepared is not None:
+        # Refining: the given segments and the mesh's boundary are Triangle's
+        # segments, the interfaces between attributes or area bounds are not.
+        keep = seg_input < prepared.output_count
+        seg, seg_input = seg[keep], seg_input[keep]
     seg = renumber[seg]
     seg_marker = np.zeros(len(seg), dtype=np.int64)
     if segment_markers_in is not None and len(seg):
@@ -229,7 +245,7 @@ def triangulate(tri, opts=""):
     edge_key = _keys(edges, n)
     seg_edge = np.searchsorted(edge_key, _keys(seg, n)) if len(seg) else np.zeros(0, dtype=np.int64)
     seg_on_boundary = boundary_edge[seg_edge]
-    if sw["c"]:
+    if sw["c"] and not sw["r"]:
         on_segment = np.zeros(len(edges), dtype=bool)
         on_segment[seg_edge] = True
         hull = np.flatnonzero(boundary_edge & ~on_segment)
@@ -243,7 +259,10 @@ def triangulate(tri, opts=""):
 
     out = {}
     vertex_attributes = None
-    if attributes is not None:
+    if attributes is not None and prepared is not None:
+        vertex_attributes = np.vstack(
+            [attributes, _refine.vertex_attributes(vertices, prepared.triangles, attributes, raw)[steiner]])
+    elif attributes is not None:
         vertex_attributes = np.vstack(
             [attributes, interpolate_vertex_attributes(vertices, segments, attributes, raw)[steiner]])
 
@@ -269,11 +288,15 @@ def triangulate(tri, opts=""):
         out["vertex_attributes"] = vertex_attributes
     out["vertex_markers"] = vertex_markers.astype(np.int32).reshape(-1, 1)
     out["triangles"] = np.ascontiguousarray(triangles, dtype=np.int32)
-    if sw["A"] and regions is not None and len(regions):
+    if prepared is not None:
+        if prepared.attributes is not None:
+            # Each new triangle lies in one set of equal attributes.
+            out["triangle_attributes"] = prepared.attributes[prepared.first[raw["component"]]]
+    elif sw["A"] and regions is not None and len(regions):
         out["triangle_attributes"] = raw["region"].reshape(-1, 1).copy()
     if sw["n"]:
         out["neighbors"] = _neighbors(side_edge)
-    if sw["p"] or sw["c"]:
+    if sw["p"] or (sw["c"] and not sw["r"]):
         out["segments"] = seg.astype(np.int32).reshape(-1, 2)
         out["segment_markers"] = final_seg_marker.astype(np.int32).reshape(-1, 1)
     if sw["e"]:
@@ -286,6 +309,28 @@ def triangulate(tri, opts=""):
     return out
 
 
+_SPLITTING = ("allowed", "not-on-boundary", "not-on-segments")
+
+
+def _refine_mesh(tri, sw, vertices):
+    """Triangle's -r: the engine's raw output for the mesh tri['triangles']
+    and the prepared input (_refine.py). With p the segments are constraints
+    too; holes and regions are ignored (the mesh has its holes and its
+    triangle attributes already); 'a' alone reads triangle_max_area."""
+    if tri.get("triangles") is None:
+        raise ValueError("switch 'r' refines a mesh: tri needs the key 'triangles'")
+    triangles = np.asarray(tri["triangles"])
+    if triangles.ndim == 2 and triangles.shape[1] == 6:
+        triangles = triangles[:, :3]  # o2's midpoint nodes are not refined (Triangle drops them too)
+    bounds = tri.get("triangle_max_area") if sw["a_regions"] else None
+    prepared = _refine.prepare(vertices, triangles, tri.get("segments") if sw["p"] else None,
+                               tri.get("triangle_attributes"), bounds)
+    refine = sw["q"] is not None or sw["a"] is not None or bool((prepared.bounds > 0).any())
+    raw = _refine.run(vertices, prepared, min_angle=sw["q"] or 0.0, max_area=sw["a"], max_steiner=sw["S"],
+                      conforming=sw["D"], refine=refine, segment_splitting=_SPLITTING[sw["Y"]])
+    return raw, prepared
+
+
 def delaunay(points):
     """The Delaunay triangulation of points: (m, 3) int32 vertex indices (triangle.delaunay)."""
     return triangulate({"vertices": points}, "")["triangles"]
@@ -294,3 +339,41 @@ def delaunay(points):
 def convex_hull(points):
     """The convex hull's edges: (h, 2) int32 vertex indices (triangle.convex_hull)."""
     return triangulate({"vertices": points}, "c")["segments"]
+
+
+def voronoi(points):
+    """The Voronoi diagram of points, as triangle.voronoi returns it: a tuple
+    (vertices (t, 2) float64, edges (e, 2) int32, ray_origins (r,) int32,
+    ray_directions (r, 2) float64). From the Delaunay triangulation
+    (delaunay(points)): vertex i is the circumcenter of triangle i; an edge
+    joins the circumcenters of two triangles sharing an edge; each convex
+    hull edge a->b (counter-clockwise) gives a ray from its triangle's
+    circumcenter along its outward normal (b - a turned clockwise, as long
+    as the edge, as Triangle gives it)."""
+    points = _engine.points_array(points, "points", allow_empty=False)
+    triangles = delaunay(points).astype(np.int64)
+    corners = points[triangles]
+    # Circumcenters relative to corner 0 (fewer cancellations).
+    b = corners[:, 1] - corners[:, 0]
+    c = corners[:, 2] - corners[:, 0]
+    d = 2.0 * (b[:, 0] * c[:, 1] - b[:, 1] * c[:, 0])
+    bb, cc = (b * b).sum(axis=1), (c * c).sum(axis=1)
+    centers = corners[:, 0] + np.stack([(c[:, 1] * bb - b[:, 1] * cc) / d, (b[:, 0] * cc - c[:, 0] * bb) / d], axis=1)
+
+    n = len(points)
+    a_side = triangles[:, [0, 1, 2]].ravel()
+    b_side = triangles[:, [1, 2, 0]].ravel()
+    keys = np.minimum(a_side, b_side) * n + np.maximum(a_side, b_side)
+    order = np.argsort(keys, kind="stable")
+    sorted_keys = keys[order]
+    pair = np.flatnonzero(sorted_keys[1:] == sorted_keys[:-1])
+    edges = np.stack([order[pair] // 3, order[pair + 1] // 3], axis=1)
+    paired = np.zeros(len(keys), dtype=bool)
+    paired[order[pair]] = True
+    paired[order[pair + 1]] = True
+    hull = order[~paired[order]]  # hull sides, in edge key order
+    ray_origins = hull // 3
+    step = points[b_side[hull]] - points[a_side[hull]]
+    directions = np.stack([step[:, 1], -step[:, 0]], axis=1)
+    return (np.ascontiguousarray(centers), edges.astype(np.int32), ray_origins.astype(np.int32),
+            np.ascontiguousarray(directions))
