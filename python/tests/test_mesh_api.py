@@ -92,7 +92,7 @@ def test_crossing_segments(check):
     (lambda: ruppertmesh.mesh(SQUARE, LOOPS, smooth=1.5), r"^smooth: 1.5 is not an integer$"),
     (lambda: ruppertmesh.mesh(SQUARE, LOOPS, placement="centroid"),
      r"^placement must be one of 'off-center', 'circumcenter', 'locally-optimal', got 'centroid'$"),
-    (lambda: ruppertmesh.triangulate({"vertices": SQUARE}, "pr"), r"switch 'r' is not supported"),
+    (lambda: ruppertmesh.triangulate({"vertices": SQUARE}, "pr"), r"switch 'r' refines a mesh: tri needs the key"),
     (lambda: ruppertmesh.triangulate({"vertices": SQUARE}, "pqV"), r"switch 'V' is not supported"),
     (lambda: ruppertmesh.triangulate({"segments": LOOPS}, "p"), r"'vertices' is required"),
     (lambda: ruppertmesh.triangulate({"vertices": SQUARE, "segments": LOOPS, "holes": [[0.5, 0.5], [0.1, 0.1]]}, "p"),

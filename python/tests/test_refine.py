@@ -29,10 +29,22 @@ def area_of(points, triangles):
     return 0.5 * (u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0])
 
 
-def boundary_edges(triangles):
-    sides = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]])
-    keys, uses = np.unique(np.sort(sides, axis=1), axis=0, return_counts=True)
-    return keys[uses == 1]
+def boundary_edges(triangles, *per_triangle):
+    """The mesh's boundary edges and the edges between triangles whose rows
+    of any of the per_triangle arrays differ: the constraints of refining."""
+    triangles = np.asarray(triangles)
+    sides = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
+    owner = np.tile(np.arange(len(triangles)), 3)
+    keys, inverse, uses = np.unique(sides, axis=0, return_inverse=True, return_counts=True)
+    inverse = inverse.reshape(-1)
+    chosen = uses == 1
+    order = np.argsort(inverse, kind="stable")
+    pair = inverse[order[1:]] == inverse[order[:-1]]
+    t1, t2 = owner[order[:-1][pair]], owner[order[1:][pair]]
+    for values in per_triangle:
+        values = np.asarray(values).reshape(len(triangles), -1)
+        chosen[inverse[order[:-1][pair]][(values[t1] != values[t2]).any(axis=1)]] = True
+    return keys[chosen]
 
 
 def random_delaunay(seed, n=200):
@@ -104,7 +116,8 @@ def refine_and_compare(check, family, tri, opts, min_angle=0.0, max_area=None, b
     used = np.unique(tri["triangles"])
     assert np.isin(used, ours["triangles"]).all()
 
-    constraints = [tuple(e) for e in boundary_edges(np.asarray(tri["triangles"]))]
+    constraints = [tuple(e) for e in boundary_edges(tri["triangles"], *(
+        [bounds] if bounds is not None else []))]
     if "p" in opts and "segments" in tri:
         constraints += [tuple(s) for s in tri["segments"]]
     check(ours["vertices"], ours["triangles"], tri["vertices"], constraints, min_angle=min_angle,
@@ -241,7 +254,7 @@ def test_attributes_are_kept(check):
     assert (new_centroids.shape[0] == len(ours["triangle_attributes"]))
     linear = ours["vertices"] @ np.array([[2.0], [-1.0]]) + 5.0
     assert np.allclose(ours["vertex_attributes"], linear, rtol=0, atol=1e-12)
-    check(ours["vertices"], ours["triangles"], tri["vertices"], [tuple(e) for e in boundary_edges(out["triangles"])],
+    check(ours["vertices"], ours["triangles"], tri["vertices"], [tuple(e) for e in boundary_edges(out["triangles"], attribute)],
           min_angle=30.0, expected_area=float(area_of(out["vertices"], out["triangles"]).sum()), max_area=0.005)
 
 
@@ -260,7 +273,8 @@ def test_refine_function(check):
     wanted = containing_bound(out, bounds, result.points, result.triangles)
     assert (result.area <= wanted * (1 + 1e-9)).all()
     assert result.min_angle.min() >= 28 - 1e-9 or result.stats["triangles_below_bound_at_small_input_angles"] > 0
-    check(result.points, result.triangles, points, [tuple(e) for e in boundary_edges(triangles)], min_angle=28.0,
+    check(result.points, result.triangles, points,
+          [tuple(e) for e in boundary_edges(triangles, bounds, np.arange(len(triangles)) % 2)], min_angle=28.0,
           expected_area=float(area_of(points, triangles).sum()), tolerance=1e-12)
     # segments: kept (split as needed), numbered in segment_input.
     interior = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]]]), axis=1)
