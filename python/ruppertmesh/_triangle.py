@@ -8,9 +8,16 @@ make them vertex_attributes, triangle_attributes, neighbors, segments,
 segment_markers, edges, edge_markers, holes, regions. Indices are 0-based
 int32, markers (n, 1) int32, coordinates and attributes float64.
 
-Switches: p, q[deg], a[area] (a with a number: every triangle; a alone: the
-regions' areas), Y, YY, c, D, o2, S[n], A, e, n, Q, z. Any other raises
-ValueError naming it.
+Switches: p, r, q[deg], a[area] (a with a number: every triangle; a alone: the
+regions' areas, or with r the key triangle_max_area), Y, YY, c, D, o2, S[n],
+A, e, n, v, Q, z. Any other raises ValueError naming it. v is accepted and,
+as in PyPI triangle's triangulate, adds no key (voronoi() gives the diagram).
+
+r refines the mesh tri['triangles'] (_refine.py): its boundary, with p its
+segments, and the borders between different triangle_attributes (or, with a
+alone, triangle_max_area values) are constraints; holes and regions are
+ignored (kept in the output with p, as Triangle does); triangle_attributes
+are output when given.
 
 The meaning follows Triangle's documentation:
 - without p only the vertices are read and their convex hull is triangulated
