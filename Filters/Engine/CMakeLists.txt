@@ -12,6 +12,8 @@ add_library(RuppertEngine STATIC
   InputRepair.cxx
   Domain.cxx
   Refinement.cxx
+  SegmentSplitting.cxx
+  TriangleCriteria.cxx
   Relocation.cxx
   SteinerPoints.cxx
   MeshEstimate.cxx

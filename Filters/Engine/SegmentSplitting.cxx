@@ -1,0 +1,257 @@
+// SegmentSplitting.cxx — the subsegments' side of Delaunay refinement (Refiner,
+// Refinement.h): which subsegments are encroached (diametral circles or
+// lenses), which may be split at all (protected, boundary, none), and where a
+// subsegment is split: at its midpoint, or on the concentric shells of
+// radius 2^k around an input vertex (the paper's Section 5 remedy for small
+// input angles), found around the acute apexes before refinement starts.
+#include "Refinement.h"
+
+#include "Predicates.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace ruppert
+{
+
+void Refiner::findAcuteApexes()
+{
+  // Sort the directions of the subsegments leaving each vertex by angle; the
+  // vertex is an acute apex when two consecutive ones are less than 90
+  // degrees apart. There splits can bounce between segments (the paper's
+  // Fig. 24), so there even a segment's first split goes on a shell, keeping
+  // the split points of all segments around the apex on the same circles.
+  struct Direction
+  {
+    std::uint32_t vertex;
+    double angle;
+  };
+  std::vector<Direction> directions;
+  for (std::uint32_t e = 0; e < mesh_.corner.size(); ++e)
+  {
+    if (!mesh_.isAlive(triangleOf(e)) || !mesh_.isConstrained(e))
+    {
+      continue;
+    }
+    // Each subsegment once from each end: from the origin of each half-edge,
+    // and from the destination of a boundary half-edge (no twin to see it).
+    const std::uint32_t ends[2][2] = { { mesh_.origin(e), mesh_.destination(e) },
+      { mesh_.destination(e), mesh_.origin(e) } };
+    for (int k = 0; k < (mesh_.twin[e] == kNone ? 2 : 1); ++k)
+    {
+      const double* a = mesh_.point(ends[k][0]);
+      const double* b = mesh_.point(ends[k][1]);
+      directions.push_back({ ends[k][0], std::atan2(b[1] - a[1], b[0] - a[0]) });
+    }
+  }
+  std::sort(directions.begin(), directions.end(), [](const Direction& x, const Direction& y) {
+    return x.vertex != y.vertex ? x.vertex < y.vertex : x.angle < y.angle;
+  });
+  acuteApex_.assign(mesh_.vertexCount(), 0);
+  for (std::size_t i = 0; i < directions.size();)
+  {
+    std::size_t j = i;
+    while (j < directions.size() && directions[j].vertex == directions[i].vertex)
+    {
+      ++j;
+    }
+    for (std::size_t k = i; j - i >= 2 && k < j; ++k)
+    {
+      const double next = k + 1 < j ? directions[k + 1].angle : directions[i].angle + 2.0 * kPi;
+      if (next - directions[k].angle < kPi / 3.0)
+      {
+        acuteApex_[directions[i].vertex] = 1;
+      }
+    }
+    i = j;
+  }
+}
+
+bool Refiner::encroaches(const double* a, const double* b, const double* c) const
+{
+  // c sees ab under the angle acb; (a - c).(b - c) = |a - c| |b - c| cos(acb).
+  const double ax = a[0] - c[0], ay = a[1] - c[1], bx = b[0] - c[0], by = b[1] - c[1];
+  const double dot = ax * bx + ay * by;
+  if (!(dot < 0.0))
+  {
+    return false; // acute or right: outside the diametral circle
+  }
+  return dot * dot > encroachCos2_ * (ax * ax + ay * ay) * (bx * bx + by * by);
+}
+
+bool Refiner::isProtected(std::uint32_t e) const
+{
+  const std::uint32_t s = mesh_.segment[e];
+  return settings_.protectedSegments && s < settings_.protectedSegments->size() && (*settings_.protectedSegments)[s];
+}
+
+bool Refiner::isOnInputSegment(std::uint32_t e) const
+{
+  return mesh_.isConstrained(e) && !isProtected(e);
+}
+
+bool Refiner::maySplit(std::uint32_t e) const
+{
+  if (isProtected(e))
+  {
+    return false;
+  }
+  switch (settings_.splitting)
+  {
+    case SegmentSplitting::NoSegmentSplits:
+      return false;
+    case SegmentSplitting::NoBoundarySplits:
+      return mesh_.twin[e] != kNone; // the mesh on both sides: not boundary
+    default:
+      return true;
+  }
+}
+
+bool Refiner::encroachedByApex(std::uint32_t e) const
+{
+  // The apex c encroaches subsegment ab when it lies strictly inside the
+  // circle with diameter ab: the angle acb is obtuse, (a - c).(b - c) < 0.
+  // In a constrained Delaunay triangulation a subsegment is encroached by
+  // some visible vertex exactly when one of its two apexes encroaches it.
+  const double* a = mesh_.point(mesh_.origin(e));
+  const double* b = mesh_.point(mesh_.destination(e));
+  const double* c = mesh_.point(mesh_.apex(e));
+  return encroaches(a, b, c);
+}
+
+void Refiner::checkSubsegmentsOf(std::uint32_t t)
+{
+  for (std::uint32_t i = 0; i < 3; ++i)
+  {
+    const std::uint32_t e = 3 * t + i;
+    if (mesh_.isConstrained(e) && maySplit(e) && encroachedByApex(e))
+    {
+      encroached_.push_back({ mesh_.origin(e), mesh_.destination(e), false });
+    }
+  }
+}
+
+bool Refiner::splitPoint(std::uint32_t e, double* out) const
+{
+  std::uint32_t a = mesh_.origin(e), b = mesh_.destination(e);
+  const double* pa = mesh_.point(a);
+  const double* pb = mesh_.point(b);
+  const double length = std::sqrt(squaredDistance(pa, pb));
+  if (!(length > settings_.resolutionLimit) || !maySplit(e))
+  {
+    return false;
+  }
+  double t = 0.5;
+  // Concentric shells: when exactly one end is an input vertex, put the
+  // split point at the power-of-two distance from it nearest to half the
+  // length (between 1/(2 sqrt 2) and sqrt(2)/2 of the way along).
+  bool aInput = isInputLike(a), bInput = isInputLike(b);
+  if (aInput && bInput && acuteApex_[a] != acuteApex_[b])
+  {
+    // A whole input segment with one end at an acute apex: split it on the
+    // apex's shells at once.
+    aInput = acuteApex_[a];
+    bInput = acuteApex_[b];
+  }
+  if (aInput != bInput)
+  {
+    const double shell = std::ldexp(1.0, int(std::lround(std::log2(0.5 * length))));
+    t = shell / length;
+    if (bInput)
+    {
+      t = 1.0 - t;
+    }
+  }
+  out[0] = pa[0] + t * (pb[0] - pa[0]);
+  out[1] = pa[1] + t * (pb[1] - pa[1]);
+  if ((out[0] == pa[0] && out[1] == pa[1]) || (out[0] == pb[0] && out[1] == pb[1]))
+  {
+    return false;
+  }
+  return true;
+}
+
+void Refiner::keepInsideBoundaryEdge(std::uint32_t e, double* p) const
+{
+  // The split point of an edge on the boundary of the triangulation (the
+  // domain's boundary) may round an ulp beyond the edge. Usually nothing is
+  // there, but between two nearly collinear segments the outside can be a
+  // sliver 1e-16 wide with triangles across it: move the point back one ulp
+  // at a time toward the inside (left of e), x, y or both.
+  const double* pa = mesh_.point(mesh_.origin(e));
+  const double* pb = mesh_.point(mesh_.destination(e));
+  if (orientation(pa, pb, p) >= 0)
+  {
+    return;
+  }
+  const double towardX = pa[1] > pb[1] ? HUGE_VAL : -HUGE_VAL; // the inward normal is (ay - by, bx - ax)
+  const double towardY = pb[0] > pa[0] ? HUGE_VAL : -HUGE_VAL;
+  double q[2] = { p[0], p[1] };
+  for (int step = 0; step < 4; ++step)
+  {
+    const double x = std::nextafter(q[0], towardX), y = std::nextafter(q[1], towardY);
+    for (const auto& candidate : { std::array<double, 2>{ x, q[1] }, std::array<double, 2>{ q[0], y },
+           std::array<double, 2>{ x, y } })
+    {
+      if (orientation(pa, pb, candidate.data()) >= 0)
+      {
+        p[0] = candidate[0];
+        p[1] = candidate[1];
+        return;
+      }
+    }
+    q[0] = x;
+    q[1] = y;
+  }
+  // Left where it is: the fan check refuses the split.
+}
+
+bool Refiner::splitSegment(std::uint32_t e)
+{
+  double p[2];
+  if (!splitPoint(e, p))
+  {
+    const double* a = mesh_.point(mesh_.origin(e));
+    const double* b = mesh_.point(mesh_.destination(e));
+    const double middle[2] = { 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]) };
+    refuse(RefusalCause::ResolutionLimit, middle);
+    return false;
+  }
+  bool roundedOutside = false;
+  if (mesh_.twin[e] == kNone)
+  {
+    keepInsideBoundaryEdge(e, p);
+    roundedOutside = orientation(mesh_.point(mesh_.origin(e)), mesh_.point(mesh_.destination(e)), p) < 0;
+  }
+  mesh_.findCavity(p, triangleOf(e), e);
+  if (!mesh_.cavityFanIsValid(p))
+  {
+    refuse(roundedOutside ? RefusalCause::BoundaryRounding : RefusalCause::ThinFan, p);
+    return false;
+  }
+  const std::uint32_t a = mesh_.origin(e), b = mesh_.destination(e);
+  const std::uint32_t v = mesh_.addVertex(p[0], p[1]);
+  kinds_.push_back(VertexKind::SegmentSplit);
+  // The new vertex lies on the same piece of segment as a and b: between the
+  // nearest input-like vertices along the segment.
+  std::uint32_t ends[2] = { a, b };
+  if (!isInputLike(a))
+  {
+    ends[0] = pieceEnds_[2 * std::size_t(a)];
+    ends[1] = pieceEnds_[2 * std::size_t(a) + 1];
+  }
+  else if (!isInputLike(b))
+  {
+    ends[0] = pieceEnds_[2 * std::size_t(b)];
+    ends[1] = pieceEnds_[2 * std::size_t(b) + 1];
+  }
+  pieceEnds_.push_back(ends[0]);
+  pieceEnds_.push_back(ends[1]);
+  mesh_.commitCavity(v);
+  ++segmentSplits;
+  afterInsertion();
+  return true;
+}
+
+} // namespace ruppert
