@@ -173,6 +173,255 @@ double minAngleSin2(const double* a, const double* b, const double* c)
   const double cross = signedArea2(a, b, c);
   return cross * cross / ((l0 + l1 + l2 - lmin - std::max(l0, std::max(l1, l2))) * std::max(l0, std::max(l1, l2)));
 }
+
+// Where one free vertex moves: the candidates (steps along the ODT and the
+// Laplacian directions), what each must keep (the bounds, the star's
+// smallest angle and its sum of minimum angles), and the decisive check in
+// degrees. Per star triangle j, (p, ring[j], ring[j+1 mod k]).
+class StarMove
+{
+public:
+  StarMove(const Triangulation& mesh, const SmoothingSettings& settings);
+  // The position free vertex v with this star moves to; false when it stays.
+  bool find(std::uint32_t v, const std::uint32_t* ring, const std::uint32_t* tris, std::uint32_t k, double* best);
+
+private:
+  // The star as it is: each triangle's quality, area and area bound, and
+  // the two directions to try. False when the star has no area.
+  bool measure(const double* p, const std::uint32_t* ring, const std::uint32_t* tris, std::uint32_t k,
+    double directions[2][2]);
+  // Moving p to q keeps every bound in every triangle of the star and makes
+  // its smallest angle (newMin, as sin^2) larger than bestMin.
+  bool admits(const double* p, const double* q, const std::uint32_t* ring, std::uint32_t k, double bestMin,
+    double& newMin);
+  // The star's sum of minimum angles does not fall at the candidate admits()
+  // just measured.
+  bool keepsMinimumAngleSum(std::uint32_t k);
+  // The move from p to best does not lower the star's smallest angle in
+  // atan2 degrees either.
+  bool agreesInDegrees(const double* p, const double* best, const std::uint32_t* ring, std::uint32_t k,
+    double bestMin) const;
+
+  const Triangulation& mesh_;
+  const SmoothingSettings& settings_;
+  double guardSin2_ = 0.0;   // sin^2 of the angle bound plus its margin
+  bool maxAngleBound_ = false;
+  double guardMaxCos_ = -2.0; // cos of the maximum angle bound less its margin
+  double edgeLimit2_ = 0.0;   // the edge length bound squared, with its margin (0: none)
+  // Per star triangle: its area bound (0: none), its quality and area now,
+  // and its quality at the candidate.
+  std::vector<double> areaLimit_, oldSin2_, oldArea_, newSin2_, oldMaxCos_;
+  double oldMinSin2_ = HUGE_VAL;
+  double oldSum_ = -1.0; // the star's sum of minimum angles: computed when first needed
+};
+
+StarMove::StarMove(const Triangulation& mesh, const SmoothingSettings& settings)
+  : mesh_(mesh)
+  , settings_(settings)
+{
+  const double guardSin = settings.minAngleDegrees > 0.0
+    ? std::sin((settings.minAngleDegrees + kAngleMarginDegrees) * kPi / 180.0)
+    : 0.0;
+  guardSin2_ = guardSin * guardSin;
+  maxAngleBound_ = maxAngleBoundCos(settings.maxAngleDegrees) > -2.0;
+  guardMaxCos_ = maxAngleBound_ ? std::cos((settings.maxAngleDegrees - kAngleMarginDegrees) * kPi / 180.0) : -2.0;
+  edgeLimit2_ =
+    settings.maxEdgeLength > 0.0 ? settings.maxEdgeLength * settings.maxEdgeLength * (1.0 - 2.0 * kSizeMargin) : 0.0;
+}
+
+bool StarMove::find(
+  std::uint32_t v, const std::uint32_t* ring, const std::uint32_t* tris, std::uint32_t k, double* best)
+{
+  const double p[2] = { mesh_.xy[2 * std::size_t(v)], mesh_.xy[2 * std::size_t(v) + 1] };
+  double directions[2][2];
+  if (!measure(p, ring, tris, k, directions))
+  {
+    return false;
+  }
+  // The candidate whose star has the largest smallest angle wins; it
+  // must beat the star as it is.
+  double bestMin = oldMinSin2_;
+  best[0] = p[0];
+  best[1] = p[1];
+  bool found = false;
+  for (const auto& d : directions)
+  {
+    if (!std::isfinite(d[0]) || !std::isfinite(d[1]))
+    {
+      continue;
+    }
+    for (const double step : kSteps)
+    {
+      const double q[2] = { p[0] + step * d[0], p[1] + step * d[1] };
+      if (q[0] == p[0] && q[1] == p[1])
+      {
+        break;
+      }
+      double newMin = HUGE_VAL;
+      if (admits(p, q, ring, k, bestMin, newMin) && keepsMinimumAngleSum(k))
+      {
+        bestMin = newMin;
+        best[0] = q[0];
+        best[1] = q[1];
+        found = true;
+      }
+    }
+  }
+  return found && agreesInDegrees(p, best, ring, k, bestMin);
+}
+
+bool StarMove::measure(const double* p, const std::uint32_t* ring, const std::uint32_t* tris, std::uint32_t k,
+  double directions[2][2])
+{
+  // The ODT target relative to p: sum |T| c_T / sum |T|, where for T =
+  // (p, a, b) with a, b relative to p, |T| (c_T - p) =
+  // (by |a|^2 - ay |b|^2, ax |b|^2 - bx |a|^2) / 4 and |T| = cross / 2.
+  // The other direction is the Laplacian one, to the ring's centroid.
+  double sx = 0.0, sy = 0.0, area = 0.0, cx = 0.0, cy = 0.0;
+  oldMinSin2_ = HUGE_VAL;
+  oldSum_ = -1.0;
+  areaLimit_.assign(k, 0.0);
+  oldSin2_.assign(k, 0.0);
+  oldArea_.assign(k, 0.0);
+  newSin2_.assign(k, 0.0);
+  oldMaxCos_.assign(k, 1.0);
+  for (std::uint32_t j = 0; j < k; ++j)
+  {
+    const double* a = mesh_.point(ring[j]);
+    const double* b = mesh_.point(ring[(j + 1) % k]);
+    const double ax = a[0] - p[0], ay = a[1] - p[1], bx = b[0] - p[0], by = b[1] - p[1];
+    const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
+    const double cross = ax * by - ay * bx;
+    sx += 0.25 * (by * a2 - ay * b2);
+    sy += 0.25 * (ax * b2 - bx * a2);
+    cx += ax / double(k);
+    cy += ay / double(k);
+    area += 0.5 * cross;
+    oldArea_[j] = 0.5 * signedArea2(p, a, b);
+    oldSin2_[j] = minAngleSin2(p, a, b);
+    oldMinSin2_ = std::min(oldMinSin2_, oldSin2_[j]);
+    if (maxAngleBound_)
+    {
+      int corner = 0;
+      oldMaxCos_[j] = largestAngleCos(p, a, b, corner);
+    }
+    double limit = settings_.maxArea;
+    if (settings_.regions != nullptr)
+    {
+      const double regionArea = (*settings_.regions)[mesh_.region[tris[j]]].maxArea;
+      if (regionArea > 0.0 && (limit <= 0.0 || regionArea < limit))
+      {
+        limit = regionArea;
+      }
+    }
+    areaLimit_[j] = limit > 0.0 ? limit * (1.0 - kSizeMargin) : 0.0;
+  }
+  if (!(area > 0.0))
+  {
+    return false;
+  }
+  directions[0][0] = sx / area;
+  directions[0][1] = sy / area;
+  directions[1][0] = cx;
+  directions[1][1] = cy;
+  return true;
+}
+
+bool StarMove::admits(const double* p, const double* q, const std::uint32_t* ring, std::uint32_t k, double bestMin,
+  double& newMin)
+{
+  for (std::uint32_t j = 0; j < k; ++j)
+  {
+    const double* a = mesh_.point(ring[j]);
+    const double* b = mesh_.point(ring[(j + 1) % k]);
+    if (orientation(q, a, b) <= 0)
+    {
+      return false;
+    }
+    const double sin2 = minAngleSin2(q, a, b);
+    if (sin2 <= bestMin)
+    {
+      return false; // cannot beat the best so far (nor the star as it is)
+    }
+    // No triangle at or above the bound (with its margin) may end
+    // below it, and none below it may get worse.
+    if (sin2 < oldSin2_[j] && sin2 < guardSin2_)
+    {
+      return false;
+    }
+    if (maxAngleBound_)
+    {
+      int corner = 0;
+      const double maxCos = largestAngleCos(q, a, b, corner);
+      if (maxCos < oldMaxCos_[j] && maxCos < guardMaxCos_)
+      {
+        return false;
+      }
+    }
+    newMin = std::min(newMin, sin2);
+    newSin2_[j] = sin2;
+    const double newArea = 0.5 * signedArea2(q, a, b);
+    if (areaLimit_[j] > 0.0 && newArea > areaLimit_[j] && newArea > oldArea_[j])
+    {
+      return false;
+    }
+    if (edgeLimit2_ > 0.0)
+    {
+      // Only the edges at the vertex change length.
+      const double now2 = squaredDistance(a, q);
+      const double before2 = squaredDistance(a, p);
+      if (now2 > edgeLimit2_ && now2 > before2)
+      {
+        return false;
+      }
+    }
+    if (settings_.sizeField && !keepsSizeField(settings_.sizeField, p, q, a, b))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool StarMove::keepsMinimumAngleSum(std::uint32_t k)
+{
+  // Nor may the star's sum of minimum angles fall, so the mean
+  // minimum angle of the mesh never goes down either.
+  if (oldSum_ < 0.0)
+  {
+    oldSum_ = 0.0;
+    for (std::uint32_t j = 0; j < k; ++j)
+    {
+      oldSum_ += std::asin(std::sqrt(std::min(1.0, oldSin2_[j])));
+    }
+  }
+  double newSum = 0.0;
+  for (std::uint32_t j = 0; j < k; ++j)
+  {
+    newSum += std::asin(std::sqrt(std::min(1.0, newSin2_[j]))); // filled: every j passed
+  }
+  return newSum >= oldSum_;
+}
+
+bool StarMove::agreesInDegrees(const double* p, const double* best, const std::uint32_t* ring, std::uint32_t k,
+  double bestMin) const
+{
+  // The decisive check in the measure the statistics use (atan2 angles):
+  // the star's smallest angle must not decrease in it either, so a
+  // rounding disagreement between the two measures cannot lower the
+  // reported minimum. Needed only near a tie: with sin^2 up by more than
+  // 1e-9 relatively, far beyond the few ulps either measure is off by,
+  // the angles cannot disagree.
+  double oldDegrees = 180.0, newDegrees = 180.0;
+  for (std::uint32_t j = 0; j < k && !(bestMin > oldMinSin2_ * (1.0 + 1e-9)); ++j)
+  {
+    const double* a = mesh_.point(ring[j]);
+    const double* b = mesh_.point(ring[(j + 1) % k]);
+    oldDegrees = std::min(oldDegrees, triangleMinAngleDegrees(p, a, b));
+    newDegrees = std::min(newDegrees, triangleMinAngleDegrees(best, a, b));
+  }
+  return !(newDegrees < oldDegrees);
+}
 } // namespace
 
 SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<VertexKind>& kinds,
@@ -194,16 +443,7 @@ SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<Vertex
   {
     freeIndex[stars.vertices[i]] = std::uint32_t(i);
   }
-  const double guardSin = settings.minAngleDegrees > 0.0
-    ? std::sin((settings.minAngleDegrees + kAngleMarginDegrees) * kPi / 180.0)
-    : 0.0;
-  const double guardSin2 = guardSin * guardSin;
-  const bool maxAngleBound = maxAngleBoundCos(settings.maxAngleDegrees) > -2.0;
-  const double guardMaxCos = maxAngleBound ? std::cos((settings.maxAngleDegrees - kAngleMarginDegrees) * kPi / 180.0) : -2.0;
-  const double edgeLimit2 =
-    settings.maxEdgeLength > 0.0 ? settings.maxEdgeLength * settings.maxEdgeLength * (1.0 - 2.0 * kSizeMargin) : 0.0;
-  // Per star triangle: its area bound (0: none), its quality and area now.
-  std::vector<double> areaLimit, oldSin2, oldArea, newSin2, oldMaxCos;
+  StarMove starMove(mesh, settings);
 
   for (int sweep = 0; sweep < settings.iterations; ++sweep)
   {
@@ -219,175 +459,8 @@ SmoothingResult smoothFreeVertices(Triangulation& mesh, const std::vector<Vertex
       const std::uint32_t* ring = &stars.ring[stars.start[i]];
       const std::uint32_t* tris = &stars.tris[stars.start[i]];
       const std::uint32_t k = stars.start[i + 1] - stars.start[i];
-      const double p[2] = { mesh.xy[2 * std::size_t(v)], mesh.xy[2 * std::size_t(v) + 1] };
-
-      // The ODT target relative to p: sum |T| c_T / sum |T|, where for T =
-      // (p, a, b) with a, b relative to p, |T| (c_T - p) =
-      // (by |a|^2 - ay |b|^2, ax |b|^2 - bx |a|^2) / 4 and |T| = cross / 2.
-      double sx = 0.0, sy = 0.0, area = 0.0, cx = 0.0, cy = 0.0;
-      double oldMinSin2 = HUGE_VAL, oldSum = -1.0; // the sum: computed when first needed
-      areaLimit.assign(k, 0.0);
-      oldSin2.assign(k, 0.0);
-      oldArea.assign(k, 0.0);
-      newSin2.assign(k, 0.0);
-      oldMaxCos.assign(k, 1.0);
-      for (std::uint32_t j = 0; j < k; ++j)
-      {
-        const double* a = mesh.point(ring[j]);
-        const double* b = mesh.point(ring[(j + 1) % k]);
-        const double ax = a[0] - p[0], ay = a[1] - p[1], bx = b[0] - p[0], by = b[1] - p[1];
-        const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
-        const double cross = ax * by - ay * bx;
-        sx += 0.25 * (by * a2 - ay * b2);
-        sy += 0.25 * (ax * b2 - bx * a2);
-        cx += ax / double(k);
-        cy += ay / double(k);
-        area += 0.5 * cross;
-        oldArea[j] = 0.5 * signedArea2(p, a, b);
-        oldSin2[j] = minAngleSin2(p, a, b);
-        oldMinSin2 = std::min(oldMinSin2, oldSin2[j]);
-        if (maxAngleBound)
-        {
-          int corner = 0;
-          oldMaxCos[j] = largestAngleCos(p, a, b, corner);
-        }
-        double limit = settings.maxArea;
-        if (settings.regions != nullptr)
-        {
-          const double regionArea = (*settings.regions)[mesh.region[tris[j]]].maxArea;
-          if (regionArea > 0.0 && (limit <= 0.0 || regionArea < limit))
-          {
-            limit = regionArea;
-          }
-        }
-        areaLimit[j] = limit > 0.0 ? limit * (1.0 - kSizeMargin) : 0.0;
-      }
-      if (!(area > 0.0))
-      {
-        continue;
-      }
-      const double directions[2][2] = { { sx / area, sy / area }, { cx, cy } };
-      // The candidate whose star has the largest smallest angle wins; it
-      // must beat the star as it is.
-      double bestMin = oldMinSin2, best[2] = { p[0], p[1] };
-      bool found = false;
-      for (const auto& d : directions)
-      {
-        if (!std::isfinite(d[0]) || !std::isfinite(d[1]))
-        {
-          continue;
-        }
-        for (const double step : kSteps)
-        {
-          const double q[2] = { p[0] + step * d[0], p[1] + step * d[1] };
-          if (q[0] == p[0] && q[1] == p[1])
-          {
-            break;
-          }
-          bool ok = true;
-          double newMin = HUGE_VAL;
-          for (std::uint32_t j = 0; j < k && ok; ++j)
-          {
-            const double* a = mesh.point(ring[j]);
-            const double* b = mesh.point(ring[(j + 1) % k]);
-            if (orientation(q, a, b) <= 0)
-            {
-              ok = false;
-              break;
-            }
-            const double sin2 = minAngleSin2(q, a, b);
-            if (sin2 <= bestMin)
-            {
-              ok = false; // cannot beat the best so far (nor the star as it is)
-              break;
-            }
-            // No triangle at or above the bound (with its margin) may end
-            // below it, and none below it may get worse.
-            if (sin2 < oldSin2[j] && sin2 < guardSin2)
-            {
-              ok = false;
-              break;
-            }
-            if (maxAngleBound)
-            {
-              int corner = 0;
-              const double maxCos = largestAngleCos(q, a, b, corner);
-              if (maxCos < oldMaxCos[j] && maxCos < guardMaxCos)
-              {
-                ok = false;
-                break;
-              }
-            }
-            newMin = std::min(newMin, sin2);
-            newSin2[j] = sin2;
-            const double newArea = 0.5 * signedArea2(q, a, b);
-            if (areaLimit[j] > 0.0 && newArea > areaLimit[j] && newArea > oldArea[j])
-            {
-              ok = false;
-              break;
-            }
-            if (edgeLimit2 > 0.0)
-            {
-              // Only the edges at the vertex change length.
-              const double now2 = squaredDistance(a, q);
-              const double before2 = squaredDistance(a, p);
-              if (now2 > edgeLimit2 && now2 > before2)
-              {
-                ok = false;
-              }
-            }
-            if (ok && settings.sizeField && !keepsSizeField(settings.sizeField, p, q, a, b))
-            {
-              ok = false;
-            }
-          }
-          if (ok)
-          {
-            // Nor may the star's sum of minimum angles fall, so the mean
-            // minimum angle of the mesh never goes down either.
-            if (oldSum < 0.0)
-            {
-              oldSum = 0.0;
-              for (std::uint32_t j = 0; j < k; ++j)
-              {
-                oldSum += std::asin(std::sqrt(std::min(1.0, oldSin2[j])));
-              }
-            }
-            double newSum = 0.0;
-            for (std::uint32_t j = 0; j < k; ++j)
-            {
-              newSum += std::asin(std::sqrt(std::min(1.0, newSin2[j]))); // filled: every j passed
-            }
-            ok = newSum >= oldSum;
-          }
-          if (ok)
-          {
-            bestMin = newMin;
-            best[0] = q[0];
-            best[1] = q[1];
-            found = true;
-          }
-        }
-      }
-      if (!found)
-      {
-        continue;
-      }
-      // The decisive check in the measure the statistics use (atan2 angles):
-      // the star's smallest angle must not decrease in it either, so a
-      // rounding disagreement between the two measures cannot lower the
-      // reported minimum. Needed only near a tie: with sin^2 up by more than
-      // 1e-9 relatively, far beyond the few ulps either measure is off by,
-      // the angles cannot disagree.
-      double oldDegrees = 180.0, newDegrees = 180.0;
-      for (std::uint32_t j = 0; j < k && !(bestMin > oldMinSin2 * (1.0 + 1e-9)); ++j)
-      {
-        const double* a = mesh.point(ring[j]);
-        const double* b = mesh.point(ring[(j + 1) % k]);
-        oldDegrees = std::min(oldDegrees, triangleMinAngleDegrees(p, a, b));
-        newDegrees = std::min(newDegrees, triangleMinAngleDegrees(best, a, b));
-      }
-      if (newDegrees < oldDegrees)
+      double best[2];
+      if (!starMove.find(v, ring, tris, k, best))
       {
         continue;
       }
