@@ -8,48 +8,101 @@
 namespace ruppert
 {
 
-MeshOutput joinParts(std::vector<PartMesh>& parts, const MeshOutput& coarse,
-  const std::unordered_map<PointKey, VertexKind, PointKeyHash>& splitKind, const MeshInput& input)
+namespace
 {
-  MeshOutput out;
-  out.stats = coarse.stats; // input repair and domain are the coarse run's
-  out.warnings = coarse.warnings;
-  std::unordered_map<PointKey, std::uint32_t, PointKeyHash> vertexAt;
-  out.stats.converged = true;
-  out.stats.trianglesBelowBoundAtSmallInputAngles = 0;
-  out.stats.pointsRefusedAtProtectedSegments = 0;
-  out.stats.relocations = 0;
-  // Vertices. The first part's mesh is the start of the union as it is
-  // (its arrays are moved, not copied): its vertices keep their numbers.
-  // Then each other part's input points (coarse vertices, interface split
-  // points: the only vertices two parts can share, since a part's Steiner
-  // points lie inside it or on segments only it has — interfaces are never
-  // split) are looked up by their coordinates, and its own vertices are
-  // copied into a block of their own by the part's own thread.
-  const SharedPointKinds kindOfSharedPoint(coarse, splitKind);
-  std::vector<std::vector<std::uint32_t>> globalOf(parts.size());
-  std::uint32_t nextShared = 0;
-  if (!parts.empty())
+
+// The steps of joinParts, on the numbering they build: each part's vertex
+// -> the union's vertex (globalOf_), and the blocks of vertices and
+// triangles each part's own get.
+class PartJoiner
+{
+public:
+  PartJoiner(std::vector<PartMesh>& parts, const MeshOutput& coarse,
+    const std::unordered_map<PointKey, VertexKind, PointKeyHash>& splitKind, const MeshInput& input)
+    : parts_(parts)
+    , coarse_(coarse)
+    , input_(input)
+    , kindOfSharedPoint_(coarse, splitKind)
+    , globalOf_(parts.size())
   {
-    MeshOutput& first = *parts[0].mesh;
-    globalOf[0].resize(first.points.size() / 2);
-    std::iota(globalOf[0].begin(), globalOf[0].end(), 0u);
+  }
+
+  MeshOutput join()
+  {
+    startFromCoarseStatistics();
+    numberSharedVertices();
+    placeBlocks();
+    copySharedVertices();
+    copyOwnVerticesAndTriangles();
+    addSegmentEdgesAndPartStatistics();
+    keepEachSegmentEdgeOnce();
+    findInputPoints();
+    countUnionStatistics();
+    return std::move(out_);
+  }
+
+private:
+  void startFromCoarseStatistics();
+  void numberSharedVertices();
+  void placeBlocks();
+  void copySharedVertices();
+  void copyOwnVerticesAndTriangles();
+  void addSegmentEdgesAndPartStatistics();
+  void keepEachSegmentEdgeOnce();
+  void findInputPoints();
+  void countUnionStatistics();
+
+  std::vector<PartMesh>& parts_;
+  const MeshOutput& coarse_;
+  const MeshInput& input_;
+  const SharedPointKinds kindOfSharedPoint_;
+  MeshOutput out_;
+  std::unordered_map<PointKey, std::uint32_t, PointKeyHash> vertexAt_; // shared point -> union vertex
+  std::vector<std::vector<std::uint32_t>> globalOf_; // per part, per vertex: the union's vertex
+  std::uint32_t nextShared_ = 0;
+  std::vector<std::pair<std::uint32_t, std::pair<std::size_t, std::uint32_t>>> newShared_; // id -> (part, vertex)
+  std::vector<std::size_t> firstVertex_, firstTriangle_; // per part: where its block starts
+};
+
+void PartJoiner::startFromCoarseStatistics()
+{
+  out_.stats = coarse_.stats; // input repair and domain are the coarse run's
+  out_.warnings = coarse_.warnings;
+  out_.stats.converged = true;
+  out_.stats.trianglesBelowBoundAtSmallInputAngles = 0;
+  out_.stats.pointsRefusedAtProtectedSegments = 0;
+  out_.stats.relocations = 0;
+}
+
+// Vertices. The first part's mesh is the start of the union as it is
+// (its arrays are moved, not copied): its vertices keep their numbers.
+// Then each other part's input points (coarse vertices, interface split
+// points: the only vertices two parts can share, since a part's Steiner
+// points lie inside it or on segments only it has — interfaces are never
+// split) are looked up by their coordinates, and its own vertices are
+// copied into a block of their own by the part's own thread.
+void PartJoiner::numberSharedVertices()
+{
+  if (!parts_.empty())
+  {
+    MeshOutput& first = *parts_[0].mesh;
+    globalOf_[0].resize(first.points.size() / 2);
+    std::iota(globalOf_[0].begin(), globalOf_[0].end(), 0u);
     for (const std::uint32_t v : first.inputPointToVertex)
     {
       if (v != kNoVertex)
       {
         const PointKey key = keyOf(&first.points[2 * v]);
-        vertexAt.emplace(key, v);
-        first.vertexKinds[v] = kindOfSharedPoint(key);
+        vertexAt_.emplace(key, v);
+        first.vertexKinds[v] = kindOfSharedPoint_(key);
       }
     }
-    nextShared = std::uint32_t(first.points.size() / 2);
+    nextShared_ = std::uint32_t(first.points.size() / 2);
   }
-  std::vector<std::pair<std::uint32_t, std::pair<std::size_t, std::uint32_t>>> newShared; // id -> (part, vertex)
-  for (std::size_t p = 1; p < parts.size(); ++p)
+  for (std::size_t p = 1; p < parts_.size(); ++p)
   {
-    const MeshOutput& m = *parts[p].mesh;
-    std::vector<std::uint32_t>& global = globalOf[p];
+    const MeshOutput& m = *parts_[p].mesh;
+    std::vector<std::uint32_t>& global = globalOf_[p];
     global.assign(m.points.size() / 2, kNoVertex);
     for (const std::uint32_t v : m.inputPointToVertex)
     {
@@ -57,49 +110,68 @@ MeshOutput joinParts(std::vector<PartMesh>& parts, const MeshOutput& coarse,
       {
         continue;
       }
-      auto [it, inserted] = vertexAt.emplace(keyOf(&m.points[2 * v]), nextShared);
+      auto [it, inserted] = vertexAt_.emplace(keyOf(&m.points[2 * v]), nextShared_);
       if (inserted)
       {
-        newShared.push_back({ nextShared++, { p, v } });
+        newShared_.push_back({ nextShared_++, { p, v } });
       }
       global[v] = it->second;
     }
   }
-  std::vector<std::size_t> firstVertex(parts.size() + 1, 0), firstTriangle(parts.size() + 1, 0);
-  firstVertex[1] = nextShared;
-  firstTriangle[1] = parts.empty() ? 0 : parts[0].mesh->triangles.size() / 3;
-  for (std::size_t p = 1; p < parts.size(); ++p)
+}
+
+// The first part's vertices and the shared ones first, then each other
+// part's own vertices; the triangles part after part. The union's arrays
+// are the first part's, grown to the whole.
+void PartJoiner::placeBlocks()
+{
+  firstVertex_.assign(parts_.size() + 1, 0);
+  firstTriangle_.assign(parts_.size() + 1, 0);
+  firstVertex_[1] = nextShared_;
+  firstTriangle_[1] = parts_.empty() ? 0 : parts_[0].mesh->triangles.size() / 3;
+  for (std::size_t p = 1; p < parts_.size(); ++p)
   {
-    const std::size_t own = std::size_t(std::count(globalOf[p].begin(), globalOf[p].end(), kNoVertex));
-    firstVertex[p + 1] = firstVertex[p] + own;
-    firstTriangle[p + 1] = firstTriangle[p] + parts[p].mesh->triangles.size() / 3;
+    const std::size_t own = std::size_t(std::count(globalOf_[p].begin(), globalOf_[p].end(), kNoVertex));
+    firstVertex_[p + 1] = firstVertex_[p] + own;
+    firstTriangle_[p + 1] = firstTriangle_[p] + parts_[p].mesh->triangles.size() / 3;
   }
-  if (!parts.empty())
+  if (!parts_.empty())
   {
-    MeshOutput& first = *parts[0].mesh;
-    out.points = std::move(first.points);
-    out.vertexKinds = std::move(first.vertexKinds);
-    out.triangles = std::move(first.triangles);
-    out.triangleRegion = std::move(first.triangleRegion);
+    MeshOutput& first = *parts_[0].mesh;
+    out_.points = std::move(first.points);
+    out_.vertexKinds = std::move(first.vertexKinds);
+    out_.triangles = std::move(first.triangles);
+    out_.triangleRegion = std::move(first.triangleRegion);
   }
-  out.points.resize(2 * firstVertex.back());
-  out.vertexKinds.resize(firstVertex.back());
-  out.triangles.resize(3 * firstTriangle.back());
-  out.triangleRegion.resize(firstTriangle.back());
-  for (const auto& [id, where] : newShared)
+  out_.points.resize(2 * firstVertex_.back());
+  out_.vertexKinds.resize(firstVertex_.back());
+  out_.triangles.resize(3 * firstTriangle_.back());
+  out_.triangleRegion.resize(firstTriangle_.back());
+}
+
+void PartJoiner::copySharedVertices()
+{
+  for (const auto& [id, where] : newShared_)
   {
-    const MeshOutput& m = *parts[where.first].mesh;
-    out.points[2 * std::size_t(id)] = m.points[2 * where.second];
-    out.points[2 * std::size_t(id) + 1] = m.points[2 * where.second + 1];
-    out.vertexKinds[id] = kindOfSharedPoint(keyOf(&m.points[2 * where.second]));
+    const MeshOutput& m = *parts_[where.first].mesh;
+    out_.points[2 * std::size_t(id)] = m.points[2 * where.second];
+    out_.points[2 * std::size_t(id) + 1] = m.points[2 * where.second + 1];
+    out_.vertexKinds[id] = kindOfSharedPoint_(keyOf(&m.points[2 * where.second]));
   }
+}
+
+// Each part after the first on a thread of its own: its own vertices into
+// its block, its triangles renumbered into theirs.
+void PartJoiner::copyOwnVerticesAndTriangles()
+{
+  MeshOutput& out = out_;
   std::vector<std::thread> threads;
-  for (std::size_t p = 1; p < parts.size(); ++p)
+  for (std::size_t p = 1; p < parts_.size(); ++p)
   {
     threads.emplace_back([&, p] {
-      const MeshOutput& m = *parts[p].mesh;
-      std::vector<std::uint32_t>& global = globalOf[p];
-      std::uint32_t next = std::uint32_t(firstVertex[p]);
+      const MeshOutput& m = *parts_[p].mesh;
+      std::vector<std::uint32_t>& global = globalOf_[p];
+      std::uint32_t next = std::uint32_t(firstVertex_[p]);
       for (std::size_t v = 0; v < global.size(); ++v)
       {
         if (global[v] == kNoVertex)
@@ -111,23 +183,28 @@ MeshOutput joinParts(std::vector<PartMesh>& parts, const MeshOutput& coarse,
           ++next;
         }
       }
-      std::uint32_t* triangle = &out.triangles[3 * firstTriangle[p]];
+      std::uint32_t* triangle = &out.triangles[3 * firstTriangle_[p]];
       for (std::size_t i = 0; i < m.triangles.size(); ++i)
       {
         triangle[i] = global[m.triangles[i]];
       }
-      std::copy(m.triangleRegion.begin(), m.triangleRegion.end(), out.triangleRegion.begin() + std::ptrdiff_t(firstTriangle[p]));
+      std::copy(m.triangleRegion.begin(), m.triangleRegion.end(), out.triangleRegion.begin() + std::ptrdiff_t(firstTriangle_[p]));
     });
   }
   for (std::thread& thread : threads)
   {
     thread.join();
   }
-  for (std::size_t p = 0; p < parts.size(); ++p)
+}
+
+void PartJoiner::addSegmentEdgesAndPartStatistics()
+{
+  MeshOutput& out = out_;
+  for (std::size_t p = 0; p < parts_.size(); ++p)
   {
-    const PartMesh& part = parts[p];
+    const PartMesh& part = parts_[p];
     const MeshOutput& m = *part.mesh;
-    const std::vector<std::uint32_t>& global = globalOf[p];
+    const std::vector<std::uint32_t>& global = globalOf_[p];
     for (std::size_t i = 0; i < m.segmentEdgeInputSegment.size(); ++i)
     {
       const std::uint32_t s = (*part.segmentInputId)[m.segmentEdgeInputSegment[i]];
@@ -151,7 +228,13 @@ MeshOutput joinParts(std::vector<PartMesh>& parts, const MeshOutput& coarse,
     out.stats.smoothingFreeVertices += m.stats.smoothingFreeVertices;
     out.stats.smoothingSweeps = std::max(out.stats.smoothingSweeps, m.stats.smoothingSweeps);
   }
-  // Segment edges on interfaces were listed by both parts: keep each once.
+}
+
+// Segment edges on interfaces were listed by both parts: keep each once
+// (the first listed, in the order of their edge keys). The warnings too.
+void PartJoiner::keepEachSegmentEdgeOnce()
+{
+  MeshOutput& out = out_;
   {
     std::vector<std::size_t> order(out.segmentEdgeInputSegment.size());
     std::iota(order.begin(), order.end(), std::size_t(0));
@@ -173,19 +256,28 @@ MeshOutput joinParts(std::vector<PartMesh>& parts, const MeshOutput& coarse,
   }
   std::sort(out.warnings.begin(), out.warnings.end());
   out.warnings.erase(std::unique(out.warnings.begin(), out.warnings.end()), out.warnings.end());
-  out.inputPointToVertex.assign(input.points.size() / 2, kNoVertex);
-  for (std::size_t i = 0; i < out.inputPointToVertex.size(); ++i)
-  {
-    const auto it = vertexAt.find(keyOf(&input.points[2 * i]));
-    out.inputPointToVertex[i] = it == vertexAt.end() ? kNoVertex : it->second;
-  }
+}
 
-  // The statistics of the union.
-  MeshStats& s = out.stats;
-  s.outputVertices = std::uint32_t(out.points.size() / 2);
-  s.triangles = std::uint32_t(out.triangles.size() / 3);
+// The whole input's points: each is a shared point of some part (a coarse
+// vertex), found by its coordinates.
+void PartJoiner::findInputPoints()
+{
+  out_.inputPointToVertex.assign(input_.points.size() / 2, kNoVertex);
+  for (std::size_t i = 0; i < out_.inputPointToVertex.size(); ++i)
+  {
+    const auto it = vertexAt_.find(keyOf(&input_.points[2 * i]));
+    out_.inputPointToVertex[i] = it == vertexAt_.end() ? kNoVertex : it->second;
+  }
+}
+
+// The statistics of the union.
+void PartJoiner::countUnionStatistics()
+{
+  MeshStats& s = out_.stats;
+  s.outputVertices = std::uint32_t(out_.points.size() / 2);
+  s.triangles = std::uint32_t(out_.triangles.size() / 3);
   s.segmentSplitVertices = s.triangleSplitVertices = s.intersectionVertices = 0;
-  for (const VertexKind k : out.vertexKinds)
+  for (const VertexKind k : out_.vertexKinds)
   {
     s.segmentSplitVertices += k == VertexKind::SegmentSplit;
     s.triangleSplitVertices += k == VertexKind::TriangleSplit;
@@ -194,7 +286,7 @@ MeshOutput joinParts(std::vector<PartMesh>& parts, const MeshOutput& coarse,
   s.steinerPoints = s.segmentSplitVertices + s.triangleSplitVertices;
   s.minAngleDegrees = 180.0;
   s.maxAngleDegrees = 0.0;
-  for (const PartMesh& part : parts)
+  for (const PartMesh& part : parts_)
   {
     if (part.mesh->stats.triangles > 0) // (the first part's arrays are the union's now)
     {
@@ -202,7 +294,14 @@ MeshOutput joinParts(std::vector<PartMesh>& parts, const MeshOutput& coarse,
       s.maxAngleDegrees = std::max(s.maxAngleDegrees, part.mesh->stats.maxAngleDegrees);
     }
   }
-  return out;
+}
+
+} // namespace
+
+MeshOutput joinParts(std::vector<PartMesh>& parts, const MeshOutput& coarse,
+  const std::unordered_map<PointKey, VertexKind, PointKeyHash>& splitKind, const MeshInput& input)
+{
+  return PartJoiner(parts, coarse, splitKind, input).join();
 }
 
 } // namespace ruppert
