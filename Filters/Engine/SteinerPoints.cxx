@@ -98,7 +98,30 @@ void LocallyOptimalPlacement::addNeighbour(const Triangulation& mesh, std::uint3
 
 void LocallyOptimalPlacement::choose(const Triangulation& mesh, std::uint32_t shortestEdge, double* out)
 {
-  const std::uint32_t t = triangleOf(shortestEdge);
+  double offCenter[2];
+  placePetal(mesh, shortestEdge, offCenter);
+  walkPetal(mesh, triangleOf(shortestEdge));
+  linkWalk(mesh);
+  // The candidates, each with its distance to the nearest vertex.
+  candidates_.clear();
+  addOffCenter(mesh, offCenter);
+  addVoronoiCandidates(mesh);
+
+  // The best: the candidate farthest from every vertex.
+  const Candidate* best = &candidates_.front();
+  for (const Candidate& c : candidates_)
+  {
+    if (c.distance > best->distance)
+    {
+      best = &c;
+    }
+  }
+  out[0] = best->point[0];
+  out[1] = best->point[1];
+}
+
+void LocallyOptimalPlacement::placePetal(const Triangulation& mesh, std::uint32_t shortestEdge, double* offCenter)
+{
   const double* p = mesh.point(mesh.origin(shortestEdge));
   const double* q = mesh.point(mesh.destination(shortestEdge));
   p_[0] = p[0];
@@ -112,8 +135,12 @@ void LocallyOptimalPlacement::choose(const Triangulation& mesh, std::uint32_t sh
   center_[0] = m[0] + centerHeight_ * length * n[0];
   center_[1] = m[1] + centerHeight_ * length * n[1];
   petalRadius_ = radius_ * length;
-  const double offCenter[2] = { m[0] + reach_ * length * n[0], m[1] + reach_ * length * n[1] };
+  offCenter[0] = m[0] + reach_ * length * n[0];
+  offCenter[1] = m[1] + reach_ * length * n[1];
+}
 
+void LocallyOptimalPlacement::walkPetal(const Triangulation& mesh, std::uint32_t t)
+{
   // The walk: triangles whose circumdisk meets the petal, from t, never
   // across a subsegment or the domain's boundary.
   neighbours_.clear();
@@ -151,7 +178,10 @@ void LocallyOptimalPlacement::choose(const Triangulation& mesh, std::uint32_t sh
       stack_.push_back(std::uint32_t(neighbours_.size() - 1));
     }
   }
+}
 
+void LocallyOptimalPlacement::linkWalk(const Triangulation& mesh)
+{
   // Adjacency inside the walk: neighbour index across each edge, or -1.
   const std::size_t walked = neighbours_.size();
   adjacent_.assign(3 * walked, -1);
@@ -167,24 +197,28 @@ void LocallyOptimalPlacement::choose(const Triangulation& mesh, std::uint32_t sh
       }
     }
   }
+}
 
-  // The candidates, each with its distance to the nearest vertex.
-  candidates_.clear();
+void LocallyOptimalPlacement::addOffCenter(const Triangulation& mesh, const double* offCenter)
+{
+  // The off-center: nearest among the walk's vertices (the nearest vertex
+  // of any point of the petal is a corner of a triangle whose circumdisk
+  // contains the point, so one of them).
+  double nearest = HUGE_VAL;
+  for (const Neighbour& nb : neighbours_)
   {
-    // The off-center: nearest among the walk's vertices (the nearest vertex
-    // of any point of the petal is a corner of a triangle whose circumdisk
-    // contains the point, so one of them).
-    double nearest = HUGE_VAL;
-    for (const Neighbour& nb : neighbours_)
+    const std::uint32_t* c = &mesh.corner[3 * std::size_t(nb.triangle)];
+    for (int k = 0; k < 3; ++k)
     {
-      const std::uint32_t* c = &mesh.corner[3 * std::size_t(nb.triangle)];
-      for (int k = 0; k < 3; ++k)
-      {
-        nearest = std::min(nearest, squaredDistance(offCenter, mesh.point(c[k])));
-      }
+      nearest = std::min(nearest, squaredDistance(offCenter, mesh.point(c[k])));
     }
-    candidates_.push_back({ { offCenter[0], offCenter[1] }, std::sqrt(nearest) });
   }
+  candidates_.push_back({ { offCenter[0], offCenter[1] }, std::sqrt(nearest) });
+}
+
+void LocallyOptimalPlacement::addVoronoiCandidates(const Triangulation& mesh)
+{
+  const std::size_t walked = neighbours_.size();
   for (std::size_t i = 0; i < walked; ++i)
   {
     const Neighbour a = neighbours_[i];
@@ -219,48 +253,41 @@ void LocallyOptimalPlacement::choose(const Triangulation& mesh, std::uint32_t sh
         const std::uint32_t* c = &mesh.corner[3 * std::size_t(triangleOf(mesh.twin[f]))];
         circumcenter(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]), other);
       }
-      // Where a.center + s (other - a.center), s in [0, 1], meets the petal's
-      // circle: |a.center - o + s d|^2 = R^2.
-      const double d[2] = { other[0] - a.center[0], other[1] - a.center[1] };
-      const double w[2] = { a.center[0] - center_[0], a.center[1] - center_[1] };
-      const double aa = d[0] * d[0] + d[1] * d[1];
-      const double bb = w[0] * d[0] + w[1] * d[1];
-      const double cc = w[0] * w[0] + w[1] * w[1] - petalRadius_ * petalRadius_;
-      const double disc = bb * bb - aa * cc;
-      if (!(aa > 0.0) || !(disc >= 0.0) || !std::isfinite(disc))
-      {
-        continue;
-      }
-      const double root = std::sqrt(disc);
-      const double* site = mesh.point(mesh.origin(f));
-      for (const double s : { (-bb - root) / aa, (-bb + root) / aa })
-      {
-        if (!(s >= 0.0 && s <= 1.0))
-        {
-          continue;
-        }
-        // Pulled in by a hair so that the rounded point is inside the petal.
-        const double x[2] = { a.center[0] + s * d[0] - 1e-9 * (w[0] + s * d[0]),
-          a.center[1] + s * d[1] - 1e-9 * (w[1] + s * d[1]) };
-        if (inPetal(x))
-        {
-          candidates_.push_back({ { x[0], x[1] }, std::sqrt(squaredDistance(x, site)) });
-        }
-      }
+      addPetalCrossings(a.center, other, mesh.point(mesh.origin(f)));
     }
   }
+}
 
-  // The best: the candidate farthest from every vertex.
-  const Candidate* best = &candidates_.front();
-  for (const Candidate& c : candidates_)
+void LocallyOptimalPlacement::addPetalCrossings(const double* from, const double* other, const double* site)
+{
+  // Where from + s (other - from), s in [0, 1], meets the petal's
+  // circle: |from - o + s d|^2 = R^2. Along the Voronoi edge the nearest
+  // vertices are its two sites, site one of them.
+  const double d[2] = { other[0] - from[0], other[1] - from[1] };
+  const double w[2] = { from[0] - center_[0], from[1] - center_[1] };
+  const double aa = d[0] * d[0] + d[1] * d[1];
+  const double bb = w[0] * d[0] + w[1] * d[1];
+  const double cc = w[0] * w[0] + w[1] * w[1] - petalRadius_ * petalRadius_;
+  const double disc = bb * bb - aa * cc;
+  if (!(aa > 0.0) || !(disc >= 0.0) || !std::isfinite(disc))
   {
-    if (c.distance > best->distance)
+    return;
+  }
+  const double root = std::sqrt(disc);
+  for (const double s : { (-bb - root) / aa, (-bb + root) / aa })
+  {
+    if (!(s >= 0.0 && s <= 1.0))
     {
-      best = &c;
+      continue;
+    }
+    // Pulled in by a hair so that the rounded point is inside the petal.
+    const double x[2] = { from[0] + s * d[0] - 1e-9 * (w[0] + s * d[0]),
+      from[1] + s * d[1] - 1e-9 * (w[1] + s * d[1]) };
+    if (inPetal(x))
+    {
+      candidates_.push_back({ { x[0], x[1] }, std::sqrt(squaredDistance(x, site)) });
     }
   }
-  out[0] = best->point[0];
-  out[1] = best->point[1];
 }
 
 } // namespace ruppert

@@ -79,6 +79,17 @@ private:
   };
   // The petal of the current edge: disk (center_, radius_) left of pq.
   bool inPetal(const double* x) const;
+  // choose()'s steps. The petal of the shortest edge (center_,
+  // petalRadius_) and the off-center, where the petal ends.
+  void placePetal(const Triangulation& mesh, std::uint32_t shortestEdge, double* offCenter);
+  // neighbours_: the triangles whose circumdisks meet the petal, from t.
+  void walkPetal(const Triangulation& mesh, std::uint32_t t);
+  void linkWalk(const Triangulation& mesh); // adjacent_
+  // The candidates: the off-center, the Voronoi vertices in the petal and
+  // the Voronoi edges' crossings of the petal's circle.
+  void addOffCenter(const Triangulation& mesh, const double* offCenter);
+  void addVoronoiCandidates(const Triangulation& mesh);
+  void addPetalCrossings(const double* from, const double* other, const double* site);
   void addNeighbour(const Triangulation& mesh, std::uint32_t t);
   // The walk's triangles by id: a small open-addressing table, cleared after
   // each choice by resetting the slots it used (no per-call allocation).
