@@ -173,6 +173,15 @@ private:
   // leaving it), and how much it raises sin^2 of its star's smallest angle;
   // false when v is not free or no candidate is admissible.
   bool bestRelocation(std::uint32_t v, std::uint32_t fromV, double* to, double& gain);
+  // bestRelocation()'s steps: starRing_ (and starLinkConstrained_) around
+  // the vertex half-edge fromV leaves, false when the vertex is not free or
+  // no position can meet the bound; the ODT and centroid directions from p
+  // (false when the star has no area) and the star's smallest sin^2 now;
+  // whether position q meets every bound in every star triangle (smallest:
+  // the smallest sin^2 seen; witness: the triangle that failed).
+  bool collectRelocatableRing(std::uint32_t fromV);
+  bool relocationDirections(const double* p, double directions[2][2], double& smallestNow) const;
+  bool admitsRelocation(const double* q, double maxArea, double maxEdge2, std::size_t& witness, double& smallest) const;
   bool budgetReached();
   void reportProgress();
 

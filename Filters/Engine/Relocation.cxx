@@ -72,10 +72,58 @@ bool Refiner::isStillSkinny(std::uint32_t t) const
 
 bool Refiner::bestRelocation(std::uint32_t v, std::uint32_t fromV, double* to, double& gain)
 {
-  if (kinds_[v] != VertexKind::TriangleSplit)
+  if (kinds_[v] != VertexKind::TriangleSplit || !collectRelocatableRing(fromV))
   {
     return false;
   }
+  const double* p = mesh_.point(v);
+  double directions[2][2];
+  double smallestNow = HUGE_VAL;
+  if (!relocationDirections(p, directions, smallestNow))
+  {
+    return false;
+  }
+  // The star's triangles share one region (no constrained edge at v).
+  double maxArea = settings_.maxArea;
+  if (settings_.regions != nullptr)
+  {
+    const double regionArea = (*settings_.regions)[mesh_.region[triangleOf(fromV)]].maxArea;
+    if (regionArea > 0.0 && (maxArea <= 0.0 || regionArea < maxArea))
+    {
+      maxArea = regionArea;
+    }
+  }
+  const double maxEdge2 = settings_.maxEdgeLength > 0.0 ? settings_.maxEdgeLength * settings_.maxEdgeLength : 0.0;
+
+  bool found = false;
+  // The star triangle that turned the last candidate away is tried first:
+  // neighbouring candidates mostly fail on the same one.
+  std::size_t witness = 0;
+  for (const auto& d : directions)
+  {
+    for (const double step : { 1.0, 0.5, 0.25 })
+    {
+      const double q[2] = { p[0] + step * d[0], p[1] + step * d[1] };
+      if (!std::isfinite(q[0]) || !std::isfinite(q[1]) || (q[0] == p[0] && q[1] == p[1]))
+      {
+        break;
+      }
+      double smallest = HUGE_VAL;
+      const bool admissible = admitsRelocation(q, maxArea, maxEdge2, witness, smallest);
+      if (admissible && smallest - smallestNow > gain)
+      {
+        gain = smallest - smallestNow;
+        to[0] = q[0];
+        to[1] = q[1];
+        found = true;
+      }
+    }
+  }
+  return found;
+}
+
+bool Refiner::collectRelocatableRing(std::uint32_t fromV)
+{
   // The ring around v, counter-clockwise; v is free when the rotation closes
   // without meeting a constrained or boundary edge at v.
   starRing_.clear();
@@ -120,11 +168,16 @@ bool Refiner::bestRelocation(std::uint32_t v, std::uint32_t fromV, double* to, d
       return false; // interior angle below 2 alpha
     }
   }
-  const double* p = mesh_.point(v);
+  return true;
+}
+
+bool Refiner::relocationDirections(const double* p, double directions[2][2], double& smallestNow) const
+{
   // The ODT point relative to p: sum |T| c_T / sum |T|, where for T = (p, a,
   // b) with a, b relative to p, |T| (c_T - p) = (by |a|^2 - ay |b|^2, ax |b|^2
   // - bx |a|^2) / 4 and |T| = cross / 2 (Smoothing.h); and the ring centroid.
-  double sx = 0.0, sy = 0.0, area = 0.0, cx = 0.0, cy = 0.0, smallestNow = HUGE_VAL;
+  const std::size_t k = starRing_.size();
+  double sx = 0.0, sy = 0.0, area = 0.0, cx = 0.0, cy = 0.0;
   for (std::size_t j = 0; j < k; ++j)
   {
     const double* a = mesh_.point(starRing_[j]);
@@ -142,85 +195,60 @@ bool Refiner::bestRelocation(std::uint32_t v, std::uint32_t fromV, double* to, d
   {
     return false;
   }
-  // The star's triangles share one region (no constrained edge at v).
-  double maxArea = settings_.maxArea;
-  if (settings_.regions != nullptr)
-  {
-    const double regionArea = (*settings_.regions)[mesh_.region[triangleOf(fromV)]].maxArea;
-    if (regionArea > 0.0 && (maxArea <= 0.0 || regionArea < maxArea))
-    {
-      maxArea = regionArea;
-    }
-  }
-  const double maxEdge2 = settings_.maxEdgeLength > 0.0 ? settings_.maxEdgeLength * settings_.maxEdgeLength : 0.0;
+  directions[0][0] = sx / area;
+  directions[0][1] = sy / area;
+  directions[1][0] = cx;
+  directions[1][1] = cy;
+  return true;
+}
 
-  bool found = false;
-  // The star triangle that turned the last candidate away is tried first:
-  // neighbouring candidates mostly fail on the same one.
-  std::size_t witness = 0;
-  const double directions[2][2] = { { sx / area, sy / area }, { cx, cy } };
-  for (const auto& d : directions)
+bool Refiner::admitsRelocation(
+  const double* q, double maxArea, double maxEdge2, std::size_t& witness, double& smallest) const
+{
+  const std::size_t k = starRing_.size();
+  bool admissible = true;
+  for (std::size_t tried = 0; tried < k && admissible; ++tried)
   {
-    for (const double step : { 1.0, 0.5, 0.25 })
+    const std::size_t j = (witness + tried) % k;
+    const double* a = mesh_.point(starRing_[j]);
+    const double* b = mesh_.point(starRing_[(j + 1) % k]);
+    // The angle test first: it rejects most candidates, and costs less
+    // than the orientation predicate (sin^2 cannot tell the orientation).
+    const double sin2 = smallestAngleSin2(q, a, b);
+    smallest = std::min(smallest, sin2);
+    admissible = sin2 >= relocationGuardSin2_ && orientation(q, a, b) > 0;
+    if (admissible && maxAngleCos_ > -2.0)
     {
-      const double q[2] = { p[0] + step * d[0], p[1] + step * d[1] };
-      if (!std::isfinite(q[0]) || !std::isfinite(q[1]) || (q[0] == p[0] && q[1] == p[1]))
-      {
-        break;
-      }
-      double smallest = HUGE_VAL;
-      bool admissible = true;
-      for (std::size_t tried = 0; tried < k && admissible; ++tried)
-      {
-        const std::size_t j = (witness + tried) % k;
-        const double* a = mesh_.point(starRing_[j]);
-        const double* b = mesh_.point(starRing_[(j + 1) % k]);
-        // The angle test first: it rejects most candidates, and costs less
-        // than the orientation predicate (sin^2 cannot tell the orientation).
-        const double sin2 = smallestAngleSin2(q, a, b);
-        smallest = std::min(smallest, sin2);
-        admissible = sin2 >= relocationGuardSin2_ && orientation(q, a, b) > 0;
-        if (admissible && maxAngleCos_ > -2.0)
-        {
-          int corner = 0;
-          admissible = !(largestAngleCos(q, a, b, corner) < maxAngleCos_);
-        }
-        if (admissible && maxArea > 0.0)
-        {
-          admissible = 0.5 * signedArea2(q, a, b) <= maxArea;
-        }
-        if (admissible && maxEdge2 > 0.0)
-        {
-          admissible = squaredDistance(q, a) <= maxEdge2;
-        }
-        if (admissible && settings_.sizeField)
-        {
-          const double wanted =
-            settings_.sizeField((q[0] + a[0] + b[0]) * (1.0 / 3.0), (q[1] + a[1] + b[1]) * (1.0 / 3.0));
-          const double longest = std::max({ squaredDistance(q, a), squaredDistance(q, b), squaredDistance(a, b) });
-          admissible = !(wanted > 0.0 && longest > wanted * wanted);
-        }
-        if (admissible && starLinkConstrained_[j])
-        {
-          // A subsegment on the ring must stay unencroached (its split would
-          // undo what the move is for).
-          admissible = !encroaches(a, b, q);
-        }
-        if (!admissible)
-        {
-          witness = j;
-        }
-      }
-      if (admissible && smallest - smallestNow > gain)
-      {
-        gain = smallest - smallestNow;
-        to[0] = q[0];
-        to[1] = q[1];
-        found = true;
-      }
+      int corner = 0;
+      admissible = !(largestAngleCos(q, a, b, corner) < maxAngleCos_);
+    }
+    if (admissible && maxArea > 0.0)
+    {
+      admissible = 0.5 * signedArea2(q, a, b) <= maxArea;
+    }
+    if (admissible && maxEdge2 > 0.0)
+    {
+      admissible = squaredDistance(q, a) <= maxEdge2;
+    }
+    if (admissible && settings_.sizeField)
+    {
+      const double wanted =
+        settings_.sizeField((q[0] + a[0] + b[0]) * (1.0 / 3.0), (q[1] + a[1] + b[1]) * (1.0 / 3.0));
+      const double longest = std::max({ squaredDistance(q, a), squaredDistance(q, b), squaredDistance(a, b) });
+      admissible = !(wanted > 0.0 && longest > wanted * wanted);
+    }
+    if (admissible && starLinkConstrained_[j])
+    {
+      // A subsegment on the ring must stay unencroached (its split would
+      // undo what the move is for).
+      admissible = !encroaches(a, b, q);
+    }
+    if (!admissible)
+    {
+      witness = j;
     }
   }
-  return found;
+  return admissible;
 }
 
 bool Refiner::relocateCorner(std::uint32_t t)
