@@ -181,7 +181,8 @@ private:
   // the smallest sin^2 seen; witness: the triangle that failed).
   bool collectRelocatableRing(std::uint32_t fromV);
   bool relocationDirections(const double* p, double directions[2][2], double& smallestNow) const;
-  bool admitsRelocation(const double* q, double maxArea, double maxEdge2, std::size_t& witness, double& smallest) const;
+  bool admitsRelocation(
+    const double* q, double maxArea, double maxEdge2, std::size_t& witness, double& smallest) const;
   bool budgetReached();
   void reportProgress();
 

@@ -122,7 +122,11 @@ bool Refiner::bestRelocation(std::uint32_t v, std::uint32_t fromV, double* to, d
   return found;
 }
 
-bool Refiner::collectRelocatableRing(std::uint32_t fromV)
+// bestRelocation()'s steps below are inlined into it, as they were when it was one
+// function: out of line they cost calls per candidate and the invariants
+// hoisted out of its loops (callgrind, lake-like at 30 degrees: +0.3% Ir
+// with plain inline, -0.2% inlined). Each is called once.
+[[gnu::always_inline]] inline bool Refiner::collectRelocatableRing(std::uint32_t fromV)
 {
   // The ring around v, counter-clockwise; v is free when the rotation closes
   // without meeting a constrained or boundary edge at v.
@@ -171,7 +175,8 @@ bool Refiner::collectRelocatableRing(std::uint32_t fromV)
   return true;
 }
 
-bool Refiner::relocationDirections(const double* p, double directions[2][2], double& smallestNow) const
+[[gnu::always_inline]] inline bool Refiner::relocationDirections(
+  const double* p, double directions[2][2], double& smallestNow) const
 {
   // The ODT point relative to p: sum |T| c_T / sum |T|, where for T = (p, a,
   // b) with a, b relative to p, |T| (c_T - p) = (by |a|^2 - ay |b|^2, ax |b|^2
@@ -202,7 +207,7 @@ bool Refiner::relocationDirections(const double* p, double directions[2][2], dou
   return true;
 }
 
-bool Refiner::admitsRelocation(
+[[gnu::always_inline]] inline bool Refiner::admitsRelocation(
   const double* q, double maxArea, double maxEdge2, std::size_t& witness, double& smallest) const
 {
   const std::size_t k = starRing_.size();

@@ -120,7 +120,12 @@ void LocallyOptimalPlacement::choose(const Triangulation& mesh, std::uint32_t sh
   out[1] = best->point[1];
 }
 
-void LocallyOptimalPlacement::placePetal(const Triangulation& mesh, std::uint32_t shortestEdge, double* offCenter)
+// choose()'s steps below are inlined into it, as they were when it was one
+// function: out of line they cost calls per candidate and the invariants
+// hoisted out of its loops (callgrind, lake-like at 30 degrees: +0.3% Ir
+// with plain inline, -0.2% inlined). Each is called once.
+[[gnu::always_inline]] inline void LocallyOptimalPlacement::placePetal(
+  const Triangulation& mesh, std::uint32_t shortestEdge, double* offCenter)
 {
   const double* p = mesh.point(mesh.origin(shortestEdge));
   const double* q = mesh.point(mesh.destination(shortestEdge));
@@ -139,7 +144,7 @@ void LocallyOptimalPlacement::placePetal(const Triangulation& mesh, std::uint32_
   offCenter[1] = m[1] + reach_ * length * n[1];
 }
 
-void LocallyOptimalPlacement::walkPetal(const Triangulation& mesh, std::uint32_t t)
+[[gnu::always_inline]] inline void LocallyOptimalPlacement::walkPetal(const Triangulation& mesh, std::uint32_t t)
 {
   // The walk: triangles whose circumdisk meets the petal, from t, never
   // across a subsegment or the domain's boundary.
@@ -180,7 +185,7 @@ void LocallyOptimalPlacement::walkPetal(const Triangulation& mesh, std::uint32_t
   }
 }
 
-void LocallyOptimalPlacement::linkWalk(const Triangulation& mesh)
+[[gnu::always_inline]] inline void LocallyOptimalPlacement::linkWalk(const Triangulation& mesh)
 {
   // Adjacency inside the walk: neighbour index across each edge, or -1.
   const std::size_t walked = neighbours_.size();
@@ -199,7 +204,8 @@ void LocallyOptimalPlacement::linkWalk(const Triangulation& mesh)
   }
 }
 
-void LocallyOptimalPlacement::addOffCenter(const Triangulation& mesh, const double* offCenter)
+[[gnu::always_inline]] inline void LocallyOptimalPlacement::addOffCenter(
+  const Triangulation& mesh, const double* offCenter)
 {
   // The off-center: nearest among the walk's vertices (the nearest vertex
   // of any point of the petal is a corner of a triangle whose circumdisk
@@ -216,7 +222,7 @@ void LocallyOptimalPlacement::addOffCenter(const Triangulation& mesh, const doub
   candidates_.push_back({ { offCenter[0], offCenter[1] }, std::sqrt(nearest) });
 }
 
-void LocallyOptimalPlacement::addVoronoiCandidates(const Triangulation& mesh)
+[[gnu::always_inline]] inline void LocallyOptimalPlacement::addVoronoiCandidates(const Triangulation& mesh)
 {
   const std::size_t walked = neighbours_.size();
   for (std::size_t i = 0; i < walked; ++i)
@@ -258,7 +264,8 @@ void LocallyOptimalPlacement::addVoronoiCandidates(const Triangulation& mesh)
   }
 }
 
-void LocallyOptimalPlacement::addPetalCrossings(const double* from, const double* other, const double* site)
+[[gnu::always_inline]] inline void LocallyOptimalPlacement::addPetalCrossings(
+  const double* from, const double* other, const double* site)
 {
   // Where from + s (other - from), s in [0, 1], meets the petal's
   // circle: |from - o + s d|^2 = R^2. Along the Voronoi edge the nearest
