@@ -15,11 +15,11 @@ namespace
 {
   throw InputError(message);
 }
-} // namespace
 
-RepairedInput repairInput(const MeshInput& input)
+// The input as given is well formed: x, y pairs and index pairs, finite
+// coordinates and seeds, fewer than 2^31 points, segments between them.
+void validate(const MeshInput& input)
 {
-  RepairedInput out;
   if (input.points.size() % 2 != 0)
   {
     fail("the point array has an odd number of coordinates (" +
@@ -76,9 +76,13 @@ RepairedInput repairInput(const MeshInput& input)
       }
     }
   }
+}
 
-  // Merge exactly coincident points: sort by (x, y), then give each group
-  // the index of its first appearance so the order of the input is kept.
+// Merge exactly coincident points: sort by (x, y), then give each group
+// the index of its first appearance so the order of the input is kept.
+void mergeCoincidentPoints(const MeshInput& input, RepairedInput& out)
+{
+  const std::size_t n = input.points.size() / 2;
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   const double* p = input.points.data();
@@ -120,8 +124,11 @@ RepairedInput repairInput(const MeshInput& input)
   {
     out.inputToUnique[i] = out.inputToUnique[representative[i]];
   }
+}
 
-  // Segments: drop zero-length ones, keep the first of repeated ones.
+// Segments: drop zero-length ones, keep the first of repeated ones.
+void cleanSegments(const MeshInput& input, RepairedInput& out)
+{
   struct Key
   {
     std::uint32_t lo, hi, id;
@@ -161,6 +168,16 @@ RepairedInput repairInput(const MeshInput& input)
     out.segments.push_back(out.inputToUnique[input.segments[2 * k.id + 1]]);
     out.segmentInputId.push_back(k.id);
   }
+}
+
+} // namespace
+
+RepairedInput repairInput(const MeshInput& input)
+{
+  validate(input);
+  RepairedInput out;
+  mergeCoincidentPoints(input, out);
+  cleanSegments(input, out);
   return out;
 }
 
