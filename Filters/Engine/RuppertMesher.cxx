@@ -219,6 +219,14 @@ private:
   double scaled(double c) const { return std::ldexp(c, scaleExponent_); }
   void constrainConvexHull();
   RefinementSettings refinementSettings();
+  // writeOutput()'s steps, each releasing what it was the last to read:
+  // the output numbers of the live triangles' vertices (in creation order)
+  // and the input points' vertices; the edges on input segments; the
+  // triangles, their regions and the angle statistics; the points and kinds.
+  std::vector<std::uint32_t> numberOutputVertices(std::uint32_t& outputVertices);
+  void writeSegmentEdges(const std::vector<std::uint32_t>& outputId);
+  void writeTrianglesAndAngles(const std::vector<std::uint32_t>& outputId);
+  void writePoints(const std::vector<std::uint32_t>& outputId, std::uint32_t outputVertices);
 
   const MeshInput& input_;
   const MeshOptions& options_;
@@ -652,18 +660,21 @@ void MeshingRun::writeOutput()
   // released as soon as the output no longer reads it, so that the output
   // does not come on top of the whole triangulation (at 10 M triangles the
   // triangulation is ~50 bytes per triangle and the output ~30).
+  outputTriangles_ = mesh_.liveTriangleCount();
+  std::uint32_t outputVertices = 0;
+  const std::vector<std::uint32_t> outputId = numberOutputVertices(outputVertices);
+  writeSegmentEdges(outputId);
+  writeTrianglesAndAngles(outputId);
+  writePoints(outputId, outputVertices);
+}
+
+std::vector<std::uint32_t> MeshingRun::numberOutputVertices(std::uint32_t& outputVertices)
+{
   MeshOutput& out = out_;
-  MeshStats& stats = stats_;
-  Triangulation& mesh = mesh_;
-  const std::vector<VertexKind>& kinds = kinds_;
+  const Triangulation& mesh = mesh_;
   const RepairedInput& repaired = repaired_;
-  const DomainResult& domain = domain_;
-  const MeshOptions& options = options_;
-  const double unscale = unscale_;
   const std::uint32_t inputFirst = inputFirst_;
   const std::uint32_t slots = mesh.triangleSlots();
-  const std::size_t triangleCount = mesh.liveTriangleCount();
-  outputTriangles_ = triangleCount;
 
   // Output: live triangles, their vertices renumbered in creation order.
   std::vector<std::uint32_t> outputId(mesh.vertexCount(), kNoVertex);
@@ -677,7 +688,6 @@ void MeshingRun::writeOutput()
       }
     }
   }
-  std::uint32_t outputVertices = 0;
   for (std::uint32_t v = 0; v < mesh.vertexCount(); ++v)
   {
     if (outputId[v] != kNoVertex)
@@ -691,6 +701,14 @@ void MeshingRun::writeOutput()
   {
     out.inputPointToVertex[i] = outputId[inputFirst + repaired.inputToUnique[i]];
   }
+  return outputId;
+}
+
+void MeshingRun::writeSegmentEdges(const std::vector<std::uint32_t>& outputId)
+{
+  MeshOutput& out = out_;
+  Triangulation& mesh = mesh_;
+  const std::uint32_t slots = mesh.triangleSlots();
 
   // Mesh edges on input segments, once each (from the half-edge with the
   // larger id, or the only one).
@@ -718,6 +736,17 @@ void MeshingRun::writeOutput()
   release(mesh.segment);
   release(mesh.vertexEdge);
   release(mesh.freeTriangles);
+}
+
+void MeshingRun::writeTrianglesAndAngles(const std::vector<std::uint32_t>& outputId)
+{
+  MeshOutput& out = out_;
+  MeshStats& stats = stats_;
+  Triangulation& mesh = mesh_;
+  const DomainResult& domain = domain_;
+  const MeshOptions& options = options_;
+  const std::uint32_t slots = mesh.triangleSlots();
+  const std::size_t triangleCount = outputTriangles_;
 
   // Angle statistics without trigonometry per triangle: the smallest angle
   // is opposite the shortest edge and sin^2 of it, lmin^2 cross^2 / (l0 l1 l2),
@@ -789,6 +818,16 @@ void MeshingRun::writeOutput()
   }
   release(mesh.corner);
   release(mesh.region);
+}
+
+void MeshingRun::writePoints(const std::vector<std::uint32_t>& outputId, std::uint32_t outputVertices)
+{
+  MeshOutput& out = out_;
+  MeshStats& stats = stats_;
+  Triangulation& mesh = mesh_;
+  const std::vector<VertexKind>& kinds = kinds_;
+  const double unscale = unscale_;
+  const std::size_t triangleCount = outputTriangles_;
 
   out.points.resize(2 * std::size_t(outputVertices));
   out.vertexKinds.resize(outputVertices);
