@@ -20,6 +20,7 @@ add_library(RuppertEngine STATIC
   Smoothing.cxx
   RuppertMesher.cxx
   ParallelMesher.cxx
+  PartInputs.cxx
   PartPartition.cxx
   PartUnion.cxx
   TrianglePolyFile.cxx
