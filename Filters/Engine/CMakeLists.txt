@@ -12,6 +12,8 @@ add_library(RuppertEngine STATIC
   InputRepair.cxx
   Domain.cxx
   Refinement.cxx
+  SegmentSplitting.cxx
+  TriangleCriteria.cxx
   Relocation.cxx
   SteinerPoints.cxx
   MeshEstimate.cxx
@@ -19,6 +21,7 @@ add_library(RuppertEngine STATIC
   RuppertMesher.cxx
   MeshStatisticTable.cxx
   ParallelMesher.cxx
+  PartInputs.cxx
   PartPartition.cxx
   PartUnion.cxx
   TrianglePolyFile.cxx
