@@ -46,44 +46,22 @@ vtk_module_build(
   CMAKE_DESTINATION   "${RUPPERT_INSTALL_CMAKEDIR}"
   ENABLE_WRAPPING     ON)
 
-# Python: the package `ruppertmesh` (vtkRuppertMeshFilter, vtkTrianglePolyReader),
+# Python: the package `vtkruppertmesh` (vtkRuppertMeshFilter, vtkTrianglePolyReader;
+# not `ruppertmesh`, the pip package's name, which it would hide or be hidden by),
 # importable from pvpython, or from the Python ParaView was built for with
 # ParaView's site-packages on its path. The module library is static, so the
 # Python extension module is a shared library with the module's classes (and
 # the engine) linked into it; ParaView's VTK comes from its shared libraries.
-# It lands in <build>/<RUPPERT_PYTHON_SITE_PACKAGES>/ruppertmesh/ and installs
-# to <prefix>/<RUPPERT_PYTHON_SITE_PACKAGES>/ruppertmesh/.
-option(RUPPERT_WRAP_PYTHON "Build the Python package ruppertmesh" ON)
+# It lands in <build>/<RUPPERT_PYTHON_SITE_PACKAGES>/vtkruppertmesh/ and installs
+# to <prefix>/<RUPPERT_PYTHON_SITE_PACKAGES>/vtkruppertmesh/.
+option(RUPPERT_WRAP_PYTHON "Build the Python package vtkruppertmesh (the VTK classes)" ON)
 if(RUPPERT_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
   include("${PROJECT_SOURCE_DIR}/cmake/RuppertMeshPython.cmake")
 endif()
 
-# The command line tool: reader -> vtkRuppertMeshFilter -> writer. Its
-# options are parsed with CLI11 and its --stats JSON written with
-# nlohmann/json (Debian's libcli11-dev and nlohmann-json3-dev, header-only).
-find_package(CLI11 2.1 REQUIRED CONFIG)
-find_package(nlohmann_json 3.10 REQUIRED CONFIG)
-# The tool's parts are a static library of their own so that tests
-# (Testing/VTK/TestToolReport.cxx) can call them; not installed.
-add_library(RuppertMeshTool STATIC
-  "${PROJECT_SOURCE_DIR}/Tools/CommandLine.cxx"
-  "${PROJECT_SOURCE_DIR}/Tools/InputReaders.cxx"
-  "${PROJECT_SOURCE_DIR}/Tools/StatsReport.cxx"
-  "${PROJECT_SOURCE_DIR}/Tools/VtkMessages.cxx")
-target_include_directories(RuppertMeshTool PUBLIC "${PROJECT_SOURCE_DIR}/Tools")
-target_link_libraries(RuppertMeshTool
-  PUBLIC RuppertMesh::RuppertMeshFilters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json VTK::IOLegacy VTK::IOXML)
-add_executable(ruppert-mesh "${PROJECT_SOURCE_DIR}/Tools/ruppert-mesh.cxx")
-target_link_libraries(ruppert-mesh PRIVATE
-  RuppertMeshTool
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::IOLegacy VTK::IOXML)
-vtk_module_autoinit(TARGETS ruppert-mesh MODULES
-  RuppertMesh::RuppertMeshFilters VTK::IOLegacy VTK::IOXML)
-set_target_properties(ruppert-mesh PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-install(TARGETS ruppert-mesh RUNTIME DESTINATION bin)
+# The command line tool ruppert-mesh and its library RuppertMeshTool
+# (Tools/CMakeLists.txt), which link the module above.
+add_subdirectory("${PROJECT_SOURCE_DIR}/Tools" "${PROJECT_BINARY_DIR}/Tools")
 
 # The ParaView plugin RuppertMesh (Plugin/paraview.plugin, Plugin/CMakeLists.txt):
 # paraview_plugin_build adds Plugin/ as a subdirectory, which turns

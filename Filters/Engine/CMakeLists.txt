@@ -12,12 +12,16 @@ add_library(RuppertEngine STATIC
   InputRepair.cxx
   Domain.cxx
   Refinement.cxx
+  SegmentSplitting.cxx
+  TriangleCriteria.cxx
   Relocation.cxx
   SteinerPoints.cxx
   MeshEstimate.cxx
   Smoothing.cxx
   RuppertMesher.cxx
+  MeshStatisticTable.cxx
   ParallelMesher.cxx
+  PartInputs.cxx
   PartPartition.cxx
   PartUnion.cxx
   TrianglePolyFile.cxx
@@ -25,7 +29,9 @@ add_library(RuppertEngine STATIC
 # Two kinds of headers. include/ holds the public ones, exactly what
 # `cmake --install` puts in <prefix>/include/RuppertMesh (the top-level
 # CMakeLists.txt installs the folder): RuppertMesher.h (the pipeline),
-# MeshTypes.h (its types) and TrianglePolyFile.h (.poly/.node files). They
+# MeshTypes.h (its types), TrianglePolyFile.h (.poly/.node files), and the
+# tables of options and statistics that the tool, the filter and the Python
+# binding are built from (MeshOptionTable.h, MeshStatisticTable.h). They
 # include only each other and the standard library. Every other header here
 # is private to the engine: whoever links RuppertEngine sees include/ only.
 # A target that needs the engine's insides (the engine's tests, the VTK

@@ -8,6 +8,7 @@
 #include "HilbertCurve.h"
 #include "InputRepair.h"
 #include "MeshEstimate.h"
+#include "MeshOptionTable.h"
 #include "Predicates.h"
 #include "Refinement.h"
 #include "Smoothing.h"
@@ -62,13 +63,13 @@ const char* toString(VertexKind kind)
     case VertexKind::Input:
       return "input";
     case VertexKind::SegmentSplit:
-      return "segment split";
+      return "segment-split";
     case VertexKind::TriangleSplit:
-      return "triangle split";
+      return "triangle-split";
     case VertexKind::SegmentIntersection:
-      return "segment intersection";
+      return "segment-intersection";
     case VertexKind::BoundingBoxCorner:
-      return "bounding box corner";
+      return "bounding-box-corner";
   }
   return "unknown";
 }
@@ -104,29 +105,34 @@ const char* toString(RefusalCause cause)
 namespace
 {
 
+// The options against MeshOptionTable.h's ranges, in the table's words:
+// every face that checks them itself checks the same ranges.
 void checkOptions(const MeshOptions& o)
 {
-  if (!(o.minAngleDegrees >= 0.0) || !(o.minAngleDegrees < 60.0))
-  {
-    throw InputError("minimum angle must be in [0, 60) degrees, got " + std::to_string(o.minAngleDegrees));
-  }
-  if (std::isnan(o.maxArea) || std::isnan(o.maxEdgeLength))
-  {
-    throw InputError("maximum area and maximum edge length must be numbers");
-  }
-  if (std::isnan(o.maxAngleDegrees) || (o.maxAngleDegrees != 0.0 && o.maxAngleDegrees < 180.0 && !(o.maxAngleDegrees > 60.0)))
+  auto rangeText = [](const OptionSpec& spec) {
+    std::ostringstream text;
+    text << "[" << spec.minimum << ", " << spec.maximum << "]";
+    return text.str();
+  };
+  auto check = [&](const OptionSpec& spec, double value, const char* what) {
+    if (!option::inRange(spec, value))
+    {
+      std::ostringstream message;
+      message << what << " (" << spec.key << ") must be in " << rangeText(spec) << ", got " << value;
+      throw InputError(message.str());
+    }
+  };
+  check(option::MinAngle, o.minAngleDegrees, "the minimum angle in degrees");
+  check(option::MaxArea, o.maxArea, "the maximum area");
+  check(option::MaxEdge, o.maxEdgeLength, "the maximum edge length");
+  check(option::MaxAngle, o.maxAngleDegrees, "the maximum angle in degrees");
+  if (o.maxAngleDegrees != 0.0 && o.maxAngleDegrees < 180.0 && !(o.maxAngleDegrees > 60.0))
   {
     throw InputError("maximum angle must be above 60 degrees (every triangle has an angle of 60 or more), or 0 for "
                      "none, got " + std::to_string(o.maxAngleDegrees));
   }
-  if (o.smoothingIterations < 0)
-  {
-    throw InputError("smoothing iterations must be 0 or more, got " + std::to_string(o.smoothingIterations));
-  }
-  if (o.threads < 1 || o.threads > 1024)
-  {
-    throw InputError("the number of threads must be 1 to 1024, got " + std::to_string(o.threads));
-  }
+  check(option::Smooth, o.smoothingIterations, "the smoothing sweeps");
+  check(option::Threads, o.threads, "the number of threads");
   if (o.splitting != SegmentSplitting::Allowed && o.segmentMode == SegmentMode::Conforming)
   {
     throw InputError("conforming segments are recovered by splitting them; they cannot be combined with a ban on "
@@ -219,6 +225,14 @@ private:
   double scaled(double c) const { return std::ldexp(c, scaleExponent_); }
   void constrainConvexHull();
   RefinementSettings refinementSettings();
+  // writeOutput()'s steps, each releasing what it was the last to read:
+  // the output numbers of the live triangles' vertices (in creation order)
+  // and the input points' vertices; the edges on input segments; the
+  // triangles, their regions and the angle statistics; the points and kinds.
+  std::vector<std::uint32_t> numberOutputVertices(std::uint32_t& outputVertices);
+  void writeSegmentEdges(const std::vector<std::uint32_t>& outputId);
+  void writeTrianglesAndAngles(const std::vector<std::uint32_t>& outputId);
+  void writePoints(const std::vector<std::uint32_t>& outputId, std::uint32_t outputVertices);
 
   const MeshInput& input_;
   const MeshOptions& options_;
@@ -652,18 +666,21 @@ void MeshingRun::writeOutput()
   // released as soon as the output no longer reads it, so that the output
   // does not come on top of the whole triangulation (at 10 M triangles the
   // triangulation is ~50 bytes per triangle and the output ~30).
+  outputTriangles_ = mesh_.liveTriangleCount();
+  std::uint32_t outputVertices = 0;
+  const std::vector<std::uint32_t> outputId = numberOutputVertices(outputVertices);
+  writeSegmentEdges(outputId);
+  writeTrianglesAndAngles(outputId);
+  writePoints(outputId, outputVertices);
+}
+
+std::vector<std::uint32_t> MeshingRun::numberOutputVertices(std::uint32_t& outputVertices)
+{
   MeshOutput& out = out_;
-  MeshStats& stats = stats_;
-  Triangulation& mesh = mesh_;
-  const std::vector<VertexKind>& kinds = kinds_;
+  const Triangulation& mesh = mesh_;
   const RepairedInput& repaired = repaired_;
-  const DomainResult& domain = domain_;
-  const MeshOptions& options = options_;
-  const double unscale = unscale_;
   const std::uint32_t inputFirst = inputFirst_;
   const std::uint32_t slots = mesh.triangleSlots();
-  const std::size_t triangleCount = mesh.liveTriangleCount();
-  outputTriangles_ = triangleCount;
 
   // Output: live triangles, their vertices renumbered in creation order.
   std::vector<std::uint32_t> outputId(mesh.vertexCount(), kNoVertex);
@@ -677,7 +694,6 @@ void MeshingRun::writeOutput()
       }
     }
   }
-  std::uint32_t outputVertices = 0;
   for (std::uint32_t v = 0; v < mesh.vertexCount(); ++v)
   {
     if (outputId[v] != kNoVertex)
@@ -691,6 +707,14 @@ void MeshingRun::writeOutput()
   {
     out.inputPointToVertex[i] = outputId[inputFirst + repaired.inputToUnique[i]];
   }
+  return outputId;
+}
+
+void MeshingRun::writeSegmentEdges(const std::vector<std::uint32_t>& outputId)
+{
+  MeshOutput& out = out_;
+  Triangulation& mesh = mesh_;
+  const std::uint32_t slots = mesh.triangleSlots();
 
   // Mesh edges on input segments, once each (from the half-edge with the
   // larger id, or the only one).
@@ -718,6 +742,17 @@ void MeshingRun::writeOutput()
   release(mesh.segment);
   release(mesh.vertexEdge);
   release(mesh.freeTriangles);
+}
+
+void MeshingRun::writeTrianglesAndAngles(const std::vector<std::uint32_t>& outputId)
+{
+  MeshOutput& out = out_;
+  MeshStats& stats = stats_;
+  Triangulation& mesh = mesh_;
+  const DomainResult& domain = domain_;
+  const MeshOptions& options = options_;
+  const std::uint32_t slots = mesh.triangleSlots();
+  const std::size_t triangleCount = outputTriangles_;
 
   // Angle statistics without trigonometry per triangle: the smallest angle
   // is opposite the shortest edge and sin^2 of it, lmin^2 cross^2 / (l0 l1 l2),
@@ -789,6 +824,16 @@ void MeshingRun::writeOutput()
   }
   release(mesh.corner);
   release(mesh.region);
+}
+
+void MeshingRun::writePoints(const std::vector<std::uint32_t>& outputId, std::uint32_t outputVertices)
+{
+  MeshOutput& out = out_;
+  MeshStats& stats = stats_;
+  Triangulation& mesh = mesh_;
+  const std::vector<VertexKind>& kinds = kinds_;
+  const double unscale = unscale_;
+  const std::size_t triangleCount = outputTriangles_;
 
   out.points.resize(2 * std::size_t(outputVertices));
   out.vertexKinds.resize(outputVertices);

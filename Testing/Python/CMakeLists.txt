@@ -36,6 +36,11 @@ set_tests_properties(Python.Tests PROPERTIES
   SKIP_RETURN_CODE 77
   TIMEOUT 300
   LABELS "python")
+# python/tests/test_contract.py holds the package to the tool's --describe
+# (the option and statistic tables, issue 20); without the tool it skips those.
+if(TARGET ruppert-mesh)
+  set_tests_properties(Python.Tests PROPERTIES ENVIRONMENT "RUPPERT_MESH_TOOL=$<TARGET_FILE:ruppert-mesh>")
+endif()
 
 # ruppertmesh.vtk under ParaView's pvpython and its VTK (the venv's
 # site-packages appended to its path): with the VTK build only.
@@ -45,6 +50,21 @@ if(RUPPERT_BUILD_VTK AND ruppert_pvpython)
     COMMAND ${ruppert_pvpython} ${CMAKE_CURRENT_SOURCE_DIR}/pvpython_adapter.py
       ${ruppert_python_site} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:verify-mesh> ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(Python.ParaViewAdapter PROPERTIES
+    FIXTURES_REQUIRED python-venv
+    SKIP_RETURN_CODE 77
+    TIMEOUT 120
+    LABELS "python")
+endif()
+
+# Issue 20: the pip package `ruppertmesh` and the build's VTK wrapping
+# `vtkruppertmesh` (cmake/RuppertMeshPython.cmake) in one pvpython, the
+# build's site-packages first on sys.path and the venv's last: each is the
+# right one, and neither folder holds the other's name.
+if(RUPPERT_BUILD_VTK AND ruppert_pvpython AND TARGET RuppertMeshFiltersPython)
+  add_test(NAME Python.BothPackages
+    COMMAND ${ruppert_pvpython} ${CMAKE_CURRENT_SOURCE_DIR}/pvpython_both_packages.py
+      "${PROJECT_BINARY_DIR}/${RUPPERT_PYTHON_SITE_PACKAGES}" ${ruppert_python_site} ${PROJECT_SOURCE_DIR}/Data)
+  set_tests_properties(Python.BothPackages PROPERTIES
     FIXTURES_REQUIRED python-venv
     SKIP_RETURN_CODE 77
     TIMEOUT 120
