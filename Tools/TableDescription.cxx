@@ -14,44 +14,6 @@ namespace
 
 using Json = nlohmann::ordered_json;
 
-const char* kindName(ruppert::OptionKind kind)
-{
-  switch (kind)
-  {
-    case ruppert::OptionKind::Real:
-      return "real";
-    case ruppert::OptionKind::Integer:
-      return "integer";
-    case ruppert::OptionKind::Flag:
-      return "flag";
-    case ruppert::OptionKind::Choice:
-      return "choice";
-    case ruppert::OptionKind::Text:
-      return "text";
-  }
-  return "unknown";
-}
-
-const char* kindName(ruppert::StatisticKind kind)
-{
-  switch (kind)
-  {
-    case ruppert::StatisticKind::Count:
-      return "count";
-    case ruppert::StatisticKind::Real:
-      return "real";
-    case ruppert::StatisticKind::Flag:
-      return "flag";
-    case ruppert::StatisticKind::Text:
-      return "text";
-    case ruppert::StatisticKind::Histogram:
-      return "histogram";
-    case ruppert::StatisticKind::Places:
-      return "places";
-  }
-  return "unknown";
-}
-
 // JSON has no infinity: an unbounded maximum is null.
 Json bound(double value)
 {
@@ -67,7 +29,7 @@ void describeTables(std::ostream& out)
   {
     Json row;
     row["key"] = spec->key;
-    row["kind"] = kindName(spec->kind);
+    row["kind"] = ruppert::toString(spec->kind);
     row["default"] = spec->defaultValue;
     row["minimum"] = bound(spec->minimum);
     row["maximum"] = bound(spec->maximum);
@@ -87,7 +49,7 @@ void describeTables(std::ostream& out)
   Json statistics = Json::array();
   for (const ruppert::StatisticSpec& spec : ruppert::statisticTable())
   {
-    statistics.push_back(Json{ { "key", spec.key }, { "vtk_array", spec.vtkArray }, { "kind", kindName(spec.kind) },
+    statistics.push_back(Json{ { "key", spec.key }, { "vtk_array", spec.vtkArray }, { "kind", ruppert::toString(spec.kind) },
       { "only_with_smoothing", spec.onlyWithSmoothing }, { "meaning", spec.meaning } });
   }
   Json kinds = Json::array();

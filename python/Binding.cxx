@@ -152,44 +152,6 @@ nb::dict statsDict(const ruppert::MeshStats& stats, const ruppert::MeshOptions& 
   return out;
 }
 
-const char* kindName(ruppert::OptionKind kind)
-{
-  switch (kind)
-  {
-    case ruppert::OptionKind::Real:
-      return "real";
-    case ruppert::OptionKind::Integer:
-      return "integer";
-    case ruppert::OptionKind::Flag:
-      return "flag";
-    case ruppert::OptionKind::Choice:
-      return "choice";
-    case ruppert::OptionKind::Text:
-      return "text";
-  }
-  return "unknown";
-}
-
-const char* kindName(ruppert::StatisticKind kind)
-{
-  switch (kind)
-  {
-    case ruppert::StatisticKind::Count:
-      return "count";
-    case ruppert::StatisticKind::Real:
-      return "real";
-    case ruppert::StatisticKind::Flag:
-      return "flag";
-    case ruppert::StatisticKind::Text:
-      return "text";
-    case ruppert::StatisticKind::Histogram:
-      return "histogram";
-    case ruppert::StatisticKind::Places:
-      return "places";
-  }
-  return "unknown";
-}
-
 // MeshOptionTable.h as a list of dicts (the keys of ruppert-mesh --describe).
 nb::list optionTable()
 {
@@ -198,7 +160,7 @@ nb::list optionTable()
   {
     nb::dict row;
     row["key"] = spec->key;
-    row["kind"] = kindName(spec->kind);
+    row["kind"] = ruppert::toString(spec->kind);
     row["default"] = spec->defaultValue;
     row["minimum"] = spec->minimum;
     row["maximum"] = spec->maximum;
@@ -231,7 +193,7 @@ nb::list statisticTable()
     nb::dict row;
     row["key"] = spec.key;
     row["vtk_array"] = spec.vtkArray;
-    row["kind"] = kindName(spec.kind);
+    row["kind"] = ruppert::toString(spec.kind);
     row["only_with_smoothing"] = spec.onlyWithSmoothing;
     row["meaning"] = spec.meaning;
     rows.append(row);

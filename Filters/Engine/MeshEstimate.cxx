@@ -37,17 +37,8 @@ MeshEstimate estimateMesh(const Triangulation& mesh, const QualityBounds& bounds
     const double* p1 = mesh.point(c[1]);
     const double* p2 = mesh.point(c[2]);
     const double area = 0.5 * signedArea2(p0, p1, p2);
-    double maxArea = bounds.maxArea;
-    bool fromRegion = false;
-    if (bounds.regions != nullptr && t < mesh.region.size())
-    {
-      const double regionArea = (*bounds.regions)[mesh.region[t]].maxArea;
-      if (regionArea > 0.0 && (maxArea <= 0.0 || regionArea < maxArea))
-      {
-        maxArea = regionArea;
-        fromRegion = true;
-      }
-    }
+    const double maxArea = t < mesh.region.size() ? bounds.areaBoundIn(mesh.region[t]) : bounds.maxArea;
+    const bool fromRegion = maxArea != bounds.maxArea; // the region's own bound is the tighter
     double fieldArea = 0.0;
     if (bounds.sizeField)
     {

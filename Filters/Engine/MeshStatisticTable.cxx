@@ -147,6 +147,26 @@ const char* const kVertexKindNames[] = { "input", "segment-split", "triangle-spl
 
 } // namespace
 
+const char* toString(StatisticKind kind)
+{
+  switch (kind)
+  {
+    case StatisticKind::Count:
+      return "count";
+    case StatisticKind::Real:
+      return "real";
+    case StatisticKind::Flag:
+      return "flag";
+    case StatisticKind::Text:
+      return "text";
+    case StatisticKind::Histogram:
+      return "histogram";
+    case StatisticKind::Places:
+      return "places";
+  }
+  return "unknown";
+}
+
 StatisticTable statisticTable()
 {
   return { kRows, sizeof(kRows) / sizeof(kRows[0]) };

@@ -27,6 +27,7 @@
 
 #include "Domain.h" // RegionInfo: each region's attribute and area bound
 
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -44,6 +45,23 @@ struct QualityBounds
   std::function<double(double, double)> sizeField;
   // Per region index (Triangulation::region), its area bound; null: none.
   const std::vector<RegionInfo>* regions = nullptr;
+
+  // The area bound of a triangle in `region`: the smaller of maxArea and the
+  // region's own, each off when <= 0; <= 0: no area bound. The refiner's
+  // criteria, relocation, smoothing and the estimate all ask this.
+  double areaBoundIn(std::uint32_t region) const
+  {
+    double limit = maxArea;
+    if (regions != nullptr)
+    {
+      const double regionArea = (*regions)[region].maxArea;
+      if (regionArea > 0.0 && (limit <= 0.0 || regionArea < limit))
+      {
+        limit = regionArea;
+      }
+    }
+    return limit;
+  }
 };
 
 } // namespace ruppert

@@ -42,6 +42,7 @@
 // (6 without relocation); at 38 degrees 0.69x the triangles, at 30 and 33
 // degrees 0.95x and 0.94x, on no input more.
 #include "Refinement.h"
+#include "StarDirections.h"
 
 #include "Predicates.h"
 
@@ -84,15 +85,7 @@ bool Refiner::bestRelocation(std::uint32_t v, std::uint32_t fromV, double* to, d
     return false;
   }
   // The star's triangles share one region (no constrained edge at v).
-  double maxArea = settings_.maxArea;
-  if (settings_.regions != nullptr)
-  {
-    const double regionArea = (*settings_.regions)[mesh_.region[triangleOf(fromV)]].maxArea;
-    if (regionArea > 0.0 && (maxArea <= 0.0 || regionArea < maxArea))
-    {
-      maxArea = regionArea;
-    }
-  }
+  const double maxArea = settings_.areaBoundIn(mesh_.region[triangleOf(fromV)]);
   const double maxEdge2 = settings_.maxEdgeLength > 0.0 ? settings_.maxEdgeLength * settings_.maxEdgeLength : 0.0;
 
   bool found = false;
@@ -178,33 +171,17 @@ bool Refiner::bestRelocation(std::uint32_t v, std::uint32_t fromV, double* to, d
 [[gnu::always_inline]] inline bool Refiner::relocationDirections(
   const double* p, double directions[2][2], double& smallestNow) const
 {
-  // The ODT point relative to p: sum |T| c_T / sum |T|, where for T = (p, a,
-  // b) with a, b relative to p, |T| (c_T - p) = (by |a|^2 - ay |b|^2, ax |b|^2
-  // - bx |a|^2) / 4 and |T| = cross / 2 (Smoothing.h); and the ring centroid.
+  // Toward the star's ODT point or the ring's centroid (StarDirections.h).
   const std::size_t k = starRing_.size();
-  double sx = 0.0, sy = 0.0, area = 0.0, cx = 0.0, cy = 0.0;
+  StarDirections toward;
   for (std::size_t j = 0; j < k; ++j)
   {
     const double* a = mesh_.point(starRing_[j]);
     const double* b = mesh_.point(starRing_[(j + 1) % k]);
-    const double ax = a[0] - p[0], ay = a[1] - p[1], bx = b[0] - p[0], by = b[1] - p[1];
-    const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
-    sx += 0.25 * (by * a2 - ay * b2);
-    sy += 0.25 * (ax * b2 - bx * a2);
-    cx += ax / double(k);
-    cy += ay / double(k);
-    area += 0.5 * (ax * by - ay * bx);
+    toward.add(a[0] - p[0], a[1] - p[1], b[0] - p[0], b[1] - p[1], double(k));
     smallestNow = std::min(smallestNow, smallestAngleSin2(p, a, b));
   }
-  if (!(area > 0.0))
-  {
-    return false;
-  }
-  directions[0][0] = sx / area;
-  directions[0][1] = sy / area;
-  directions[1][0] = cx;
-  directions[1][1] = cy;
-  return true;
+  return toward.write(directions);
 }
 
 [[gnu::always_inline]] inline bool Refiner::admitsRelocation(

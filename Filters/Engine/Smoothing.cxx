@@ -2,6 +2,8 @@
 // move never lowers the minimum angle nor breaks a bound.
 #include "Smoothing.h"
 
+#include "StarDirections.h"
+
 #include "Predicates.h"
 
 #include <algorithm>
@@ -273,11 +275,9 @@ bool StarMove::find(
 bool StarMove::measure(const double* p, const std::uint32_t* ring, const std::uint32_t* tris, std::uint32_t k,
   double directions[2][2])
 {
-  // The ODT target relative to p: sum |T| c_T / sum |T|, where for T =
-  // (p, a, b) with a, b relative to p, |T| (c_T - p) =
-  // (by |a|^2 - ay |b|^2, ax |b|^2 - bx |a|^2) / 4 and |T| = cross / 2.
-  // The other direction is the Laplacian one, to the ring's centroid.
-  double sx = 0.0, sy = 0.0, area = 0.0, cx = 0.0, cy = 0.0;
+  // Where p may move: toward its star's ODT point or its ring's centroid
+  // (StarDirections.h).
+  StarDirections toward;
   oldMinSin2_ = HUGE_VAL;
   oldSum_ = -1.0;
   areaLimit_.assign(k, 0.0);
@@ -289,14 +289,7 @@ bool StarMove::measure(const double* p, const std::uint32_t* ring, const std::ui
   {
     const double* a = mesh_.point(ring[j]);
     const double* b = mesh_.point(ring[(j + 1) % k]);
-    const double ax = a[0] - p[0], ay = a[1] - p[1], bx = b[0] - p[0], by = b[1] - p[1];
-    const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
-    const double cross = ax * by - ay * bx;
-    sx += 0.25 * (by * a2 - ay * b2);
-    sy += 0.25 * (ax * b2 - bx * a2);
-    cx += ax / double(k);
-    cy += ay / double(k);
-    area += 0.5 * cross;
+    toward.add(a[0] - p[0], a[1] - p[1], b[0] - p[0], b[1] - p[1], double(k));
     oldArea_[j] = 0.5 * signedArea2(p, a, b);
     oldSin2_[j] = minAngleSin2(p, a, b);
     oldMinSin2_ = std::min(oldMinSin2_, oldSin2_[j]);
@@ -305,26 +298,10 @@ bool StarMove::measure(const double* p, const std::uint32_t* ring, const std::ui
       int corner = 0;
       oldMaxCos_[j] = largestAngleCos(p, a, b, corner);
     }
-    double limit = settings_.maxArea;
-    if (settings_.regions != nullptr)
-    {
-      const double regionArea = (*settings_.regions)[mesh_.region[tris[j]]].maxArea;
-      if (regionArea > 0.0 && (limit <= 0.0 || regionArea < limit))
-      {
-        limit = regionArea;
-      }
-    }
+    const double limit = settings_.areaBoundIn(mesh_.region[tris[j]]);
     areaLimit_[j] = limit > 0.0 ? limit * (1.0 - kSizeMargin) : 0.0;
   }
-  if (!(area > 0.0))
-  {
-    return false;
-  }
-  directions[0][0] = sx / area;
-  directions[0][1] = sy / area;
-  directions[1][0] = cx;
-  directions[1][1] = cy;
-  return true;
+  return toward.write(directions);
 }
 
 bool StarMove::admits(const double* p, const double* q, const std::uint32_t* ring, std::uint32_t k, double bestMin,

@@ -227,15 +227,7 @@ void Refiner::assessTriangle(std::uint32_t t)
   if (bucket < 0)
   {
     double sizeExcess = 0.0;
-    double maxArea = settings_.maxArea;
-    if (settings_.regions != nullptr)
-    {
-      const double regionArea = (*settings_.regions)[mesh_.region[t]].maxArea;
-      if (regionArea > 0.0 && (maxArea <= 0.0 || regionArea < maxArea))
-      {
-        maxArea = regionArea;
-      }
-    }
+    const double maxArea = settings_.areaBoundIn(mesh_.region[t]);
     if (maxArea > 0.0 && area > maxArea)
     {
       sizeExcess = std::max(sizeExcess, area / maxArea);

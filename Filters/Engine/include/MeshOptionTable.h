@@ -38,6 +38,26 @@ enum class OptionKind : std::uint8_t
   Text,    // a string (a file or array name); empty: none
 };
 
+// "real", "integer", "flag", "choice", "text": the kind as --describe and
+// ruppertmesh.OPTIONS name it.
+constexpr const char* toString(OptionKind kind)
+{
+  switch (kind)
+  {
+    case OptionKind::Real:
+      return "real";
+    case OptionKind::Integer:
+      return "integer";
+    case OptionKind::Flag:
+      return "flag";
+    case OptionKind::Choice:
+      return "choice";
+    case OptionKind::Text:
+      return "text";
+  }
+  return "unknown";
+}
+
 // One value of a Choice option.
 struct OptionChoice
 {

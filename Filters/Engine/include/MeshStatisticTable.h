@@ -32,6 +32,10 @@ enum class StatisticKind : std::uint8_t
   Places,    // the first refusals: x, y (z in 3D) and a cause each (FirstRefusals + FirstRefusalCauses)
 };
 
+// "count", "real", "flag", "text", "histogram", "places": the kind as
+// --describe and ruppertmesh.STATISTICS name it.
+const char* toString(StatisticKind kind);
+
 // One statistic's value (of the member its kind says).
 struct StatisticValue
 {
