@@ -129,6 +129,19 @@ def index_array(value, name, point_count, columns=2):
     return np.ascontiguousarray(wide, dtype=np.uint32)
 
 
+def rows_array(values, name, count, dtype, what="rows"):
+    """An optional per-vertex, per-segment or per-triangle array as (count, k);
+    ValueError naming it when it has not one row per item."""
+    array = np.asarray(values, dtype=dtype)
+    if array.ndim == 0:
+        raise ValueError("%s: expected %d %s, got a scalar" % (name, count, what))
+    if array.ndim == 1:
+        array = array.reshape(-1, 1)
+    if array.ndim != 2 or array.shape[0] != count:
+        raise ValueError("%s: expected %d %s, got shape %s" % (name, count, what, array.shape))
+    return array
+
+
 def indices_out(array):
     """Engine indices (uint32) as int32 when they fit, else int64; kNoVertex becomes -1."""
     wide = array.astype(np.int64)

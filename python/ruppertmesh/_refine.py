@@ -58,14 +58,7 @@ class MeshInputForEngine:
 
 
 def _per_triangle(values, name, count):
-    array = np.asarray(values, dtype=np.float64)
-    if array.ndim == 0:
-        raise ValueError("%s: expected one row per triangle (%d), got a scalar" % (name, count))
-    if array.ndim == 1:
-        array = array.reshape(-1, 1)
-    if array.ndim != 2 or array.shape[0] != count:
-        raise ValueError("%s: expected %d rows (one per triangle), got shape %s" % (name, count, array.shape))
-    return array
+    return _engine.rows_array(values, name, count, np.float64, "rows (one per triangle)")
 
 
 def _components(count, pairs):

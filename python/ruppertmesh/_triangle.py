@@ -93,12 +93,7 @@ def parse_switches(opts):
 
 def _column(values, name, count, dtype):
     """An optional per-vertex or per-segment array as (count, k)."""
-    array = np.asarray(values, dtype=dtype)
-    if array.ndim == 1:
-        array = array.reshape(-1, 1)
-    if array.ndim != 2 or array.shape[0] != count:
-        raise ValueError("%s: expected %d rows, got shape %s" % (name, count, array.shape))
-    return array
+    return _engine.rows_array(values, name, count, dtype)
 
 
 def _edge_table(triangles, vertex_count):
