@@ -13,6 +13,7 @@ vtk_module_add_module(RuppertMesh::RuppertMeshFilters
   # under MPI.
   SOURCES
     vtkRuppertDistributed.cxx
+    vtkRuppertMeshInput.cxx
     vtkRuppertOutputGrid.cxx
     vtkRuppertPlanarInput.cxx
     vtkRuppertPointData.cxx
@@ -21,6 +22,7 @@ vtk_module_add_module(RuppertMesh::RuppertMeshFilters
     vtkRuppertTraceFile.cxx
   PRIVATE_HEADERS
     vtkRuppertDistributed.h
+    vtkRuppertMeshInput.h
     vtkRuppertOutputGrid.h
     vtkRuppertPlanarInput.h
     vtkRuppertPointData.h

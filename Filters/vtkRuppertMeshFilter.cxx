@@ -25,6 +25,7 @@
 #include "ParallelMesher.h"
 #include "RuppertMesher.h"
 #include "vtkRuppertDistributed.h"
+#include "vtkRuppertMeshInput.h"
 #include "vtkRuppertOutputGrid.h"
 #include "vtkRuppertPlanarInput.h"
 #include "vtkRuppertPointData.h"
@@ -405,6 +406,7 @@ vtkRuppertMeshFilter::vtkRuppertMeshFilter()
   this->OffCenters = option::OffCenters.defaultValue != 0.0;
   this->QuadraticTriangles = option::Quadratic.defaultValue != 0.0;
   this->Refine = option::Refine.defaultValue != 0.0;
+  this->MeshInput = static_cast<int>(option::MeshInput.defaultValue);
   this->SetNumberOfInputPorts(3);
   this->SetController(vtkMultiProcessController::GetGlobalController());
 }
@@ -495,8 +497,15 @@ void vtkRuppertMeshFilter::SetMaximumMemory(double value)
   this->SetClamped(this->MaximumMemory, value, option::MaxMemory);
 }
 
+void vtkRuppertMeshFilter::SetMeshInput(int value)
+{
+  this->SetClamped(this->MeshInput, value, option::MeshInput);
+}
+
 vtkRuppertMeshFilter::~vtkRuppertMeshFilter()
 {
+  this->SetRegionArrayName(nullptr);
+  this->SetAreaArrayName(nullptr);
   this->SetSizeArrayName(nullptr);
   this->SetTraceFile(nullptr);
   this->SetController(nullptr);
@@ -590,9 +599,12 @@ int vtkRuppertMeshFilter::FillInputPortInformation(int port, vtkInformation* inf
   switch (port)
   {
     case 0:
-      // The PSLG to mesh: its lines, polygons and vertices
-      // (vtkRuppertPlanarInput.cxx reads them). Required.
-      info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+      // The PSLG to mesh (a vtkPolyData's lines, polygons and vertices:
+      // vtkRuppertPlanarInput.cxx), or a mesh to refine (a vtkPolyData or
+      // vtkUnstructuredGrid: vtkRuppertMeshInput.cxx). Required.
+      info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+      info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+      info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
       return 1;
     case 1:
       // Seeds: only points are read, so any point set will do.
@@ -622,7 +634,7 @@ int vtkRuppertMeshFilter::RequestData(
   output->Initialize();
   const ValidWhenEmpty validWhenEmpty{ output };
   // The inputs as FillInputPortInformation declares them.
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
   vtkPointSet* seeds = optionalInput<vtkPointSet>(inputVector, 1);
   vtkDataSet* sizeInput = optionalInput<vtkDataSet>(inputVector, 2);
   const RequestedPiece requested(outInfo);
@@ -637,7 +649,7 @@ int vtkRuppertMeshFilter::RequestData(
   // it); a piece request on the output gets its part of the whole mesh.
   if (!input)
   {
-    vtkErrorMacro("needs a vtkPolyData input");
+    vtkErrorMacro("needs a vtkPolyData or vtkUnstructuredGrid input");
     return 1;
   }
   if (pieces <= 1)
@@ -653,14 +665,35 @@ int vtkRuppertMeshFilter::RequestData(
   return 1;
 }
 
-void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput,
+void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPointSet* input, vtkPointSet* seeds, vtkDataSet* sizeInput,
   int piece, int pieces, int ghostLevels, vtkUnstructuredGrid* output)
 {
   // Under MPI (see vtkRuppertDistributed.h): gather the pieces, mesh the
   // same whole input on every rank, agree on success, keep this rank's part.
   // Every rank makes the same collective calls in the same order whatever
   // happens, so an error on one rank cannot leave the others waiting.
-  vtkSmartPointer<vtkPolyData> wholeInput = vtkRuppertDistributed::gatherPolyData(this->Controller, input);
+  // An unstructured grid piece is gathered as polydata (its 2D cells as
+  // polygons); whether any rank had one is agreed on, so that MeshInput Auto
+  // refines the whole as it would one grid. A 3D cell is one rank's error,
+  // reported on every rank below.
+  std::string pieceProblem;
+  vtkSmartPointer<vtkPolyData> piecePoly;
+  if (input)
+  {
+    try
+    {
+      piecePoly = vtkRuppertMeshInput::asPolyData(input);
+      vtkRuppertMeshInput::resolveMode(input, this->MeshInput, false); // the 3D cell check
+    }
+    catch (const vtkRuppertPlanarInput::GraphError& error)
+    {
+      pieceProblem = error.message;
+      piecePoly = nullptr;
+    }
+  }
+  const bool gridPiece = vtkUnstructuredGrid::SafeDownCast(input) && input->GetNumberOfCells() > 0;
+  const bool gridInput = !vtkRuppertDistributed::firstFailure(this->Controller, gridPiece ? "grid" : "").empty();
+  vtkSmartPointer<vtkPolyData> wholeInput = vtkRuppertDistributed::gatherPolyData(this->Controller, piecePoly);
   vtkSmartPointer<vtkDataSet> wholeSeeds = vtkRuppertDistributed::gatherDataSet(this->Controller, seeds);
   vtkSmartPointer<vtkDataSet> wholeSize = vtkRuppertDistributed::gatherDataSet(this->Controller, sizeInput);
   vtkPointSet* seedPoints = vtkPointSet::SafeDownCast(wholeSeeds);
@@ -684,8 +717,16 @@ void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPolyData* input, vtkPointSet* seed
     // below, when every rank knows how the others did.
     capture->AbortFlagOnExecuteOn();
     const unsigned long tag = this->AddObserver(vtkCommand::ErrorEvent, capture, 1000.0f);
-    const bool ok =
-      this->MeshWhole(wholeInput, seedPoints, wholeSize, whole, this->Controller, ghostLevels, &meshedInParts);
+    bool ok = false;
+    if (!pieceProblem.empty())
+    {
+      vtkErrorMacro(<< pieceProblem);
+    }
+    else
+    {
+      ok = this->MeshWhole(
+        wholeInput, seedPoints, wholeSize, whole, this->Controller, ghostLevels, &meshedInParts, gridInput);
+    }
     this->RemoveObserver(tag);
     if (!ok && failure.empty())
     {
@@ -713,14 +754,41 @@ void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPolyData* input, vtkPointSet* seed
   }
 }
 
-bool vtkRuppertMeshFilter::MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput,
-  vtkUnstructuredGrid* output, vtkMultiProcessController* partsController, int ghostLevels, bool* meshedInParts)
+bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtkDataSet* sizeInput,
+  vtkUnstructuredGrid* output, vtkMultiProcessController* partsController, int ghostLevels, bool* meshedInParts,
+  bool gridInput)
 {
   output->Initialize();
 
+  // What the input's 2D cells mean (MeshInput): a mesh becomes a PSLG whose
+  // constrained Delaunay triangulation is that mesh (vtkRuppertMeshInput.h);
+  // otherwise the polydata is the PSLG.
+  int mode = CONSTRAIN_EDGES;
+  vtkRuppertMeshInput::Conversion conversion;
+  vtkSmartPointer<vtkPolyData> pslg;
+  try
+  {
+    mode = vtkRuppertMeshInput::resolveMode(input, this->MeshInput, gridInput);
+    if (mode == CONSTRAIN_EDGES)
+    {
+      pslg = vtkRuppertMeshInput::asPolyData(input);
+    }
+    else
+    {
+      conversion = vtkRuppertMeshInput::convert(input, mode, this->RegionArrayName, this->AreaArrayName);
+      pslg = conversion.pslg;
+    }
+  }
+  catch (const vtkRuppertPlanarInput::GraphError& error)
+  {
+    vtkErrorMacro(<< error.message);
+    return false;
+  }
+  const bool meshInput = mode != CONSTRAIN_EDGES;
+
   // The input's PSLG and seeds in the plane.
   vtkRuppertPlanarInput::PlanarGraph graph;
-  if (!collectInput(this, input, seeds, graph))
+  if (!collectInput(this, pslg, seeds, graph))
   {
     return false;
   }
@@ -734,12 +802,47 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtk
     vtkWarningMacro(<< graph.ignoredStrips << " triangle strip(s) ignored: only vertices, lines "
                     "and polygons describe a PSLG");
   }
+  double inputArea = 0.0;
+  if (meshInput)
+  {
+    try
+    {
+      // The region seeds of the cells, projected like the points; then the
+      // folds, once the plane is known.
+      vtkRuppertPlanarInput::collectSeedPoints(conversion.seeds, graph.frame, graph.input);
+      inputArea = vtkRuppertMeshInput::checkCells(conversion, input, graph.frame);
+    }
+    catch (const vtkRuppertPlanarInput::GraphError& error)
+    {
+      vtkErrorMacro(<< error.message);
+      return false;
+    }
+  }
 
   // What the engine is asked for: the properties, the size field, and the
   // pipeline's progress and abort.
-  ruppert::MeshOptions options = engineOptions(this, input);
+  ruppert::MeshOptions options = engineOptions(this, pslg);
+  if (meshInput)
+  {
+    // The domain is the union of the cells: the faces holding their seeds.
+    options.domain = ruppert::DomainMode::Interior;
+    options.holes = ruppert::HoleRule::RegionSeedsOnly;
+    // The whole mesh on every rank (its fields are carried from the whole
+    // input), each keeping its piece.
+    partsController = nullptr;
+    if (!sizeInput && this->SizeArrayName && *this->SizeArrayName)
+    {
+      // The size field linear in the input's own triangles.
+      if (!input->GetPointData()->GetArray(this->SizeArrayName))
+      {
+        vtkErrorMacro("the input has no point array '" << this->SizeArrayName << "' for the size field");
+        return false;
+      }
+      sizeInput = conversion.triangulated;
+    }
+  }
   vtkRuppertSizeField sizeField;
-  if (!setUpSizeField(this, input, sizeInput, graph, sizeField, options))
+  if (!setUpSizeField(this, pslg, sizeInput, graph, sizeField, options))
   {
     return false;
   }
@@ -763,12 +866,42 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtk
   {
     vtkWarningMacro(<< warning);
   }
+  if (meshInput)
+  {
+    // The mesh covers the union of the cells; cells that overlap without
+    // sharing an edge add up to more than that union.
+    double meshArea = 0.0;
+    const std::vector<double>& uv = refined.mesh.points;
+    const std::vector<std::uint32_t>& t = refined.mesh.triangles;
+    for (std::size_t i = 0; i < t.size(); i += 3)
+    {
+      const double* a = &uv[2 * t[i]];
+      const double* b = &uv[2 * t[i + 1]];
+      const double* c = &uv[2 * t[i + 2]];
+      meshArea += 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+    }
+    if (std::abs(meshArea - inputArea) > 1e-9 * inputArea)
+    {
+      vtkErrorMacro("cells overlap: their areas add up to " << inputArea << " but they cover " << meshArea
+                                                            << " of the plane");
+      return false;
+    }
+  }
 
   // The output grid. Carrying point data over may run the engine once more
   // (the input's own triangulation); an abort there also leaves an empty
   // output.
-  const bool filled = reportFailures(
-    this, [&] { vtkRuppertOutputGrid::fillGrid(refined.mesh, graph, input, options, output); });
+  const bool filled = reportFailures(this, [&] {
+    vtkRuppertOutputGrid::fillGrid(refined.mesh, graph, pslg, options, output);
+    if (meshInput)
+    {
+      const std::size_t missed = vtkRuppertMeshInput::transferFields(input, conversion, graph.frame, output);
+      if (missed > 0)
+      {
+        vtkDebugMacro(<< missed << " point(s) or centroid(s) in no input triangle: the closest one was used");
+      }
+    }
+  });
   if (!filled)
   {
     output->Initialize();
@@ -819,6 +952,9 @@ void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "QuadraticTriangles: " << (this->QuadraticTriangles ? "On" : "Off") << "\n";
   os << indent << "Plane: " << this->GetPlaneAsString() << "\n";
+  os << indent << "MeshInput: " << ruppert::option::choiceName(ruppert::option::MeshInput, this->MeshInput) << "\n";
+  os << indent << "RegionArrayName: " << (this->RegionArrayName ? this->RegionArrayName : "(none)") << "\n";
+  os << indent << "AreaArrayName: " << (this->AreaArrayName ? this->AreaArrayName : "(none)") << "\n";
   os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
   os << indent << "MaximumMemory: ";
   if (this->MaximumMemory < 0.0)

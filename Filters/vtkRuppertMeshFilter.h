@@ -5,7 +5,10 @@
 // vtkPolyData into a planar straight-line graph, runs the engine, and turns
 // the mesh back into a vtkUnstructuredGrid of triangles.
 //
-// Input (vtkPolyData, port 0):
+// Input (vtkPolyData or vtkUnstructuredGrid, port 0). A mesh (MeshInput:
+// an unstructured grid, or polydata whose 2D cells are all triangles, under
+// Auto) is refined as Triangle's -r does: see SetMeshInput and
+// vtkRuppertMeshInput.h. Other polydata is a PSLG:
 //   * lines and polylines: every pair of consecutive points is a segment;
 //   * polygons: closed loops, every edge a segment including the closing one;
 //   * vertices and polyvertices: isolated points the mesh must contain;
@@ -487,6 +490,55 @@ public:
   vtkGetStringMacro(SizeArrayName);
   ///@}
 
+  /// What the input's 2D cells mean (MeshOptionTable.h's mesh_input).
+  enum MeshInputModes
+  {
+    AUTO_MESH_INPUT = 0,  // a vtkUnstructuredGrid, or polydata whose 2D cells are all triangles: REFINE_MESH
+    REFINE_MESH = 1,      // Triangle's -r: the cells are the starting mesh, its borders the constraints
+    REMESH = 2,           // the same borders, the interior vertices dropped
+    CONSTRAIN_EDGES = 3,  // every cell edge a segment, each polygon a region (the polydata PSLG reading)
+  };
+
+  ///@{
+  /**
+   * What the input's 2D cells (triangles, quads, polygons) mean.
+   * REFINE_MESH (Triangle's -r): the cells are the starting mesh. Its
+   * constraints are the boundary edges (edges of one cell), the edges
+   * between cells of different regions (RegionArrayName, AreaArrayName) and
+   * the input's lines; every other edge may flip or split; the domain is the
+   * union of the cells; every vertex a cell uses stays a vertex. REMESH: the
+   * same constraints, the vertices on none of them dropped. CONSTRAIN_EDGES:
+   * every cell edge is a segment and each polygon a region (how a polydata
+   * PSLG is read). AUTO_MESH_INPUT (default): REFINE_MESH for a
+   * vtkUnstructuredGrid and for polydata whose 2D cells are all triangles,
+   * CONSTRAIN_EDGES for other polydata. See vtkRuppertMeshInput.h.
+   */
+  virtual void SetMeshInput(int value); // clamped to the range of MeshOptionTable.h
+  vtkGetMacro(MeshInput, int);
+  ///@}
+
+  ///@{
+  /**
+   * Mesh input: the cell array whose values are regions (edges between
+   * cells of different values are constraints; the output's Region array
+   * takes the value). Empty (default): the cell array Region when the input
+   * has one, else one region per connected set of cells.
+   */
+  vtkSetStringMacro(RegionArrayName);
+  vtkGetStringMacro(RegionArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Mesh input: a one-component cell array giving each cell's largest
+   * triangle area (Triangle's .area; a bound <= 0: none). Cells of equal
+   * bound (and region) are grouped into regions whose borders become
+   * constraints. Empty (default): none.
+   */
+  vtkSetStringMacro(AreaArrayName);
+  vtkGetStringMacro(AreaArrayName);
+  ///@}
+
   ///@{
   /**
    * The controller of a parallel run (pvbatch, pvserver under MPI); by
@@ -533,15 +585,18 @@ protected:
   // Under MPI with the output asked for in one piece per rank: gather the
   // input pieces, mesh the whole on every rank, agree on success and keep
   // piece `piece` of `pieces` in `output`. Collective: every rank calls it.
-  void MeshAcrossRanks(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput, int piece, int pieces,
+  void MeshAcrossRanks(vtkPointSet* input, vtkPointSet* seeds, vtkDataSet* sizeInput, int piece, int pieces,
     int ghostLevels, vtkUnstructuredGrid* output);
   // Mesh one whole input into `output`; false when it reported an error (or
   // was aborted), with an empty output. With `partsController` (under MPI,
   // every rank with the same input) a large size-bounded mesh is refined in
   // parts, one per rank, and `output` is this rank's part (*meshedInParts
   // set); otherwise the whole mesh.
-  bool MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput, vtkUnstructuredGrid* output,
-    vtkMultiProcessController* partsController = nullptr, int ghostLevels = 0, bool* meshedInParts = nullptr);
+  // `gridInput`: the input was gathered from vtkUnstructuredGrid pieces
+  // (MeshInput Auto refines it).
+  bool MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtkDataSet* sizeInput, vtkUnstructuredGrid* output,
+    vtkMultiProcessController* partsController = nullptr, int ghostLevels = 0, bool* meshedInParts = nullptr,
+    bool gridInput = false);
 
   double MinimumAngle; // MeshOptionTable.h's default (the constructor)
   double MaximumArea; // MeshOptionTable.h's default (the constructor)
@@ -560,6 +615,9 @@ protected:
   int SmoothingIterations; // MeshOptionTable.h's default (the constructor)
   int NumberOfThreads; // MeshOptionTable.h's default (the constructor)
   char* SizeArrayName = nullptr;
+  int MeshInput; // MeshOptionTable.h's default (the constructor)
+  char* RegionArrayName = nullptr;
+  char* AreaArrayName = nullptr;
   bool QuadraticTriangles; // MeshOptionTable.h's default (the constructor)
   int Plane; // MeshOptionTable.h's default (the constructor)
   double PlanarityTolerance; // MeshOptionTable.h's default (the constructor)

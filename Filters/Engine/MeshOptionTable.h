@@ -115,6 +115,13 @@ inline constexpr OptionChoice kPlanes[] = {
   { "xz", "XZ", 3, "" },
 };
 
+inline constexpr OptionChoice kMeshInputs[] = {
+  { "auto", "Auto", 0, "" },                         // a grid, or all-triangle polydata: refine; else constrain-edges
+  { "refine", "Refine", 1, "" },                     // Triangle's -r: the cells are the starting mesh
+  { "remesh", "Remesh", 2, "" },                     // the same borders, interior vertices dropped
+  { "constrain-edges", "Constrain every edge", 3, "" }, // every cell edge a segment (polygons as regions)
+};
+
 // clang-format off
 inline constexpr OptionSpec MinAngle{ "min_angle", OptionKind::Real, 20.0, 0.0, 45.0,
   "-q,--min-angle DEG", "MinimumAngle", "q", nullptr, 0,
@@ -182,12 +189,22 @@ inline constexpr OptionSpec OffCenters{ "off_centers", OptionKind::Flag, 1.0, 0.
   "--circumcenters", "OffCenters", "", nullptr, 0,
   "Steiner points smarter than circumcenters (the older switch; off: Ruppert's circumcenters whatever the "
   "placement says)" };
+inline constexpr OptionSpec MeshInput{ "mesh_input", OptionKind::Choice, 0.0, 0.0, 3.0,
+  "--mesh-input WHAT", "MeshInput", "", kMeshInputs, 4,
+  "what the input's 2D cells mean: a mesh to refine (Triangle's -r) or remesh, or every edge a constraint" };
+inline constexpr OptionSpec RegionArray{ "region_array", OptionKind::Text, 0.0, 0.0, 0.0,
+  "--region-array NAME", "RegionArrayName", "", nullptr, 0,
+  "mesh input: the cell array whose values are regions (empty: Region when there is one; else one region per "
+  "connected set of cells)" };
+inline constexpr OptionSpec AreaArray{ "area_array", OptionKind::Text, 0.0, 0.0, 0.0,
+  "--area-array NAME", "AreaArrayName", "", nullptr, 0,
+  "mesh input: the cell array giving each cell's largest triangle area (<= 0: none), Triangle's .area" };
 // clang-format on
 
 // Every option, in the order the faces document them.
 inline constexpr const OptionSpec* kAll[] = { &MinAngle, &MaxAngle, &MaxArea, &MaxEdge, &MaxSteiner, &Domain,
   &HoleRule, &Conforming, &Placement, &Relocate, &Refine, &Smooth, &SegmentSplitting, &Threads, &MaxMemory,
-  &Quadratic, &SizeArray, &Trace, &Plane, &PlanarityTolerance, &OffCenters };
+  &Quadratic, &SizeArray, &Trace, &Plane, &PlanarityTolerance, &OffCenters, &MeshInput, &RegionArray, &AreaArray };
 
 // The choice of `spec` named `name` (or its alias); nullptr if none.
 inline const OptionChoice* choiceNamed(const OptionSpec& spec, const char* name)
