@@ -144,13 +144,15 @@ int resolveMode(vtkPointSet* input, int meshInput, bool gridInput)
       allTriangles = allTriangles && type == VTK_TRIANGLE;
     }
   }
+  if (!any2d)
+  {
+    // Lines and vertices only: every mode reads them the same way (lines are
+    // constraints, vertices points), as a PSLG.
+    return vtkRuppertMeshFilter::CONSTRAIN_EDGES;
+  }
   if (meshInput != vtkRuppertMeshFilter::AUTO_MESH_INPUT)
   {
     return meshInput;
-  }
-  if (!any2d)
-  {
-    return vtkRuppertMeshFilter::CONSTRAIN_EDGES;
   }
   const bool grid = gridInput || vtkUnstructuredGrid::SafeDownCast(input) != nullptr;
   return grid || allTriangles ? vtkRuppertMeshFilter::REFINE_MESH : vtkRuppertMeshFilter::CONSTRAIN_EDGES;

@@ -62,6 +62,8 @@ namespace vtkRuppertMeshInput
 // CONSTRAIN_EDGES. Auto: REFINE_MESH for an input with 2D cells that is a
 // vtkUnstructuredGrid (or `gridInput`: gathered from unstructured grid
 // pieces) or whose 2D cells are all triangles; CONSTRAIN_EDGES otherwise.
+// An input without 2D cells is CONSTRAIN_EDGES in every mode (its lines are
+// constraints either way).
 // Throws on a 3D cell whatever the mode.
 int resolveMode(vtkPointSet* input, int meshInput, bool gridInput);
 

@@ -54,6 +54,7 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
+          <DataType value="vtkUnstructuredGrid"/>
         </DataTypeDomain>
         <Documentation>
           Polydata in a plane: lines, polylines and polygons give the
@@ -123,6 +124,63 @@
           else on the input, interpolated along and between its lines. Empty:
           no size field. The angle bound grades the mesh between regions of
           different size.
+        </Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="MeshInput"
+                         label="Mesh Input"
+                         command="SetMeshInput"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto"/>
+          <Entry value="1" text="Refine"/>
+          <Entry value="2" text="Remesh"/>
+          <Entry value="3" text="Constrain every edge"/>
+        </EnumerationDomain>
+        <Documentation>
+          What the input's 2D cells (triangles, quads, polygons) mean.
+          Refine (Triangle's -r): they are the starting mesh; its boundary
+          edges, the edges between cells of different regions (Region Array
+          Name, Area Array Name) and the input's lines are constraints, every
+          other edge may flip or split, the domain is the union of the cells
+          and every input vertex stays a vertex. Remesh: the same
+          constraints, the interior vertices dropped. Constrain every edge:
+          every cell edge is a segment and each polygon a region (a map of
+          regions). Auto (default): Refine for an unstructured grid and for
+          polydata whose 2D cells are all triangles, Constrain every edge for
+          other polydata. On mesh input the point data are interpolated
+          linearly in the input triangle holding each vertex, the cell data
+          copied from the cell holding each triangle's centroid, and the cell
+          array InputCellId names that cell.
+        </Documentation>
+      </IntVectorProperty>
+
+      <StringVectorProperty name="RegionArrayName"
+                            label="Region Array Name"
+                            command="SetRegionArrayName"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="advanced">
+        <Documentation>
+          Mesh input: the cell array whose values are regions; edges between
+          cells of different values are constraints and the output's Region
+          array takes the value. Empty: the cell array Region when the input
+          has one, else one region per connected set of cells.
+        </Documentation>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="AreaArrayName"
+                            label="Area Array Name"
+                            command="SetAreaArrayName"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="advanced">
+        <Documentation>
+          Mesh input: a one-component cell array giving each cell's largest
+          triangle area (Triangle's .area file; 0 or less: no bound of its
+          own). Cells of equal bound are grouped into regions whose borders
+          become constraints. Empty: none.
         </Documentation>
       </StringVectorProperty>
 

@@ -14,6 +14,7 @@ add_library(RuppertMeshTool STATIC
   InputReaders.cxx
   StatsReport.cxx
   TableDescription.cxx
+  TriangleMeshFiles.cxx
   VtkMessages.cxx)
 target_include_directories(RuppertMeshTool PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(RuppertMeshTool

@@ -132,7 +132,10 @@ std::string usage()
     "\n"
     "  INPUT   .poly or .node (Triangle's formats), .vtp (VTK XML polydata) or\n"
     "          .vtk (legacy VTK polydata): lines, polylines and polygon edges are\n"
-    "          segments, vertices are isolated points\n"
+    "          segments, vertices are isolated points. A mesh to refine (as\n"
+    "          Triangle's -r, see --mesh-input): .vtu or .vtk unstructured grid,\n"
+    "          polydata of triangles, or Triangle's .ele (with its .node, and its\n"
+    "          .area as per-triangle area bounds when present)\n"
     "  OUTPUT  .vtu (VTK XML unstructured grid) or .vtk (legacy VTK)\n"
     "\n"
     "options (the same as the filter's properties and ruppertmesh.mesh()'s keywords;\n"
@@ -200,6 +203,11 @@ const char* placementName(int placement)
 const char* segmentSplittingName(int splitting)
 {
   return option::choiceName(option::SegmentSplitting, splitting);
+}
+
+const char* meshInputName(int meshInput)
+{
+  return option::choiceName(option::MeshInput, meshInput);
 }
 
 namespace
@@ -471,6 +479,9 @@ void declareOptions(OptionTable& table, Options& options)
   flip(option::Quadratic, options.quadratic);
   name(option::SizeArray, options.sizeArray);
   name(option::Trace, options.traceFile);
+  choice(option::MeshInput, options.meshInput);
+  name(option::RegionArray, options.regionArray);
+  name(option::AreaArray, options.areaArray);
   // --circumcenters (the table's OffCenters off) sets the placement, as it
   // always has: the last of it and --placement wins.
   table.flag(spellings(option::OffCenters), [&] { options.placement = vtkRuppertMeshFilter::CIRCUMCENTER; });
@@ -533,9 +544,10 @@ Options parseArguments(int argc, char* argv[])
   options.input = positional[0];
   options.output = positional[1];
   const std::string in = lowerExtension(options.input);
-  if (in != ".poly" && in != ".node" && in != ".vtp" && in != ".vtk")
+  if (in != ".poly" && in != ".node" && in != ".vtp" && in != ".vtk" && in != ".vtu" && in != ".ele")
   {
-    throw Failure{ "INPUT " + options.input + ": unsupported extension (.poly, .node, .vtp, .vtk)", kExitUsage };
+    throw Failure{
+      "INPUT " + options.input + ": unsupported extension (.poly, .node, .vtp, .vtk, .vtu, .ele)", kExitUsage };
   }
   const std::string out = lowerExtension(options.output);
   if (out != ".vtu" && out != ".vtk")

@@ -41,6 +41,9 @@ struct Options
   std::string traceFile;
   std::string sizeArray;
   std::string sizeField; // a background dataset holding sizeArray
+  int meshInput = static_cast<int>(ruppert::option::MeshInput.defaultValue); // vtkRuppertMeshFilter::MeshInputModes
+  std::string regionArray;
+  std::string areaArray;
   long long maxMemory = static_cast<long long>(ruppert::option::MaxMemory.defaultValue); // bytes; 0: available; -1: none
   bool quiet = false;
   bool help = false;
@@ -61,5 +64,6 @@ const char* domainName(int domain);           // "interior", "hull", "box"
 const char* holesName(int holes);             // "auto", "nesting", "seeds"
 const char* placementName(int placement);     // "off-center", "circumcenter", "locally-optimal"
 const char* segmentSplittingName(int splitting); // "allowed", "not-on-boundary", "not-on-segments"
+const char* meshInputName(int meshInput);      // "auto", "refine", "remesh", "constrain-edges"
 
 } // namespace ruppert_mesh

@@ -3,6 +3,7 @@
 
 #include "CommandLine.h"
 #include "ToolFailure.h"
+#include "TriangleMeshFiles.h"
 #include "VtkMessages.h"
 #include "vtkTrianglePolyReader.h"
 
@@ -12,6 +13,9 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
+#include "vtkTrivialProducer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLUnstructuredGridReader.h"
 #include "vtkXMLGenericDataObjectReader.h"
 #include "vtkXMLPolyDataReader.h"
 
@@ -38,7 +42,20 @@ vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path)
     reader->SetFileName(path.c_str());
     return reader;
   }
-  auto reader = vtkSmartPointer<vtkPolyDataReader>::New();
+  if (extension == ".vtu")
+  {
+    auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  }
+  if (extension == ".ele")
+  {
+    auto producer = vtkSmartPointer<vtkTrivialProducer>::New();
+    producer->SetOutput(readTriangleMesh(path));
+    return producer;
+  }
+  // Legacy .vtk: polydata or an unstructured grid.
+  auto reader = vtkSmartPointer<vtkGenericDataObjectReader>::New();
   reader->SetFileName(path.c_str());
   return reader;
 }
@@ -78,17 +95,12 @@ vtkSmartPointer<vtkAlgorithm> readInput(
     progress->clear();
   }
   messages->throwIfError(path);
-  if (!vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0)))
+  vtkDataObject* data = reader->GetOutputDataObject(0);
+  if (!vtkPolyData::SafeDownCast(data) && !vtkUnstructuredGrid::SafeDownCast(data))
   {
-    throw Failure{ path + ": not polygonal data", kExitInput };
-  }
-  if (lowerExtension(path) == ".vtk")
-  {
-    auto* legacy = vtkPolyDataReader::SafeDownCast(reader);
-    if (legacy && !legacy->IsFilePolyData())
-    {
-      throw Failure{ path + ": not a legacy VTK polydata file", kExitInput };
-    }
+    throw Failure{ path + (lowerExtension(path) == ".vtk" ? ": not a legacy VTK polydata or unstructured grid file"
+                                                          : ": neither polydata nor an unstructured grid"),
+      kExitInput };
   }
   return reader;
 }

@@ -122,6 +122,9 @@ Json optionsJson(const Options& options)
   json[option::Quadratic.key] = options.quadratic;
   json[option::SizeArray.key] = options.sizeArray;
   json[option::Trace.key] = options.traceFile;
+  json[option::MeshInput.key] = meshInputName(options.meshInput);
+  json[option::RegionArray.key] = options.regionArray;
+  json[option::AreaArray.key] = options.areaArray;
   // --circumcenters is OffCenters off: true unless Ruppert's plain
   // circumcenters were asked for.
   json[option::OffCenters.key] = options.placement != vtkRuppertMeshFilter::CIRCUMCENTER;

@@ -13,11 +13,13 @@
 #include "StatsReport.h"
 #include "TableDescription.h"
 #include "ToolFailure.h"
+#include "TriangleMeshFiles.h"
 #include "VtkMessages.h"
 
 #include "vtkRuppertMeshFilter.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkCellData.h"
 #include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
@@ -61,6 +63,15 @@ void configure(vtkRuppertMeshFilter* mesher, const Options& options)
     mesher->SetTraceFile(options.traceFile.c_str());
   }
   mesher->SetQuadraticTriangles(options.quadratic);
+  mesher->SetMeshInput(options.meshInput);
+  if (!options.regionArray.empty())
+  {
+    mesher->SetRegionArrayName(options.regionArray.c_str());
+  }
+  if (!options.areaArray.empty())
+  {
+    mesher->SetAreaArrayName(options.areaArray.c_str());
+  }
   // The filter takes MB; 0 (the available memory) and -1 (no check) mean the same there.
   mesher->SetMaximumMemory(options.maxMemory > 0 ? static_cast<double>(options.maxMemory) / 1048576.0
                                                  : static_cast<double>(options.maxMemory));
@@ -132,6 +143,15 @@ int run(int argc, char* argv[], CollectingOutputWindow* messages)
   vtkNew<vtkRuppertMeshFilter> mesher;
   mesher->SetInputConnection(reader->GetOutputPort());
   configure(mesher, options);
+  if (options.areaArray.empty() && lowerExtension(options.input) == ".ele")
+  {
+    // A .area file beside the .ele: its bounds, as Triangle's -ra reads them.
+    auto* grid = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
+    if (grid && grid->GetCellData()->GetArray(kTriangleMaxArea))
+    {
+      mesher->SetAreaArrayName(kTriangleMaxArea);
+    }
+  }
   vtkSmartPointer<vtkAlgorithm> background;
   if (!options.sizeField.empty())
   {
