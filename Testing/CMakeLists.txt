@@ -42,9 +42,9 @@ if(NOT CGAL_FOUND)
 endif()
 
 # Each folder is one concern; it is added when present.
-foreach(dir Verifier PolyFile Engine Predicates Fuzz Property Quality VTK CGAL Plugin Parallel Consumer Benchmarks Domain Python Parity Contract GUI Rendering Layout)
+foreach(dir Verifier PolyFile Engine Predicates Fuzz Property Quality VTK CGAL Plugin Parallel Consumer Benchmarks Domain Python Parity Contract GUI Rendering Layout MeshInput)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    if(dir MATCHES "^(VTK|Plugin|Parallel|Consumer|Parity|Contract|GUI|Rendering)$" AND NOT RUPPERT_BUILD_VTK)
+    if(dir MATCHES "^(VTK|Plugin|Parallel|Consumer|Parity|Contract|GUI|Rendering|MeshInput)$" AND NOT RUPPERT_BUILD_VTK)
       continue()
     endif()
     if(dir MATCHES "^(CGAL|Predicates)$" AND NOT CGAL_FOUND)

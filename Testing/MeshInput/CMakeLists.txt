@@ -1,0 +1,17 @@
+# Mesh input (issue 21): triangulations refined as Triangle's -r does, through
+# the C++ filter (its Python wrapping), the plugin in pvpython and the tool,
+# every mesh through verify-mesh, the count compared with PyPI triangle's
+# -rq30 (the domain-venv fixture). See test_mesh_input.py.
+if(NOT ruppert_pvpython OR NOT TARGET RuppertMeshFiltersPython OR NOT TARGET RuppertMesh OR NOT ruppert_domain_venv)
+  message(STATUS "Testing/MeshInput: needs pvpython, the VTK Python wrapping, the plugin and Python; not added")
+  return()
+endif()
+set(ruppert_mesh_input_work "${CMAKE_CURRENT_BINARY_DIR}/work")
+add_test(NAME MeshInput.RefineTriangulations
+  COMMAND ${ruppert_pvpython} ${CMAKE_CURRENT_SOURCE_DIR}/test_mesh_input.py
+    $<TARGET_FILE:RuppertMesh> ${PROJECT_SOURCE_DIR}/Data $<TARGET_FILE:verify-mesh> $<TARGET_FILE:ruppert-mesh>
+    ${ruppert_domain_venv}/bin/python ${ruppert_mesh_input_work} "${PROJECT_BINARY_DIR}/${RUPPERT_PYTHON_SITE_PACKAGES}")
+set_tests_properties(MeshInput.RefineTriangulations PROPERTIES
+  FIXTURES_REQUIRED domain-venv
+  TIMEOUT 300
+  LABELS "mesh-input;triangle")
