@@ -61,6 +61,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -775,8 +776,13 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
     }
     else
     {
+      const auto start = std::chrono::steady_clock::now();
       conversion = vtkRuppertMeshInput::convert(input, mode, this->RegionArrayName, this->AreaArrayName);
       pslg = conversion.pslg;
+      vtkDebugMacro("mesh input: " << conversion.cells2d << " cells, " << conversion.constraints << " constraints, "
+                                   << conversion.regions << " regions, read in "
+                                   << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+                                   << " s");
     }
   }
   catch (const vtkRuppertPlanarInput::GraphError& error)
@@ -895,11 +901,11 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
     vtkRuppertOutputGrid::fillGrid(refined.mesh, graph, pslg, options, output);
     if (meshInput)
     {
+      const auto start = std::chrono::steady_clock::now();
       const std::size_t missed = vtkRuppertMeshInput::transferFields(input, conversion, graph.frame, output);
-      if (missed > 0)
-      {
-        vtkDebugMacro(<< missed << " point(s) or centroid(s) in no input triangle: the closest one was used");
-      }
+      vtkDebugMacro("mesh input: fields carried over in "
+        << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s; " << missed
+        << " point(s) or centroid(s) in no input triangle (the closest one used)");
     }
   });
   if (!filled)
@@ -953,8 +959,10 @@ void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "QuadraticTriangles: " << (this->QuadraticTriangles ? "On" : "Off") << "\n";
   os << indent << "Plane: " << this->GetPlaneAsString() << "\n";
   os << indent << "MeshInput: " << ruppert::option::choiceName(ruppert::option::MeshInput, this->MeshInput) << "\n";
-  os << indent << "RegionArrayName: " << (this->RegionArrayName ? this->RegionArrayName : "(none)") << "\n";
-  os << indent << "AreaArrayName: " << (this->AreaArrayName ? this->AreaArrayName : "(none)") << "\n";
+  os << indent << "RegionArrayName: "
+     << (this->RegionArrayName && *this->RegionArrayName ? this->RegionArrayName : "(none)") << "\n";
+  os << indent << "AreaArrayName: " << (this->AreaArrayName && *this->AreaArrayName ? this->AreaArrayName : "(none)")
+     << "\n";
   os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
   os << indent << "MaximumMemory: ";
   if (this->MaximumMemory < 0.0)

@@ -57,9 +57,12 @@
           <DataType value="vtkUnstructuredGrid"/>
         </DataTypeDomain>
         <Documentation>
-          Polydata in a plane: lines, polylines and polygons give the
-          segments, vertices the isolated points. Triangle strips are
-          ignored. Its point arrays are carried to the mesh.
+          Polydata or an unstructured grid in a plane. A PSLG: lines,
+          polylines and polygons give the segments, vertices the isolated
+          points; triangle strips are ignored. A mesh (an unstructured grid,
+          or polydata of triangles only; see Mesh Input): refined as
+          Triangle's -r does, every vertex kept. 3D cells are an error. Its
+          point arrays are carried to the mesh.
         </Documentation>
       </InputProperty>
 

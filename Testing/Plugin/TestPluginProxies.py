@@ -39,7 +39,7 @@ properties = ["MinimumAngle", "MaximumArea", "MaximumEdgeLength", "MaximumSteine
               "RelocateSteinerPoints",
               "MaximumAngle", "TraceFile", "SegmentSplitting", "Refine",
               "QuadraticTriangles", "SmoothingIterations", "NumberOfThreads", "SizeArrayName", "Plane",
-              "PlanarityTolerance", "MaximumMemory"]
+              "PlanarityTolerance", "MaximumMemory", "MeshInput", "RegionArrayName", "AreaArrayName"]
 inputs = ["Input", "Seeds", "SizeField"]
 failures.check(sorted(mesher.ListProperties()) == sorted(properties + inputs),
                "the filter has exactly the properties %s (got %s)" %
@@ -114,7 +114,8 @@ values = {"MinimumAngle": (27.5, "27.5"), "MaximumArea": (0.25, "0.25"),
           "TraceFile": ("trace.csv", "trace.csv"),
           "SegmentSplitting": (1, "NoBoundary"), "Refine": (0, "Off"),
           "QuadraticTriangles": (1, "On"), "SmoothingIterations": (7, "7"), "SizeArrayName": ("size", "size"),
-          "Plane": (3, "XZ"), "PlanarityTolerance": (0.001, "0.001"), "MaximumMemory": (512, "512 MB")}
+          "Plane": (3, "XZ"), "PlanarityTolerance": (0.001, "0.001"), "MaximumMemory": (512, "512 MB"),
+          "MeshInput": (2, "remesh"), "RegionArrayName": ("Zone", "Zone"), "AreaArrayName": ("Bound", "Bound")}
 before = vtk_settings()
 for name, (value, _) in values.items():
     proxy.GetProperty(name).SetElement(0, value)
@@ -132,7 +133,8 @@ documented = {"MinimumAngle": "20", "MaximumArea": "0", "MaximumEdgeLength": "0"
               "OffCenters": "On", "SteinerPlacement": "locally-optimal", "MaximumAngle": "0", "TraceFile": "(none)",
               "SegmentSplitting": "Allowed", "Refine": "On", "QuadraticTriangles": "Off",
               "SmoothingIterations": "0", "SizeArrayName": "(none)",
-              "Plane": "Auto", "PlanarityTolerance": "1e-06", "MaximumMemory": "0 (the available memory)"}
+              "Plane": "Auto", "PlanarityTolerance": "1e-06", "MaximumMemory": "0 (the available memory)",
+              "MeshInput": "auto", "RegionArrayName": "(none)", "AreaArrayName": "(none)"}
 reset = {name: value for name, value in vtk_settings().items() if name in values}
 failures.check(reset == documented,
                "the XML defaults are the documented VTK defaults %s (got %s)" % (documented, reset))
