@@ -378,6 +378,99 @@ bool refine(vtkRuppertMeshFilter* filter, const vtkRuppertPlanarInput::PlanarGra
   return true;
 }
 
+// Mesh input (vtkRuppertMeshInput.h), step 0: what the cells mean
+// (MeshInput) and, for a mesh, its PSLG; otherwise the polydata is the
+// PSLG (an unstructured grid's cells as polydata).
+bool readInputCells(vtkRuppertMeshFilter* filter, vtkPointSet* input, bool gridInput,
+  vtkRuppertMeshInput::Conversion& conversion, vtkSmartPointer<vtkPolyData>& pslg, bool& meshInput)
+{
+  try
+  {
+    const int mode = vtkRuppertMeshInput::resolveMode(input, filter->GetMeshInput(), gridInput);
+    meshInput = mode != vtkRuppertMeshFilter::CONSTRAIN_EDGES;
+    if (!meshInput)
+    {
+      pslg = vtkRuppertMeshInput::asPolyData(input);
+      return true;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    conversion =
+      vtkRuppertMeshInput::convert(input, mode, filter->GetRegionArrayName(), filter->GetAreaArrayName());
+    pslg = conversion.pslg;
+    vtkDebugWithObjectMacro(filter, "mesh input: " << conversion.cells2d << " cells, " << conversion.constraints
+      << " constraints, " << conversion.regions << " regions, read in "
+      << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s");
+  }
+  catch (const vtkRuppertPlanarInput::GraphError& error)
+  {
+    vtkErrorWithObjectMacro(filter, << error.message);
+    return false;
+  }
+  return true;
+}
+
+// Mesh input, once the plane is known: the region seeds of the cells,
+// projected like the points; the fold check; the cells' area in the plane.
+bool addCellSeeds(vtkRuppertMeshFilter* filter, vtkPointSet* input, const vtkRuppertMeshInput::Conversion& conversion,
+  vtkRuppertPlanarInput::PlanarGraph& graph, double& inputArea)
+{
+  try
+  {
+    vtkRuppertPlanarInput::collectSeedPoints(conversion.seeds, graph.frame, graph.input);
+    inputArea = vtkRuppertMeshInput::checkCells(conversion, input, graph.frame);
+  }
+  catch (const vtkRuppertPlanarInput::GraphError& error)
+  {
+    vtkErrorWithObjectMacro(filter, << error.message);
+    return false;
+  }
+  return true;
+}
+
+// Mesh input: the domain is the union of the cells (the faces holding their
+// seeds); the size field is linear in the input's own triangles unless a
+// SizeField dataset is connected.
+bool meshInputOptions(vtkRuppertMeshFilter* filter, vtkPointSet* input,
+  const vtkRuppertMeshInput::Conversion& conversion, ruppert::MeshOptions& options, vtkDataSet*& sizeInput)
+{
+  options.domain = ruppert::DomainMode::Interior;
+  options.holes = ruppert::HoleRule::RegionSeedsOnly;
+  const char* sizeArray = filter->GetSizeArrayName();
+  if (!sizeInput && sizeArray && *sizeArray)
+  {
+    if (!input->GetPointData()->GetArray(sizeArray))
+    {
+      vtkErrorWithObjectMacro(filter, "the input has no point array '" << sizeArray << "' for the size field");
+      return false;
+    }
+    sizeInput = conversion.triangulated;
+  }
+  return true;
+}
+
+// Mesh input: the mesh covers the union of the cells; cells that overlap
+// without sharing an edge add up to more than that union.
+bool coversTheCells(vtkRuppertMeshFilter* filter, const ruppert::MeshOutput& mesh, double inputArea)
+{
+  double meshArea = 0.0;
+  const std::vector<double>& uv = mesh.points;
+  const std::vector<std::uint32_t>& t = mesh.triangles;
+  for (std::size_t i = 0; i < t.size(); i += 3)
+  {
+    const double* a = &uv[2 * t[i]];
+    const double* b = &uv[2 * t[i + 1]];
+    const double* c = &uv[2 * t[i + 2]];
+    meshArea += 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+  }
+  if (std::abs(meshArea - inputArea) > 1e-9 * inputArea)
+  {
+    vtkErrorWithObjectMacro(filter,
+      "cells overlap: their areas add up to " << inputArea << " but they cover " << meshArea << " of the plane");
+    return false;
+  }
+  return true;
+}
+
 } // namespace
 
 vtkCxxSetObjectMacro(vtkRuppertMeshFilter, Controller, vtkMultiProcessController);
@@ -764,33 +857,13 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
   // What the input's 2D cells mean (MeshInput): a mesh becomes a PSLG whose
   // constrained Delaunay triangulation is that mesh (vtkRuppertMeshInput.h);
   // otherwise the polydata is the PSLG.
-  int mode = CONSTRAIN_EDGES;
   vtkRuppertMeshInput::Conversion conversion;
   vtkSmartPointer<vtkPolyData> pslg;
-  try
+  bool meshInput = false;
+  if (!readInputCells(this, input, gridInput, conversion, pslg, meshInput))
   {
-    mode = vtkRuppertMeshInput::resolveMode(input, this->MeshInput, gridInput);
-    if (mode == CONSTRAIN_EDGES)
-    {
-      pslg = vtkRuppertMeshInput::asPolyData(input);
-    }
-    else
-    {
-      const auto start = std::chrono::steady_clock::now();
-      conversion = vtkRuppertMeshInput::convert(input, mode, this->RegionArrayName, this->AreaArrayName);
-      pslg = conversion.pslg;
-      vtkDebugMacro("mesh input: " << conversion.cells2d << " cells, " << conversion.constraints << " constraints, "
-                                   << conversion.regions << " regions, read in "
-                                   << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
-                                   << " s");
-    }
-  }
-  catch (const vtkRuppertPlanarInput::GraphError& error)
-  {
-    vtkErrorMacro(<< error.message);
     return false;
   }
-  const bool meshInput = mode != CONSTRAIN_EDGES;
 
   // The input's PSLG and seeds in the plane.
   vtkRuppertPlanarInput::PlanarGraph graph;
@@ -809,20 +882,9 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
                     "and polygons describe a PSLG");
   }
   double inputArea = 0.0;
-  if (meshInput)
+  if (meshInput && !addCellSeeds(this, input, conversion, graph, inputArea))
   {
-    try
-    {
-      // The region seeds of the cells, projected like the points; then the
-      // folds, once the plane is known.
-      vtkRuppertPlanarInput::collectSeedPoints(conversion.seeds, graph.frame, graph.input);
-      inputArea = vtkRuppertMeshInput::checkCells(conversion, input, graph.frame);
-    }
-    catch (const vtkRuppertPlanarInput::GraphError& error)
-    {
-      vtkErrorMacro(<< error.message);
-      return false;
-    }
+    return false;
   }
 
   // What the engine is asked for: the properties, the size field, and the
@@ -830,21 +892,12 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
   ruppert::MeshOptions options = engineOptions(this, pslg);
   if (meshInput)
   {
-    // The domain is the union of the cells: the faces holding their seeds.
-    options.domain = ruppert::DomainMode::Interior;
-    options.holes = ruppert::HoleRule::RegionSeedsOnly;
     // The whole mesh on every rank (its fields are carried from the whole
     // input), each keeping its piece.
     partsController = nullptr;
-    if (!sizeInput && this->SizeArrayName && *this->SizeArrayName)
+    if (!meshInputOptions(this, input, conversion, options, sizeInput))
     {
-      // The size field linear in the input's own triangles.
-      if (!input->GetPointData()->GetArray(this->SizeArrayName))
-      {
-        vtkErrorMacro("the input has no point array '" << this->SizeArrayName << "' for the size field");
-        return false;
-      }
-      sizeInput = conversion.triangulated;
+      return false;
     }
   }
   vtkRuppertSizeField sizeField;
@@ -872,26 +925,9 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
   {
     vtkWarningMacro(<< warning);
   }
-  if (meshInput)
+  if (meshInput && !coversTheCells(this, refined.mesh, inputArea))
   {
-    // The mesh covers the union of the cells; cells that overlap without
-    // sharing an edge add up to more than that union.
-    double meshArea = 0.0;
-    const std::vector<double>& uv = refined.mesh.points;
-    const std::vector<std::uint32_t>& t = refined.mesh.triangles;
-    for (std::size_t i = 0; i < t.size(); i += 3)
-    {
-      const double* a = &uv[2 * t[i]];
-      const double* b = &uv[2 * t[i + 1]];
-      const double* c = &uv[2 * t[i + 2]];
-      meshArea += 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-    }
-    if (std::abs(meshArea - inputArea) > 1e-9 * inputArea)
-    {
-      vtkErrorMacro("cells overlap: their areas add up to " << inputArea << " but they cover " << meshArea
-                                                            << " of the plane");
-      return false;
-    }
+    return false;
   }
 
   // The output grid. Carrying point data over may run the engine once more

@@ -233,30 +233,30 @@ vtkSmartPointer<vtkPolyData> asPolyData(vtkPointSet* input)
   return poly;
 }
 
-Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const char* areaArray)
+namespace
 {
-  Conversion out;
-  const vtkIdType pointCount = input->GetNumberOfPoints();
-  const vtkIdType cellCount = input->GetNumberOfCells();
-  if (pointCount >= static_cast<vtkIdType>(kNone) || cellCount >= static_cast<vtkIdType>(kNone))
-  {
-    throw GraphError{ "mesh input: more than 4294967294 points or cells" };
-  }
-  // RegionArrayName empty: the cell array Region when there is one.
-  const bool regionNamed = regionArray && *regionArray;
-  vtkDataArray* region =
-    cellArray(input, regionNamed ? regionArray : "Region", "RegionArrayName", !regionNamed);
-  vtkDataArray* area = cellArray(input, areaArray, "AreaArrayName", false);
 
-  // The cells: the 2D ones as rings of corners (flat, with offsets), lines as
-  // segments, vertices as points.
-  std::vector<std::uint32_t> faceCell;   // 2D cell index -> VTK cell id
+// The input's cells: the 2D ones as rings of corners (flat, with offsets),
+// lines as segments, vertices as points.
+struct CellRings
+{
+  std::vector<std::uint32_t> faceCell; // 2D cell index -> VTK cell id
   std::vector<std::uint32_t> ringStart{ 0 };
   std::vector<std::uint32_t> corners;
   std::vector<std::uint32_t> lineSegments;
   std::vector<std::uint32_t> vertexPoints;
-  vtkNew<vtkIdList> scratch;
   vtkIdType ignoredStrips = 0;
+
+  std::size_t faces() const { return this->faceCell.size(); }
+  const std::uint32_t* ring(std::size_t f) const { return this->corners.data() + this->ringStart[f]; }
+  int size(std::size_t f) const { return static_cast<int>(this->ringStart[f + 1] - this->ringStart[f]); }
+};
+
+CellRings readCells(vtkPointSet* input)
+{
+  CellRings rings;
+  const vtkIdType pointCount = input->GetNumberOfPoints();
+  vtkNew<vtkIdList> scratch;
   auto checked = [&](vtkIdType cell, vtkIdType point) {
     if (point < 0 || point >= pointCount)
     {
@@ -265,7 +265,7 @@ Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const 
     }
     return static_cast<std::uint32_t>(point);
   };
-  for (vtkIdType id = 0; id < cellCount; ++id)
+  for (vtkIdType id = 0; id < input->GetNumberOfCells(); ++id)
   {
     vtkIdType count;
     const vtkIdType* ids;
@@ -274,17 +274,17 @@ Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const 
     const int ring = ringCorners(type, count);
     if (ring >= 3)
     {
-      const std::size_t first = corners.size();
+      const std::size_t first = rings.corners.size();
       for (int i = 0; i < ring; ++i)
       {
-        corners.push_back(checked(id, ids[i]));
+        rings.corners.push_back(checked(id, ids[i]));
       }
       if (type == VTK_PIXEL)
       {
-        std::swap(corners[first + 2], corners[first + 3]);
+        std::swap(rings.corners[first + 2], rings.corners[first + 3]);
       }
-      ringStart.push_back(static_cast<std::uint32_t>(corners.size()));
-      faceCell.push_back(static_cast<std::uint32_t>(id));
+      rings.ringStart.push_back(static_cast<std::uint32_t>(rings.corners.size()));
+      rings.faceCell.push_back(static_cast<std::uint32_t>(id));
     }
     else if (type == VTK_LINE || type == VTK_POLY_LINE)
     {
@@ -293,25 +293,24 @@ Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const 
         const std::uint32_t a = checked(id, ids[i]), b = checked(id, ids[i + 1]);
         if (a != b)
         {
-          lineSegments.push_back(a);
-          lineSegments.push_back(b);
+          rings.lineSegments.insert(rings.lineSegments.end(), { a, b });
         }
       }
       if (count == 1)
       {
-        vertexPoints.push_back(checked(id, ids[0]));
+        rings.vertexPoints.push_back(checked(id, ids[0]));
       }
     }
     else if (type == VTK_VERTEX || type == VTK_POLY_VERTEX)
     {
       for (vtkIdType i = 0; i < count; ++i)
       {
-        vertexPoints.push_back(checked(id, ids[i]));
+        rings.vertexPoints.push_back(checked(id, ids[i]));
       }
     }
     else if (type == VTK_TRIANGLE_STRIP)
     {
-      ++ignoredStrips;
+      ++rings.ignoredStrips;
     }
     else if (type != VTK_EMPTY_CELL && !(ring > 0 && ring < 3))
     {
@@ -319,141 +318,168 @@ Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const 
         ": only triangles, quads, polygons, lines and vertices can be meshed" };
     }
   }
-  const std::size_t faces = faceCell.size();
-  out.cells2d = faces;
-  if (faces == 0)
+  return rings;
+}
+
+// A quad's split (local corner indices, two triangles): the diagonal 0-2
+// unless a half then turns against the quad (its Newell normal), as at a
+// non-convex corner 1 or 3.
+void splitQuad(const double p[4][3], std::vector<int>& local)
+{
+  double normal[3] = { 0, 0, 0 };
+  for (int i = 0; i < 4; ++i)
   {
-    throw GraphError{ "MeshInput Refine/Remesh: the input has no 2D cells (triangles, quads, polygons)" };
+    const double* a = p[i];
+    const double* b = p[(i + 1) % 4];
+    normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  auto turns = [&](int i, int j, int k) {
+    double u[3], v[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      u[d] = p[j][d] - p[i][d];
+      v[d] = p[k][d] - p[i][d];
+    }
+    const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+    return w[0] * normal[0] + w[1] * normal[1] + w[2] * normal[2] > 0.0;
+  };
+  local = turns(0, 1, 2) && turns(0, 2, 3) ? std::vector<int>{ 0, 1, 2, 0, 2, 3 }
+                                           : std::vector<int>{ 1, 2, 3, 1, 3, 0 };
+}
+
+// Splits the 2D cells into triangles (see the header) and lists every cell
+// edge with the corner opposite it in the split.
+class CellSplitter
+{
+public:
+  explicit CellSplitter(vtkPoints* points)
+    : Points(points)
+  {
   }
 
-  // Each 2D cell split into triangles (see the header), and for every cell
-  // edge the corner opposite it in the split.
-  vtkPoints* points = input->GetPoints();
-  out.triangles.reserve(3 * faces);
-  out.triangleCell.reserve(faces);
-  std::vector<EdgeRecord> edges;
-  edges.reserve(corners.size());
-  std::vector<std::uint32_t> opposite;
-  std::vector<int> local;
-  vtkNew<vtkPolygon> polygon;
-  vtkNew<vtkIdList> earTriangles;
-  auto point = [&](std::uint32_t id, double p[3]) { points->GetPoint(id, p); };
-  for (std::size_t f = 0; f < faces; ++f)
+  void split(const CellRings& rings, Conversion& out, std::vector<EdgeRecord>& edges)
   {
-    const std::uint32_t* c = corners.data() + ringStart[f];
-    const int n = static_cast<int>(ringStart[f + 1] - ringStart[f]);
-    local.clear();
+    out.triangles.reserve(3 * rings.faces());
+    out.triangleCell.reserve(rings.faces());
+    edges.reserve(rings.corners.size());
+    for (std::size_t f = 0; f < rings.faces(); ++f)
+    {
+      const std::uint32_t* c = rings.ring(f);
+      const int n = rings.size(f);
+      this->splitRing(c, n);
+      this->Opposite.assign(static_cast<std::size_t>(n), kNone);
+      for (std::size_t t = 0; t < this->Local.size(); t += 3)
+      {
+        for (int e = 0; e < 3; ++e)
+        {
+          const int i = this->Local[t + e], j = this->Local[t + (e + 1) % 3], k = this->Local[t + (e + 2) % 3];
+          if (j == (i + 1) % n)
+          {
+            this->Opposite[static_cast<std::size_t>(i)] = c[k];
+          }
+          else if (i == (j + 1) % n)
+          {
+            this->Opposite[static_cast<std::size_t>(j)] = c[k];
+          }
+        }
+        out.triangles.insert(out.triangles.end(), { c[this->Local[t]], c[this->Local[t + 1]], c[this->Local[t + 2]] });
+        out.triangleCell.push_back(rings.faceCell[f]);
+        out.triangleFace.push_back(static_cast<std::uint32_t>(f));
+      }
+      for (int e = 0; e < n; ++e)
+      {
+        const std::uint32_t a = c[e], b = c[(e + 1) % n];
+        if (a != b)
+        {
+          const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+          edges.push_back({ key, static_cast<std::uint32_t>(f), this->Opposite[static_cast<std::size_t>(e)] });
+        }
+      }
+    }
+  }
+
+private:
+  // this->Local: the ring's triangles as local corner indices.
+  void splitRing(const std::uint32_t* c, int n)
+  {
+    this->Local.clear();
     if (n == 3)
     {
-      local = { 0, 1, 2 };
+      this->Local = { 0, 1, 2 };
+      return;
     }
-    else if (n == 4)
+    if (n == 4)
     {
-      // The diagonal 0-2 unless a half then turns against the quad (Newell
-      // normal): a non-convex quad at corner 1 or 3.
       double p[4][3];
       for (int i = 0; i < 4; ++i)
       {
-        point(c[i], p[i]);
+        this->Points->GetPoint(c[i], p[i]);
       }
-      double normal[3] = { 0, 0, 0 };
-      for (int i = 0; i < 4; ++i)
-      {
-        const double* a = p[i];
-        const double* b = p[(i + 1) % 4];
-        normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
-        normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
-        normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
-      }
-      auto turns = [&](int i, int j, int k) {
-        double u[3], v[3], w[3];
-        for (int d = 0; d < 3; ++d)
-        {
-          u[d] = p[j][d] - p[i][d];
-          v[d] = p[k][d] - p[i][d];
-        }
-        w[0] = u[1] * v[2] - u[2] * v[1];
-        w[1] = u[2] * v[0] - u[0] * v[2];
-        w[2] = u[0] * v[1] - u[1] * v[0];
-        return w[0] * normal[0] + w[1] * normal[1] + w[2] * normal[2] > 0.0;
-      };
-      if (turns(0, 1, 2) && turns(0, 2, 3))
-      {
-        local = { 0, 1, 2, 0, 2, 3 };
-      }
-      else
-      {
-        local = { 1, 2, 3, 1, 3, 0 };
-      }
+      splitQuad(p, this->Local);
+      return;
     }
-    else
+    this->Polygon->PointIds->SetNumberOfIds(n);
+    this->Polygon->Points->SetNumberOfPoints(n);
+    for (int i = 0; i < n; ++i)
     {
-      polygon->PointIds->SetNumberOfIds(n);
-      polygon->Points->SetNumberOfPoints(n);
-      for (int i = 0; i < n; ++i)
-      {
-        double p[3];
-        point(c[i], p);
-        polygon->PointIds->SetId(i, i);
-        polygon->Points->SetPoint(i, p);
-      }
-      earTriangles->Reset();
-      if (polygon->Triangulate(earTriangles) && earTriangles->GetNumberOfIds() == 3 * (n - 2))
-      {
-        for (vtkIdType i = 0; i < earTriangles->GetNumberOfIds(); ++i)
-        {
-          local.push_back(static_cast<int>(earTriangles->GetId(i)));
-        }
-      }
-      else
-      {
-        for (int i = 1; i + 1 < n; ++i) // a degenerate polygon: a fan
-        {
-          local.insert(local.end(), { 0, i, i + 1 });
-        }
-      }
+      this->Polygon->PointIds->SetId(i, i);
+      this->Polygon->Points->SetPoint(i, this->Points->GetPoint(c[i]));
     }
-    opposite.assign(static_cast<std::size_t>(n), kNone);
-    for (std::size_t t = 0; t < local.size(); t += 3)
+    this->Ears->Reset();
+    if (this->Polygon->Triangulate(this->Ears) && this->Ears->GetNumberOfIds() == 3 * (n - 2))
     {
-      for (int e = 0; e < 3; ++e)
+      for (vtkIdType i = 0; i < this->Ears->GetNumberOfIds(); ++i)
       {
-        const int i = local[t + e], j = local[t + (e + 1) % 3], k = local[t + (e + 2) % 3];
-        if (j == (i + 1) % n)
-        {
-          opposite[static_cast<std::size_t>(i)] = c[k];
-        }
-        else if (i == (j + 1) % n)
-        {
-          opposite[static_cast<std::size_t>(j)] = c[k];
-        }
+        this->Local.push_back(static_cast<int>(this->Ears->GetId(i)));
       }
-      out.triangles.insert(out.triangles.end(), { c[local[t]], c[local[t + 1]], c[local[t + 2]] });
-      out.triangleCell.push_back(faceCell[f]);
+      return;
     }
-    for (int e = 0; e < n; ++e)
+    for (int i = 1; i + 1 < n; ++i) // a degenerate polygon: a fan
     {
-      const std::uint32_t a = c[e], b = c[(e + 1) % n];
-      if (a == b)
-      {
-        continue;
-      }
-      const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-      edges.push_back({ key, static_cast<std::uint32_t>(f), opposite[static_cast<std::size_t>(e)] });
+      this->Local.insert(this->Local.end(), { 0, i, i + 1 });
     }
   }
 
-  // The edge table: runs of equal keys are one edge and its cells.
+  vtkPoints* Points;
+  vtkNew<vtkPolygon> Polygon;
+  vtkNew<vtkIdList> Ears;
+  std::vector<int> Local;
+  std::vector<std::uint32_t> Opposite;
+};
+
+// What makes two cells one region: the RegionArray value and the AreaArray
+// bound.
+struct RegionKey
+{
+  vtkDataArray* region;
+  vtkDataArray* area;
+  const std::vector<std::uint32_t>& faceCell;
+
+  double regionOf(std::uint32_t f) const { return this->region ? this->region->GetComponent(this->faceCell[f], 0) : 0.0; }
+  double boundOf(std::uint32_t f) const
+  {
+    const double bound = this->area ? this->area->GetComponent(this->faceCell[f], 0) : 0.0;
+    return bound > 0.0 ? bound : 0.0; // <= 0 (or NaN): no bound of its own
+  }
+  bool same(std::uint32_t f, std::uint32_t g) const
+  {
+    const double rf = this->regionOf(f), rg = this->regionOf(g);
+    return (rf == rg || (std::isnan(rf) && std::isnan(rg))) && this->boundOf(f) == this->boundOf(g);
+  }
+};
+
+// The edge table: sorted, runs of equal keys are one edge and its cells. A
+// boundary edge or one between regions is a constraint; cells across any
+// other are joined (`parent`, a union-find). Shared edges are kept for the
+// fold check.
+std::vector<std::uint32_t> constraintsOf(std::vector<EdgeRecord>& edges, const RegionKey& key,
+  std::vector<std::uint32_t>& parent, Conversion& out)
+{
   std::sort(edges.begin(), edges.end(), [](const EdgeRecord& x, const EdgeRecord& y) {
     return x.key < y.key || (x.key == y.key && x.face < y.face);
   });
-  auto regionOf = [&](std::uint32_t f) { return region ? region->GetComponent(faceCell[f], 0) : 0.0; };
-  auto boundOf = [&](std::uint32_t f) {
-    const double bound = area ? area->GetComponent(faceCell[f], 0) : 0.0;
-    return bound > 0.0 ? bound : 0.0; // <= 0 (or NaN): no bound of its own
-  };
-  std::vector<std::uint32_t> parent(faces);
-  std::iota(parent.begin(), parent.end(), 0u);
   std::vector<std::uint32_t> constraints;
   for (std::size_t r = 0; r < edges.size();)
   {
@@ -471,55 +497,43 @@ Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const 
               << " cells (";
       for (std::size_t i = r; i < end && i < r + 4; ++i)
       {
-        message << (i > r ? ", " : "") << faceCell[edges[i].face];
+        message << (i > r ? ", " : "") << key.faceCell[edges[i].face];
       }
       message << (end - r > 4 ? ", ...)" : ")");
       throw GraphError{ message.str() };
     }
+    const std::uint32_t f = edges[r].face;
     if (end - r == 2)
     {
-      const std::uint32_t f = edges[r].face, g = edges[r + 1].face;
-      out.sharedEdges.insert(
-        out.sharedEdges.end(), { a, b, edges[r].opposite, edges[r + 1].opposite, faceCell[f], faceCell[g] });
-      const double rf = regionOf(f), rg = regionOf(g);
-      const bool sameRegion = (rf == rg || (std::isnan(rf) && std::isnan(rg))) && boundOf(f) == boundOf(g);
-      if (sameRegion)
-      {
-        parent[findRoot(parent, f)] = findRoot(parent, g);
-      }
-      else
-      {
-        constraints.insert(constraints.end(), { a, b });
-      }
+      const std::uint32_t g = edges[r + 1].face;
+      out.sharedEdges.insert(out.sharedEdges.end(),
+        { a, b, edges[r].opposite, edges[r + 1].opposite, key.faceCell[f], key.faceCell[g] });
+    }
+    if (end - r == 2 && key.same(f, edges[r + 1].face))
+    {
+      parent[findRoot(parent, f)] = findRoot(parent, edges[r + 1].face);
     }
     else
     {
-      constraints.insert(constraints.end(), { a, b }); // a boundary edge
+      constraints.insert(constraints.end(), { a, b }); // a boundary edge, or a region border
     }
     r = end;
   }
-  out.constraints = constraints.size() / 2 + lineSegments.size() / 2;
+  return constraints;
+}
 
-  // One seed per connected set: the centroid of its largest triangle.
-  std::vector<std::uint32_t> component(faces, kNone);
-  std::vector<std::uint32_t> best;     // per component: its largest triangle
+// One seed per connected set of cells: the centroid of its largest
+// triangle, with the set's region value (else its index) and bound.
+vtkSmartPointer<vtkPolyData> regionSeeds(
+  vtkPoints* points, const Conversion& out, const RegionKey& key, std::vector<std::uint32_t>& parent)
+{
+  std::vector<std::uint32_t> component(parent.size(), kNone);
+  std::vector<std::uint32_t> best;      // per component: its largest triangle
   std::vector<double> bestArea;
   std::vector<std::uint32_t> firstFace; // per component: a cell of it (region, bound)
-  std::vector<std::uint32_t> faceOfTriangle(out.triangleCell.size());
-  {
-    std::size_t t = 0;
-    for (std::size_t f = 0; f < faces; ++f)
-    {
-      const std::size_t n = ringStart[f + 1] - ringStart[f];
-      for (std::size_t i = 0; i < n - 2; ++i)
-      {
-        faceOfTriangle[t++] = static_cast<std::uint32_t>(f);
-      }
-    }
-  }
   for (std::size_t t = 0; t < out.triangleCell.size(); ++t)
   {
-    const std::uint32_t f = faceOfTriangle[t];
+    const std::uint32_t f = out.triangleFace[t];
     const std::uint32_t root = findRoot(parent, f);
     if (component[root] == kNone)
     {
@@ -532,14 +546,10 @@ Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const 
     double p[3][3];
     for (int i = 0; i < 3; ++i)
     {
-      point(out.triangles[3 * t + static_cast<std::size_t>(i)], p[i]);
+      points->GetPoint(out.triangles[3 * t + static_cast<std::size_t>(i)], p[i]);
     }
-    double u[3], v[3];
-    for (int d = 0; d < 3; ++d)
-    {
-      u[d] = p[1][d] - p[0][d];
-      v[d] = p[2][d] - p[0][d];
-    }
+    const double u[3] = { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] };
+    const double v[3] = { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] };
     const double cx = u[1] * v[2] - u[2] * v[1], cy = u[2] * v[0] - u[0] * v[2], cz = u[0] * v[1] - u[1] * v[0];
     const double twiceArea = std::sqrt(cx * cx + cy * cy + cz * cz);
     if (twiceArea > bestArea[k])
@@ -548,9 +558,7 @@ Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const 
       best[k] = static_cast<std::uint32_t>(t);
     }
   }
-  out.regions = best.size();
-
-  out.seeds = vtkSmartPointer<vtkPolyData>::New();
+  auto seeds = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> seedPoints;
   seedPoints->SetDataTypeToDouble();
   vtkNew<vtkDoubleArray> seedRegion, seedArea;
@@ -562,28 +570,33 @@ Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const 
     for (int i = 0; i < 3; ++i)
     {
       double p[3];
-      point(out.triangles[3 * best[k] + static_cast<std::size_t>(i)], p);
+      points->GetPoint(out.triangles[3 * best[k] + static_cast<std::size_t>(i)], p);
       for (int d = 0; d < 3; ++d)
       {
         centroid[d] += p[d] / 3.0;
       }
     }
     seedPoints->InsertNextPoint(centroid);
-    const double value = region ? regionOf(firstFace[k]) : static_cast<double>(k);
+    const double value = key.region ? key.regionOf(firstFace[k]) : static_cast<double>(k);
     seedRegion->InsertNextValue(std::isnan(value) ? 0.0 : value);
-    seedArea->InsertNextValue(boundOf(firstFace[k]));
+    seedArea->InsertNextValue(key.boundOf(firstFace[k]));
   }
-  out.seeds->SetPoints(seedPoints);
-  out.seeds->GetPointData()->AddArray(seedRegion);
-  out.seeds->GetPointData()->AddArray(seedArea);
+  seeds->SetPoints(seedPoints);
+  seeds->GetPointData()->AddArray(seedRegion);
+  seeds->GetPointData()->AddArray(seedArea);
+  return seeds;
+}
 
-  // The PSLG: the input's points, its vertices (every cell point when
-  // refining), the constraints as lines.
-  out.pslg = vtkSmartPointer<vtkPolyData>::New();
-  out.pslg->SetPoints(points);
-  out.pslg->GetFieldData()->ShallowCopy(input->GetFieldData());
+// The PSLG: the input's points, its vertices (every cell point when
+// refining), the constraints and the input's lines as lines.
+vtkSmartPointer<vtkPolyData> planarGraph(vtkPointSet* input, const CellRings& rings,
+  const std::vector<std::uint32_t>& constraints, bool keepCellPoints)
+{
+  auto pslg = vtkSmartPointer<vtkPolyData>::New();
+  pslg->SetPoints(input->GetPoints());
+  pslg->GetFieldData()->ShallowCopy(input->GetFieldData());
   vtkNew<vtkCellArray> verts, lines;
-  std::vector<std::uint8_t> used(static_cast<std::size_t>(pointCount), 0);
+  std::vector<std::uint8_t> used(static_cast<std::size_t>(input->GetNumberOfPoints()), 0);
   auto vertex = [&](std::uint32_t id) {
     if (!used[id])
     {
@@ -592,51 +605,89 @@ Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const 
       verts->InsertCellPoint(id);
     }
   };
-  if (mode == vtkRuppertMeshFilter::REFINE_MESH)
+  if (keepCellPoints)
   {
-    for (const std::uint32_t id : corners)
+    for (const std::uint32_t id : rings.corners)
     {
       vertex(id);
     }
   }
-  for (const std::uint32_t id : vertexPoints)
+  for (const std::uint32_t id : rings.vertexPoints)
   {
     vertex(id);
   }
-  auto addLines = [&](const std::vector<std::uint32_t>& pairs) {
-    for (std::size_t i = 0; i < pairs.size(); i += 2)
+  for (const std::vector<std::uint32_t>* pairs : { &constraints, &rings.lineSegments })
+  {
+    for (std::size_t i = 0; i < pairs->size(); i += 2)
     {
-      const vtkIdType line[2] = { pairs[i], pairs[i + 1] };
+      const vtkIdType line[2] = { (*pairs)[i], (*pairs)[i + 1] };
       lines->InsertNextCell(2, line);
     }
-  };
-  addLines(constraints);
-  addLines(lineSegments);
-  out.pslg->SetVerts(verts);
-  out.pslg->SetLines(lines);
-  if (ignoredStrips > 0)
+  }
+  pslg->SetVerts(verts);
+  pslg->SetLines(lines);
+  if (rings.ignoredStrips > 0)
   {
-    vtkNew<vtkCellArray> strips;
-    for (vtkIdType i = 0; i < ignoredStrips; ++i)
+    vtkNew<vtkCellArray> strips; // counted by the PSLG reading's warning
+    for (vtkIdType i = 0; i < rings.ignoredStrips; ++i)
     {
-      strips->InsertNextCell(0); // counted by the PSLG reading's warning
+      strips->InsertNextCell(0);
     }
-    out.pslg->SetStrips(strips);
+    pslg->SetStrips(strips);
   }
+  return pslg;
+}
 
-  // The split triangles in 3D with the input's point data: the size field's
-  // background.
-  out.triangulated = vtkSmartPointer<vtkPolyData>::New();
-  out.triangulated->SetPoints(points);
-  out.triangulated->GetPointData()->ShallowCopy(input->GetPointData());
-  vtkNew<vtkCellArray> triangles;
-  triangles->AllocateExact(static_cast<vtkIdType>(out.triangleCell.size()), static_cast<vtkIdType>(out.triangles.size()));
-  for (std::size_t t = 0; t < out.triangles.size(); t += 3)
+// The split triangles in 3D with the input's point data: the size field's
+// background.
+vtkSmartPointer<vtkPolyData> triangulation(vtkPointSet* input, const std::vector<std::uint32_t>& triangles)
+{
+  auto triangulated = vtkSmartPointer<vtkPolyData>::New();
+  triangulated->SetPoints(input->GetPoints());
+  triangulated->GetPointData()->ShallowCopy(input->GetPointData());
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(static_cast<vtkIdType>(triangles.size() / 3), static_cast<vtkIdType>(triangles.size()));
+  for (std::size_t t = 0; t < triangles.size(); t += 3)
   {
-    const vtkIdType tri[3] = { out.triangles[t], out.triangles[t + 1], out.triangles[t + 2] };
-    triangles->InsertNextCell(3, tri);
+    const vtkIdType tri[3] = { triangles[t], triangles[t + 1], triangles[t + 2] };
+    cells->InsertNextCell(3, tri);
   }
-  out.triangulated->SetPolys(triangles);
+  triangulated->SetPolys(cells);
+  return triangulated;
+}
+
+} // namespace
+
+Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const char* areaArray)
+{
+  if (input->GetNumberOfPoints() >= static_cast<vtkIdType>(kNone) ||
+    input->GetNumberOfCells() >= static_cast<vtkIdType>(kNone))
+  {
+    throw GraphError{ "mesh input: more than 4294967294 points or cells" };
+  }
+  // RegionArrayName empty: the cell array Region when there is one.
+  const bool regionNamed = regionArray && *regionArray;
+  vtkDataArray* region = cellArray(input, regionNamed ? regionArray : "Region", "RegionArrayName", !regionNamed);
+  vtkDataArray* area = cellArray(input, areaArray, "AreaArrayName", false);
+
+  const CellRings rings = readCells(input);
+  Conversion out;
+  out.cells2d = rings.faces();
+  if (rings.faces() == 0)
+  {
+    throw GraphError{ "MeshInput Refine/Remesh: the input has no 2D cells (triangles, quads, polygons)" };
+  }
+  std::vector<EdgeRecord> edges;
+  CellSplitter(input->GetPoints()).split(rings, out, edges);
+  const RegionKey key{ region, area, rings.faceCell };
+  std::vector<std::uint32_t> parent(rings.faces());
+  std::iota(parent.begin(), parent.end(), 0u);
+  const std::vector<std::uint32_t> constraints = constraintsOf(edges, key, parent, out);
+  out.constraints = constraints.size() / 2 + rings.lineSegments.size() / 2;
+  out.seeds = regionSeeds(input->GetPoints(), out, key, parent);
+  out.regions = static_cast<std::size_t>(out.seeds->GetNumberOfPoints());
+  out.pslg = planarGraph(input, rings, constraints, mode == vtkRuppertMeshFilter::REFINE_MESH);
+  out.triangulated = triangulation(input, out.triangles);
   return out;
 }
 
@@ -696,37 +747,38 @@ double checkCells(const Conversion& conversion, vtkPointSet* input, const vtkRup
   return total;
 }
 
-std::size_t transferFields(vtkPointSet* input, const Conversion& conversion,
-  const vtkRuppertPlanarInput::PlaneFrame& frame, vtkUnstructuredGrid* output)
+namespace
 {
-  const vtkIdType vertexCount = output->GetNumberOfPoints();
-  const vtkIdType cellCount = output->GetNumberOfCells();
-  // The input triangles in the plane, located by a static cell locator.
-  vtkNew<vtkPolyData> flat;
-  flat->SetPoints(planePoints(input, frame));
-  flat->SetPolys(conversion.triangulated->GetPolys());
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(flat);
-  locator->BuildLocator();
-  const double* bounds = flat->GetBounds();
-  const double diagonal = std::hypot(bounds[1] - bounds[0], bounds[3] - bounds[2]);
-  const double tol2 = (1e-9 * diagonal) * (1e-9 * diagonal);
-  const double* uv = vtkDoubleArray::SafeDownCast(flat->GetPoints()->GetData())->GetPointer(0);
-  const std::vector<std::uint32_t>& tri = conversion.triangles;
 
-  // The input triangle holding (u, v), and the barycentric weights there
-  // (clamped to the triangle when it is only the closest one).
-  vtkNew<vtkGenericCell> cell;
-  std::size_t missed = 0;
-  auto locate = [&](double x[3], double weights[3]) -> vtkIdType {
+// The input triangles in the plane, located by a static cell locator: the
+// one holding (u, v) and the barycentric weights there (clamped to the
+// triangle when it is only the closest one).
+class TriangleLocator
+{
+public:
+  TriangleLocator(vtkPointSet* input, const Conversion& conversion, const vtkRuppertPlanarInput::PlaneFrame& frame)
+    : Triangles(conversion.triangles)
+  {
+    this->Flat->SetPoints(planePoints(input, frame));
+    this->Flat->SetPolys(conversion.triangulated->GetPolys());
+    this->Locator->SetDataSet(this->Flat);
+    this->Locator->BuildLocator();
+    const double* bounds = this->Flat->GetBounds();
+    const double diagonal = std::hypot(bounds[1] - bounds[0], bounds[3] - bounds[2]);
+    this->Tolerance2 = (1e-9 * diagonal) * (1e-9 * diagonal);
+    this->UV = vtkDoubleArray::SafeDownCast(this->Flat->GetPoints()->GetData())->GetPointer(0);
+  }
+
+  vtkIdType locate(double x[3], double weights[3])
+  {
     int subId;
     double pcoords[3];
-    vtkIdType t = locator->FindCell(x, tol2, cell, subId, pcoords, weights);
+    vtkIdType t = this->Locator->FindCell(x, this->Tolerance2, this->Cell, subId, pcoords, weights);
     if (t < 0)
     {
       double closest[3], dist2;
-      locator->FindClosestPoint(x, closest, cell, t, subId, dist2);
-      ++missed;
+      this->Locator->FindClosestPoint(x, closest, this->Cell, t, subId, dist2);
+      ++this->Missed;
       if (t < 0)
       {
         return -1;
@@ -734,10 +786,11 @@ std::size_t transferFields(vtkPointSet* input, const Conversion& conversion,
       x[0] = closest[0];
       x[1] = closest[1];
     }
-    const double* a = uv + 3 * static_cast<std::size_t>(tri[3 * t]);
-    const double* b = uv + 3 * static_cast<std::size_t>(tri[3 * t + 1]);
-    const double* c = uv + 3 * static_cast<std::size_t>(tri[3 * t + 2]);
+    const double* a = this->corner(t, 0);
+    const double* b = this->corner(t, 1);
+    const double* c = this->corner(t, 2);
     const double whole = orient(a, b, c);
+    weights[0] = weights[1] = weights[2] = 1.0 / 3.0;
     if (whole != 0.0)
     {
       weights[0] = std::max(0.0, orient(x, b, c) / whole);
@@ -749,59 +802,87 @@ std::size_t transferFields(vtkPointSet* input, const Conversion& conversion,
         weights[i] = sum > 0.0 ? weights[i] / sum : 1.0 / 3.0;
       }
     }
-    else
-    {
-      weights[0] = weights[1] = weights[2] = 1.0 / 3.0;
-    }
     return t;
-  };
-
-  // Point data: exact at the input's vertices, linear in its triangles
-  // elsewhere.
-  vtkPointData* inPoints = input->GetPointData();
-  vtkPointData* outPoints = output->GetPointData();
-  if (inPoints->GetNumberOfArrays() > 0 && vertexCount > 0)
-  {
-    auto* inputIds = vtkIdTypeArray::SafeDownCast(outPoints->GetArray("InputPointId"));
-    vtkNew<vtkPointData> carried;
-    carried->InterpolateAllocate(inPoints, vertexCount);
-    vtkNew<vtkIdList> corners;
-    corners->SetNumberOfIds(3);
-    vtkNew<vtkIdList> one;
-    one->SetNumberOfIds(1);
-    const double unit[1] = { 1.0 };
-    for (vtkIdType v = 0; v < vertexCount; ++v)
-    {
-      const vtkIdType inputId = inputIds ? inputIds->GetValue(v) : -1;
-      if (inputId >= 0)
-      {
-        one->SetId(0, inputId);
-        carried->InterpolatePoint(inPoints, v, one, const_cast<double*>(unit));
-        continue;
-      }
-      double p[3], x[3] = { 0, 0, 0 }, weights[3];
-      output->GetPoint(v, p);
-      frame.project(p, x[0], x[1]);
-      const vtkIdType t = locate(x, weights);
-      for (int i = 0; i < 3; ++i)
-      {
-        corners->SetId(i, t < 0 ? 0 : tri[3 * static_cast<std::size_t>(t) + static_cast<std::size_t>(i)]);
-      }
-      carried->InterpolatePoint(inPoints, v, corners, weights);
-    }
-    for (int i = 0; i < carried->GetNumberOfArrays(); ++i)
-    {
-      vtkAbstractArray* array = carried->GetAbstractArray(i);
-      if (array->GetName() && !outPoints->GetAbstractArray(array->GetName()))
-      {
-        outPoints->AddArray(array); // the filter's own arrays win a name clash
-      }
-    }
   }
 
-  // Cell data and InputCellId: the input cell holding each centroid.
+  std::size_t Missed = 0;
+
+private:
+  const double* corner(vtkIdType t, int i) const
+  {
+    return this->UV + 3 * static_cast<std::size_t>(this->Triangles[3 * static_cast<std::size_t>(t) + i]);
+  }
+
+  const std::vector<std::uint32_t>& Triangles;
+  vtkNew<vtkPolyData> Flat;
+  vtkNew<vtkStaticCellLocator> Locator;
+  vtkNew<vtkGenericCell> Cell;
+  double Tolerance2 = 0.0;
+  const double* UV = nullptr;
+};
+
+// Adds `from`'s arrays to `to` but those whose name `to` has (the filter's
+// own arrays win a name clash).
+void addMissingArrays(vtkDataSetAttributes* from, vtkDataSetAttributes* to)
+{
+  for (int i = 0; i < from->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* array = from->GetAbstractArray(i);
+    if (array->GetName() && !to->GetAbstractArray(array->GetName()))
+    {
+      to->AddArray(array);
+    }
+  }
+}
+
+// Point data: exact at the input's vertices (InputPointId), linear in its
+// triangles elsewhere.
+void transferPoints(vtkPointSet* input, const Conversion& conversion, const vtkRuppertPlanarInput::PlaneFrame& frame,
+  TriangleLocator& locator, vtkUnstructuredGrid* output)
+{
+  vtkPointData* inPoints = input->GetPointData();
+  vtkPointData* outPoints = output->GetPointData();
+  const vtkIdType vertexCount = output->GetNumberOfPoints();
+  if (inPoints->GetNumberOfArrays() == 0 || vertexCount == 0)
+  {
+    return;
+  }
+  auto* inputIds = vtkIdTypeArray::SafeDownCast(outPoints->GetArray("InputPointId"));
+  vtkNew<vtkPointData> carried;
+  carried->InterpolateAllocate(inPoints, vertexCount);
+  vtkNew<vtkIdList> corners;
+  corners->SetNumberOfIds(3);
+  vtkNew<vtkIdList> one;
+  one->SetNumberOfIds(1);
+  double unit[1] = { 1.0 };
+  for (vtkIdType v = 0; v < vertexCount; ++v)
+  {
+    const vtkIdType inputId = inputIds ? inputIds->GetValue(v) : -1;
+    if (inputId >= 0)
+    {
+      one->SetId(0, inputId);
+      carried->InterpolatePoint(inPoints, v, one, unit); // weight 1: the value itself
+      continue;
+    }
+    double p[3], x[3] = { 0, 0, 0 }, weights[3];
+    output->GetPoint(v, p);
+    frame.project(p, x[0], x[1]);
+    const vtkIdType t = locator.locate(x, weights);
+    for (int i = 0; i < 3; ++i)
+    {
+      corners->SetId(i, t < 0 ? 0 : conversion.triangles[3 * static_cast<std::size_t>(t) + static_cast<std::size_t>(i)]);
+    }
+    carried->InterpolatePoint(inPoints, v, corners, weights);
+  }
+  addMissingArrays(carried, outPoints);
+}
+
+// Cell data and InputCellId: the input cell holding each centroid.
+void transferCells(vtkPointSet* input, const Conversion& conversion, const vtkRuppertPlanarInput::PlaneFrame& frame,
+  TriangleLocator& locator, vtkUnstructuredGrid* output)
+{
   vtkCellData* inCells = input->GetCellData();
-  vtkCellData* outCells = output->GetCellData();
+  const vtkIdType cellCount = output->GetNumberOfCells();
   vtkNew<vtkIdTypeArray> inputCellIds;
   inputCellIds->SetName("InputCellId");
   inputCellIds->SetNumberOfValues(cellCount);
@@ -826,7 +907,7 @@ std::size_t transferFields(vtkPointSet* input, const Conversion& conversion,
       x[1] += v / static_cast<double>(corners);
     }
     double weights[3];
-    const vtkIdType t = locate(x, weights);
+    const vtkIdType t = locator.locate(x, weights);
     const vtkIdType source = t < 0 ? -1 : conversion.triangleCell[static_cast<std::size_t>(t)];
     inputCellIds->SetValue(c, source);
     if (copyCells)
@@ -834,16 +915,19 @@ std::size_t transferFields(vtkPointSet* input, const Conversion& conversion,
       copied->CopyData(inCells, source < 0 ? 0 : source, c);
     }
   }
-  for (int i = 0; i < copied->GetNumberOfArrays(); ++i)
-  {
-    vtkAbstractArray* array = copied->GetAbstractArray(i);
-    if (array->GetName() && !outCells->GetAbstractArray(array->GetName()))
-    {
-      outCells->AddArray(array);
-    }
-  }
-  outCells->AddArray(inputCellIds);
-  return missed;
+  addMissingArrays(copied, output->GetCellData());
+  output->GetCellData()->AddArray(inputCellIds);
+}
+
+} // namespace
+
+std::size_t transferFields(vtkPointSet* input, const Conversion& conversion,
+  const vtkRuppertPlanarInput::PlaneFrame& frame, vtkUnstructuredGrid* output)
+{
+  TriangleLocator locator(input, conversion, frame);
+  transferPoints(input, conversion, frame, locator, output);
+  transferCells(input, conversion, frame, locator, output);
+  return locator.Missed;
 }
 
 } // namespace vtkRuppertMeshInput

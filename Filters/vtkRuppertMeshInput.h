@@ -85,6 +85,7 @@ struct Conversion
   vtkSmartPointer<vtkPolyData> triangulated;
   std::vector<std::uint32_t> triangles;    // VTK point ids, three per triangle
   std::vector<std::uint32_t> triangleCell; // the input cell of each triangle
+  std::vector<std::uint32_t> triangleFace; // the 2D cell (index among the 2D cells) of each triangle
   // Every interior (shared, free or not) cell edge: a, b, the opposite
   // corners c, d of the triangles on either side, and the two cells; for the
   // fold check.

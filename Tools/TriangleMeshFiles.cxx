@@ -73,11 +73,10 @@ private:
   std::size_t Number = 0;
 };
 
-} // namespace
-
-vtkSmartPointer<vtkUnstructuredGrid> readTriangleMesh(const std::string& elePath)
+// The .node file's vertices as the grid's points (and NodeAttribute<i>
+// arrays); returns the index of each node id.
+std::unordered_map<std::int64_t, vtkIdType> readNodes(const std::string& base, vtkUnstructuredGrid* grid)
 {
-  const std::string base = elePath.substr(0, elePath.size() - 4);
   ruppert::PolyFile nodes;
   try
   {
@@ -95,7 +94,6 @@ vtkSmartPointer<vtkUnstructuredGrid> readTriangleMesh(const std::string& elePath
     indexOfId.emplace(nodes.vertexIds[i], static_cast<vtkIdType>(i));
   }
 
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(vertexCount));
@@ -115,8 +113,14 @@ vtkSmartPointer<vtkUnstructuredGrid> readTriangleMesh(const std::string& elePath
     }
     grid->GetPointData()->AddArray(attribute);
   }
+  return indexOfId;
+}
 
-  // The .ele file.
+// The .ele file's triangles as the grid's cells (and TriangleAttribute<i>
+// arrays); returns the cell of each triangle id.
+std::unordered_map<std::int64_t, vtkIdType> readTriangles(const std::string& elePath, const std::string& base,
+  const std::unordered_map<std::int64_t, vtkIdType>& indexOfId, vtkUnstructuredGrid* grid)
+{
   Lines ele(elePath);
   std::istringstream words;
   long long triangleCount = 0, corners = 0, attributeCount = 0;
@@ -184,10 +188,16 @@ vtkSmartPointer<vtkUnstructuredGrid> readTriangleMesh(const std::string& elePath
   {
     grid->GetCellData()->AddArray(attribute);
   }
+  return cellOfId;
+}
 
-  // The optional .area file: a bound per triangle, by triangle id.
-  const std::string areaPath = base + ".area";
-  if (std::ifstream(areaPath))
+// The optional .area file: a bound per triangle, by triangle id, as the
+// cell array TriangleMaxArea.
+void readAreas(const std::string& areaPath, const std::string& elePath,
+  const std::unordered_map<std::int64_t, vtkIdType>& cellOfId, vtkUnstructuredGrid* grid)
+{
+  const vtkIdType triangleCount = grid->GetNumberOfCells();
+  std::istringstream words;
   {
     Lines area(areaPath);
     long long count = 0;
@@ -215,6 +225,20 @@ vtkSmartPointer<vtkUnstructuredGrid> readTriangleMesh(const std::string& elePath
       bounds->SetValue(found->second, value);
     }
     grid->GetCellData()->AddArray(bounds);
+  }
+}
+
+} // namespace
+
+vtkSmartPointer<vtkUnstructuredGrid> readTriangleMesh(const std::string& elePath)
+{
+  const std::string base = elePath.substr(0, elePath.size() - 4);
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  const auto indexOfId = readNodes(base, grid);
+  const auto cellOfId = readTriangles(elePath, base, indexOfId, grid);
+  if (std::ifstream(base + ".area"))
+  {
+    readAreas(base + ".area", elePath, cellOfId, grid);
   }
   return grid;
 }
