@@ -26,6 +26,10 @@ ruppert_vtk_gtest(TestDomainRules MeshVerifier VTK::FiltersGeneral VTK::IOXML VT
 
 ruppert_vtk_gtest(TestSizeField)
 
+# Mesh input (issue 21): Delaunay2D refined, the filter's output refined
+# again, a size field on mesh input, bad cells.
+ruppert_vtk_gtest(TestMeshInput MeshVerifier VTK::FiltersCore)
+
 # Issue 14's options through the filter: SteinerPlacement with OffCenters,
 # MaximumAngle, TraceFile, and the refusal statistics.
 ruppert_vtk_gtest(TestRefinementOptions MeshVerifier)
