@@ -776,8 +776,8 @@ void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPointSet* input, vtkPointSet* seed
   {
     try
     {
-      piecePoly = vtkRuppertMeshInput::asPolyData(input);
       vtkRuppertMeshInput::resolveMode(input, this->MeshInput, false); // the 3D cell check
+      piecePoly = vtkRuppertMeshInput::asPolyData(input);
     }
     catch (const vtkRuppertPlanarInput::GraphError& error)
     {

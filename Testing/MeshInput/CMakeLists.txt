@@ -15,3 +15,21 @@ set_tests_properties(MeshInput.RefineTriangulations PROPERTIES
   FIXTURES_REQUIRED domain-venv
   TIMEOUT 300
   LABELS "mesh-input;triangle")
+
+# Under MPI: the .vtu meshes the serial test writes, refined on one rank and
+# on two (the same mesh), and a grid with a tetra (an error on every rank).
+find_program(RUPPERT_MPIEXEC mpiexec)
+find_program(RUPPERT_PVBATCH pvbatch)
+if(RUPPERT_MPIEXEC AND RUPPERT_PVBATCH)
+  set(ruppert_mpi_args $<TARGET_FILE:RuppertMesh> ${ruppert_mesh_input_work}/first-mesh.vtu
+    ${ruppert_mesh_input_work}/tetra.vtu ${ruppert_mesh_input_work}/mpi-count.txt)
+  add_test(NAME MeshInput.OneRank
+    COMMAND ${RUPPERT_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_input_mpi.py ${ruppert_mpi_args})
+  add_test(NAME MeshInput.TwoRanks
+    COMMAND ${RUPPERT_MPIEXEC} --allow-run-as-root --oversubscribe -np 2
+      ${RUPPERT_PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_input_mpi.py ${ruppert_mpi_args})
+  set_tests_properties(MeshInput.RefineTriangulations PROPERTIES FIXTURES_SETUP mesh-input-files)
+  set_tests_properties(MeshInput.OneRank PROPERTIES FIXTURES_REQUIRED mesh-input-files FIXTURES_SETUP mesh-input-count)
+  set_tests_properties(MeshInput.TwoRanks PROPERTIES FIXTURES_REQUIRED "mesh-input-files;mesh-input-count")
+  set_tests_properties(MeshInput.OneRank MeshInput.TwoRanks PROPERTIES TIMEOUT 120 LABELS "mesh-input;mpi")
+endif()

@@ -395,6 +395,12 @@ for v in range(4):
 tet.InsertNextCell(VTK_TETRA, ids)
 out, errors = mesh_with(tet)
 one_error("a 3D cell", errors, out, "a 3D cell")
+# For the MPI test: triangles beside a tetra.
+tetra_file = grid_of([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0)], [(1, 4, 2)])
+tetra_file.InsertNextCell(VTK_TETRA, ids)
+writer.SetInputData(tetra_file)
+writer.SetFileName(os.path.join(work, "tetra.vtu"))
+writer.Write()
 # The tool says it in one line too.
 bad_vtu = os.path.join(work, "folded.vtu")
 writer.SetInputData(folded)
