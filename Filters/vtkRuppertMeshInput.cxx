@@ -750,9 +750,13 @@ double checkCells(const Conversion& conversion, vtkPointSet* input, const vtkRup
 namespace
 {
 
-// The input triangles in the plane, located by a static cell locator: the
-// one holding (u, v) and the barycentric weights there (clamped to the
-// triangle when it is only the closest one).
+// The input triangles in the plane: the one holding (u, v) and the
+// barycentric weights there (clamped to the triangle when it is only the
+// closest one). First a walk across the triangles' shared edges from the
+// last one found (consecutive queries are near each other: the output's
+// vertices and triangles come in spatial order), at most kWalkSteps steps;
+// where it leaves the triangles or runs long, a vtkStaticCellLocator, built
+// on first use.
 class TriangleLocator
 {
 public:
@@ -761,8 +765,7 @@ public:
   {
     this->Flat->SetPoints(planePoints(input, frame));
     this->Flat->SetPolys(conversion.triangulated->GetPolys());
-    this->Locator->SetDataSet(this->Flat);
-    this->Locator->BuildLocator();
+    this->buildNeighbours();
     const double* bounds = this->Flat->GetBounds();
     const double diagonal = std::hypot(bounds[1] - bounds[0], bounds[3] - bounds[2]);
     this->Tolerance2 = (1e-9 * diagonal) * (1e-9 * diagonal);
@@ -771,9 +774,21 @@ public:
 
   vtkIdType locate(double x[3], double weights[3])
   {
+    vtkIdType t = this->walk(x);
+    if (t >= 0)
+    {
+      this->Last = static_cast<std::uint32_t>(t);
+      return this->weigh(t, x, weights);
+    }
+    if (!this->Built)
+    {
+      this->Locator->SetDataSet(this->Flat);
+      this->Locator->BuildLocator();
+      this->Built = true;
+    }
     int subId;
     double pcoords[3];
-    vtkIdType t = this->Locator->FindCell(x, this->Tolerance2, this->Cell, subId, pcoords, weights);
+    t = this->Locator->FindCell(x, this->Tolerance2, this->Cell, subId, pcoords, weights);
     if (t < 0)
     {
       double closest[3], dist2;
@@ -786,6 +801,81 @@ public:
       x[0] = closest[0];
       x[1] = closest[1];
     }
+    this->Last = static_cast<std::uint32_t>(t);
+    return this->weigh(t, x, weights);
+  }
+
+  std::size_t Missed = 0;
+  std::size_t Walked = 0; // queries the walk answered
+
+private:
+  static constexpr int kWalkSteps = 4096;
+
+  // The triangle across each edge (edge e from corner e to e + 1), by the
+  // same sorted edge keys as the edge table; kNone on the boundary.
+  void buildNeighbours()
+  {
+    const std::size_t count = this->Triangles.size() / 3;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> edges(3 * count);
+    for (std::size_t i = 0; i < 3 * count; ++i)
+    {
+      const std::uint32_t a = this->Triangles[i], b = this->Triangles[i - i % 3 + (i % 3 + 1) % 3];
+      edges[i] = { (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b), static_cast<std::uint32_t>(i) };
+    }
+    std::sort(edges.begin(), edges.end());
+    this->Across.assign(3 * count, kNone);
+    for (std::size_t i = 0; i + 1 < edges.size(); ++i)
+    {
+      if (edges[i].first == edges[i + 1].first && (i + 2 == edges.size() || edges[i + 2].first != edges[i].first))
+      {
+        this->Across[edges[i].second] = edges[i + 1].second / 3;
+        this->Across[edges[i + 1].second] = edges[i].second / 3;
+        ++i;
+      }
+    }
+  }
+
+  // The triangle holding x reached by walking from the last one, or -1.
+  vtkIdType walk(const double x[3])
+  {
+    if (this->Across.empty())
+    {
+      return -1;
+    }
+    std::uint32_t t = this->Last;
+    for (int step = 0; step < kWalkSteps; ++step)
+    {
+      const double* p[3] = { this->corner(t, 0), this->corner(t, 1), this->corner(t, 2) };
+      const double whole = orient(p[0], p[1], p[2]);
+      if (whole == 0.0)
+      {
+        return -1;
+      }
+      int out = -1;
+      for (int k = 0; k < 3 && out < 0; ++k)
+      {
+        const int e = (k + step) % 3; // a rotating first edge: no cycle between two triangles
+        if (orient(p[e], p[(e + 1) % 3], x) * whole < 0.0)
+        {
+          out = e;
+        }
+      }
+      if (out < 0)
+      {
+        ++this->Walked;
+        return t;
+      }
+      t = this->Across[3 * static_cast<std::size_t>(t) + static_cast<std::size_t>(out)];
+      if (t == kNone)
+      {
+        return -1;
+      }
+    }
+    return -1;
+  }
+
+  vtkIdType weigh(vtkIdType t, const double x[3], double weights[3]) const
+  {
     const double* a = this->corner(t, 0);
     const double* b = this->corner(t, 1);
     const double* c = this->corner(t, 2);
@@ -805,9 +895,6 @@ public:
     return t;
   }
 
-  std::size_t Missed = 0;
-
-private:
   const double* corner(vtkIdType t, int i) const
   {
     return this->UV + 3 * static_cast<std::size_t>(this->Triangles[3 * static_cast<std::size_t>(t) + i]);
@@ -816,6 +903,9 @@ private:
   const std::vector<std::uint32_t>& Triangles;
   vtkNew<vtkPolyData> Flat;
   vtkNew<vtkStaticCellLocator> Locator;
+  bool Built = false;
+  std::vector<std::uint32_t> Across;
+  std::uint32_t Last = 0;
   vtkNew<vtkGenericCell> Cell;
   double Tolerance2 = 0.0;
   const double* UV = nullptr;

@@ -448,5 +448,32 @@ check(not errors and out.GetNumberOfCells() > 0, "L polygon: meshed (%d triangle
 verify(out, points_of(ell), [(i, (i + 1) % 6) for i in range(6)], "L polygon cell", min_angle=30.0, expected_area=3.0)
 check(set(cell_array(out, "InputCellId")) == {0}, "L polygon: InputCellId 0 everywhere")
 
+# A grid with a hole (the walk across the triangles leaves them there and
+# the locator answers): a linear field carried exactly, every centroid in the
+# input cell InputCellId names.
+holed_quads = [q for q in quads if not (1 <= q[0] % 5 <= 2 and 1 <= q[0] // 5 <= 2)]
+holed = grid_of(pts, holed_quads, VTK_QUAD)
+linear = vtkDoubleArray()
+linear.SetName("Linear")
+for x, y in pts:
+    linear.InsertNextValue(0.5 * x + 2.0 * y - 3.0)
+holed.GetPointData().AddArray(linear)
+out, errors = mesh_with(holed, MinimumAngle=30.0, MaximumArea=0.02)
+check(not errors and out.GetNumberOfCells() > 0, "holed grid: meshed (%d triangles)" % out.GetNumberOfCells())
+values = point_array(out, "Linear")
+worst = max(abs(values[v] - (0.5 * out.GetPoint(v)[0] + 2.0 * out.GetPoint(v)[1] - 3.0)) for v in range(out.GetNumberOfPoints()))
+check(worst < 1e-12, "holed grid: the linear field carried exactly (worst %.2e)" % worst)
+ids = cell_array(out, "InputCellId")
+inside = True
+for c, t in enumerate(triangles_of(out)):
+    cx = sum(out.GetPoint(v)[0] for v in t) / 3
+    cy = sum(out.GetPoint(v)[1] for v in t) / 3
+    q = quads[ids[c]] if False else holed_quads[ids[c]]
+    xs = [pts[v][0] for v in q]
+    ys = [pts[v][1] for v in q]
+    inside = inside and min(xs) - 1e-12 <= cx <= max(xs) + 1e-12 and min(ys) - 1e-12 <= cy <= max(ys) + 1e-12
+check(inside, "holed grid: every centroid in the input cell InputCellId names")
+verify(out, pts, boundary_edges(holed_quads), "holed grid", min_angle=30.0, max_area=0.02, expected_area=12.0)
+
 print("%d check(s) failed" % len(failures))
 sys.exit(1 if failures else 0)
