@@ -25,6 +25,7 @@
 #include "ParallelMesher.h"
 #include "RuppertMesher.h"
 #include "vtkRuppertDistributed.h"
+#include "vtkRuppertMeshInput.h"
 #include "vtkRuppertOutputGrid.h"
 #include "vtkRuppertPlanarInput.h"
 #include "vtkRuppertPointData.h"
@@ -60,6 +61,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -376,6 +378,99 @@ bool refine(vtkRuppertMeshFilter* filter, const vtkRuppertPlanarInput::PlanarGra
   return true;
 }
 
+// Mesh input (vtkRuppertMeshInput.h), step 0: what the cells mean
+// (MeshInput) and, for a mesh, its PSLG; otherwise the polydata is the
+// PSLG (an unstructured grid's cells as polydata).
+bool readInputCells(vtkRuppertMeshFilter* filter, vtkPointSet* input, bool gridInput,
+  vtkRuppertMeshInput::Conversion& conversion, vtkSmartPointer<vtkPolyData>& pslg, bool& meshInput)
+{
+  try
+  {
+    const int mode = vtkRuppertMeshInput::resolveMode(input, filter->GetMeshInput(), gridInput);
+    meshInput = mode != vtkRuppertMeshFilter::CONSTRAIN_EDGES;
+    if (!meshInput)
+    {
+      pslg = vtkRuppertMeshInput::asPolyData(input);
+      return true;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    conversion =
+      vtkRuppertMeshInput::convert(input, mode, filter->GetRegionArrayName(), filter->GetAreaArrayName());
+    pslg = conversion.pslg;
+    vtkDebugWithObjectMacro(filter, "mesh input: " << conversion.cells2d << " cells, " << conversion.constraints
+      << " constraints, " << conversion.regions << " regions, read in "
+      << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s");
+  }
+  catch (const vtkRuppertPlanarInput::GraphError& error)
+  {
+    vtkErrorWithObjectMacro(filter, << error.message);
+    return false;
+  }
+  return true;
+}
+
+// Mesh input, once the plane is known: the region seeds of the cells,
+// projected like the points; the fold check; the cells' area in the plane.
+bool addCellSeeds(vtkRuppertMeshFilter* filter, vtkPointSet* input, const vtkRuppertMeshInput::Conversion& conversion,
+  vtkRuppertPlanarInput::PlanarGraph& graph, double& inputArea)
+{
+  try
+  {
+    vtkRuppertPlanarInput::collectSeedPoints(conversion.seeds, graph.frame, graph.input);
+    inputArea = vtkRuppertMeshInput::checkCells(conversion, input, graph.frame);
+  }
+  catch (const vtkRuppertPlanarInput::GraphError& error)
+  {
+    vtkErrorWithObjectMacro(filter, << error.message);
+    return false;
+  }
+  return true;
+}
+
+// Mesh input: the domain is the union of the cells (the faces holding their
+// seeds); the size field is linear in the input's own triangles unless a
+// SizeField dataset is connected.
+bool meshInputOptions(vtkRuppertMeshFilter* filter, vtkPointSet* input,
+  const vtkRuppertMeshInput::Conversion& conversion, ruppert::MeshOptions& options, vtkDataSet*& sizeInput)
+{
+  options.domain = ruppert::DomainMode::Interior;
+  options.holes = ruppert::HoleRule::RegionSeedsOnly;
+  const char* sizeArray = filter->GetSizeArrayName();
+  if (!sizeInput && sizeArray && *sizeArray)
+  {
+    if (!input->GetPointData()->GetArray(sizeArray))
+    {
+      vtkErrorWithObjectMacro(filter, "the input has no point array '" << sizeArray << "' for the size field");
+      return false;
+    }
+    sizeInput = conversion.triangulated;
+  }
+  return true;
+}
+
+// Mesh input: the mesh covers the union of the cells; cells that overlap
+// without sharing an edge add up to more than that union.
+bool coversTheCells(vtkRuppertMeshFilter* filter, const ruppert::MeshOutput& mesh, double inputArea)
+{
+  double meshArea = 0.0;
+  const std::vector<double>& uv = mesh.points;
+  const std::vector<std::uint32_t>& t = mesh.triangles;
+  for (std::size_t i = 0; i < t.size(); i += 3)
+  {
+    const double* a = &uv[2 * t[i]];
+    const double* b = &uv[2 * t[i + 1]];
+    const double* c = &uv[2 * t[i + 2]];
+    meshArea += 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+  }
+  if (std::abs(meshArea - inputArea) > 1e-9 * inputArea)
+  {
+    vtkErrorWithObjectMacro(filter,
+      "cells overlap: their areas add up to " << inputArea << " but they cover " << meshArea << " of the plane");
+    return false;
+  }
+  return true;
+}
+
 } // namespace
 
 vtkCxxSetObjectMacro(vtkRuppertMeshFilter, Controller, vtkMultiProcessController);
@@ -405,6 +500,7 @@ vtkRuppertMeshFilter::vtkRuppertMeshFilter()
   this->OffCenters = option::OffCenters.defaultValue != 0.0;
   this->QuadraticTriangles = option::Quadratic.defaultValue != 0.0;
   this->Refine = option::Refine.defaultValue != 0.0;
+  this->MeshInput = static_cast<int>(option::MeshInput.defaultValue);
   this->SetNumberOfInputPorts(3);
   this->SetController(vtkMultiProcessController::GetGlobalController());
 }
@@ -495,8 +591,15 @@ void vtkRuppertMeshFilter::SetMaximumMemory(double value)
   this->SetClamped(this->MaximumMemory, value, option::MaxMemory);
 }
 
+void vtkRuppertMeshFilter::SetMeshInput(int value)
+{
+  this->SetClamped(this->MeshInput, value, option::MeshInput);
+}
+
 vtkRuppertMeshFilter::~vtkRuppertMeshFilter()
 {
+  this->SetRegionArrayName(nullptr);
+  this->SetAreaArrayName(nullptr);
   this->SetSizeArrayName(nullptr);
   this->SetTraceFile(nullptr);
   this->SetController(nullptr);
@@ -590,9 +693,12 @@ int vtkRuppertMeshFilter::FillInputPortInformation(int port, vtkInformation* inf
   switch (port)
   {
     case 0:
-      // The PSLG to mesh: its lines, polygons and vertices
-      // (vtkRuppertPlanarInput.cxx reads them). Required.
-      info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+      // The PSLG to mesh (a vtkPolyData's lines, polygons and vertices:
+      // vtkRuppertPlanarInput.cxx), or a mesh to refine (a vtkPolyData or
+      // vtkUnstructuredGrid: vtkRuppertMeshInput.cxx). Required.
+      info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+      info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+      info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
       return 1;
     case 1:
       // Seeds: only points are read, so any point set will do.
@@ -622,7 +728,7 @@ int vtkRuppertMeshFilter::RequestData(
   output->Initialize();
   const ValidWhenEmpty validWhenEmpty{ output };
   // The inputs as FillInputPortInformation declares them.
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
   vtkPointSet* seeds = optionalInput<vtkPointSet>(inputVector, 1);
   vtkDataSet* sizeInput = optionalInput<vtkDataSet>(inputVector, 2);
   const RequestedPiece requested(outInfo);
@@ -637,7 +743,7 @@ int vtkRuppertMeshFilter::RequestData(
   // it); a piece request on the output gets its part of the whole mesh.
   if (!input)
   {
-    vtkErrorMacro("needs a vtkPolyData input");
+    vtkErrorMacro("needs a vtkPolyData or vtkUnstructuredGrid input");
     return 1;
   }
   if (pieces <= 1)
@@ -653,14 +759,35 @@ int vtkRuppertMeshFilter::RequestData(
   return 1;
 }
 
-void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput,
+void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPointSet* input, vtkPointSet* seeds, vtkDataSet* sizeInput,
   int piece, int pieces, int ghostLevels, vtkUnstructuredGrid* output)
 {
   // Under MPI (see vtkRuppertDistributed.h): gather the pieces, mesh the
   // same whole input on every rank, agree on success, keep this rank's part.
   // Every rank makes the same collective calls in the same order whatever
   // happens, so an error on one rank cannot leave the others waiting.
-  vtkSmartPointer<vtkPolyData> wholeInput = vtkRuppertDistributed::gatherPolyData(this->Controller, input);
+  // An unstructured grid piece is gathered as polydata (its 2D cells as
+  // polygons); whether any rank had one is agreed on, so that MeshInput Auto
+  // refines the whole as it would one grid. A 3D cell is one rank's error,
+  // reported on every rank below.
+  std::string pieceProblem;
+  vtkSmartPointer<vtkPolyData> piecePoly;
+  if (input)
+  {
+    try
+    {
+      vtkRuppertMeshInput::resolveMode(input, this->MeshInput, false); // the 3D cell check
+      piecePoly = vtkRuppertMeshInput::asPolyData(input);
+    }
+    catch (const vtkRuppertPlanarInput::GraphError& error)
+    {
+      pieceProblem = error.message;
+      piecePoly = nullptr;
+    }
+  }
+  const bool gridPiece = vtkUnstructuredGrid::SafeDownCast(input) && input->GetNumberOfCells() > 0;
+  const bool gridInput = !vtkRuppertDistributed::firstFailure(this->Controller, gridPiece ? "grid" : "").empty();
+  vtkSmartPointer<vtkPolyData> wholeInput = vtkRuppertDistributed::gatherPolyData(this->Controller, piecePoly);
   vtkSmartPointer<vtkDataSet> wholeSeeds = vtkRuppertDistributed::gatherDataSet(this->Controller, seeds);
   vtkSmartPointer<vtkDataSet> wholeSize = vtkRuppertDistributed::gatherDataSet(this->Controller, sizeInput);
   vtkPointSet* seedPoints = vtkPointSet::SafeDownCast(wholeSeeds);
@@ -684,8 +811,16 @@ void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPolyData* input, vtkPointSet* seed
     // below, when every rank knows how the others did.
     capture->AbortFlagOnExecuteOn();
     const unsigned long tag = this->AddObserver(vtkCommand::ErrorEvent, capture, 1000.0f);
-    const bool ok =
-      this->MeshWhole(wholeInput, seedPoints, wholeSize, whole, this->Controller, ghostLevels, &meshedInParts);
+    bool ok = false;
+    if (!pieceProblem.empty())
+    {
+      vtkErrorMacro(<< pieceProblem);
+    }
+    else
+    {
+      ok = this->MeshWhole(
+        wholeInput, seedPoints, wholeSize, whole, this->Controller, ghostLevels, &meshedInParts, gridInput);
+    }
     this->RemoveObserver(tag);
     if (!ok && failure.empty())
     {
@@ -713,14 +848,26 @@ void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPolyData* input, vtkPointSet* seed
   }
 }
 
-bool vtkRuppertMeshFilter::MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtkDataSet* sizeInput,
-  vtkUnstructuredGrid* output, vtkMultiProcessController* partsController, int ghostLevels, bool* meshedInParts)
+bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtkDataSet* sizeInput,
+  vtkUnstructuredGrid* output, vtkMultiProcessController* partsController, int ghostLevels, bool* meshedInParts,
+  bool gridInput)
 {
   output->Initialize();
 
+  // What the input's 2D cells mean (MeshInput): a mesh becomes a PSLG whose
+  // constrained Delaunay triangulation is that mesh (vtkRuppertMeshInput.h);
+  // otherwise the polydata is the PSLG.
+  vtkRuppertMeshInput::Conversion conversion;
+  vtkSmartPointer<vtkPolyData> pslg;
+  bool meshInput = false;
+  if (!readInputCells(this, input, gridInput, conversion, pslg, meshInput))
+  {
+    return false;
+  }
+
   // The input's PSLG and seeds in the plane.
   vtkRuppertPlanarInput::PlanarGraph graph;
-  if (!collectInput(this, input, seeds, graph))
+  if (!collectInput(this, pslg, seeds, graph))
   {
     return false;
   }
@@ -734,12 +881,27 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtk
     vtkWarningMacro(<< graph.ignoredStrips << " triangle strip(s) ignored: only vertices, lines "
                     "and polygons describe a PSLG");
   }
+  double inputArea = 0.0;
+  if (meshInput && !addCellSeeds(this, input, conversion, graph, inputArea))
+  {
+    return false;
+  }
 
   // What the engine is asked for: the properties, the size field, and the
   // pipeline's progress and abort.
-  ruppert::MeshOptions options = engineOptions(this, input);
+  ruppert::MeshOptions options = engineOptions(this, pslg);
+  if (meshInput)
+  {
+    // The whole mesh on every rank (its fields are carried from the whole
+    // input), each keeping its piece.
+    partsController = nullptr;
+    if (!meshInputOptions(this, input, conversion, options, sizeInput))
+    {
+      return false;
+    }
+  }
   vtkRuppertSizeField sizeField;
-  if (!setUpSizeField(this, input, sizeInput, graph, sizeField, options))
+  if (!setUpSizeField(this, pslg, sizeInput, graph, sizeField, options))
   {
     return false;
   }
@@ -763,12 +925,25 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPolyData* input, vtkPointSet* seeds, vtk
   {
     vtkWarningMacro(<< warning);
   }
+  if (meshInput && !coversTheCells(this, refined.mesh, inputArea))
+  {
+    return false;
+  }
 
   // The output grid. Carrying point data over may run the engine once more
   // (the input's own triangulation); an abort there also leaves an empty
   // output.
-  const bool filled = reportFailures(
-    this, [&] { vtkRuppertOutputGrid::fillGrid(refined.mesh, graph, input, options, output); });
+  const bool filled = reportFailures(this, [&] {
+    vtkRuppertOutputGrid::fillGrid(refined.mesh, graph, pslg, options, output);
+    if (meshInput)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      const std::size_t missed = vtkRuppertMeshInput::transferFields(input, conversion, graph.frame, output);
+      vtkDebugMacro("mesh input: fields carried over in "
+        << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s; " << missed
+        << " point(s) or centroid(s) in no input triangle (the closest one used)");
+    }
+  });
   if (!filled)
   {
     output->Initialize();
@@ -819,6 +994,11 @@ void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "QuadraticTriangles: " << (this->QuadraticTriangles ? "On" : "Off") << "\n";
   os << indent << "Plane: " << this->GetPlaneAsString() << "\n";
+  os << indent << "MeshInput: " << ruppert::option::choiceName(ruppert::option::MeshInput, this->MeshInput) << "\n";
+  os << indent << "RegionArrayName: "
+     << (this->RegionArrayName && *this->RegionArrayName ? this->RegionArrayName : "(none)") << "\n";
+  os << indent << "AreaArrayName: " << (this->AreaArrayName && *this->AreaArrayName ? this->AreaArrayName : "(none)")
+     << "\n";
   os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
   os << indent << "MaximumMemory: ";
   if (this->MaximumMemory < 0.0)
