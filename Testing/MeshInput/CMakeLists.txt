@@ -32,4 +32,7 @@ if(RUPPERT_MPIEXEC AND RUPPERT_PVBATCH)
   set_tests_properties(MeshInput.OneRank PROPERTIES FIXTURES_REQUIRED mesh-input-files FIXTURES_SETUP mesh-input-count)
   set_tests_properties(MeshInput.TwoRanks PROPERTIES FIXTURES_REQUIRED "mesh-input-files;mesh-input-count")
   set_tests_properties(MeshInput.OneRank MeshInput.TwoRanks PROPERTIES TIMEOUT 120 LABELS "mesh-input;mpi")
+  # Two ranks oversubscribe the two cores: one MPI test at a time, as in
+  # Testing/Parallel.
+  set_tests_properties(MeshInput.TwoRanks PROPERTIES RESOURCE_LOCK mpi PROCESSORS 2)
 endif()
