@@ -2,6 +2,16 @@
 # the C++ filter (its Python wrapping), the plugin in pvpython and the tool,
 # every mesh through verify-mesh, the count compared with PyPI triangle's
 # -rq30 (the domain-venv fixture). See test_mesh_input.py.
+# The adaptive loop (adaptive_loop.py): solve a steep front, estimate, mark,
+# refine with AreaArrayName, four rounds; needs only pvpython, the plugin and
+# the verifier (no X: the picture for docs/filter.md is a separate command).
+if(ruppert_pvpython AND TARGET RuppertMesh AND TARGET verify-mesh)
+  add_test(NAME MeshInput.AdaptiveLoop
+    COMMAND ${ruppert_pvpython} ${CMAKE_CURRENT_SOURCE_DIR}/adaptive_loop.py
+      $<TARGET_FILE:RuppertMesh> $<TARGET_FILE:verify-mesh> ${CMAKE_CURRENT_BINARY_DIR}/adaptive-work)
+  set_tests_properties(MeshInput.AdaptiveLoop PROPERTIES TIMEOUT 120 LABELS "mesh-input")
+endif()
+
 if(NOT ruppert_pvpython OR NOT TARGET RuppertMeshFiltersPython OR NOT TARGET RuppertMesh OR NOT ruppert_domain_venv)
   message(STATUS "Testing/MeshInput: needs pvpython, the VTK Python wrapping, the plugin and Python; not added")
   return()
