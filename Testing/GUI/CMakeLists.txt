@@ -37,14 +37,33 @@ set(ruppert_gui_command
   "${RUPPERT_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
   "${RUPPERT_PARAVIEW}" --dr
     "--data-directory=${PROJECT_SOURCE_DIR}/Data"
-    "--baseline-directory=${CMAKE_CURRENT_SOURCE_DIR}"
-    "--test-directory=${ruppert_gui_work}")
+    "--baseline-directory=${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_test(NAME GUI.RuppertMeshFromMenu
   COMMAND ${CMAKE_COMMAND} -E env "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:RuppertMesh>/.."
-    ${ruppert_gui_command} "--test-script=${ruppert_gui_script}" --exit
+    ${ruppert_gui_command} "--test-directory=${ruppert_gui_work}"
+    "--test-script=${ruppert_gui_script}" --exit
   WORKING_DIRECTORY "${ruppert_gui_work}")
 set_tests_properties(GUI.RuppertMeshFromMenu PROPERTIES
+  FAIL_REGULAR_EXPRESSION "event FAILED"
+  RESOURCE_LOCK xvfb
+  TIMEOUT 180)
+
+# Issue 21: the filter's output refined again in the GUI. Ruppert Mesh on
+# letter-a.poly (30 degrees, area 0.05), then Ruppert Mesh on its output (an
+# unstructured grid: the menu entry is enabled only when the Input's
+# DataTypeDomain takes vtkUnstructuredGrid), area 0.0125; the Information
+# panel's cell counts (958, then 3,999) and the view against
+# RefineFilterOutputFromMenu.png. LC_ALL fixes the panel's digit grouping.
+set(ruppert_gui_refine_work "${CMAKE_CURRENT_BINARY_DIR}/RefineFilterOutputFromMenu")
+file(MAKE_DIRECTORY "${ruppert_gui_refine_work}")
+add_test(NAME GUI.RefineFilterOutputFromMenu
+  COMMAND ${CMAKE_COMMAND} -E env "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:RuppertMesh>/.."
+    LC_ALL=C.UTF-8
+    ${ruppert_gui_command} "--test-directory=${ruppert_gui_refine_work}"
+    "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/RefineFilterOutputFromMenu.xml" --exit
+  WORKING_DIRECTORY "${ruppert_gui_refine_work}")
+set_tests_properties(GUI.RefineFilterOutputFromMenu PROPERTIES
   FAIL_REGULAR_EXPRESSION "event FAILED"
   RESOURCE_LOCK xvfb
   TIMEOUT 180)
