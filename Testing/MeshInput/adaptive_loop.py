@@ -50,6 +50,9 @@ plugin, verifier, work = args[:3]
 os.makedirs(work, exist_ok=True)
 
 from paraview import simple  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mesh_input_support  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkPoints  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData, vtkUnstructuredGrid  # noqa: E402
 
@@ -60,14 +63,8 @@ THRESHOLD = 0.02
 ROUNDS = 4
 NEAR = 0.2
 
-failures = []
-
-
-def check(condition, message):
-    print(("ok    " if condition else "FAIL  ") + message)
-    if not condition:
-        failures.append(message)
-    return condition
+check = mesh_input_support.Checks()
+failures = check.failures
 
 
 def front(x, y):
@@ -78,13 +75,7 @@ def u_at(x, y):
     return math.tanh(front(x, y) / WIDTH)
 
 
-def triangles_of(mesh):
-    ids = vtkIdList()
-    result = []
-    for c in range(mesh.GetNumberOfCells()):
-        mesh.GetCellPoints(c, ids)
-        result.append(tuple(ids.GetId(k) for k in range(ids.GetNumberOfIds())))
-    return result
+triangles_of = mesh_input_support.triangles_of
 
 
 def cell_values(mesh, name):
@@ -106,23 +97,10 @@ def through_filter(data, **properties):
 
 
 def verify(mesh, input_points, input_segments, what):
-    lines = ["points %d" % mesh.GetNumberOfPoints()]
-    lines += ["%r %r" % mesh.GetPoint(i)[:2] for i in range(mesh.GetNumberOfPoints())]
-    tris = triangles_of(mesh)
-    lines.append("triangles %d" % len(tris))
-    lines += ["%d %d %d" % t for t in tris]
-    lines.append("input-points %d" % len(input_points))
-    lines += ["%r %r" % tuple(p[:2]) for p in input_points]
-    lines.append("input-segments %d" % len(input_segments))
-    lines += ["%d %d" % s for s in input_segments]
-    lines.append("min-angle 30.0")
-    lines.append("max-area 0.0")
-    lines.append("expected-area 1.0")
-    name = os.path.join(work, "adaptive-" + what.replace(" ", "-") + ".verify.txt")
-    with open(name, "w") as stream:
-        stream.write("\n".join(lines) + "\n")
-    result = subprocess.run([verifier, name], capture_output=True, text=True)
-    check(result.returncode == 0, "%s: verify-mesh passes: %s" % (what, result.stdout.strip().replace("\n", " | ")[:300]))
+    """verify-mesh on a round's mesh: 30 degrees, area 1, the previous mesh's
+    points kept and its constraints present."""
+    mesh_input_support.verify(check, verifier, work, mesh, input_points, input_segments, "adaptive-" + what,
+                              min_angle=30.0, expected_area=1.0)
 
 
 def constraints(mesh, bounds):

@@ -30,6 +30,9 @@ sys.path.insert(0, site_packages)  # vtkruppertmesh, the C++ filter's Python wra
 os.makedirs(work, exist_ok=True)
 
 from paraview import simple  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mesh_input_support  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkIdList, vtkMinimalStandardRandomSequence, vtkPoints  # noqa: E402
 from vtkmodules.vtkCommonDataModel import (  # noqa: E402
     VTK_QUAD, VTK_TETRA, VTK_TRIANGLE, vtkCellArray, vtkPolyData, vtkUnstructuredGrid)
@@ -40,14 +43,8 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructured
 simple.LoadPlugin(plugin, ns=globals())
 import vtkruppertmesh  # noqa: E402
 
-failures = []
-
-
-def check(condition, message):
-    print(("ok    " if condition else "FAIL  ") + message)
-    if not condition:
-        failures.append(message)
-    return condition
+check = mesh_input_support.Checks()
+failures = check.failures
 
 
 class Errors:
@@ -74,13 +71,7 @@ def mesh_with(input_data, **properties):
     return out, errors.texts
 
 
-def triangles_of(mesh):
-    ids = vtkIdList()
-    result = []
-    for c in range(mesh.GetNumberOfCells()):
-        mesh.GetCellPoints(c, ids)
-        result.append(tuple(ids.GetId(k) for k in range(ids.GetNumberOfIds())))
-    return result
+triangles_of = mesh_input_support.triangles_of
 
 
 def area2(p, q, r):
@@ -97,26 +88,8 @@ def boundary_edges(triangles):
 
 
 def verify(mesh, input_points, input_segments, what, min_angle=0.0, max_area=0.0, expected_area=None):
-    """The independent verifier on mesh (z = 0) with the input's points (all
-    must be mesh vertices) and constraint segments."""
-    lines = ["points %d" % mesh.GetNumberOfPoints()]
-    lines += ["%r %r" % mesh.GetPoint(i)[:2] for i in range(mesh.GetNumberOfPoints())]
-    tris = triangles_of(mesh)
-    lines.append("triangles %d" % len(tris))
-    lines += ["%d %d %d" % t for t in tris]
-    lines.append("input-points %d" % len(input_points))
-    lines += ["%r %r" % tuple(p[:2]) for p in input_points]
-    lines.append("input-segments %d" % len(input_segments))
-    lines += ["%d %d" % s for s in input_segments]
-    lines.append("min-angle %r" % min_angle)
-    lines.append("max-area %r" % max_area)
-    if expected_area is not None:
-        lines.append("expected-area %r" % expected_area)
-    name = os.path.join(work, what.replace(" ", "_").replace("/", "_") + ".verify.txt")
-    with open(name, "w") as stream:
-        stream.write("\n".join(lines) + "\n")
-    result = subprocess.run([verifier, name], capture_output=True, text=True)
-    check(result.returncode == 0, "%s: verify-mesh passes: %s" % (what, result.stdout.strip().replace("\n", " | ")[:400]))
+    mesh_input_support.verify(check, verifier, work, mesh, input_points, input_segments, what, min_angle, max_area,
+                              expected_area)
 
 
 def points_of(data):
