@@ -1,0 +1,414 @@
+#!/usr/bin/env python3
+"""RuppertMesh faces benchmark (issue 22): every face of the mesher on one input, against Triangle.
+
+Usage:
+  faces_bench.py [--build DIR] [--sizes 100,1k,10k,100k,1M] [--with-10m] [--repeat N]
+                 [--faces LIST] [--output FILE.md] [--check]
+
+The input is the unit square with the square hole [0.4, 0.6]^2 (area 0.96),
+minimum angle 30 degrees, the area bound 1.44 / N for about N triangles.
+Faces (--faces, comma-separated; default all):
+
+  engine       <build>/bin/ruppert-bench --mesher ours: ruppert::generateMesh timed alone
+  tool         <build>/bin/ruppert-mesh square-hole.poly out.vtu --stats: two rows, the
+               wall time of the whole process (read, mesh, write .vtu) and the seconds
+               its --stats reports (the meshing)
+  filter       ruppert-bench --mesher ours-vtk: vtkRuppertMeshFilter::Update()
+  pvbatch      pvbatch running this script: LoadPlugin, the square with a hole as
+               vtkPolyData lines in a TrivialProducer, RuppertMesh(MinimumAngle=30,
+               MaximumArea=...), the wall time of UpdatePipeline()
+  mesh         ruppertmesh.mesh(points, segments, holes, min_angle=30, max_area=...)
+  triangulate  ruppertmesh.triangulate(tri, 'pq30a...Q') (PyPI triangle's interface)
+  triangle     PyPI triangle.triangulate(tri, 'pq30a...Q'): the reference
+  floor        the final mesh's vertices (ruppertmesh.mesh's) Delaunay-triangulated
+               with triangle.triangulate({'vertices': ...}) (no switches: Triangle's
+               divide and conquer, which sorts them) and with ruppertmesh.delaunay
+
+Every (size, face) runs as its own process (peak RSS = ru_maxrss of that child,
+from wait4, as run_benchmarks.py does); the Python faces run in the venv
+(<build>/python-venv: ruppertmesh, PyPI triangle, numpy). Seconds are the best
+of --repeat runs for sizes up to 100k (one run above): the process faces run
+the process that many times, the Python and pvbatch faces repeat the call in
+one process. Columns: vs Triangle = Triangle's seconds / this row's (> 1: we
+are faster); x floor = this row's seconds / the floor's (triangle, no
+switches); B/tri = peak RSS / triangles.
+
+--check (ctest's Benchmark.FacesSmoke): exit 1 unless every face gave a mesh
+with triangles; nothing about times.
+"""
+import argparse
+import datetime
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(os.path.dirname(HERE))
+
+ANGLE = 30
+AREA_TIMES_TRIANGLES = 1.44   # measured: 1.44e-2 -> 108 triangles, 1.44e-6 -> ~1.02 M
+SIZES = {"100": 100, "1k": 1000, "10k": 10000, "100k": 100000, "1M": 10**6, "10M": 10**7}
+DEFAULT_SIZES = "100,1k,10k,100k,1M"
+REPEAT_UP_TO = 100000          # sizes above: one run
+ALL_FACES = ["engine", "tool", "filter", "pvbatch", "mesh", "triangulate", "triangle", "floor"]
+
+# The domain (0-based), as run_benchmarks.py's SQUARE_WITH_HOLE_POLY.
+POINTS = [(0, 0), (1, 0), (1, 1), (0, 1), (0.4, 0.4), (0.6, 0.4), (0.6, 0.6), (0.4, 0.6)]
+SEGMENTS = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4)]
+HOLES = [(0.5, 0.5)]
+
+
+def area_for(n):
+    return AREA_TIMES_TRIANGLES / n
+
+
+def triangle_switches(area):
+    return "pq%ga%sQ" % (ANGLE, format(area, ".15f").rstrip("0"))
+
+
+def write_poly(path):
+    with open(path, "w") as f:
+        f.write("# the unit square with the square hole [0.4, 0.6]^2, hole point at the centre\n")
+        f.write("%d 2 0 0\n" % len(POINTS))
+        f.writelines("%d %g %g\n" % (i, x, y) for i, (x, y) in enumerate(POINTS))
+        f.write("%d 0\n" % len(SEGMENTS))
+        f.writelines("%d %d %d\n" % (i, a, b) for i, (a, b) in enumerate(SEGMENTS))
+        f.write("%d\n" % len(HOLES))
+        f.writelines("%d %g %g\n" % (i, x, y) for i, (x, y) in enumerate(HOLES))
+
+
+# ---- Workers (run in the venv's Python or in pvbatch) --------------------------------
+
+def python_worker(face, area, repeat, points_file):
+    """One Python face, best of repeat calls in this process: one JSON line."""
+    import numpy as np
+    import ruppertmesh
+    import triangle
+
+    pts, seg, holes = (np.array(POINTS, dtype=float), np.array(SEGMENTS, dtype=np.int32),
+                       np.array(HOLES, dtype=float))
+    tri = {"vertices": pts, "segments": seg, "holes": holes}
+    opts = triangle_switches(area)
+    if face == "mesh":
+        call = lambda: ruppertmesh.mesh(pts, seg, holes, min_angle=ANGLE, max_area=area)  # noqa: E731
+        count = lambda r: len(r.triangles)  # noqa: E731
+    elif face == "triangulate":
+        call = lambda: ruppertmesh.triangulate(tri, opts)  # noqa: E731
+        count = lambda r: len(r["triangles"])  # noqa: E731
+    elif face == "triangle":
+        call = lambda: triangle.triangulate(tri, opts)  # noqa: E731
+        count = lambda r: len(r["triangles"])  # noqa: E731
+    elif face in ("floor-triangle", "floor-delaunay"):
+        if os.path.exists(points_file):
+            final = np.load(points_file)
+        else:
+            final = np.ascontiguousarray(ruppertmesh.mesh(pts, seg, holes, min_angle=ANGLE, max_area=area).points)
+            np.save(points_file, final)
+        if face == "floor-triangle":
+            call = lambda: triangle.triangulate({"vertices": final})  # noqa: E731
+            count = lambda r: len(r["triangles"])  # noqa: E731
+        else:
+            call = lambda: ruppertmesh.delaunay(final)  # noqa: E731
+            count = lambda r: len(r)  # noqa: E731
+    else:
+        raise SystemExit("unknown Python face " + face)
+    best, result = None, None
+    for _ in range(repeat):
+        result = None
+        start = time.perf_counter()
+        result = call()
+        seconds = time.perf_counter() - start
+        best = seconds if best is None else min(best, seconds)
+    if face == "mesh" and not os.path.exists(points_file):
+        np.save(points_file, np.ascontiguousarray(result.points))
+    print(json.dumps({"triangles": int(count(result)), "seconds": best}))
+
+
+def pvbatch_worker(plugin, area, repeat):
+    """In pvbatch: the plugin's RuppertMesh on the square with a hole as polydata."""
+    from paraview import simple
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+    simple.LoadPlugin(plugin, remote=False, ns=globals())
+    points = vtkPoints()
+    for x, y in POINTS:
+        points.InsertNextPoint(x, y, 0.0)
+    lines = vtkCellArray()
+    for a, b in SEGMENTS:
+        lines.InsertNextCell(2)
+        lines.InsertCellPoint(a)
+        lines.InsertCellPoint(b)
+    data = vtkPolyData()
+    data.SetPoints(points)
+    data.SetLines(lines)
+    producer = simple.TrivialProducer()
+    producer.GetClientSideObject().SetOutput(data)
+    best, triangles = None, 0
+    for _ in range(repeat):
+        mesh = globals()["RuppertMesh"](Input=producer, MinimumAngle=ANGLE, MaximumArea=area)
+        start = time.perf_counter()
+        mesh.UpdatePipeline()
+        seconds = time.perf_counter() - start
+        triangles = mesh.GetClientSideObject().GetOutputDataObject(0).GetNumberOfCells()
+        simple.Delete(mesh)
+        del mesh
+        best = seconds if best is None else min(best, seconds)
+    print(json.dumps({"triangles": int(triangles), "seconds": best}))
+
+
+# ---- One process, peak RSS by wait4 ----------------------------------------------------
+
+def run_process(cmd, timeout):
+    """(exit status or None on timeout, stdout, stderr, peak RSS bytes, wall seconds)."""
+    start = time.monotonic()
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        proc = subprocess.Popen(cmd, stdout=out, stderr=err)
+        timed_out = False
+        while True:
+            pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+            if pid:
+                break
+            if time.monotonic() - start > timeout:
+                proc.kill()  # the child started here, by its pid
+                pid, status, usage = os.wait4(proc.pid, 0)
+                timed_out = True
+                break
+            time.sleep(0.002)
+        wall = time.monotonic() - start
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        out.seek(0)
+        err.seek(0)
+        return (None if timed_out else proc.returncode, out.read().decode(errors="replace"),
+                err.read().decode(errors="replace"), usage.ru_maxrss * 1024, wall)
+
+
+def outcome(code, err, timeout):
+    if code is None:
+        return "timeout (%d s)" % timeout
+    if code < 0:
+        return "crashed (signal %d)" % -code
+    if code != 0:
+        lines = err.strip().splitlines()
+        return "failed: " + (lines[-1][:120] if lines else "exit status %d" % code)
+    return None
+
+
+def run_face(face, n, tools, work, repeat, timeout):
+    """A list of (row name, result dict) for one face at one size."""
+    area = area_for(n)
+    runs = repeat if n <= REPEAT_UP_TO else 1
+    if face in ("engine", "filter"):
+        cmd = [tools["bench"], "--mesher", "ours" if face == "engine" else "ours-vtk", "--input", "square-hole",
+               "-q", "%g" % ANGLE, "-a", repr(area)]
+        best, rss = None, 0
+        for _ in range(runs):
+            code, out, err, peak, wall = run_process(cmd, timeout)
+            bad = outcome(code, err, timeout)
+            if bad:
+                return [(face, {"status": bad})]
+            r = json.loads(out.strip().splitlines()[-1])
+            rss = max(rss, peak)
+            if best is None or r["seconds"] < best["seconds"]:
+                best = {"triangles": r["triangles"], "seconds": r["seconds"]}
+        best.update(status="ok", peak_rss=rss)
+        name = "engine (ruppert-bench ours)" if face == "engine" else "C++ filter (ruppert-bench ours-vtk)"
+        return [(name, best)]
+    if face == "tool":
+        stats, vtu = os.path.join(work, "tool-stats.json"), os.path.join(work, "tool-out.vtu")
+        cmd = [tools["cli"], tools["poly"], vtu, "-q", "%g" % ANGLE, "-a", repr(area), "--stats", stats, "--quiet"]
+        wall_best, stats_best, rss, triangles = None, None, 0, 0
+        for _ in range(runs):
+            code, out, err, peak, wall = run_process(cmd, timeout)
+            bad = outcome(code, err, timeout)
+            if bad:
+                return [("tool", {"status": bad})]
+            with open(stats) as f:
+                s = json.load(f)
+            triangles, rss = s["triangles"], max(rss, peak)
+            wall_best = wall if wall_best is None else min(wall_best, wall)
+            stats_best = s["seconds"] if stats_best is None else min(stats_best, s["seconds"])
+        for path in (stats, vtu):
+            if os.path.exists(path):
+                os.remove(path)
+        return [("tool (ruppert-mesh, process wall)", {"status": "ok", "triangles": triangles, "seconds": wall_best,
+                                                       "peak_rss": rss}),
+                ("tool (ruppert-mesh, --stats seconds)", {"status": "ok", "triangles": triangles,
+                                                          "seconds": stats_best, "peak_rss": rss})]
+    if face == "pvbatch":
+        cmd = [tools["pvbatch"], os.path.abspath(__file__), "--pvbatch-worker", tools["plugin"], repr(area), str(runs)]
+        names = [("pvbatch (plugin, UpdatePipeline)", None)]
+    else:
+        workers = {"mesh": [("ruppertmesh.mesh()", "mesh")],
+                   "triangulate": [("ruppertmesh.triangulate()", "triangulate")],
+                   "triangle": [("Triangle (triangle.triangulate)", "triangle")],
+                   "floor": [("floor: triangle.triangulate(final vertices)", "floor-triangle"),
+                             ("floor: ruppertmesh.delaunay(final vertices)", "floor-delaunay")]}[face]
+        names = []
+        for name, worker in workers:
+            names.append((name, [tools["python"], os.path.abspath(__file__), "--python-worker", worker, repr(area),
+                                 str(runs), os.path.join(work, "final-points-%d.npy" % n)]))
+    rows = []
+    for name, worker_cmd in names:
+        code, out, err, peak, wall = run_process(worker_cmd or cmd, timeout)
+        bad = outcome(code, err, timeout)
+        if bad:
+            rows.append((name, {"status": bad}))
+            continue
+        lines = [l for l in out.strip().splitlines() if l.startswith("{")]
+        if not lines:
+            rows.append((name, {"status": "failed: no result line"}))
+            continue
+        r = json.loads(lines[-1])
+        r.update(status="ok", peak_rss=peak)
+        rows.append((name, r))
+    return rows
+
+
+# ---- The table --------------------------------------------------------------------------
+
+def ratio(x):
+    return "-" if x is None else ("%.2f" % x if x < 10 else "%.1f" % x)
+
+
+def table(results, labels):
+    lines = ["| size | face | triangles | seconds | vs Triangle (Triangle s / ours) | x floor | peak RSS MB | B/tri | load |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for label in labels:
+        rows = results[label]
+        ref = dict(rows).get("Triangle (triangle.triangulate)")
+        floor = dict(rows).get("floor: triangle.triangulate(final vertices)")
+        ref_s = ref["seconds"] if ref and ref.get("status") == "ok" else None
+        floor_s = floor["seconds"] if floor and floor.get("status") == "ok" else None
+        for name, r in rows:
+            if r.get("status") != "ok":
+                lines.append("| %s | %s | %s | | | | | | %.2f |" % (label, name, r["status"], r["load"]))
+                continue
+            s = r["seconds"]
+            vs = None if (ref_s is None or name.startswith("Triangle") or name.startswith("floor") or s <= 0) \
+                else ref_s / s
+            xf = None if (floor_s is None or name.startswith("floor: triangle") or floor_s <= 0) else s / floor_s
+            lines.append("| %s | %s | %d | %.4g | %s | %s | %.1f | %.0f | %.2f |" % (
+                label, name, r["triangles"], s, ratio(vs), ratio(xf), r["peak_rss"] / 1e6,
+                r["peak_rss"] / max(r["triangles"], 1), r["load"]))
+    return lines
+
+
+def machine():
+    try:
+        with open("/proc/cpuinfo") as f:
+            names = [l.split(":", 1)[1].strip() for l in f if l.startswith("model name")]
+        return "%s (%d logical cores)" % (names[0], len(names))
+    except (OSError, IndexError):
+        return platform.processor() or "unknown CPU"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--build", default=os.path.join(REPO, "build"), help="the CMake build folder")
+    parser.add_argument("--bench", help="ruppert-bench (default <build>/bin/ruppert-bench)")
+    parser.add_argument("--cli", help="ruppert-mesh (default <build>/bin/ruppert-mesh)")
+    parser.add_argument("--venv", help="venv with ruppertmesh, triangle, numpy (default <build>/python-venv)")
+    parser.add_argument("--pvbatch", default="pvbatch")
+    parser.add_argument("--plugin", help="RuppertMesh.so (default <build>/lib/paraview-5.11/plugins/RuppertMesh/)")
+    parser.add_argument("--sizes", default=DEFAULT_SIZES, help="comma-separated of " + ",".join(SIZES))
+    parser.add_argument("--with-10m", action="store_true", help="add the 10M size")
+    parser.add_argument("--repeat", type=int, default=5, help="best of N, sizes up to 100k (default 5)")
+    parser.add_argument("--faces", default=",".join(ALL_FACES), help="comma-separated subset of " + ",".join(ALL_FACES))
+    parser.add_argument("--timeout", type=float, default=600, help="seconds per process")
+    parser.add_argument("--output", help="also write the Markdown here")
+    parser.add_argument("--check", action="store_true", help="exit 1 unless every face gave a mesh")
+    parser.add_argument("--python-worker", nargs=4, help=argparse.SUPPRESS)
+    parser.add_argument("--pvbatch-worker", nargs=3, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.python_worker:
+        face, area, repeat, points_file = args.python_worker
+        python_worker(face, float(area), int(repeat), points_file)
+        return 0
+    if args.pvbatch_worker:
+        plugin, area, repeat = args.pvbatch_worker
+        pvbatch_worker(plugin, float(area), int(repeat))
+        return 0
+
+    build = os.path.abspath(args.build)
+    tools = {"bench": args.bench or os.path.join(build, "bin", "ruppert-bench"),
+             "cli": args.cli or os.path.join(build, "bin", "ruppert-mesh"),
+             "python": os.path.join(args.venv or os.path.join(build, "python-venv"), "bin", "python"),
+             "pvbatch": args.pvbatch,
+             "plugin": args.plugin or os.path.join(build, "lib", "paraview-5.11", "plugins", "RuppertMesh",
+                                                   "RuppertMesh.so")}
+    faces = [f for f in args.faces.split(",") if f]
+    unknown = [f for f in faces if f not in ALL_FACES]
+    labels = [s for s in args.sizes.split(",") if s]
+    if args.with_10m and "10M" not in labels:
+        labels.append("10M")
+    bad = [s for s in labels if s not in SIZES]
+    if unknown or bad:
+        sys.exit("faces_bench.py: unknown face(s) or size(s): %s" % ", ".join(unknown + bad))
+    python_faces = {"mesh", "triangulate", "triangle", "floor"}
+    if python_faces & set(faces):
+        check = subprocess.run([tools["python"], "-c", "import ruppertmesh, triangle, numpy"], capture_output=True)
+        if check.returncode != 0:
+            print("SKIPPED: %s cannot import ruppertmesh, triangle and numpy" % tools["python"])
+            return 77
+
+    load_before = os.getloadavg()
+    started = datetime.datetime.now(datetime.timezone.utc)
+    results = {}
+    with tempfile.TemporaryDirectory(prefix="faces-bench-") as work:
+        tools["poly"] = os.path.join(work, "square-hole.poly")
+        write_poly(tools["poly"])
+        for label in labels:
+            n = SIZES[label]
+            results[label] = []
+            # Triangle and the floor first: the reference for the others.
+            for face in sorted(faces, key=lambda f: (f not in ("mesh", "triangle", "floor"), ALL_FACES.index(f))):
+                for name, r in run_face(face, n, tools, work, args.repeat, args.timeout):
+                    r["load"] = os.getloadavg()[0]
+                    results[label].append((name, r))
+                    shown = ("%d triangles, %.4g s, %.0f MB" % (r["triangles"], r["seconds"], r["peak_rss"] / 1e6)
+                             if r["status"] == "ok" else r["status"])
+                    print("%-5s %-45s %s  (load %.2f)" % (label, name, shown, os.getloadavg()[0]),
+                          file=sys.stderr, flush=True)
+            results[label].sort(key=lambda row: next((i for i, key in enumerate(
+                ["engine", "tool (ruppert-mesh, process", "tool (ruppert-mesh, --stats", "C++ filter", "pvbatch",
+                 "ruppertmesh.mesh", "ruppertmesh.triangulate", "Triangle", "floor: triangle", "floor: ruppertmesh"])
+                if row[0].startswith(key)), len(ALL_FACES) + 2))
+    load_after = os.getloadavg()
+
+    command = " ".join(["Testing/Benchmarks/faces_bench.py"] + [a for a in sys.argv[1:]])
+    out = ["# RuppertMesh faces benchmark (issue 22)", "",
+           "- machine: %s; each (size, face) a separate process, one after another" % machine(),
+           "- date: %s UTC; load average (1 min) %.2f at the start, %.2f at the end" % (
+               started.strftime("%Y-%m-%d %H:%M"), load_before[0], load_after[0]),
+           "- command: `%s`" % command,
+           "- input: the unit square with the square hole [0.4, 0.6]^2, minimum angle %d, area bound 1.44 / size;"
+           " Triangle's switches `pq%da<area>Q` with the hole point (0.5, 0.5)" % (ANGLE, ANGLE),
+           "- seconds: best of %d for sizes up to 100k, one run above; vs Triangle = Triangle's seconds / the row's"
+           " (> 1: faster than Triangle); x floor = the row's seconds / the floor's (Delaunay triangulation of the"
+           " final mesh's vertices by Triangle, no switches; its triangles fill the hole, the convex hull); peak RSS: the whole"
+           " process (ru_maxrss); load: the 1-minute load average when the row's process ended (2 cores, shared)"
+           % args.repeat,
+           ""]
+    text = "\n".join(out + table(results, labels)) + "\n"
+    print(text)
+    if args.output:
+        with open(args.output, "w") as f:
+            f.write(text)
+    if args.check:
+        missing = ["%s / %s: %s" % (label, name, r.get("status")) for label in labels for name, r in results[label]
+                   if r.get("status") != "ok" or r.get("triangles", 0) <= 0]
+        if missing:
+            print("faces smoke run failed:\n  " + "\n  ".join(missing), file=sys.stderr)
+            return 1
+        print("faces smoke run: %d rows, every face gave a mesh" % sum(len(r) for r in results.values()),
+              file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
