@@ -31,6 +31,27 @@ if(TARGET CgalReferenceMesher)
   # The script exits non-zero unless every mesher gave a mesh on every smoke
   # case and the table was written.
   set_tests_properties(Benchmark.Smoke PROPERTIES TIMEOUT 300)
+
+  # faces_bench.py (issue 22): every face (engine, tool, C++ filter, pvbatch
+  # with the plugin, ruppertmesh.mesh() and triangulate()), Triangle and the
+  # Delaunay floor at the 100-triangle size only, one run each; the script
+  # exits 1 unless every face gave a mesh with triangles, 77 (skipped) when
+  # the python-venv (Testing/Python's fixture) cannot import ruppertmesh,
+  # triangle and numpy. Nothing about times is asserted.
+  find_program(RUPPERT_PVBATCH pvbatch)
+  if(TARGET RuppertMesh::RuppertMeshFilters AND TARGET ruppert-mesh AND TARGET RuppertMesh AND RUPPERT_PVBATCH)
+    add_test(NAME Benchmark.FacesSmoke
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/faces_bench.py --check --sizes 100 --repeat 1
+        --bench $<TARGET_FILE:ruppert-bench> --cli $<TARGET_FILE:ruppert-mesh>
+        --plugin $<TARGET_FILE:RuppertMesh> --pvbatch ${RUPPERT_PVBATCH}
+        --venv ${CMAKE_BINARY_DIR}/python-venv --output ${CMAKE_CURRENT_BINARY_DIR}/faces-smoke.md)
+    set_tests_properties(Benchmark.FacesSmoke PROPERTIES
+      FIXTURES_REQUIRED python-venv
+      SKIP_RETURN_CODE 77
+      TIMEOUT 120)
+  else()
+    message(STATUS "Benchmark.FacesSmoke needs the VTK filter, ruppert-mesh, the plugin and pvbatch; not added")
+  endif()
 else()
   message(STATUS "CGAL not found: ruppert-bench and Benchmark.Smoke are not built")
 endif()

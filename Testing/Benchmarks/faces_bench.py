@@ -136,6 +136,7 @@ def pvbatch_worker(plugin, area, repeat):
 
     simple.LoadPlugin(plugin, remote=False, ns=globals())
     points = vtkPoints()
+    points.SetDataTypeToDouble()  # as ruppert-bench's ours-vtk: float would move 0.4 and 0.6
     for x, y in POINTS:
         points.InsertNextPoint(x, y, 0.0)
     lines = vtkCellArray()
@@ -393,6 +394,9 @@ def main():
            " final mesh's vertices by Triangle, no switches; its triangles fill the hole, the convex hull); peak RSS: the whole"
            " process (ru_maxrss); load: the 1-minute load average when the row's process ended (2 cores, shared)"
            % args.repeat,
+           "- engine, tool and C++ filter: best of N processes, each one cold call; pvbatch and the Python faces"
+           " (Triangle included): best of N calls in one warm process, so at 100 and 1k triangles the process"
+           " faces pay first-call costs (page faults, cold caches) the others do not",
            ""]
     text = "\n".join(out + table(results, labels)) + "\n"
     print(text)
