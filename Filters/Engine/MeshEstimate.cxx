@@ -37,8 +37,19 @@ MeshEstimate estimateMesh(const Triangulation& mesh, const QualityBounds& bounds
     const double* p1 = mesh.point(c[1]);
     const double* p2 = mesh.point(c[2]);
     const double area = 0.5 * signedArea2(p0, p1, p2);
-    const double maxArea = t < mesh.region.size() ? bounds.areaBoundIn(mesh.region[t]) : bounds.maxArea;
+    double maxArea = t < mesh.region.size() ? bounds.areaBoundIn(mesh.region[t]) : bounds.maxArea;
     const bool fromRegion = maxArea != bounds.maxArea; // the region's own bound is the tighter
+    bool fromField = false;
+    if (bounds.areaField)
+    {
+      // Sampled at the centroid, like the size field.
+      const double wanted = bounds.areaField((p0[0] + p1[0] + p2[0]) / 3.0, (p0[1] + p1[1] + p2[1]) / 3.0);
+      if (wanted > 0.0 && (maxArea <= 0.0 || wanted < maxArea))
+      {
+        maxArea = wanted;
+        fromField = true;
+      }
+    }
     double fieldArea = 0.0;
     if (bounds.sizeField)
     {
@@ -57,7 +68,8 @@ MeshEstimate estimateMesh(const Triangulation& mesh, const QualityBounds& bounds
     }
     estimate.sizeBoundTriangles += count;
     graded += std::max(kAreaBoundGrading * byArea, kEdgeBoundGrading * std::max(byEdge, byField));
-    (fromRegion ? estimate.regionBoundTriangles : estimate.areaBoundTriangles) += byArea;
+    (fromField ? estimate.areaFieldTriangles
+               : fromRegion ? estimate.regionBoundTriangles : estimate.areaBoundTriangles) += byArea;
     estimate.edgeBoundTriangles += byEdge;
     estimate.fieldTriangles += byField;
   }
@@ -72,13 +84,15 @@ MeshEstimate estimateMesh(const Triangulation& mesh, const QualityBounds& bounds
   const double region = kAreaBoundGrading * estimate.regionBoundTriangles;
   const double edge = kEdgeBoundGrading * estimate.edgeBoundTriangles;
   const double field = kEdgeBoundGrading * estimate.fieldTriangles;
-  const double most = std::max({ area, region, edge, field });
+  const double areaField = kAreaBoundGrading * estimate.areaFieldTriangles;
+  const double most = std::max({ area, region, edge, field, areaField });
   if (most > 0.0)
   {
     estimate.bound = most == area ? "the area bound"
       : most == region            ? "the region area bounds"
       : most == edge              ? "the edge bound"
-                                  : "the size field";
+      : most == field             ? "the size field"
+                                  : "the area field";
   }
   return estimate;
 }

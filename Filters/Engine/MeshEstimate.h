@@ -65,12 +65,16 @@ struct MeshEstimate
   double regionBoundTriangles = 0.0; // RegionSeed::maxArea
   double edgeBoundTriangles = 0.0;   // MeshOptions::maxEdgeLength
   double fieldTriangles = 0.0;       // MeshOptions::sizeField
+  // Where MeshOptions::areaField (sampled at the triangles' centroids) is
+  // the smallest area bound, it counts here instead of the two above.
+  double areaFieldTriangles = 0.0;
   // The estimate of the output triangles: the size-bound count times the
   // grading factors, at least the triangles there are already, at most what
   // a Steiner point budget (maxSteinerPoints) allows.
   double triangles = 0.0;
   // The bound asking for the most ("the area bound", "the region area
-  // bounds", "the edge bound", "the size field"); empty without size bounds.
+  // bounds", "the edge bound", "the size field", "the area field"); empty
+  // without size bounds.
   const char* bound = "";
 };
 

@@ -62,6 +62,11 @@ MeshOptions scaledBounds(const MeshOptions& o, double factor)
     const std::function<double(double, double)> field = o.sizeField;
     coarse.sizeField = [field, scale](double x, double y) { return scale * field(x, y); };
   }
+  if (o.areaField)
+  {
+    const std::function<double(double, double)> field = o.areaField;
+    coarse.areaField = [field, factor](double x, double y) { return factor * field(x, y); };
+  }
   return coarse;
 }
 
@@ -117,6 +122,7 @@ bool PartMesher::isWorthSplitting()
 {
   const MeshOptions& options = options_;
   const bool anySizeBound = options.maxArea > 0.0 || options.maxEdgeLength > 0.0 || options.sizeField ||
+    options.areaField ||
     std::any_of(input_.regions.begin(), input_.regions.end(), [](const RegionSeed& r) { return r.maxArea > 0.0; });
   if (!options.refine || !anySizeBound || options.maxSteinerPoints >= 0 ||
     options.segmentMode == SegmentMode::Conforming || options.domain != DomainMode::Interior)

@@ -67,6 +67,10 @@ inline double fineTriangleArea(const MeshOptions& o, double regionBound, double 
       take(kSqrt3Over4 * h * h);
     }
   }
+  if (o.areaField)
+  {
+    take(o.areaField(x, y));
+  }
   return area;
 }
 

@@ -20,8 +20,8 @@
 //     -2, below every cosine, when the bound is off);
 //   * oversized: its area is above the smaller of maxArea and its region's
 //     own bound (RegionInfo::maxArea, Domain.h), its longest edge is above
-//     maxEdgeLength, or its longest edge is above the size field at its
-//     centroid.
+//     maxEdgeLength, its longest edge is above the size field at its
+//     centroid, or its area is above the area field at its centroid.
 // Each bound is off when zero (or negative, a null field, no regions).
 #pragma once
 
@@ -43,6 +43,10 @@ struct QualityBounds
   // Longest edge wanted at a point (MeshOptions::sizeField, scaled by
   // MeshingRun); <= 0 there: no bound; null: none.
   std::function<double(double, double)> sizeField;
+  // Largest area wanted for a triangle with its centroid at a point
+  // (MeshOptions::areaField, scaled by MeshingRun); <= 0 or NaN there: no
+  // bound; null: none. Combined with areaBoundIn by areaBoundAt.
+  std::function<double(double, double)> areaField;
   // Per region index (Triangulation::region), its area bound; null: none.
   const std::vector<RegionInfo>* regions = nullptr;
 
@@ -58,6 +62,23 @@ struct QualityBounds
       if (regionArea > 0.0 && (limit <= 0.0 || regionArea < limit))
       {
         limit = regionArea;
+      }
+    }
+    return limit;
+  }
+
+  // The area bound of a triangle in `region` with its centroid at (x, y):
+  // the smaller of areaBoundIn(region) and the area field there (each off
+  // when <= 0); <= 0: no area bound.
+  double areaBoundAt(std::uint32_t region, double x, double y) const
+  {
+    double limit = areaBoundIn(region);
+    if (areaField)
+    {
+      const double wanted = areaField(x, y);
+      if (wanted > 0.0 && (limit <= 0.0 || wanted < limit))
+      {
+        limit = wanted;
       }
     }
     return limit;

@@ -473,6 +473,16 @@ RefinementSettings MeshingRun::refinementSettings()
       return h > 0.0 ? std::ldexp(h, exponent) : 0.0;
     };
   }
+  if (refine && options_.areaField)
+  {
+    // Areas scale by the square of the lengths' factor.
+    const int exponent = scaleExponent_;
+    const std::function<double(double, double)>& field = options_.areaField;
+    settings.areaField = [&field, exponent](double x, double y) {
+      const double a = field(std::ldexp(x, -exponent), std::ldexp(y, -exponent));
+      return a > 0.0 ? std::ldexp(a, 2 * exponent) : 0.0;
+    };
+  }
 
   // What the size bounds ask for, before any of it is built: a request that
   // cannot fit in memory is refused here, at once (MeshEstimate.h).
@@ -493,7 +503,8 @@ RefinementSettings MeshingRun::refinementSettings()
   // About 0.8 vertices per maxArea (triangles of about two thirds of the
   // bound each), and per 0.433 maxEdge^2 (the equilateral triangle's area);
   // one per size-field triangle.
-  double expectedVertices = std::max(0.8 * (estimate.areaBoundTriangles + estimate.regionBoundTriangles),
+  double expectedVertices = std::max(
+    0.8 * (estimate.areaBoundTriangles + estimate.regionBoundTriangles + estimate.areaFieldTriangles),
     std::max(0.8 * estimate.edgeBoundTriangles, estimate.fieldTriangles));
   // Reserve storage from that estimate, so the arrays do not grow by copying
   // during refinement — never beyond what the Steiner budget allows. A
@@ -634,6 +645,7 @@ void MeshingRun::smooth()
   settings.maxArea = refined_.maxArea;
   settings.maxEdgeLength = refined_.maxEdgeLength;
   settings.sizeField = refined_.sizeField;
+  settings.areaField = refined_.areaField;
   settings.regions = &domain_.regions;
   settings.progress = &options_.progress;
   stats_.anglesBeforeSmoothing = measureAngles(mesh_);

@@ -106,6 +106,23 @@ bool keepsSizeField(const std::function<double(double, double)>& field, const do
   return before2 > limit2(p) && now2 <= before2;
 }
 
+// The same for the area field: the triangle q a b (area newArea) keeps to
+// the field at its centroid, with the margin, or the triangle p a b was
+// above it already and the move does not enlarge it.
+bool keepsAreaField(const std::function<double(double, double)>& field, const double* p, const double* q,
+  const double* a, const double* b, double oldArea, double newArea)
+{
+  const auto limit = [&](const double* v) {
+    const double wanted = field((v[0] + a[0] + b[0]) / 3.0, (v[1] + a[1] + b[1]) / 3.0);
+    return wanted > 0.0 ? wanted * (1.0 - kSizeMargin) : HUGE_VAL;
+  };
+  if (newArea <= limit(q))
+  {
+    return true;
+  }
+  return oldArea > limit(p) && newArea <= oldArea;
+}
+
 } // namespace
 
 double triangleMinAngleDegrees(const double* a, const double* b, const double* c)
@@ -353,6 +370,10 @@ bool StarMove::admits(const double* p, const double* q, const std::uint32_t* rin
       }
     }
     if (settings_.sizeField && !keepsSizeField(settings_.sizeField, p, q, a, b))
+    {
+      return false;
+    }
+    if (settings_.areaField && !keepsAreaField(settings_.areaField, p, q, a, b, oldArea_[j], newArea))
     {
       return false;
     }

@@ -158,4 +158,21 @@ std::uint32_t trianglesLongerThanField(const ruppert::MeshOutput& out,
   return tooLong;
 }
 
+std::uint32_t trianglesLargerThanAreaField(const ruppert::MeshOutput& out,
+  const std::function<double(double x, double y)>& field, double tolerance)
+{
+  std::uint32_t tooLarge = 0;
+  for (std::size_t t = 0; t < out.triangles.size() / 3; ++t)
+  {
+    const double* p[3] = { &out.points[2 * out.triangles[3 * t]], &out.points[2 * out.triangles[3 * t + 1]],
+      &out.points[2 * out.triangles[3 * t + 2]] };
+    const double cx = (p[0][0] + p[1][0] + p[2][0]) / 3.0, cy = (p[0][1] + p[1][1] + p[2][1]) / 3.0;
+    const double area =
+      0.5 * std::fabs((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]));
+    const double wanted = field(cx, cy);
+    tooLarge += wanted > 0.0 && area > wanted * (1.0 + tolerance);
+  }
+  return tooLarge;
+}
+
 } // namespace testsupport

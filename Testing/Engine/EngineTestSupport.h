@@ -47,6 +47,12 @@ meshcheck::Report verify(const ruppert::MeshOutput& out, const ruppert::MeshInpu
 std::uint32_t trianglesLongerThanField(const ruppert::MeshOutput& out,
   const std::function<double(double x, double y)>& field, double tolerance);
 
+// Triangles of `out` whose area exceeds the area field at their centroid by
+// more than the relative `tolerance` (MeshOptions::areaField; a field <= 0
+// or NaN there bounds nothing).
+std::uint32_t trianglesLargerThanAreaField(const ruppert::MeshOutput& out,
+  const std::function<double(double x, double y)>& field, double tolerance);
+
 // A square [x0, x0 + side]^2 as four points and four segments appended to `input`.
 void addSquare(ruppert::MeshInput& input, double x0, double y0, double side);
 

@@ -187,6 +187,31 @@ TEST(InParts, SizeFieldAndRegionBoundsAreHonoured)
   EXPECT_EQ(tooLong, 0u) << "triangles longer than the size field at their centroid";
 }
 
+TEST(InParts, AreaFieldIsHonoured)
+{
+  // The parts see the area field (and the coarse mesh and the work
+  // estimate count it): every triangle meets it, deterministically.
+  testsupport::DataInput d = testsupport::loadDataInput("square-with-holes.poly");
+  MeshOptions o;
+  o.minAngleDegrees = 30;
+  o.areaField = [](double x, double) { return x < 5.0 ? 1e-3 : 3e-3; };
+  o.threads = 2;
+  const MeshOutput out = generateMesh(d.mesh, o);
+  EXPECT_TRUE(out.stats.converged);
+  EXPECT_GT(out.stats.triangles, 40000u);
+  const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area);
+  EXPECT_TRUE(r.ok) << r.summary();
+  EXPECT_EQ(testsupport::trianglesLargerThanAreaField(out, o.areaField, 1e-12), 0u);
+  const MeshOutput again = generateMesh(d.mesh, o);
+  EXPECT_EQ(out.triangles, again.triangles);
+  MeshOptions serial = o;
+  serial.threads = 1;
+  const MeshOutput one = generateMesh(d.mesh, serial);
+  std::printf("area field on square-with-holes: %u triangles in 2 parts, %u serially\n", unsigned(out.stats.triangles),
+    unsigned(one.stats.triangles));
+  EXPECT_LT(double(out.stats.triangles), 1.1 * double(one.stats.triangles));
+}
+
 TEST(InParts, SmallMeshesAndBudgetsStaySerialBitForBit)
 {
   const testsupport::DataInput d = testsupport::loadDataInput("letter-a.poly");

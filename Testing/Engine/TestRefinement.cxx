@@ -307,6 +307,72 @@ SizeFieldCount countAgainstField(const MeshOutput& out, const Field& field)
 // A size field: every triangle's longest edge is at most the field at its
 // centroid, the angle bound still holds, and the mesh grades with the field
 // (the fine half of the square holds most of the triangles).
+// An area field: every triangle's area is at most the field at its centroid
+// (with maxArea and without), the mesh grades with it, smoothing keeps it,
+// and a field that bounds nothing anywhere (0, NaN) changes nothing.
+TEST(Refinement, AreaFieldIsHonouredAndGrades)
+{
+  MeshInput in;
+  testsupport::addSquare(in, 0.0, 0.0, 1.0);
+  // Steps, as per-triangle bounds of a mesh being refined have.
+  auto field = [](double x, double y) { return x < 0.5 ? (y < 0.5 ? 2e-5 : 1e-4) : 4e-3; };
+  MeshOptions o;
+  o.minAngleDegrees = 30.0;
+  o.areaField = field;
+  const MeshOutput out = generateMesh(in, o);
+  EXPECT_TRUE(out.stats.converged);
+  const meshcheck::Report r = testsupport::verify(out, in, o, 1.0);
+  EXPECT_TRUE(r.ok) << r.summary();
+  EXPECT_EQ(testsupport::trianglesLargerThanAreaField(out, field, 1e-12), 0u);
+  std::size_t fineQuarter = 0;
+  for (std::size_t t = 0; t < out.triangles.size() / 3; ++t)
+  {
+    const double cx = (out.points[2 * out.triangles[3 * t]] + out.points[2 * out.triangles[3 * t + 1]] +
+                        out.points[2 * out.triangles[3 * t + 2]]) / 3.0;
+    const double cy = (out.points[2 * out.triangles[3 * t] + 1] + out.points[2 * out.triangles[3 * t + 1] + 1] +
+                        out.points[2 * out.triangles[3 * t + 2] + 1]) / 3.0;
+    fineQuarter += cx < 0.5 && cy < 0.5 ? 1 : 0;
+  }
+  // 0.25 / 2e-5 = 12500 triangles at least in the fine quarter.
+  EXPECT_GT(fineQuarter, 12500u);
+  EXPECT_GT(double(fineQuarter), 0.6 * double(out.stats.triangles));
+  // The uniform finest bound makes many more.
+  MeshOptions uniform = o;
+  uniform.areaField = nullptr;
+  uniform.maxArea = 2e-5;
+  const MeshOutput fine = generateMesh(in, uniform);
+  EXPECT_GT(fine.stats.triangles, 2 * out.stats.triangles);
+  // With maxArea the smaller bound holds.
+  MeshOptions both = o;
+  both.maxArea = 1e-3;
+  const MeshOutput capped = generateMesh(in, both);
+  EXPECT_EQ(testsupport::trianglesLargerThanAreaField(capped, field, 1e-12), 0u);
+  EXPECT_EQ(testsupport::trianglesLargerThanAreaField(capped, [](double, double) { return 1e-3; }, 1e-12), 0u);
+  EXPECT_GT(capped.stats.triangles, out.stats.triangles);
+  // Smoothing keeps the field too.
+  MeshOptions smoothed = o;
+  smoothed.smoothingIterations = 10;
+  const MeshOutput moved = generateMesh(in, smoothed);
+  EXPECT_GT(moved.stats.smoothingMoves, 0u);
+  EXPECT_EQ(testsupport::trianglesLargerThanAreaField(moved, field, 1e-12), 0u) << "after smoothing";
+  // The estimate counts it.
+  EXPECT_GT(out.stats.estimatedTriangles, 0.0);
+  // A field bounding nothing is no field, bit for bit.
+  MeshOptions none = o;
+  none.areaField = [](double x, double) { return x < 0.5 ? 0.0 : std::nan(""); };
+  none.maxArea = 1e-3;
+  MeshOptions plain = o;
+  plain.areaField = nullptr;
+  plain.maxArea = 1e-3;
+  const MeshOutput a = generateMesh(in, none);
+  const MeshOutput b = generateMesh(in, plain);
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_EQ(a.triangles, b.triangles);
+  std::printf("area field 2e-5 / 1e-4 / 4e-3 on the unit square at 30 degrees: %u triangles, %zu in the fine quarter "
+              "(uniform 2e-5: %u)\n",
+    unsigned(out.stats.triangles), fineQuarter, unsigned(fine.stats.triangles));
+}
+
 TEST(Refinement, SizeFieldIsHonouredAndGrades)
 {
   MeshInput in;

@@ -207,6 +207,13 @@ struct MeshOptions
   // the angle bound grades the mesh smoothly between regions of different
   // size. Empty: none.
   std::function<double(double x, double y)> sizeField;
+  // An area field: the largest area wanted for a triangle whose centroid is
+  // at (x, y) (input coordinates); <= 0 or NaN there: no bound. Applied with
+  // maxArea and the regions' bounds (the smallest holds). Per-triangle area
+  // bounds of a mesh being refined (Triangle's -ra) are this field with the
+  // bound of the old triangle containing the point. May be called from
+  // several threads at once (threads > 1). Empty: none.
+  std::function<double(double x, double y)> areaField;
   // Memory. Before refining, the engine estimates the triangles the size
   // bounds ask for (MeshEstimate.h: the area, edge, region and size field
   // bounds over the carved domain, on the low side) and throws TooLarge when
