@@ -26,6 +26,7 @@
 #include <nanobind/stl/vector.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -40,6 +41,7 @@ using PointArray = nb::ndarray<const double, nb::shape<-1, 2>, nb::c_contig, nb:
 using PairArray = nb::ndarray<const std::uint32_t, nb::shape<-1, 2>, nb::c_contig, nb::device::cpu>;
 using TripleArray = nb::ndarray<const std::uint32_t, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
 using RegionArray = nb::ndarray<const double, nb::shape<-1, 4>, nb::c_contig, nb::device::cpu>;
+using ValueArray = nb::ndarray<const double, nb::shape<-1>, nb::c_contig, nb::device::cpu>;
 
 // A numpy array of the given shape owning `values` (moved, not copied).
 template <typename T>
@@ -215,7 +217,8 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   const RegionArray& regions, double minAngle, double maxArea, double maxEdge, std::int64_t maxSteiner,
   const std::string& domain, const std::string& holeRule, bool conforming, const std::string& placement,
   bool refine, int smooth, const std::string& segmentSplitting, int threads, std::int64_t maxMemory,
-  double maxAngle, bool relocate)
+  double maxAngle, bool relocate, const PointArray& areaPoints, const TripleArray& areaTriangles,
+  const ValueArray& areaBounds)
 {
   ruppert::MeshInput input;
   input.points = flatten(points, 2);
@@ -244,6 +247,29 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   options.threads = threads;
   options.maxMemoryBytes = maxMemory;
   options.maxAngleDegrees = maxAngle;
+  // Per-triangle area bounds of a mesh (Triangle's -ra): the area field is
+  // the bound of the triangle of (areaPoints, areaTriangles) holding the
+  // point. Built here, queried by the engine's threads without the GIL.
+  std::unique_ptr<ruppert::python::TriangleValueLookup> areaLookup;
+  if (areaTriangles.shape(0) > 0)
+  {
+    if (areaBounds.shape(0) != areaTriangles.shape(0))
+    {
+      throw nb::value_error("area_bounds: expected one bound per area triangle");
+    }
+    const std::uint32_t* corner = areaTriangles.data();
+    for (std::size_t i = 0; i < 3 * areaTriangles.shape(0); ++i)
+    {
+      if (corner[i] >= areaPoints.shape(0))
+      {
+        throw nb::value_error("area_triangles: a vertex index is out of range");
+      }
+    }
+    areaLookup = std::make_unique<ruppert::python::TriangleValueLookup>(areaPoints.data(), areaPoints.shape(0),
+      areaTriangles.data(), areaTriangles.shape(0), areaBounds.data());
+    const ruppert::python::TriangleValueLookup* lookup = areaLookup.get();
+    options.areaField = [lookup](double x, double y) { return (*lookup)(x, y); };
+  }
   // Called from this thread while the GIL is released: take it back just
   // long enough to run the signal handlers (Ctrl-C sets KeyboardInterrupt).
   options.progress = [](double, const char*) {
@@ -388,6 +414,7 @@ NB_MODULE(_core, m)
     nb::arg("max_steiner"), nb::arg("domain"), nb::arg("hole_rule"), nb::arg("conforming"),
     nb::arg("placement"), nb::arg("refine"), nb::arg("smooth"), nb::arg("segment_splitting"),
     nb::arg("threads"), nb::arg("max_memory"), nb::arg("max_angle"), nb::arg("relocate"),
+    nb::arg("area_points"), nb::arg("area_triangles"), nb::arg("area_bounds"),
     "Mesh a PSLG; a dict of arrays (points, triangles, vertex_kinds, region, segment_edges, "
     "segment_edge_input, input_point_to_vertex), warnings and stats. ValueError on bad input.");
   m.def("option_table", &optionTable,

@@ -156,13 +156,25 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
         domain=default("domain"), hole_rule=default("hole_rule"), conforming=default("conforming"),
         placement=default("placement"), refine=default("refine"), smooth=default("smooth"),
         segment_splitting=default("segment_splitting"), threads=default("threads"), max_memory=default("max_memory"),
-        max_angle=default("max_angle"), relocate=default("relocate")):
+        max_angle=default("max_angle"), relocate=default("relocate"), area_lookup=None):
     """The engine's raw output (a dict, see Binding.cxx) for checked arrays
-    and options (MeshOptionTable.h's ranges and names)."""
+    and options (MeshOptionTable.h's ranges and names). area_lookup: None, or
+    (points (n, 2), triangles (m, 3), bounds (m,)) of a triangle mesh: the
+    engine's area field is the bound of the triangle holding the point
+    (Triangle's -ra; <= 0 or NaN: no bound there)."""
     points = points_array(points, "points", allow_empty=False)
     segments = index_array(segments, "segments", len(points))
     holes = points_array(holes, "holes")
     regions = regions_array(regions)
+    if area_lookup is None:
+        area = (np.zeros((0, 2)), np.zeros((0, 3), dtype=np.uint32), np.zeros(0))
+    else:
+        area_points = points_array(area_lookup[0], "area_lookup points", allow_empty=False)
+        area_triangles = index_array(area_lookup[1], "area_lookup triangles", len(area_points), columns=3)
+        area_bounds = np.ascontiguousarray(area_lookup[2], dtype=np.float64).reshape(-1)
+        if len(area_bounds) != len(area_triangles):
+            raise ValueError("area_lookup: %d bounds for %d triangles" % (len(area_bounds), len(area_triangles)))
+        area = (area_points, area_triangles, area_bounds)
     return _core.generate_mesh(
         points, segments, holes, regions,
         min_angle=checked("min_angle", 0.0 if min_angle is None else min_angle),
@@ -174,7 +186,8 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
         smooth=checked("smooth", smooth), segment_splitting=checked("segment_splitting", segment_splitting),
         threads=checked("threads", threads),
         max_memory=-1 if max_memory is None else checked("max_memory", max_memory),
-        max_angle=checked("max_angle", max_angle), relocate=checked("relocate", relocate))
+        max_angle=checked("max_angle", max_angle), relocate=checked("relocate", relocate),
+        area_points=area[0], area_triangles=area[1], area_bounds=area[2])
 
 
 def regions_array(regions):

@@ -137,13 +137,14 @@ def refine(points, triangles, min_angle=default("min_angle"), max_area=default("
                 the domain is the union of the triangles (a hole where there
                 are none)
     triangle_max_area (m,) an area bound per triangle (<= 0 or NaN: none): a
-                new triangle meets the bound of the old triangles it lies in
+                new triangle meets the bound of the old triangle holding its
+                centroid (Triangle's convention)
     segments    (k, 2) edges of the mesh that must stay (split as needed)
     triangle_attributes (m,) a number per triangle: MeshResult.region of
                 each new triangle is that of the old ones it lies in
 
     The mesh's boundary edges, the segments and the edges between triangles
-    of different attributes or area bounds are constraints (split, never
+    of different attributes are constraints (split, never
     flipped); every other edge may flip or split; every input vertex stays a
     vertex (MeshResult.input_point_to_vertex; -1 for a vertex no triangle
     uses). The other keywords are mesh()'s (min_angle, max_area, ... with

@@ -2,17 +2,16 @@
 ruppertmesh.refine().
 
 The engine takes planar straight-line graphs, not meshes, so a mesh is
-handed over as one (no engine change):
+handed over as one:
 
 - the points: the vertices the triangles use (an unused vertex is not
   inserted; it stays in Triangle's output numbering, in no triangle);
 - the segments, the mesh's constraint edges: the given segments (which must
   be edges of the mesh), the boundary edges of the union of the triangles,
-  and the edges between triangles of different attributes or, with
-  per-triangle area bounds, of different bounds;
+  and the edges between triangles of different attributes;
 - one region seed per connected set of triangles (connected across edges
   that are not constraints): the centroid of one of its triangles, the
-  set's number as attribute, its area bound as the seed's, under the hole
+  set's number as attribute, no area bound of its own, under the hole
   rule HoleRule::RegionSeedsOnly (only the faces holding a seed are meshed,
   so a hole of the mesh, a face with no triangle, stays a hole).
 
@@ -21,12 +20,13 @@ covers exactly the union of the triangles and is the input mesh with its
 free edges flipped to Delaunay, which is what refinement does anyway; every
 input vertex is a vertex of it. The engine then refines it to the bounds.
 
-Per-triangle area bounds (Triangle's .area file, -ra): the engine's area
-bounds are per region, so triangles with equal bounds are grouped into one
-region and the edges between different bounds become constraints (split but
-never flipped). Triangle lets those edges flip and gives a new triangle the
-bound of the old triangle containing it; here every new triangle lies in
-old triangles of one bound, which it meets. A bound <= 0 (or NaN) means none.
+Per-triangle area bounds (Triangle's .area file, -ra) are the engine's
+area field (MeshOptions::areaField): a new triangle's bound is that of the
+old triangle containing its centroid, as in Triangle, looked up in C++
+(Binding.cxx, PointLocation.h's TriangleValueLookup; a centroid on an edge
+between old triangles takes the smaller bound). The edges between different
+bounds are not constraints: they flip and split like any other. A bound <= 0
+(or NaN, or infinite) means none.
 
 Bad meshes raise ValueError with one line: an index out of range, a
 clockwise or degenerate triangle, an edge on more than two triangles or on
@@ -173,7 +173,6 @@ def prepare(vertices, triangles, segments=None, triangle_attributes=None, triang
         bounds[np.isnan(bounds) | (bounds <= 0)] = 0.0
         if np.isinf(bounds).any():
             bounds[np.isinf(bounds)] = 0.0  # no bound
-        interface[inner_edges[bounds[t1] != bounds[t2]]] = True
     constraint |= interface
 
     free = ~constraint[inner_edges]
@@ -182,7 +181,7 @@ def prepare(vertices, triangles, segments=None, triangle_attributes=None, triang
     first = np.full(count, m, dtype=np.int64)
     np.minimum.at(first, component, np.arange(m))
     seeds = p[first].mean(axis=1)
-    regions = np.column_stack([seeds, np.arange(count, dtype=np.float64), bounds[first]])
+    regions = np.column_stack([seeds, np.arange(count, dtype=np.float64), np.zeros(count)])
 
     # Constraint edges: the given segments (their own order and direction),
     # the boundary edges as the triangles run along them, the interfaces.
@@ -217,8 +216,12 @@ def run(vertices, prepared, **options):
     used = prepared.used
     local = np.full(len(vertices), -1, dtype=np.int64)
     local[used] = np.arange(len(used))
+    area_lookup = None
+    if (prepared.bounds > 0).any():
+        area_lookup = (vertices, prepared.triangles.astype(np.uint32), prepared.bounds)
     raw = _engine.run(vertices[used], local[prepared.segments], None, prepared.regions,
-                      domain="interior", hole_rule=_engine.REGION_SEEDS_ONLY, **options)
+                      domain="interior", hole_rule=_engine.REGION_SEEDS_ONLY, area_lookup=area_lookup,
+                      **options)
     to_vertex = np.full(len(vertices), _engine.NO_VERTEX, dtype=np.uint32)
     to_vertex[used] = raw["input_point_to_vertex"]
     raw["input_point_to_vertex"] = to_vertex

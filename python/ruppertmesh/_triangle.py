@@ -14,8 +14,9 @@ A, e, n, v, Q, z. Any other raises ValueError naming it. v is accepted and,
 as in PyPI triangle's triangulate, adds no key (voronoi() gives the diagram).
 
 r refines the mesh tri['triangles'] (_refine.py): its boundary, with p its
-segments, and the borders between different triangle_attributes (or, with a
-alone, triangle_max_area values) are constraints; holes and regions are
+segments, and the borders between different triangle_attributes are
+constraints (with a alone, triangle_max_area is an area field: a new
+triangle meets the bound of the old triangle holding its centroid); holes and regions are
 ignored (kept in the output with p, as Triangle does); triangle_attributes
 are output when given.
 
@@ -237,7 +238,7 @@ def triangulate(tri, opts=""):
     seg, seg_input = _segments_in_input_order(raw, vertices, segments)
     if prepared is not None:
         # Refining: the given segments and the mesh's boundary are Triangle's
-        # segments, the interfaces between attributes or area bounds are not.
+        # segments, the interfaces between attributes are not.
         keep = seg_input < prepared.output_count
         seg, seg_input = seg[keep], seg_input[keep]
     seg = renumber[seg]

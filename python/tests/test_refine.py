@@ -116,8 +116,9 @@ def refine_and_compare(check, family, tri, opts, min_angle=0.0, max_area=None, b
     used = np.unique(tri["triangles"])
     assert np.isin(used, ours["triangles"]).all()
 
-    constraints = [tuple(e) for e in boundary_edges(tri["triangles"], *(
-        [bounds] if bounds is not None else []))]
+    # Per-triangle area bounds are an area field, not constraints: only the
+    # boundary (and with p the segments) stays.
+    constraints = [tuple(e) for e in boundary_edges(tri["triangles"])]
     if "p" in opts and "segments" in tri:
         constraints += [tuple(s) for s in tri["segments"]]
     check(ours["vertices"], ours["triangles"], tri["vertices"], constraints, min_angle=min_angle,
@@ -190,18 +191,19 @@ def per_triangle_bounds(tri, kind):
     return np.where(np.arange(len(x)) % 3 == 0, base, 0.0).reshape(-1, 1)
 
 
-# Per-triangle bounds group the triangles of equal bounds into regions whose
-# borders are constraints (_refine.py). Within 1.1x of Triangle where the
-# bounds are piecewise constant on a quality mesh; where every triangle has
-# its own bound every edge is a constraint, and on a random (skinny)
-# Delaunay triangulation even one zigzag border costs: those are known to
-# be above 1.1x (measured 1.3x to 14x; Triangle lets those edges flip, and
-# its triangles then break the bound of the old triangle under their
-# centroid, up to 5.8x). strict: such a case passing the 1.1x limit fails
-# here, so this list is kept honest.
-ABOVE_LIMIT = {("random", "halves", "ra"), ("random", "smooth", "ra"), ("random", "smooth", "rpq30a"),
-               ("random", "some", "ra"), ("random", "some", "rpq30a"), ("hole", "smooth", "ra"),
-               ("hole", "smooth", "rpq30a"), ("hole", "some", "ra"), ("hole", "some", "rpq30a")}
+# Per-triangle bounds are the engine's area field (_refine.py): a new
+# triangle meets the bound of the old triangle holding its centroid, and the
+# edges between bounds flip and split freely (grouping equal bounds into
+# regions with constrained borders cost 1.3x to 14x here). Within 1.1x of
+# Triangle (0.82x-0.97x) except on five cases without an angle bound or with
+# scattered bounds, where Triangle's own mesh breaks that convention (its
+# triangles inherit bounds on splitting: 2 to 47 triangles above the bound
+# under their centroid, up to 5.8x) and ours, meeting it everywhere, has
+# 1.12x-1.32x its triangles. strict: such a case passing the 1.1x limit
+# fails here, so this list is kept honest; none may pass ABOVE_CAP.
+ABOVE_LIMIT = {("random", "halves", "ra"), ("random", "smooth", "ra"), ("random", "some", "ra"),
+               ("hole", "some", "ra"), ("hole", "some", "rpq30a")}
+ABOVE_CAP = 1.4
 
 
 @pytest.mark.parametrize("kind", ["halves", "smooth", "some"])
@@ -214,8 +216,7 @@ def test_per_triangle_area(kind, source, opts, min_angle, check):
     ratio = refine_and_compare(check, "area-" + kind + "-" + source, tri, opts, min_angle=min_angle,
                                bounds=tri["triangle_max_area"])
     if (source, kind, opts) in ABOVE_LIMIT:
-        assert ratio > RATIO_LIMIT, "now within %.1fx of Triangle (%.3f): take it off ABOVE_LIMIT" % (
-            RATIO_LIMIT, ratio)
+        assert RATIO_LIMIT < ratio <= ABOVE_CAP, "%.3f: take it off ABOVE_LIMIT or look at the regression" % ratio
     else:
         assert ratio <= RATIO_LIMIT
 
@@ -274,7 +275,7 @@ def test_refine_function(check):
     assert (result.area <= wanted * (1 + 1e-9)).all()
     assert result.min_angle.min() >= 28 - 1e-9 or result.stats["triangles_below_bound_at_small_input_angles"] > 0
     check(result.points, result.triangles, points,
-          [tuple(e) for e in boundary_edges(triangles, bounds, np.arange(len(triangles)) % 2)], min_angle=28.0,
+          [tuple(e) for e in boundary_edges(triangles, np.arange(len(triangles)) % 2)], min_angle=28.0,
           expected_area=float(area_of(points, triangles).sum()), tolerance=1e-12)
     # segments: kept (split as needed), numbered in segment_input.
     interior = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]]]), axis=1)
@@ -283,6 +284,25 @@ def test_refine_function(check):
     result = ruppertmesh.refine(points, triangles, segments=chosen, max_area=1e-3)
     assert set(result.segment_input.tolist()) >= set(range(5))
     assert (result.segment_input >= -1).all()
+
+
+def test_per_triangle_area_in_parts(check):
+    """threads > 1: the parts query the area lookup at once (no GIL, no
+    Python); every bound is met, and the mesh is about the serial one's size."""
+    out = random_delaunay(11)
+    points, triangles = out["vertices"], out["triangles"]
+    bounds = per_triangle_bounds(out, "smooth")[:, 0] / 300.0
+    results = [ruppertmesh.refine(points, triangles, min_angle=30, triangle_max_area=bounds, threads=threads)
+               for threads in (1, 2)]
+    for result in results:
+        wanted = containing_bound(out, bounds, result.points, result.triangles)
+        assert (result.area <= wanted * (1 + 1e-9)).all()
+    serial, parts = (len(r.triangles) for r in results)
+    assert serial > 40000
+    assert abs(parts - serial) <= 0.1 * serial, (parts, serial)
+    check(results[1].points, results[1].triangles, points, [tuple(e) for e in boundary_edges(triangles)],
+          min_angle=30.0, expected_area=float(area_of(points, triangles).sum()), tolerance=1e-12)
+    print("area lookup in parts: %d triangles serially, %d on 2 threads" % (serial, parts))
 
 
 def test_unused_vertex_stays_unused():
