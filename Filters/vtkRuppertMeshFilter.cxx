@@ -32,6 +32,7 @@
 #include "vtkRuppertQuadraticTriangles.h"
 #include "vtkRuppertSizeField.h"
 #include "vtkRuppertTraceFile.h"
+#include "TriangleValueLookup.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -65,6 +66,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <new>
 #include <string>
 #include <utility>
@@ -904,6 +906,19 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
   if (!setUpSizeField(this, pslg, sizeInput, graph, sizeField, options))
   {
     return false;
+  }
+  // Mesh input with an AreaArray: the area field, the bound of the cell
+  // holding the point (in the plane, the engine's coordinates), queried by
+  // the engine's threads at once (TriangleValueLookup.h).
+  std::unique_ptr<ruppert::TriangleValueLookup> areaLookup;
+  if (meshInput && !conversion.triangleBound.empty() &&
+    std::any_of(conversion.triangleBound.begin(), conversion.triangleBound.end(), [](double b) { return b > 0.0; }))
+  {
+    const std::vector<double> uv = vtkRuppertMeshInput::planeCoordinates(input, graph.frame);
+    areaLookup = std::make_unique<ruppert::TriangleValueLookup>(uv.data(), uv.size() / 2,
+      conversion.triangles.data(), conversion.triangles.size() / 3, conversion.triangleBound.data());
+    const ruppert::TriangleValueLookup* lookup = areaLookup.get();
+    options.areaField = [lookup](double u, double v) { return (*lookup)(u, v); };
   }
   options.progress = [this](double fraction, const char* phase) {
     this->SetProgressText(phase);

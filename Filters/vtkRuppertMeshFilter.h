@@ -504,7 +504,7 @@ public:
    * What the input's 2D cells (triangles, quads, polygons) mean.
    * REFINE_MESH (Triangle's -r): the cells are the starting mesh. Its
    * constraints are the boundary edges (edges of one cell), the edges
-   * between cells of different regions (RegionArrayName, AreaArrayName) and
+   * between cells of different regions (RegionArrayName) and
    * the input's lines; every other edge may flip or split; the domain is the
    * union of the cells; every vertex a cell uses stays a vertex. REMESH: the
    * same constraints, the vertices on none of them dropped. CONSTRAIN_EDGES:
@@ -531,9 +531,10 @@ public:
   ///@{
   /**
    * Mesh input: a one-component cell array giving each cell's largest
-   * triangle area (Triangle's .area; a bound <= 0: none). Cells of equal
-   * bound (and region) are grouped into regions whose borders become
-   * constraints. Empty (default): none.
+   * triangle area (Triangle's .area; a bound <= 0: none): the engine's area
+   * field, a new triangle meets the bound of the cell holding its centroid
+   * (Triangle's -ra); the borders between bounds are free. Empty (default):
+   * none.
    */
   vtkSetStringMacro(AreaArrayName);
   vtkGetStringMacro(AreaArrayName);

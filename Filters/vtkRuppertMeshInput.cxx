@@ -449,24 +449,18 @@ private:
   std::vector<std::uint32_t> Opposite;
 };
 
-// What makes two cells one region: the RegionArray value and the AreaArray
-// bound.
+// What makes two cells one region: the RegionArray value (the AreaArray
+// bounds are the engine's area field, not regions: Conversion::triangleBound).
 struct RegionKey
 {
   vtkDataArray* region;
-  vtkDataArray* area;
   const std::vector<std::uint32_t>& faceCell;
 
   double regionOf(std::uint32_t f) const { return this->region ? this->region->GetComponent(this->faceCell[f], 0) : 0.0; }
-  double boundOf(std::uint32_t f) const
-  {
-    const double bound = this->area ? this->area->GetComponent(this->faceCell[f], 0) : 0.0;
-    return bound > 0.0 ? bound : 0.0; // <= 0 (or NaN): no bound of its own
-  }
   bool same(std::uint32_t f, std::uint32_t g) const
   {
     const double rf = this->regionOf(f), rg = this->regionOf(g);
-    return (rf == rg || (std::isnan(rf) && std::isnan(rg))) && this->boundOf(f) == this->boundOf(g);
+    return rf == rg || (std::isnan(rf) && std::isnan(rg));
   }
 };
 
@@ -523,14 +517,14 @@ std::vector<std::uint32_t> constraintsOf(std::vector<EdgeRecord>& edges, const R
 }
 
 // One seed per connected set of cells: the centroid of its largest
-// triangle, with the set's region value (else its index) and bound.
+// triangle, with the set's region value (else its index).
 vtkSmartPointer<vtkPolyData> regionSeeds(
   vtkPoints* points, const Conversion& out, const RegionKey& key, std::vector<std::uint32_t>& parent)
 {
   std::vector<std::uint32_t> component(parent.size(), kNone);
   std::vector<std::uint32_t> best;      // per component: its largest triangle
   std::vector<double> bestArea;
-  std::vector<std::uint32_t> firstFace; // per component: a cell of it (region, bound)
+  std::vector<std::uint32_t> firstFace; // per component: a cell of it (its region)
   for (std::size_t t = 0; t < out.triangleCell.size(); ++t)
   {
     const std::uint32_t f = out.triangleFace[t];
@@ -579,7 +573,7 @@ vtkSmartPointer<vtkPolyData> regionSeeds(
     seedPoints->InsertNextPoint(centroid);
     const double value = key.region ? key.regionOf(firstFace[k]) : static_cast<double>(k);
     seedRegion->InsertNextValue(std::isnan(value) ? 0.0 : value);
-    seedArea->InsertNextValue(key.boundOf(firstFace[k]));
+    seedArea->InsertNextValue(0.0); // the area bounds are the area field
   }
   seeds->SetPoints(seedPoints);
   seeds->GetPointData()->AddArray(seedRegion);
@@ -679,7 +673,9 @@ Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const 
   }
   std::vector<EdgeRecord> edges;
   CellSplitter(input->GetPoints()).split(rings, out, edges);
-  const RegionKey key{ region, area, rings.faceCell };
+  // The area bounds are not regions: the engine's area field (the filter
+  // builds it from triangleBound once the plane is known).
+  const RegionKey key{ region, rings.faceCell };
   std::vector<std::uint32_t> parent(rings.faces());
   std::iota(parent.begin(), parent.end(), 0u);
   const std::vector<std::uint32_t> constraints = constraintsOf(edges, key, parent, out);
@@ -688,6 +684,15 @@ Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const 
   out.regions = static_cast<std::size_t>(out.seeds->GetNumberOfPoints());
   out.pslg = planarGraph(input, rings, constraints, mode == vtkRuppertMeshFilter::REFINE_MESH);
   out.triangulated = triangulation(input, out.triangles);
+  if (area)
+  {
+    out.triangleBound.resize(out.triangleCell.size());
+    for (std::size_t t = 0; t < out.triangleCell.size(); ++t)
+    {
+      const double bound = area->GetComponent(out.triangleCell[t], 0);
+      out.triangleBound[t] = bound > 0.0 ? bound : 0.0;
+    }
+  }
   return out;
 }
 
@@ -714,6 +719,18 @@ vtkSmartPointer<vtkPoints> planePoints(vtkPointSet* input, const vtkRuppertPlana
 }
 
 } // namespace
+
+std::vector<double> planeCoordinates(vtkPointSet* input, const vtkRuppertPlanarInput::PlaneFrame& frame)
+{
+  std::vector<double> uv(2 * static_cast<std::size_t>(input->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    frame.project(p, uv[2 * i], uv[2 * i + 1]);
+  }
+  return uv;
+}
 
 double checkCells(const Conversion& conversion, vtkPointSet* input, const vtkRuppertPlanarInput::PlaneFrame& frame)
 {

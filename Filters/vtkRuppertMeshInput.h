@@ -10,12 +10,15 @@
 //     constraint (REMESH: the interior vertices dropped), plus vertex cells;
 //   * segments (the constraints): the boundary edges (cell edges of exactly
 //     one cell), the edges between cells of different regions (RegionArray
-//     value, AreaArray bound) and the input's lines. Every other edge of the
-//     input is free: it may flip or split;
+//     value) and the input's lines. Every other edge of the input is free:
+//     it may flip or split;
 //   * one region seed per connected set of cells (cells joined across free
 //     edges): the centroid of its largest triangle, strictly inside that
 //     triangle and so inside the set's face of the PSLG, with the region's
-//     attribute (the RegionArray value, else the set's index) and area bound;
+//     attribute (the RegionArray value, else the set's index), no area bound;
+//   * the AreaArray bounds: per triangle of the cells (triangleBound), the
+//     engine's area field (MeshOptions::areaField): a new triangle meets the
+//     bound of the cell holding its centroid (Triangle's -ra convention);
 //   * HoleRule::RegionSeedsOnly: only faces holding a seed are meshed, so the
 //     domain is the union of the cells and a hole is wherever there is none.
 //
@@ -91,6 +94,9 @@ struct Conversion
   std::vector<std::uint32_t> triangles;    // VTK point ids, three per triangle
   std::vector<std::uint32_t> triangleCell; // the input cell of each triangle
   std::vector<std::uint32_t> triangleFace; // the 2D cell (index among the 2D cells) of each triangle
+  // The AreaArray bound of each triangle's cell (<= 0 or NaN: none); empty
+  // without an AreaArray.
+  std::vector<double> triangleBound;
   // Every interior (shared, free or not) cell edge: a, b, the opposite
   // corners c, d of the triangles on either side, and the two cells; for the
   // fold check.
@@ -110,6 +116,9 @@ Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const 
 // in the plane, which the mesh's area must match (cells that overlap without
 // sharing an edge cover less than that).
 double checkCells(const Conversion& conversion, vtkPointSet* input, const vtkRuppertPlanarInput::PlaneFrame& frame);
+
+// The input's points in the plane: u, v per point.
+std::vector<double> planeCoordinates(vtkPointSet* input, const vtkRuppertPlanarInput::PlaneFrame& frame);
 
 // The input's point data onto `output`'s vertices and its cell data onto
 // its triangles, with the cell array InputCellId (see the file comment).

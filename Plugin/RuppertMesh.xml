@@ -182,8 +182,9 @@
         <Documentation>
           Mesh input: a one-component cell array giving each cell's largest
           triangle area (Triangle's .area file; 0 or less: no bound of its
-          own). Cells of equal bound are grouped into regions whose borders
-          become constraints. Empty: none.
+          own). A new triangle meets the bound of the cell holding its
+          centroid (Triangle's -ra); the borders between bounds are free.
+          Empty: none.
         </Documentation>
       </StringVectorProperty>
 

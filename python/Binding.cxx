@@ -18,6 +18,7 @@
 #include "MeshStatisticTable.h"
 #include "RuppertMesher.h"
 #include "TrianglePolyFile.h"
+#include "TriangleValueLookup.h"
 
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
@@ -249,8 +250,8 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   options.maxAngleDegrees = maxAngle;
   // Per-triangle area bounds of a mesh (Triangle's -ra): the area field is
   // the bound of the triangle of (areaPoints, areaTriangles) holding the
-  // point. Built here, queried by the engine's threads without the GIL.
-  std::unique_ptr<ruppert::python::TriangleValueLookup> areaLookup;
+  // point (TriangleValueLookup.h). Built here, queried by the engine's threads without the GIL.
+  std::unique_ptr<ruppert::TriangleValueLookup> areaLookup;
   if (areaTriangles.shape(0) > 0)
   {
     if (areaBounds.shape(0) != areaTriangles.shape(0))
@@ -265,9 +266,9 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
         throw nb::value_error("area_triangles: a vertex index is out of range");
       }
     }
-    areaLookup = std::make_unique<ruppert::python::TriangleValueLookup>(areaPoints.data(), areaPoints.shape(0),
+    areaLookup = std::make_unique<ruppert::TriangleValueLookup>(areaPoints.data(), areaPoints.shape(0),
       areaTriangles.data(), areaTriangles.shape(0), areaBounds.data());
-    const ruppert::python::TriangleValueLookup* lookup = areaLookup.get();
+    const ruppert::TriangleValueLookup* lookup = areaLookup.get();
     options.areaField = [lookup](double x, double y) { return (*lookup)(x, y); };
   }
   // Called from this thread while the GIL is released: take it back just

@@ -23,4 +23,7 @@ nanobind_add_module(_core NB_STATIC
   PointLocation.cxx
 )
 target_link_libraries(_core PRIVATE RuppertEngine)
+# TriangleValueLookup.h (the per-triangle area bounds' field) is one of the
+# engine's private headers: its folder by name (Filters/Engine/CMakeLists.txt).
+target_include_directories(_core PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Engine")
 install(TARGETS _core LIBRARY DESTINATION ruppertmesh)

@@ -25,6 +25,7 @@ add_library(RuppertEngine STATIC
   PartPartition.cxx
   PartUnion.cxx
   TrianglePolyFile.cxx
+  TriangleValueLookup.cxx
 )
 # Two kinds of headers. include/ holds the public ones, exactly what
 # `cmake --install` puts in <prefix>/include/RuppertMesh (the top-level

@@ -1,6 +1,7 @@
 // TestRefinement.cxx — the refinement loop's promises: bounds met, budget
 // honoured, deterministic, abortable, scale-free, conforming on request.
 #include "EngineTestSupport.h"
+#include "TriangleValueLookup.h"
 
 #include <gtest/gtest.h>
 
@@ -371,6 +372,36 @@ TEST(Refinement, AreaFieldIsHonouredAndGrades)
   std::printf("area field 2e-5 / 1e-4 / 4e-3 on the unit square at 30 degrees: %u triangles, %zu in the fine quarter "
               "(uniform 2e-5: %u)\n",
     unsigned(out.stats.triangles), fineQuarter, unsigned(fine.stats.triangles));
+}
+
+// TriangleValueLookup: the value of the triangle holding the point; on a
+// shared edge the smaller bound (none, <= 0, loses to any); a clockwise
+// triangle counts as well; outside, the triangle it is least outside of.
+TEST(Refinement, TriangleValueLookupFindsTheTriangle)
+{
+  const double points[] = { 0, 0, 1, 0, 1, 1, 0, 1, 2, 0 };
+  const std::uint32_t triangles[] = { 0, 1, 2, 0, 2, 3, 1, 2, 4 }; // the last clockwise
+  const double values[] = { 0.5, 0.25, 0.0 };
+  const TriangleValueLookup lookup(points, 5, triangles, 3, values);
+  EXPECT_EQ(lookup(0.7, 0.2), 0.5);
+  EXPECT_EQ(lookup(0.2, 0.7), 0.25);
+  EXPECT_EQ(lookup(0.5, 0.5), 0.25);  // on the diagonal: the smaller
+  EXPECT_EQ(lookup(1.0, 0.25), 0.5);  // on the edge to the unbounded one
+  EXPECT_EQ(lookup(1.2, 0.3), 0.0);   // in the clockwise one: no bound
+  EXPECT_EQ(lookup(0.6, -0.01), 0.5); // just outside: the nearest
+  // An area field from it: every triangle meets the bound under its centroid.
+  MeshInput in;
+  in.points = { 0, 0, 1, 0, 1, 1, 0, 1 };
+  in.segments = { 0, 1, 1, 2, 2, 3, 3, 0 };
+  const double fine[] = { 1e-4, 2e-3, 0.0 };
+  const TriangleValueLookup bounds(points, 5, triangles, 3, fine);
+  MeshOptions o;
+  o.minAngleDegrees = 30.0;
+  o.areaField = [&bounds](double x, double y) { return bounds(x, y); };
+  const MeshOutput out = generateMesh(in, o);
+  EXPECT_TRUE(out.stats.converged);
+  EXPECT_EQ(testsupport::trianglesLargerThanAreaField(out, o.areaField, 1e-12), 0u);
+  EXPECT_GT(out.stats.triangles, 5000u); // half the square at 1e-4
 }
 
 TEST(Refinement, SizeFieldIsHonouredAndGrades)

@@ -20,12 +20,11 @@ then:
   refine    Ruppert Mesh on that mesh: MeshInput Refine, MinimumAngle 30,
             AreaArrayName "Bound".
 Checked on every mesh (each can fail): verify-mesh (its input: the previous
-mesh's points and, as segments, its boundary and the borders between cells of
-different bounds; min-angle 30 away from input angles; expected area 1), the
-area sums to 1 (1e-12 relative), the smallest MinAngle is >= 30 (the square's
-corners are 90 and every border between bounds runs along edges of triangles
-of at least 30 degrees), each triangle meets the bound of its InputCellId
-cell, some triangles are marked and none far from the front; per round:
+mesh's points and, as segments, its boundary; min-angle 30 away from input
+angles; expected area 1), the area sums to 1 (1e-12 relative), the smallest
+MinAngle is >= 30 (the square's corners are 90), each triangle meets the bound
+of its InputCellId cell (the cell holding its centroid: the bounds are the
+engine's area field, the borders between them free to flip), some triangles are marked and none far from the front; per round:
 more triangles than the round before, the largest indicator below the round
 before's; over the rounds: the triangles near the front
 (centroid |x + 0.3 y - 0.6| <= 0.2) at least double from round 0 to round 4,
@@ -126,13 +125,13 @@ def verify(mesh, input_points, input_segments, what):
 
 
 def constraints(mesh, bounds):
-    """The segments Refine keeps of mesh with the cell bounds: its boundary
-    edges and the edges between cells of different bounds (one region)."""
+    """The segments Refine keeps of mesh: its boundary edges (the cell
+    bounds are an area field, not constraints: `bounds` is not needed)."""
     cells_of_edge = {}
     for c, t in enumerate(triangles_of(mesh)):
         for k in range(3):
             cells_of_edge.setdefault(tuple(sorted((t[k], t[(k + 1) % 3]))), []).append(c)
-    return [e for e, cs in cells_of_edge.items() if len(cs) == 1 or bounds[cs[0]] != bounds[cs[1]]]
+    return [e for e, cs in cells_of_edge.items() if len(cs) == 1]
 
 
 def solve_and_estimate(mesh):

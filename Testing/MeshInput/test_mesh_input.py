@@ -310,12 +310,13 @@ if check(code == 0, "(c) ruppert-mesh on .node/.ele/.area: exit %d %s" % (code, 
     check(free and max(free) > small, "(c) .area: triangles in unbounded cells are larger (largest %.3g)" % (max(free) if free else 0))
     kept = set(point_array(ele_mesh, "InputPointId")) - {-1}
     check(kept == set(range(len(dt_points))), "(c) .ele: every node kept")
-    # The borders between bounded and unbounded cells are constraints too.
+    # Only the boundary is a constraint: the .area bounds are an area field
+    # (the bound of the cell holding a triangle's centroid, as in Triangle).
     cells_of_edge = {}
     for c, t in enumerate(dt_tris):
         for k in range(3):
             cells_of_edge.setdefault(tuple(sorted((t[k], t[(k + 1) % 3]))), []).append(c)
-    ele_segments = [e for e, cs in cells_of_edge.items() if len(cs) == 1 or areas[cs[0]] != areas[cs[1]]]
+    ele_segments = [e for e, cs in cells_of_edge.items() if len(cs) == 1]
     verify(ele_mesh, dt_points, ele_segments, "(c) tool on .node/.ele/.area", min_angle=30.0, expected_area=dt_area)
     # Triangle -rq30a (with the .area bounds) on the same triple, for the record.
     with open(os.path.join(work, "dt_area.json"), "w") as stream:
@@ -411,7 +412,8 @@ check(code == 1 and "inverted" in err and "\n" not in err, "(d) the tool on a fo
 
 # ---------------------------------------------------------------- regions, quads, polygons
 # A 4x4 grid of unit quads in two regions (Region cell array) and an area
-# array on the right half: region borders and area borders are constraints.
+# array on the right half: region borders are constraints, the area bounds an
+# area field (the border between bounds is free).
 pts = [(x, y) for y in range(5) for x in range(5)]
 quads = [(y * 5 + x, y * 5 + x + 1, (y + 1) * 5 + x + 1, (y + 1) * 5 + x) for y in range(4) for x in range(4)]
 grid = grid_of(pts, quads, VTK_QUAD)
@@ -434,7 +436,7 @@ ok_regions = all((regions[c] == 7.0) == (sum(out.GetPoint(v)[1] for v in t) / 3 
 check(ok_regions, "quads: the border between the regions is kept (every triangle on its side)")
 right = [cell_array(out, "Area")[c] for c, t in enumerate(triangles_of(out)) if sum(out.GetPoint(v)[0] for v in t) / 3 > 2]
 check(right and max(right) <= 0.05 * (1 + 1e-12), "quads: AreaArrayName bounds the right half (largest %.4f)" % max(right))
-border = [(v, v + 5) for v in (2, 7, 12, 17)] + [(10 + x, 11 + x) for x in range(4)] + boundary_edges(quads)
+border = [(10 + x, 11 + x) for x in range(4)] + boundary_edges(quads)
 verify(out, pts, border, "quads in regions with area bounds", min_angle=30.0, expected_area=16.0)
 # A non-convex polygon (an L) as one cell: meshed as its union.
 ell = grid_of([(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)], [])

@@ -23,7 +23,7 @@ input vertex is a vertex of it. The engine then refines it to the bounds.
 Per-triangle area bounds (Triangle's .area file, -ra) are the engine's
 area field (MeshOptions::areaField): a new triangle's bound is that of the
 old triangle containing its centroid, as in Triangle, looked up in C++
-(Binding.cxx, PointLocation.h's TriangleValueLookup; a centroid on an edge
+(Binding.cxx, Filters/Engine/TriangleValueLookup.h; a centroid on an edge
 between old triangles takes the smaller bound). The edges between different
 bounds are not constraints: they flip and split like any other. A bound <= 0
 (or NaN, or infinite) means none.

@@ -1,0 +1,185 @@
+// TriangleValueLookup.cxx — see the header.
+#include "TriangleValueLookup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace ruppert
+{
+
+namespace
+{
+
+// Twice the signed area of (a, b, c): > 0 when counter-clockwise.
+double orient(const double* a, const double* b, const double* c)
+{
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+} // namespace
+
+TriangleValueLookup::TriangleValueLookup(const double* points, std::size_t /*pointCount*/,
+  const std::uint32_t* triangles, std::size_t triangleCount, const double* values)
+  : values_(values, values + triangleCount)
+{
+  corners_.resize(6 * triangleCount);
+  double high[2] = { -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
+  low_[0] = low_[1] = std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t < triangleCount; ++t)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int d = 0; d < 2; ++d)
+      {
+        const double v = points[2 * std::size_t(triangles[3 * t + i]) + d];
+        corners_[6 * t + 2 * i + d] = v;
+        low_[d] = std::min(low_[d], v);
+        high[d] = std::max(high[d], v);
+      }
+    }
+    double* c = &corners_[6 * t];
+    if (orient(c, c + 2, c + 4) < 0.0)
+    {
+      // Clockwise (a mesh seen from the other side of its plane): turned.
+      std::swap(c[2], c[4]);
+      std::swap(c[3], c[5]);
+    }
+  }
+  if (triangleCount == 0)
+  {
+    cellStart_.assign(1, 0);
+    return;
+  }
+  // About one cell per triangle, square cells (at most 2^12 per side).
+  const double width = std::max(high[0] - low_[0], 0.0), height = std::max(high[1] - low_[1], 0.0);
+  const double side = std::sqrt(std::max(width * height, 0.0) / double(triangleCount));
+  for (int d = 0; d < 2; ++d)
+  {
+    const double extent = d == 0 ? width : height;
+    const double n = side > 0.0 ? std::ceil(extent / side) : 1.0;
+    cells_[d] = std::size_t(std::min(std::max(n, 1.0), 4096.0));
+    inverse_[d] = extent > 0.0 ? double(cells_[d]) / extent : 0.0;
+  }
+  // Two passes: count, then fill (a counting sort by cell).
+  cellStart_.assign(cells_[0] * cells_[1] + 1, 0);
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    std::vector<std::uint32_t> fill;
+    if (pass == 1)
+    {
+      for (std::size_t c = 1; c < cellStart_.size(); ++c)
+      {
+        cellStart_[c] += cellStart_[c - 1];
+      }
+      cellTriangles_.resize(cellStart_.back());
+      fill.assign(cellStart_.begin(), cellStart_.end() - 1);
+    }
+    for (std::size_t t = 0; t < triangleCount; ++t)
+    {
+      const double* c = &corners_[6 * t];
+      const std::size_t x0 = cellOf(std::min({ c[0], c[2], c[4] }), low_[0], inverse_[0], cells_[0]);
+      const std::size_t x1 = cellOf(std::max({ c[0], c[2], c[4] }), low_[0], inverse_[0], cells_[0]);
+      const std::size_t y0 = cellOf(std::min({ c[1], c[3], c[5] }), low_[1], inverse_[1], cells_[1]);
+      const std::size_t y1 = cellOf(std::max({ c[1], c[3], c[5] }), low_[1], inverse_[1], cells_[1]);
+      for (std::size_t y = y0; y <= y1; ++y)
+      {
+        for (std::size_t x = x0; x <= x1; ++x)
+        {
+          const std::size_t cell = y * cells_[0] + x;
+          if (pass == 0)
+          {
+            ++cellStart_[cell + 1];
+          }
+          else
+          {
+            cellTriangles_[fill[cell]++] = static_cast<std::uint32_t>(t);
+          }
+        }
+      }
+    }
+  }
+}
+
+std::size_t TriangleValueLookup::cellOf(double v, double low, double inverse, std::size_t count) const
+{
+  const double k = std::floor((v - low) * inverse);
+  if (!(k > 0.0)) // NaN too
+  {
+    return 0;
+  }
+  return k >= double(count) ? count - 1 : std::size_t(k);
+}
+
+double TriangleValueLookup::leastOutside(const double* q, const std::uint32_t* begin, const std::uint32_t* end) const
+{
+  double best = 0.0;
+  double bestWeight = -std::numeric_limits<double>::infinity();
+  for (const std::uint32_t* t = begin; t != end; ++t)
+  {
+    const double* c = &corners_[6 * std::size_t(*t)];
+    const double total = orient(c, c + 2, c + 4);
+    double smallest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i)
+    {
+      const double w = total > 0.0 ? orient(q, c + 2 * ((i + 1) % 3), c + 2 * ((i + 2) % 3)) / total : -1.0;
+      smallest = std::min(smallest, w);
+    }
+    if (smallest > bestWeight)
+    {
+      bestWeight = smallest;
+      best = values_[*t];
+    }
+  }
+  return best;
+}
+
+double TriangleValueLookup::operator()(double x, double y) const
+{
+  if (values_.empty())
+  {
+    return 0.0;
+  }
+  const double q[2] = { x, y };
+  const std::size_t cell =
+    cellOf(y, low_[1], inverse_[1], cells_[1]) * cells_[0] + cellOf(x, low_[0], inverse_[0], cells_[0]);
+  const std::uint32_t* begin = cellTriangles_.data() + cellStart_[cell];
+  const std::uint32_t* end = cellTriangles_.data() + cellStart_[cell + 1];
+  bool found = false;
+  double value = 0.0;
+  for (const std::uint32_t* t = begin; t != end; ++t)
+  {
+    const double* c = &corners_[6 * std::size_t(*t)];
+    if (orient(q, c, c + 2) >= 0.0 && orient(q, c + 2, c + 4) >= 0.0 && orient(q, c + 4, c) >= 0.0)
+    {
+      // Several hold it only on their common boundary: the smallest bound
+      // (<= 0 and NaN, no bound, lose to any bound).
+      const double v = values_[*t];
+      if (!found || (v > 0.0 && (!(value > 0.0) || v < value)))
+      {
+        value = v;
+      }
+      found = true;
+    }
+  }
+  if (found)
+  {
+    return value;
+  }
+  if (begin != end)
+  {
+    return leastOutside(q, begin, end);
+  }
+  const std::vector<std::uint32_t> all = [&] {
+    std::vector<std::uint32_t> every(values_.size());
+    for (std::size_t t = 0; t < every.size(); ++t)
+    {
+      every[t] = static_cast<std::uint32_t>(t);
+    }
+    return every;
+  }();
+  return leastOutside(q, all.data(), all.data() + all.size());
+}
+
+} // namespace ruppert
