@@ -139,40 +139,48 @@ void addSquare(ruppert::MeshInput& input, double x0, double y0, double side)
   }
 }
 
-std::uint32_t trianglesLongerThanField(const ruppert::MeshOutput& out,
-  const std::function<double(double x, double y)>& field, double tolerance)
+namespace
 {
-  std::uint32_t tooLong = 0;
+
+// The output triangles for which isOver(corners, centroid x, centroid y) holds.
+template <typename Predicate>
+std::uint32_t countTriangles(const ruppert::MeshOutput& out, const Predicate& isOver)
+{
+  std::uint32_t count = 0;
   for (std::size_t t = 0; t < out.triangles.size() / 3; ++t)
   {
     const double* p[3] = { &out.points[2 * out.triangles[3 * t]], &out.points[2 * out.triangles[3 * t + 1]],
       &out.points[2 * out.triangles[3 * t + 2]] };
     const double cx = (p[0][0] + p[1][0] + p[2][0]) / 3.0, cy = (p[0][1] + p[1][1] + p[2][1]) / 3.0;
+    count += isOver(p, cx, cy) ? 1u : 0u;
+  }
+  return count;
+}
+
+} // namespace
+
+std::uint32_t trianglesLongerThanField(const ruppert::MeshOutput& out,
+  const std::function<double(double x, double y)>& field, double tolerance)
+{
+  return countTriangles(out, [&](const double* const p[3], double cx, double cy) {
     double longest = 0.0;
     for (int k = 0; k < 3; ++k)
     {
       longest = std::max(longest, std::hypot(p[k][0] - p[(k + 1) % 3][0], p[k][1] - p[(k + 1) % 3][1]));
     }
-    tooLong += longest > field(cx, cy) * (1.0 + tolerance);
-  }
-  return tooLong;
+    return longest > field(cx, cy) * (1.0 + tolerance);
+  });
 }
 
 std::uint32_t trianglesLargerThanAreaField(const ruppert::MeshOutput& out,
   const std::function<double(double x, double y)>& field, double tolerance)
 {
-  std::uint32_t tooLarge = 0;
-  for (std::size_t t = 0; t < out.triangles.size() / 3; ++t)
-  {
-    const double* p[3] = { &out.points[2 * out.triangles[3 * t]], &out.points[2 * out.triangles[3 * t + 1]],
-      &out.points[2 * out.triangles[3 * t + 2]] };
-    const double cx = (p[0][0] + p[1][0] + p[2][0]) / 3.0, cy = (p[0][1] + p[1][1] + p[2][1]) / 3.0;
+  return countTriangles(out, [&](const double* const p[3], double cx, double cy) {
     const double area =
       0.5 * std::fabs((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]));
     const double wanted = field(cx, cy);
-    tooLarge += wanted > 0.0 && area > wanted * (1.0 + tolerance);
-  }
-  return tooLarge;
+    return wanted > 0.0 && area > wanted * (1.0 + tolerance);
+  });
 }
 
 } // namespace testsupport
