@@ -850,6 +850,32 @@ void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPointSet* input, vtkPointSet* seed
   }
 }
 
+namespace
+{
+
+// Mesh input with an AreaArray: the area field, the bound of the cell
+// holding the point (in the plane, the engine's coordinates), queried by the
+// engine's threads at once (TriangleValueLookup.h). Null, and no field, when
+// no cell has a bound. The lookup must outlive the refinement.
+std::unique_ptr<ruppert::TriangleValueLookup> setUpAreaField(vtkPointSet* input,
+  const vtkRuppertMeshInput::Conversion& conversion, const vtkRuppertPlanarInput::PlanarGraph& graph,
+  ruppert::MeshOptions& options)
+{
+  if (conversion.triangleBound.empty() ||
+    std::none_of(conversion.triangleBound.begin(), conversion.triangleBound.end(), [](double b) { return b > 0.0; }))
+  {
+    return nullptr;
+  }
+  const std::vector<double> uv = vtkRuppertMeshInput::planeCoordinates(input, graph.frame);
+  auto lookup = std::make_unique<ruppert::TriangleValueLookup>(uv.data(), uv.size() / 2,
+    conversion.triangles.data(), conversion.triangles.size() / 3, conversion.triangleBound.data());
+  const ruppert::TriangleValueLookup* field = lookup.get();
+  options.areaField = [field](double u, double v) { return (*field)(u, v); };
+  return lookup;
+}
+
+} // namespace
+
 bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtkDataSet* sizeInput,
   vtkUnstructuredGrid* output, vtkMultiProcessController* partsController, int ghostLevels, bool* meshedInParts,
   bool gridInput)
@@ -907,19 +933,8 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
   {
     return false;
   }
-  // Mesh input with an AreaArray: the area field, the bound of the cell
-  // holding the point (in the plane, the engine's coordinates), queried by
-  // the engine's threads at once (TriangleValueLookup.h).
-  std::unique_ptr<ruppert::TriangleValueLookup> areaLookup;
-  if (meshInput && !conversion.triangleBound.empty() &&
-    std::any_of(conversion.triangleBound.begin(), conversion.triangleBound.end(), [](double b) { return b > 0.0; }))
-  {
-    const std::vector<double> uv = vtkRuppertMeshInput::planeCoordinates(input, graph.frame);
-    areaLookup = std::make_unique<ruppert::TriangleValueLookup>(uv.data(), uv.size() / 2,
-      conversion.triangles.data(), conversion.triangles.size() / 3, conversion.triangleBound.data());
-    const ruppert::TriangleValueLookup* lookup = areaLookup.get();
-    options.areaField = [lookup](double u, double v) { return (*lookup)(u, v); };
-  }
+  const std::unique_ptr<ruppert::TriangleValueLookup> areaLookup =
+    meshInput ? setUpAreaField(input, conversion, graph, options) : nullptr;
   options.progress = [this](double fraction, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(std::min(1.0, std::max(0.0, fraction)));
