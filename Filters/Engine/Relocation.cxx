@@ -204,15 +204,16 @@ bool Refiner::bestRelocation(std::uint32_t v, std::uint32_t fromV, double* to, d
       int corner = 0;
       admissible = !(largestAngleCos(q, a, b, corner) < maxAngleCos_);
     }
-    if (admissible && maxArea > 0.0)
+    if (admissible && (maxArea > 0.0 || settings_.areaField))
     {
-      admissible = 0.5 * signedArea2(q, a, b) <= maxArea;
-    }
-    if (admissible && settings_.areaField)
-    {
-      // The centroid as the criteria compute it (TriangleCriteria.cxx).
-      const double wanted = settings_.areaField((q[0] + a[0] + b[0]) / 3.0, (q[1] + a[1] + b[1]) / 3.0);
-      admissible = !(wanted > 0.0 && 0.5 * signedArea2(q, a, b) > wanted);
+      const double area = 0.5 * signedArea2(q, a, b);
+      admissible = !(maxArea > 0.0) || area <= maxArea;
+      if (admissible && settings_.areaField)
+      {
+        // The centroid as the criteria compute it (TriangleCriteria.cxx).
+        const double wanted = settings_.areaField((q[0] + a[0] + b[0]) / 3.0, (q[1] + a[1] + b[1]) / 3.0);
+        admissible = !(wanted > 0.0 && area > wanted);
+      }
     }
     if (admissible && maxEdge2 > 0.0)
     {

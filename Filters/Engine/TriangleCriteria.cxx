@@ -227,14 +227,12 @@ void Refiner::assessTriangle(std::uint32_t t)
   if (bucket < 0)
   {
     double sizeExcess = 0.0;
-    double maxArea = settings_.areaBoundIn(mesh_.region[t]);
-    if (settings_.areaField)
-    {
-      // At the centroid as (p0 + p1 + p2) / 3: unscaled exactly, it is the
-      // point a caller checking the mesh computes (numpy's mean too).
-      maxArea = settings_.areaBoundAt(mesh_.region[t], (p0[0] + p1[0] + p2[0]) / 3.0,
-        (p0[1] + p1[1] + p2[1]) / 3.0);
-    }
+    // With an area field, at the centroid as (p0 + p1 + p2) / 3: unscaled
+    // exactly, it is the point a caller checking the mesh computes (numpy's
+    // mean too). areaBoundAt includes areaBoundIn: one lookup, not two.
+    const double maxArea = settings_.areaField
+      ? settings_.areaBoundAt(mesh_.region[t], (p0[0] + p1[0] + p2[0]) / 3.0, (p0[1] + p1[1] + p2[1]) / 3.0)
+      : settings_.areaBoundIn(mesh_.region[t]);
     if (maxArea > 0.0 && area > maxArea)
     {
       sizeExcess = std::max(sizeExcess, area / maxArea);
