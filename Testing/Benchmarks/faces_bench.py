@@ -40,7 +40,6 @@ import argparse
 import datetime
 import json
 import os
-import platform
 import subprocess
 import sys
 import tempfile
@@ -48,6 +47,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+import run_benchmarks  # noqa: E402  (run_process, machine: one process, its peak RSS)
 
 ANGLE = 30
 AREA_TIMES_TRIANGLES = 1.44   # measured: 1.44e-2 -> 108 triangles, 1.44e-6 -> ~1.02 M
@@ -165,27 +166,8 @@ def pvbatch_worker(plugin, area, repeat):
 # ---- One process, peak RSS by wait4 ----------------------------------------------------
 
 def run_process(cmd, timeout):
-    """(exit status or None on timeout, stdout, stderr, peak RSS bytes, wall seconds)."""
-    start = time.monotonic()
-    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
-        proc = subprocess.Popen(cmd, stdout=out, stderr=err)
-        timed_out = False
-        while True:
-            pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
-            if pid:
-                break
-            if time.monotonic() - start > timeout:
-                proc.kill()  # the child started here, by its pid
-                pid, status, usage = os.wait4(proc.pid, 0)
-                timed_out = True
-                break
-            time.sleep(0.002)
-        wall = time.monotonic() - start
-        proc.returncode = os.waitstatus_to_exitcode(status)
-        out.seek(0)
-        err.seek(0)
-        return (None if timed_out else proc.returncode, out.read().decode(errors="replace"),
-                err.read().decode(errors="replace"), usage.ru_maxrss * 1024, wall)
+    """run_benchmarks.py's, polled every 2 ms: the smallest cases' processes last ~35 ms."""
+    return run_benchmarks.run_process(cmd, timeout, poll=0.002)
 
 
 def outcome(code, err, timeout):
@@ -299,13 +281,7 @@ def table(results, labels):
     return lines
 
 
-def machine():
-    try:
-        with open("/proc/cpuinfo") as f:
-            names = [l.split(":", 1)[1].strip() for l in f if l.startswith("model name")]
-        return "%s (%d logical cores)" % (names[0], len(names))
-    except (OSError, IndexError):
-        return platform.processor() or "unknown CPU"
+machine = run_benchmarks.machine
 
 
 def main():

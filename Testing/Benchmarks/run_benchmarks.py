@@ -172,8 +172,10 @@ def setup_triangle(venv):
 
 # ---- Running one case in one process --------------------------------------------------
 
-def run_process(cmd, timeout):
-    """(exit status or None on timeout, stdout, stderr, peak RSS in bytes, wall seconds)."""
+def run_process(cmd, timeout, poll=0.005):
+    """(exit status or None on timeout, stdout, stderr, peak RSS in bytes, wall
+    seconds: start to exit, polled every `poll` seconds). faces_bench.py
+    calls it too."""
     start = time.monotonic()
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         proc = subprocess.Popen(cmd, stdout=out, stderr=err)
@@ -187,12 +189,13 @@ def run_process(cmd, timeout):
                 pid, status, usage = os.wait4(proc.pid, 0)
                 timed_out = True
                 break
-            time.sleep(0.005)
+            time.sleep(poll)
+        wall = time.monotonic() - start  # the process's time, not the reading of its output
         proc.returncode = os.waitstatus_to_exitcode(status)  # reaped here, not by Popen
         out.seek(0)
         err.seek(0)
         return (None if timed_out else proc.returncode, out.read().decode(errors="replace"),
-                err.read().decode(errors="replace"), usage.ru_maxrss * 1024, time.monotonic() - start)
+                err.read().decode(errors="replace"), usage.ru_maxrss * 1024, wall)
 
 
 class Case:
