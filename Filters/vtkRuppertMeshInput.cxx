@@ -113,7 +113,13 @@ std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t f)
   return f;
 }
 
-// One cell edge: its key (low << 32 | high point id), the 2D cell it
+// An edge's key, the same whichever way it is walked: low << 32 | high point id.
+inline std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b)
+{
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+// One cell edge: its key (edgeKey of its ends), the 2D cell it
 // belongs to and the corner opposite it in that cell's split.
 struct EdgeRecord
 {
@@ -393,7 +399,7 @@ public:
         const std::uint32_t a = c[e], b = c[(e + 1) % n];
         if (a != b)
         {
-          const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+          const std::uint64_t key = edgeKey(a, b);
           edges.push_back({ key, static_cast<std::uint32_t>(f), this->Opposite[static_cast<std::size_t>(e)] });
         }
       }
@@ -837,7 +843,7 @@ private:
     for (std::size_t i = 0; i < 3 * count; ++i)
     {
       const std::uint32_t a = this->Triangles[i], b = this->Triangles[i - i % 3 + (i % 3 + 1) % 3];
-      edges[i] = { (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b), static_cast<std::uint32_t>(i) };
+      edges[i] = { edgeKey(a, b), static_cast<std::uint32_t>(i) };
     }
     std::sort(edges.begin(), edges.end());
     this->Across.assign(3 * count, kNone);

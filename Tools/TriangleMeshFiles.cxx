@@ -198,34 +198,32 @@ void readAreas(const std::string& areaPath, const std::string& elePath,
 {
   const vtkIdType triangleCount = grid->GetNumberOfCells();
   std::istringstream words;
+  Lines area(areaPath);
+  long long count = 0;
+  if (!area.next(words) || !(words >> count) || count != triangleCount)
   {
-    Lines area(areaPath);
-    long long count = 0;
-    if (!area.next(words) || !(words >> count) || count != triangleCount)
-    {
-      area.fail("expected the triangle count of " + elePath + " (" + std::to_string(triangleCount) + ")");
-    }
-    vtkNew<vtkDoubleArray> bounds;
-    bounds->SetName(kTriangleMaxArea);
-    bounds->SetNumberOfValues(triangleCount);
-    bounds->Fill(-1.0);
-    for (long long t = 0; t < count; ++t)
-    {
-      long long id;
-      double value;
-      if (!area.next(words) || !(words >> id >> value))
-      {
-        area.fail("expected '<triangle id> <maximum area>'");
-      }
-      const auto found = cellOfId.find(id);
-      if (found == cellOfId.end() || !std::isfinite(value))
-      {
-        area.fail("triangle " + std::to_string(id) + " is not in " + elePath + " or its bound is not finite");
-      }
-      bounds->SetValue(found->second, value);
-    }
-    grid->GetCellData()->AddArray(bounds);
+    area.fail("expected the triangle count of " + elePath + " (" + std::to_string(triangleCount) + ")");
   }
+  vtkNew<vtkDoubleArray> bounds;
+  bounds->SetName(kTriangleMaxArea);
+  bounds->SetNumberOfValues(triangleCount);
+  bounds->Fill(-1.0);
+  for (long long t = 0; t < count; ++t)
+  {
+    long long id;
+    double value;
+    if (!area.next(words) || !(words >> id >> value))
+    {
+      area.fail("expected '<triangle id> <maximum area>'");
+    }
+    const auto found = cellOfId.find(id);
+    if (found == cellOfId.end() || !std::isfinite(value))
+    {
+      area.fail("triangle " + std::to_string(id) + " is not in " + elePath + " or its bound is not finite");
+    }
+    bounds->SetValue(found->second, value);
+  }
+  grid->GetCellData()->AddArray(bounds);
 }
 
 } // namespace

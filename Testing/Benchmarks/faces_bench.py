@@ -119,7 +119,6 @@ def python_worker(face, area, repeat, points_file):
         raise SystemExit("unknown Python face " + face)
     best, result = None, None
     for _ in range(repeat):
-        result = None
         start = time.perf_counter()
         result = call()
         seconds = time.perf_counter() - start

@@ -5,6 +5,13 @@ from ._engine import default
 from ._quality import triangle_quality
 
 
+def _renamed(placement, steiner, segment_splitting, split_segments):
+    """placement and segment_splitting, or their older names steiner= and
+    split_segments= when those are given."""
+    return (placement if steiner is None else steiner,
+            segment_splitting if split_segments is None else split_segments)
+
+
 class MeshResult:
     """A quality mesh and what the engine says about it.
 
@@ -112,10 +119,7 @@ def mesh(points, segments=None, holes=None, regions=None, min_angle=default("min
     Returns a MeshResult. Bad input raises ValueError with a one-line message.
     The GIL is released while meshing.
     """
-    if steiner is not None:
-        placement = steiner
-    if split_segments is not None:
-        segment_splitting = split_segments
+    placement, segment_splitting = _renamed(placement, steiner, segment_splitting, split_segments)
     raw = _engine.run(points, segments, holes, regions, min_angle=min_angle, max_area=max_area,
                       max_edge=max_edge, max_steiner=max_steiner, domain=domain, hole_rule=hole_rule,
                       conforming=conforming, placement=placement, refine=refine, smooth=smooth,
@@ -157,10 +161,7 @@ def refine(points, triangles, min_angle=default("min_angle"), max_area=default("
     import numpy as np
 
     from . import _refine
-    if steiner is not None:
-        placement = steiner
-    if split_segments is not None:
-        segment_splitting = split_segments
+    placement, segment_splitting = _renamed(placement, steiner, segment_splitting, split_segments)
     vertices = _engine.points_array(points, "points", allow_empty=False)
     if triangle_attributes is not None:
         triangle_attributes = np.asarray(triangle_attributes, dtype=np.float64)

@@ -130,7 +130,6 @@ def prepare(vertices, triangles, segments=None, triangle_attributes=None, triang
         raise ValueError("triangles %d and %d are on the same side of their edge (%d, %d): triangles overlap"
                          % (on[0], on[1], key // n, key % n))
 
-    side_edge = inverse.reshape(m, 3)  # edge id of side (a->b) k of triangle t
     order = np.argsort(inverse, kind="stable")
     pair = inverse[order[1:]] == inverse[order[:-1]]
     first_side, second_side = order[:-1][pair], order[1:][pair]
@@ -170,9 +169,7 @@ def prepare(vertices, triangles, segments=None, triangle_attributes=None, triang
         if bounds.shape[1] != 1:
             raise ValueError("triangle_max_area: expected one number per triangle, got shape %s" % (bounds.shape,))
         bounds = bounds[:, 0].copy()
-        bounds[np.isnan(bounds) | (bounds <= 0)] = 0.0
-        if np.isinf(bounds).any():
-            bounds[np.isinf(bounds)] = 0.0  # no bound
+        bounds[~np.isfinite(bounds) | (bounds <= 0)] = 0.0  # NaN, infinite or <= 0: no bound
     constraint |= interface
 
     free = ~constraint[inner_edges]
@@ -203,7 +200,6 @@ def prepare(vertices, triangles, segments=None, triangle_attributes=None, triang
     prepared.attributes = attributes
     prepared.bounds = bounds
     prepared.area = float(twice.sum()) * 0.5 * scale * scale
-    prepared.side_edge = side_edge
     return prepared
 
 
@@ -218,7 +214,7 @@ def run(vertices, prepared, **options):
     local[used] = np.arange(len(used))
     area_lookup = None
     if (prepared.bounds > 0).any():
-        area_lookup = (vertices, prepared.triangles.astype(np.uint32), prepared.bounds)
+        area_lookup = (vertices, prepared.triangles, prepared.bounds)  # _engine.run makes the uint32 copy
     raw = _engine.run(vertices[used], local[prepared.segments], None, prepared.regions,
                       domain="interior", hole_rule=_engine.REGION_SEEDS_ONLY, area_lookup=area_lookup,
                       **options)
