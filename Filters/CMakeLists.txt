@@ -7,11 +7,12 @@ vtk_module_add_module(RuppertMesh::RuppertMeshFilters
     vtkRuppertMeshFilter
     vtkTrianglePolyReader
   # The filter's parts in plain C++, not VTK classes, so their headers are
-  # private (neither installed nor wrapped): the planar input (plane, PSLG,
-  # seeds), the point data transfer, the QuadraticTriangles conversion, the
-  # size field, the TraceFile CSV, and the gathering and spreading of pieces
-  # under MPI.
+  # private (neither installed nor wrapped): the composite input's leaves as
+  # one grid, the mesh input, the planar input (plane, PSLG, seeds), the
+  # point data transfer, the QuadraticTriangles conversion, the size field,
+  # the TraceFile CSV, and the gathering and spreading of pieces under MPI.
   SOURCES
+    vtkRuppertBlockInput.cxx
     vtkRuppertDistributed.cxx
     vtkRuppertMeshInput.cxx
     vtkRuppertOutputGrid.cxx
@@ -21,6 +22,7 @@ vtk_module_add_module(RuppertMesh::RuppertMeshFilters
     vtkRuppertSizeField.cxx
     vtkRuppertTraceFile.cxx
   PRIVATE_HEADERS
+    vtkRuppertBlockInput.h
     vtkRuppertDistributed.h
     vtkRuppertMeshInput.h
     vtkRuppertOutputGrid.h

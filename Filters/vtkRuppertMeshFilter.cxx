@@ -24,6 +24,7 @@
 
 #include "ParallelMesher.h"
 #include "RuppertMesher.h"
+#include "vtkRuppertBlockInput.h"
 #include "vtkRuppertDistributed.h"
 #include "vtkRuppertMeshInput.h"
 #include "vtkRuppertOutputGrid.h"
@@ -37,6 +38,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -162,6 +164,23 @@ Data* optionalInput(vtkInformationVector** inputVector, int port)
   return inputVector[port]->GetNumberOfInformationObjects() > 0 ? Data::GetData(inputVector[port], 0) : nullptr;
 }
 
+// Runs `work` (a reading of the input), turning the GraphError it throws
+// into the filter's one error line. False when it threw.
+template <class Work>
+bool reportGraphErrors(vtkRuppertMeshFilter* filter, Work&& work)
+{
+  try
+  {
+    work();
+  }
+  catch (const vtkRuppertPlanarInput::GraphError& error)
+  {
+    vtkErrorWithObjectMacro(filter, << error.message);
+    return false;
+  }
+  return true;
+}
+
 // The steps of vtkRuppertMeshFilter::MeshWhole, in the order it takes them.
 // Each reports its own error on `filter` (the same vtkErrorMacro line the
 // filter reports) and returns false then.
@@ -172,8 +191,7 @@ Data* optionalInput(vtkInformationVector** inputVector, int port)
 bool collectInput(vtkRuppertMeshFilter* filter, vtkPolyData* input, vtkPointSet* seeds,
   vtkRuppertPlanarInput::PlanarGraph& graph)
 {
-  try
-  {
+  return reportGraphErrors(filter, [&] {
     graph = vtkRuppertPlanarInput::collectPlanarGraph(input, filter->GetPlane(), filter->GetPlanarityTolerance());
     if (!graph.seedsAsPoints)
     {
@@ -190,13 +208,7 @@ bool collectInput(vtkRuppertMeshFilter* filter, vtkPolyData* input, vtkPointSet*
       }
     }
     vtkRuppertPlanarInput::collectSeedPoints(seeds, graph.frame, graph.input);
-  }
-  catch (const vtkRuppertPlanarInput::GraphError& error)
-  {
-    vtkErrorWithObjectMacro(filter, << error.message);
-    return false;
-  }
-  return true;
+  });
 }
 
 // 2. The properties as the engine's options (all but the size field, the
@@ -380,53 +392,58 @@ bool refine(vtkRuppertMeshFilter* filter, const vtkRuppertPlanarInput::PlanarGra
   return true;
 }
 
-// Mesh input (vtkRuppertMeshInput.h), step 0: what the cells mean
-// (MeshInput) and, for a mesh, its PSLG; otherwise the polydata is the
-// PSLG (an unstructured grid's cells as polydata).
-bool readInputCells(vtkRuppertMeshFilter* filter, vtkPointSet* input, bool gridInput,
-  vtkRuppertMeshInput::Conversion& conversion, vtkSmartPointer<vtkPolyData>& pslg, bool& meshInput)
+// A mesh input (vtkRuppertMeshInput.h): its conversion to a PSLG, and once
+// the plane is known its points there (projected once, for every step
+// below), its triangles located there (the area field and the fields'
+// transfer) and its area.
+struct MeshInputState
 {
-  try
-  {
-    const int mode = vtkRuppertMeshInput::resolveMode(input, filter->GetMeshInput(), gridInput);
+  vtkRuppertMeshInput::Conversion conversion;
+  std::vector<double> uv;
+  std::unique_ptr<ruppert::TriangleValueLookup> triangles;
+  double area = 0.0;
+};
+
+// Mesh input, step 0: what the cells mean (MeshInput) and, for a mesh, its
+// PSLG; otherwise the polydata is the PSLG (an unstructured grid's cells as
+// polydata). The cells are walked once.
+bool readInputCells(vtkRuppertMeshFilter* filter, vtkPointSet* input, bool gridInput, MeshInputState& mesh,
+  vtkSmartPointer<vtkPolyData>& pslg, bool& meshInput)
+{
+  return reportGraphErrors(filter, [&] {
+    const auto start = std::chrono::steady_clock::now();
+    const vtkRuppertMeshInput::InputCells cells = vtkRuppertMeshInput::readCells(input);
+    const int mode = vtkRuppertMeshInput::resolveMode(cells, input, filter->GetMeshInput(), gridInput);
     meshInput = mode != vtkRuppertMeshFilter::CONSTRAIN_EDGES;
     if (!meshInput)
     {
-      pslg = vtkRuppertMeshInput::asPolyData(input);
-      return true;
+      pslg = vtkRuppertMeshInput::asPolyData(input, cells);
+      return;
     }
-    const auto start = std::chrono::steady_clock::now();
-    conversion =
-      vtkRuppertMeshInput::convert(input, mode, filter->GetRegionArrayName(), filter->GetAreaArrayName());
-    pslg = conversion.pslg;
-    vtkDebugWithObjectMacro(filter, "mesh input: " << conversion.cells2d << " cells, " << conversion.constraints
-      << " constraints, " << conversion.regions << " regions, read in "
+    mesh.conversion =
+      vtkRuppertMeshInput::convert(input, cells, mode, filter->GetRegionArrayName(), filter->GetAreaArrayName());
+    pslg = mesh.conversion.pslg;
+    vtkDebugWithObjectMacro(filter, "mesh input: " << mesh.conversion.cells2d << " cells, "
+      << mesh.conversion.constraints << " constraints, " << mesh.conversion.regions << " regions, read in "
       << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s");
-  }
-  catch (const vtkRuppertPlanarInput::GraphError& error)
-  {
-    vtkErrorWithObjectMacro(filter, << error.message);
-    return false;
-  }
-  return true;
+  });
 }
 
 // Mesh input, once the plane is known: the region seeds of the cells,
-// projected like the points; the fold check; the cells' area in the plane.
-bool addCellSeeds(vtkRuppertMeshFilter* filter, vtkPointSet* input, const vtkRuppertMeshInput::Conversion& conversion,
-  vtkRuppertPlanarInput::PlanarGraph& graph, double& inputArea)
+// projected like the points; the input's points in the plane; the fold
+// check; the cells' area; their triangles located in the plane.
+bool addCellSeeds(vtkRuppertMeshFilter* filter, vtkPointSet* input, vtkRuppertPlanarInput::PlanarGraph& graph,
+  MeshInputState& mesh)
 {
-  try
-  {
+  return reportGraphErrors(filter, [&] {
+    const vtkRuppertMeshInput::Conversion& conversion = mesh.conversion;
     vtkRuppertPlanarInput::collectSeedPoints(conversion.seeds, graph.frame, graph.input);
-    inputArea = vtkRuppertMeshInput::checkCells(conversion, input, graph.frame);
-  }
-  catch (const vtkRuppertPlanarInput::GraphError& error)
-  {
-    vtkErrorWithObjectMacro(filter, << error.message);
-    return false;
-  }
-  return true;
+    mesh.uv = vtkRuppertMeshInput::planeCoordinates(input, graph.frame);
+    mesh.area = vtkRuppertMeshInput::checkCells(conversion, mesh.uv);
+    mesh.triangles = std::make_unique<ruppert::TriangleValueLookup>(mesh.uv.data(), mesh.uv.size() / 2,
+      conversion.triangles.data(), conversion.triangles.size() / 3,
+      conversion.triangleBound.empty() ? nullptr : conversion.triangleBound.data());
+  });
 }
 
 // Mesh input: the domain is the union of the cells (the faces holding their
@@ -454,16 +471,7 @@ bool meshInputOptions(vtkRuppertMeshFilter* filter, vtkPointSet* input,
 // without sharing an edge add up to more than that union.
 bool coversTheCells(vtkRuppertMeshFilter* filter, const ruppert::MeshOutput& mesh, double inputArea)
 {
-  double meshArea = 0.0;
-  const std::vector<double>& uv = mesh.points;
-  const std::vector<std::uint32_t>& t = mesh.triangles;
-  for (std::size_t i = 0; i < t.size(); i += 3)
-  {
-    const double* a = &uv[2 * t[i]];
-    const double* b = &uv[2 * t[i + 1]];
-    const double* c = &uv[2 * t[i + 2]];
-    meshArea += 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-  }
+  const double meshArea = vtkRuppertMeshInput::triangleArea(mesh.points, mesh.triangles);
   if (std::abs(meshArea - inputArea) > 1e-9 * inputArea)
   {
     vtkErrorWithObjectMacro(filter,
@@ -697,10 +705,15 @@ int vtkRuppertMeshFilter::FillInputPortInformation(int port, vtkInformation* inf
     case 0:
       // The PSLG to mesh (a vtkPolyData's lines, polygons and vertices:
       // vtkRuppertPlanarInput.cxx), or a mesh to refine (a vtkPolyData or
-      // vtkUnstructuredGrid: vtkRuppertMeshInput.cxx). Required.
+      // vtkUnstructuredGrid: vtkRuppertMeshInput.cxx), or a tree of them,
+      // a region a leaf (vtkRuppertBlockInput.h): taken whole, so the
+      // executive does not run the filter on each leaf. Required.
       info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
-      info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-      info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+      for (const char* type : { "vtkPolyData", "vtkUnstructuredGrid", "vtkMultiBlockDataSet", "vtkPartitionedDataSet",
+             "vtkPartitionedDataSetCollection" })
+      {
+        info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), type);
+      }
       return 1;
     case 1:
       // Seeds: only points are read, so any point set will do.
@@ -729,8 +742,17 @@ int vtkRuppertMeshFilter::RequestData(
   }
   output->Initialize();
   const ValidWhenEmpty validWhenEmpty{ output };
-  // The inputs as FillInputPortInformation declares them.
-  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  // The inputs as FillInputPortInformation declares them; a composite
+  // input's leaves as one grid, a region each.
+  vtkSmartPointer<vtkPointSet> input = vtkPointSet::GetData(inputVector[0], 0);
+  if (auto* blocks = vtkCompositeDataSet::GetData(inputVector[0], 0))
+  {
+    if (!reportGraphErrors(
+          this, [&] { input = vtkRuppertBlockInput::combineBlocks(blocks, this->RegionArrayName); }))
+    {
+      return 1;
+    }
+  }
   vtkPointSet* seeds = optionalInput<vtkPointSet>(inputVector, 1);
   vtkDataSet* sizeInput = optionalInput<vtkDataSet>(inputVector, 2);
   const RequestedPiece requested(outInfo);
@@ -745,7 +767,7 @@ int vtkRuppertMeshFilter::RequestData(
   // it); a piece request on the output gets its part of the whole mesh.
   if (!input)
   {
-    vtkErrorMacro("needs a vtkPolyData or vtkUnstructuredGrid input");
+    vtkErrorMacro("needs a vtkPolyData, vtkUnstructuredGrid or composite (multiblock) input of them");
     return 1;
   }
   if (pieces <= 1)
@@ -778,8 +800,8 @@ void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPointSet* input, vtkPointSet* seed
   {
     try
     {
-      vtkRuppertMeshInput::resolveMode(input, this->MeshInput, false); // the 3D cell check
-      piecePoly = vtkRuppertMeshInput::asPolyData(input);
+      // readCells is the 3D cell check too.
+      piecePoly = vtkRuppertMeshInput::asPolyData(input, vtkRuppertMeshInput::readCells(input));
     }
     catch (const vtkRuppertPlanarInput::GraphError& error)
     {
@@ -855,23 +877,17 @@ namespace
 
 // Mesh input with an AreaArray: the area field, the bound of the cell
 // holding the point (in the plane, the engine's coordinates), queried by the
-// engine's threads at once (TriangleValueLookup.h). Null, and no field, when
-// no cell has a bound. The lookup must outlive the refinement.
-std::unique_ptr<ruppert::TriangleValueLookup> setUpAreaField(vtkPointSet* input,
-  const vtkRuppertMeshInput::Conversion& conversion, const vtkRuppertPlanarInput::PlanarGraph& graph,
-  ruppert::MeshOptions& options)
+// engine's threads at once (TriangleValueLookup.h). No field when no cell
+// has a bound. The lookup must outlive the refinement.
+void setUpAreaField(const MeshInputState& mesh, ruppert::MeshOptions& options)
 {
-  if (conversion.triangleBound.empty() ||
-    std::none_of(conversion.triangleBound.begin(), conversion.triangleBound.end(), [](double b) { return b > 0.0; }))
+  const std::vector<double>& bounds = mesh.conversion.triangleBound;
+  if (std::none_of(bounds.begin(), bounds.end(), [](double b) { return b > 0.0; }))
   {
-    return nullptr;
+    return;
   }
-  const std::vector<double> uv = vtkRuppertMeshInput::planeCoordinates(input, graph.frame);
-  auto lookup = std::make_unique<ruppert::TriangleValueLookup>(uv.data(), uv.size() / 2,
-    conversion.triangles.data(), conversion.triangles.size() / 3, conversion.triangleBound.data());
-  const ruppert::TriangleValueLookup* field = lookup.get();
+  const ruppert::TriangleValueLookup* field = mesh.triangles.get();
   options.areaField = [field](double u, double v) { return (*field)(u, v); };
-  return lookup;
 }
 
 } // namespace
@@ -885,10 +901,10 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
   // What the input's 2D cells mean (MeshInput): a mesh becomes a PSLG whose
   // constrained Delaunay triangulation is that mesh (vtkRuppertMeshInput.h);
   // otherwise the polydata is the PSLG.
-  vtkRuppertMeshInput::Conversion conversion;
+  MeshInputState mesh;
   vtkSmartPointer<vtkPolyData> pslg;
   bool meshInput = false;
-  if (!readInputCells(this, input, gridInput, conversion, pslg, meshInput))
+  if (!readInputCells(this, input, gridInput, mesh, pslg, meshInput))
   {
     return false;
   }
@@ -909,8 +925,7 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
     vtkWarningMacro(<< graph.ignoredStrips << " triangle strip(s) ignored: only vertices, lines "
                     "and polygons describe a PSLG");
   }
-  double inputArea = 0.0;
-  if (meshInput && !addCellSeeds(this, input, conversion, graph, inputArea))
+  if (meshInput && !addCellSeeds(this, input, graph, mesh))
   {
     return false;
   }
@@ -923,18 +938,17 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
     // The whole mesh on every rank (its fields are carried from the whole
     // input), each keeping its piece.
     partsController = nullptr;
-    if (!meshInputOptions(this, input, conversion, options, sizeInput))
+    if (!meshInputOptions(this, input, mesh.conversion, options, sizeInput))
     {
       return false;
     }
+    setUpAreaField(mesh, options);
   }
   vtkRuppertSizeField sizeField;
   if (!setUpSizeField(this, pslg, sizeInput, graph, sizeField, options))
   {
     return false;
   }
-  const std::unique_ptr<ruppert::TriangleValueLookup> areaLookup =
-    meshInput ? setUpAreaField(input, conversion, graph, options) : nullptr;
   options.progress = [this](double fraction, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(std::min(1.0, std::max(0.0, fraction)));
@@ -955,7 +969,7 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
   {
     vtkWarningMacro(<< warning);
   }
-  if (meshInput && !coversTheCells(this, refined.mesh, inputArea))
+  if (meshInput && !coversTheCells(this, refined.mesh, mesh.area))
   {
     return false;
   }
@@ -968,7 +982,8 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
     if (meshInput)
     {
       const auto start = std::chrono::steady_clock::now();
-      const std::size_t missed = vtkRuppertMeshInput::transferFields(input, conversion, graph.frame, output);
+      const std::size_t missed =
+        vtkRuppertMeshInput::transferFields(input, mesh.conversion, *mesh.triangles, graph.frame, output);
       vtkDebugMacro("mesh input: fields carried over in "
         << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s; " << missed
         << " point(s) or centroid(s) in no input triangle (the closest one used)");

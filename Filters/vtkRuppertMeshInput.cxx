@@ -3,20 +3,20 @@
 
 #include "vtkRuppertMeshFilter.h"
 
+#include "TriangleValueLookup.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
-#include "vtkStaticCellLocator.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
@@ -130,27 +130,69 @@ struct EdgeRecord
 
 } // namespace
 
-int resolveMode(vtkPointSet* input, int meshInput, bool gridInput)
+InputCells readCells(vtkPointSet* input)
 {
-  bool any2d = false;
-  bool allTriangles = true;
-  const vtkIdType cells = input->GetNumberOfCells();
-  for (vtkIdType id = 0; id < cells; ++id)
+  const vtkIdType pointCount = input->GetNumberOfPoints();
+  if (pointCount >= static_cast<vtkIdType>(kNone) || input->GetNumberOfCells() >= static_cast<vtkIdType>(kNone))
   {
+    throw GraphError{ "more than 4294967294 points or cells" };
+  }
+  InputCells cells;
+  vtkNew<vtkIdList> scratch;
+  for (vtkIdType id = 0; id < input->GetNumberOfCells(); ++id)
+  {
+    vtkIdType count;
+    const vtkIdType* ids;
+    input->GetCellPoints(id, count, ids, scratch);
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      if (ids[i] < 0 || ids[i] >= pointCount)
+      {
+        throw GraphError{ "cell " + std::to_string(id) + " refers to point " + std::to_string(ids[i]) +
+          ", but the input has " + std::to_string(pointCount) + " points" };
+      }
+    }
     const int type = input->GetCellType(id);
-    const int dimension = vtkCellTypes::GetDimension(static_cast<unsigned char>(type));
-    if (dimension == 3)
+    const int ring = ringCorners(type, count);
+    if (ring >= 3)
+    {
+      cells.faces.add(id, ids, ring);
+      if (type == VTK_PIXEL)
+      {
+        std::uint32_t* corners = cells.faces.points.data() + cells.faces.start[cells.faces.size() - 1];
+        std::swap(corners[2], corners[3]);
+      }
+      cells.allTriangles = cells.allTriangles && type == VTK_TRIANGLE;
+    }
+    else if (type == VTK_LINE || type == VTK_POLY_LINE)
+    {
+      cells.lines.add(id, ids, count);
+    }
+    else if (type == VTK_VERTEX || type == VTK_POLY_VERTEX)
+    {
+      cells.vertices.add(id, ids, count);
+    }
+    else if (type == VTK_TRIANGLE_STRIP)
+    {
+      cells.strips.add(id, ids, count);
+    }
+    else if (vtkCellTypes::GetDimension(static_cast<unsigned char>(type)) == 3)
     {
       throw GraphError{ "cell " + std::to_string(id) + " is a " + cellTypeName(type) +
         ", a 3D cell: only 2D cells (triangles, quads, polygons), lines and vertices can be meshed" };
     }
-    if (dimension == 2 && type != VTK_TRIANGLE_STRIP)
+    else if (type != VTK_EMPTY_CELL && ring == 0)
     {
-      any2d = true;
-      allTriangles = allTriangles && type == VTK_TRIANGLE;
+      throw GraphError{ "cell " + std::to_string(id) + " is a " + cellTypeName(type) +
+        ": only triangles, quads, polygons, lines and vertices can be meshed" };
     }
   }
-  if (!any2d)
+  return cells;
+}
+
+int resolveMode(const InputCells& cells, vtkPointSet* input, int meshInput, bool gridInput)
+{
+  if (cells.faces.size() == 0)
   {
     // Lines and vertices only: every mode reads them the same way (lines are
     // constraints, vertices points), as a PSLG.
@@ -161,10 +203,10 @@ int resolveMode(vtkPointSet* input, int meshInput, bool gridInput)
     return meshInput;
   }
   const bool grid = gridInput || vtkUnstructuredGrid::SafeDownCast(input) != nullptr;
-  return grid || allTriangles ? vtkRuppertMeshFilter::REFINE_MESH : vtkRuppertMeshFilter::CONSTRAIN_EDGES;
+  return grid || cells.allTriangles ? vtkRuppertMeshFilter::REFINE_MESH : vtkRuppertMeshFilter::CONSTRAIN_EDGES;
 }
 
-vtkSmartPointer<vtkPolyData> asPolyData(vtkPointSet* input)
+vtkSmartPointer<vtkPolyData> asPolyData(vtkPointSet* input, const InputCells& cells)
 {
   if (auto* poly = vtkPolyData::SafeDownCast(input))
   {
@@ -174,63 +216,32 @@ vtkSmartPointer<vtkPolyData> asPolyData(vtkPointSet* input)
   poly->SetPoints(input->GetPoints());
   poly->GetPointData()->ShallowCopy(input->GetPointData());
   poly->GetFieldData()->ShallowCopy(input->GetFieldData());
-  vtkNew<vtkCellArray> verts, lines, polys, strips;
-  vtkNew<vtkIdList> scratch;
-  std::vector<vtkIdType> ring;
-  // The grid's cell ids in polydata order (vertices, lines, polygons,
-  // strips), to carry its cell data over in that order.
-  std::vector<vtkIdType> order[4];
-  for (vtkIdType id = 0; id < input->GetNumberOfCells(); ++id)
+  // Polydata order: vertices, lines, polygons, strips; the grid's cell data
+  // carried over in that order.
+  const CellList* lists[4] = { &cells.vertices, &cells.lines, &cells.faces, &cells.strips };
+  vtkNew<vtkCellArray> arrays[4];
+  std::vector<vtkIdType> ids;
+  for (int k = 0; k < 4; ++k)
   {
-    vtkIdType count;
-    const vtkIdType* ids;
-    input->GetCellPoints(id, count, ids, scratch);
-    const int type = input->GetCellType(id);
-    const int corners = ringCorners(type, count);
-    if (corners > 0)
+    for (std::size_t c = 0; c < lists[k]->size(); ++c)
     {
-      ring.assign(ids, ids + corners);
-      if (type == VTK_PIXEL)
-      {
-        std::swap(ring[2], ring[3]);
-      }
-      polys->InsertNextCell(corners, ring.data());
-      order[2].push_back(id);
-    }
-    else if (type == VTK_VERTEX || type == VTK_POLY_VERTEX)
-    {
-      verts->InsertNextCell(count, ids);
-      order[0].push_back(id);
-    }
-    else if (type == VTK_LINE || type == VTK_POLY_LINE)
-    {
-      lines->InsertNextCell(count, ids);
-      order[1].push_back(id);
-    }
-    else if (type == VTK_TRIANGLE_STRIP)
-    {
-      strips->InsertNextCell(count, ids);
-      order[3].push_back(id);
-    }
-    else if (type != VTK_EMPTY_CELL)
-    {
-      throw GraphError{ "cell " + std::to_string(id) + " is a " + cellTypeName(type) +
-        ": only triangles, quads, polygons, lines and vertices can be meshed" };
+      ids.assign(lists[k]->of(c), lists[k]->of(c) + lists[k]->count(c));
+      arrays[k]->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
     }
   }
-  poly->SetVerts(verts);
-  poly->SetLines(lines);
-  poly->SetPolys(polys);
-  poly->SetStrips(strips);
+  poly->SetVerts(arrays[0]);
+  poly->SetLines(arrays[1]);
+  poly->SetPolys(arrays[2]);
+  poly->SetStrips(arrays[3]);
   vtkCellData* from = input->GetCellData();
   if (from->GetNumberOfArrays() > 0)
   {
     vtkCellData* to = poly->GetCellData();
     to->CopyAllocate(from, input->GetNumberOfCells());
     vtkIdType next = 0;
-    for (const std::vector<vtkIdType>& ids : order)
+    for (const CellList* list : lists)
     {
-      for (const vtkIdType id : ids)
+      for (const std::uint32_t id : list->cell)
       {
         to->CopyData(from, id, next++);
       }
@@ -241,92 +252,6 @@ vtkSmartPointer<vtkPolyData> asPolyData(vtkPointSet* input)
 
 namespace
 {
-
-// The input's cells: the 2D ones as rings of corners (flat, with offsets),
-// lines as segments, vertices as points.
-struct CellRings
-{
-  std::vector<std::uint32_t> faceCell; // 2D cell index -> VTK cell id
-  std::vector<std::uint32_t> ringStart{ 0 };
-  std::vector<std::uint32_t> corners;
-  std::vector<std::uint32_t> lineSegments;
-  std::vector<std::uint32_t> vertexPoints;
-  vtkIdType ignoredStrips = 0;
-
-  std::size_t faces() const { return this->faceCell.size(); }
-  const std::uint32_t* ring(std::size_t f) const { return this->corners.data() + this->ringStart[f]; }
-  int size(std::size_t f) const { return static_cast<int>(this->ringStart[f + 1] - this->ringStart[f]); }
-};
-
-CellRings readCells(vtkPointSet* input)
-{
-  CellRings rings;
-  const vtkIdType pointCount = input->GetNumberOfPoints();
-  vtkNew<vtkIdList> scratch;
-  auto checked = [&](vtkIdType cell, vtkIdType point) {
-    if (point < 0 || point >= pointCount)
-    {
-      throw GraphError{ "cell " + std::to_string(cell) + " refers to point " + std::to_string(point) +
-        ", but the input has " + std::to_string(pointCount) + " points" };
-    }
-    return static_cast<std::uint32_t>(point);
-  };
-  for (vtkIdType id = 0; id < input->GetNumberOfCells(); ++id)
-  {
-    vtkIdType count;
-    const vtkIdType* ids;
-    input->GetCellPoints(id, count, ids, scratch);
-    const int type = input->GetCellType(id);
-    const int ring = ringCorners(type, count);
-    if (ring >= 3)
-    {
-      const std::size_t first = rings.corners.size();
-      for (int i = 0; i < ring; ++i)
-      {
-        rings.corners.push_back(checked(id, ids[i]));
-      }
-      if (type == VTK_PIXEL)
-      {
-        std::swap(rings.corners[first + 2], rings.corners[first + 3]);
-      }
-      rings.ringStart.push_back(static_cast<std::uint32_t>(rings.corners.size()));
-      rings.faceCell.push_back(static_cast<std::uint32_t>(id));
-    }
-    else if (type == VTK_LINE || type == VTK_POLY_LINE)
-    {
-      for (vtkIdType i = 0; i + 1 < count; ++i)
-      {
-        const std::uint32_t a = checked(id, ids[i]), b = checked(id, ids[i + 1]);
-        if (a != b)
-        {
-          rings.lineSegments.insert(rings.lineSegments.end(), { a, b });
-        }
-      }
-      if (count == 1)
-      {
-        rings.vertexPoints.push_back(checked(id, ids[0]));
-      }
-    }
-    else if (type == VTK_VERTEX || type == VTK_POLY_VERTEX)
-    {
-      for (vtkIdType i = 0; i < count; ++i)
-      {
-        rings.vertexPoints.push_back(checked(id, ids[i]));
-      }
-    }
-    else if (type == VTK_TRIANGLE_STRIP)
-    {
-      ++rings.ignoredStrips;
-    }
-    else if (type != VTK_EMPTY_CELL && !(ring > 0 && ring < 3))
-    {
-      throw GraphError{ "cell " + std::to_string(id) + " is a " + cellTypeName(type) +
-        ": only triangles, quads, polygons, lines and vertices can be meshed" };
-    }
-  }
-  return rings;
-}
-
 // A quad's split (local corner indices, two triangles): the diagonal 0-2
 // unless a half then turns against the quad (its Newell normal), as at a
 // non-convex corner 1 or 3.
@@ -365,15 +290,15 @@ public:
   {
   }
 
-  void split(const CellRings& rings, Conversion& out, std::vector<EdgeRecord>& edges)
+  void split(const CellList& faces, Conversion& out, std::vector<EdgeRecord>& edges)
   {
-    out.triangles.reserve(3 * rings.faces());
-    out.triangleCell.reserve(rings.faces());
-    edges.reserve(rings.corners.size());
-    for (std::size_t f = 0; f < rings.faces(); ++f)
+    out.triangles.reserve(3 * faces.size());
+    out.triangleCell.reserve(faces.size());
+    edges.reserve(faces.points.size());
+    for (std::size_t f = 0; f < faces.size(); ++f)
     {
-      const std::uint32_t* c = rings.ring(f);
-      const int n = rings.size(f);
+      const std::uint32_t* c = faces.of(f);
+      const int n = faces.count(f);
       this->splitRing(c, n);
       this->Opposite.assign(static_cast<std::size_t>(n), kNone);
       for (std::size_t t = 0; t < this->Local.size(); t += 3)
@@ -391,7 +316,7 @@ public:
           }
         }
         out.triangles.insert(out.triangles.end(), { c[this->Local[t]], c[this->Local[t + 1]], c[this->Local[t + 2]] });
-        out.triangleCell.push_back(rings.faceCell[f]);
+        out.triangleCell.push_back(faces.cell[f]);
         out.triangleFace.push_back(static_cast<std::uint32_t>(f));
       }
       for (int e = 0; e < n; ++e)
@@ -587,10 +512,30 @@ vtkSmartPointer<vtkPolyData> regionSeeds(
   return seeds;
 }
 
+// The input's lines as segments (point pairs, zero-length ones dropped).
+std::vector<std::uint32_t> lineSegmentsOf(const CellList& lines)
+{
+  std::vector<std::uint32_t> segments;
+  for (std::size_t c = 0; c < lines.size(); ++c)
+  {
+    const std::uint32_t* ids = lines.of(c);
+    for (int i = 0; i + 1 < lines.count(c); ++i)
+    {
+      if (ids[i] != ids[i + 1])
+      {
+        segments.insert(segments.end(), { ids[i], ids[i + 1] });
+      }
+    }
+  }
+  return segments;
+}
+
 // The PSLG: the input's points, its vertices (every cell point when
-// refining), the constraints and the input's lines as lines.
-vtkSmartPointer<vtkPolyData> planarGraph(vtkPointSet* input, const CellRings& rings,
-  const std::vector<std::uint32_t>& constraints, bool keepCellPoints)
+// refining; a line of one point is a vertex), the constraints and the
+// input's line segments as lines.
+vtkSmartPointer<vtkPolyData> planarGraph(vtkPointSet* input, const InputCells& cells,
+  const std::vector<std::uint32_t>& constraints, const std::vector<std::uint32_t>& lineSegments,
+  bool keepCellPoints)
 {
   auto pslg = vtkSmartPointer<vtkPolyData>::New();
   pslg->SetPoints(input->GetPoints());
@@ -607,16 +552,23 @@ vtkSmartPointer<vtkPolyData> planarGraph(vtkPointSet* input, const CellRings& ri
   };
   if (keepCellPoints)
   {
-    for (const std::uint32_t id : rings.corners)
+    for (const std::uint32_t id : cells.faces.points)
     {
       vertex(id);
     }
   }
-  for (const std::uint32_t id : rings.vertexPoints)
+  for (const std::uint32_t id : cells.vertices.points)
   {
     vertex(id);
   }
-  for (const std::vector<std::uint32_t>* pairs : { &constraints, &rings.lineSegments })
+  for (std::size_t c = 0; c < cells.lines.size(); ++c)
+  {
+    if (cells.lines.count(c) == 1)
+    {
+      vertex(cells.lines.of(c)[0]);
+    }
+  }
+  for (const std::vector<std::uint32_t>* pairs : { &constraints, &lineSegments })
   {
     for (std::size_t i = 0; i < pairs->size(); i += 2)
     {
@@ -626,10 +578,10 @@ vtkSmartPointer<vtkPolyData> planarGraph(vtkPointSet* input, const CellRings& ri
   }
   pslg->SetVerts(verts);
   pslg->SetLines(lines);
-  if (rings.ignoredStrips > 0)
+  if (cells.strips.size() > 0)
   {
     vtkNew<vtkCellArray> strips; // counted by the PSLG reading's warning
-    for (vtkIdType i = 0; i < rings.ignoredStrips; ++i)
+    for (std::size_t i = 0; i < cells.strips.size(); ++i)
     {
       strips->InsertNextCell(0);
     }
@@ -658,37 +610,33 @@ vtkSmartPointer<vtkPolyData> triangulation(vtkPointSet* input, const std::vector
 
 } // namespace
 
-Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const char* areaArray)
+Conversion convert(vtkPointSet* input, const InputCells& cells, int mode, const char* regionArray,
+  const char* areaArray)
 {
-  if (input->GetNumberOfPoints() >= static_cast<vtkIdType>(kNone) ||
-    input->GetNumberOfCells() >= static_cast<vtkIdType>(kNone))
-  {
-    throw GraphError{ "mesh input: more than 4294967294 points or cells" };
-  }
   // RegionArrayName empty: the cell array Region when there is one.
   const bool regionNamed = regionArray && *regionArray;
   vtkDataArray* region = cellArray(input, regionNamed ? regionArray : "Region", "RegionArrayName", !regionNamed);
   vtkDataArray* area = cellArray(input, areaArray, "AreaArrayName", false);
 
-  const CellRings rings = readCells(input);
   Conversion out;
-  out.cells2d = rings.faces();
-  if (rings.faces() == 0)
+  out.cells2d = cells.faces.size();
+  if (cells.faces.size() == 0)
   {
     throw GraphError{ "MeshInput Refine/Remesh: the input has no 2D cells (triangles, quads, polygons)" };
   }
   std::vector<EdgeRecord> edges;
-  CellSplitter(input->GetPoints()).split(rings, out, edges);
+  CellSplitter(input->GetPoints()).split(cells.faces, out, edges);
   // The area bounds are not regions: the engine's area field (the filter
   // builds it from triangleBound once the plane is known).
-  const RegionKey key{ region, rings.faceCell };
-  std::vector<std::uint32_t> parent(rings.faces());
+  const RegionKey key{ region, cells.faces.cell };
+  std::vector<std::uint32_t> parent(cells.faces.size());
   std::iota(parent.begin(), parent.end(), 0u);
   const std::vector<std::uint32_t> constraints = constraintsOf(edges, key, parent, out);
-  out.constraints = constraints.size() / 2 + rings.lineSegments.size() / 2;
+  const std::vector<std::uint32_t> lineSegments = lineSegmentsOf(cells.lines);
+  out.constraints = constraints.size() / 2 + lineSegments.size() / 2;
   out.seeds = regionSeeds(input->GetPoints(), out, key, parent);
   out.regions = static_cast<std::size_t>(out.seeds->GetNumberOfPoints());
-  out.pslg = planarGraph(input, rings, constraints, mode == vtkRuppertMeshFilter::REFINE_MESH);
+  out.pslg = planarGraph(input, cells, constraints, lineSegments, mode == vtkRuppertMeshFilter::REFINE_MESH);
   out.triangulated = triangulation(input, out.triangles);
   if (area)
   {
@@ -702,30 +650,6 @@ Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const 
   return out;
 }
 
-namespace
-{
-
-// The input's points in the plane (u, v, 0), all of them.
-vtkSmartPointer<vtkPoints> planePoints(vtkPointSet* input, const vtkRuppertPlanarInput::PlaneFrame& frame)
-{
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  const vtkIdType count = input->GetNumberOfPoints();
-  points->SetNumberOfPoints(count);
-  auto* uv = vtkDoubleArray::SafeDownCast(points->GetData());
-  double* out = uv->GetPointer(0);
-  for (vtkIdType i = 0; i < count; ++i)
-  {
-    double p[3];
-    input->GetPoint(i, p);
-    frame.project(p, out[3 * i], out[3 * i + 1]);
-    out[3 * i + 2] = 0.0;
-  }
-  return points;
-}
-
-} // namespace
-
 std::vector<double> planeCoordinates(vtkPointSet* input, const vtkRuppertPlanarInput::PlaneFrame& frame)
 {
   std::vector<double> uv(2 * static_cast<std::size_t>(input->GetNumberOfPoints()));
@@ -738,11 +662,22 @@ std::vector<double> planeCoordinates(vtkPointSet* input, const vtkRuppertPlanarI
   return uv;
 }
 
-double checkCells(const Conversion& conversion, vtkPointSet* input, const vtkRuppertPlanarInput::PlaneFrame& frame)
+double triangleArea(const std::vector<double>& uv, const std::vector<std::uint32_t>& triangles)
 {
-  const vtkSmartPointer<vtkPoints> uv = planePoints(input, frame);
-  const double* p = vtkDoubleArray::SafeDownCast(uv->GetData())->GetPointer(0);
-  auto at = [p](std::uint32_t id) { return p + 3 * static_cast<std::size_t>(id); };
+  double total = 0.0;
+  for (std::size_t i = 0; i < triangles.size(); i += 3)
+  {
+    const double* a = &uv[2 * static_cast<std::size_t>(triangles[i])];
+    const double* b = &uv[2 * static_cast<std::size_t>(triangles[i + 1])];
+    const double* c = &uv[2 * static_cast<std::size_t>(triangles[i + 2])];
+    total += 0.5 * std::abs(orient(a, b, c));
+  }
+  return total;
+}
+
+double checkCells(const Conversion& conversion, const std::vector<double>& uv)
+{
+  auto at = [&uv](std::uint32_t id) { return uv.data() + 2 * static_cast<std::size_t>(id); };
   const std::vector<std::uint32_t>& shared = conversion.sharedEdges;
   for (std::size_t i = 0; i < shared.size(); i += 6)
   {
@@ -761,178 +696,11 @@ double checkCells(const Conversion& conversion, vtkPointSet* input, const vtkRup
       throw GraphError{ message.str() };
     }
   }
-  double total = 0.0;
-  const std::vector<std::uint32_t>& t = conversion.triangles;
-  for (std::size_t i = 0; i < t.size(); i += 3)
-  {
-    total += 0.5 * std::abs(orient(at(t[i]), at(t[i + 1]), at(t[i + 2])));
-  }
-  return total;
+  return triangleArea(uv, conversion.triangles);
 }
 
 namespace
 {
-
-// The input triangles in the plane: the one holding (u, v) and the
-// barycentric weights there (clamped to the triangle when it is only the
-// closest one). First a walk across the triangles' shared edges from the
-// last one found (consecutive queries are near each other: the output's
-// vertices and triangles come in spatial order), at most kWalkSteps steps;
-// where it leaves the triangles or runs long, a vtkStaticCellLocator, built
-// on first use.
-class TriangleLocator
-{
-public:
-  TriangleLocator(vtkPointSet* input, const Conversion& conversion, const vtkRuppertPlanarInput::PlaneFrame& frame)
-    : Triangles(conversion.triangles)
-  {
-    this->Flat->SetPoints(planePoints(input, frame));
-    this->Flat->SetPolys(conversion.triangulated->GetPolys());
-    this->buildNeighbours();
-    const double* bounds = this->Flat->GetBounds();
-    const double diagonal = std::hypot(bounds[1] - bounds[0], bounds[3] - bounds[2]);
-    this->Tolerance2 = (1e-9 * diagonal) * (1e-9 * diagonal);
-    this->UV = vtkDoubleArray::SafeDownCast(this->Flat->GetPoints()->GetData())->GetPointer(0);
-  }
-
-  vtkIdType locate(double x[3], double weights[3])
-  {
-    vtkIdType t = this->walk(x);
-    if (t >= 0)
-    {
-      this->Last = static_cast<std::uint32_t>(t);
-      return this->weigh(t, x, weights);
-    }
-    if (!this->Built)
-    {
-      this->Locator->SetDataSet(this->Flat);
-      this->Locator->BuildLocator();
-      this->Built = true;
-    }
-    int subId;
-    double pcoords[3];
-    t = this->Locator->FindCell(x, this->Tolerance2, this->Cell, subId, pcoords, weights);
-    if (t < 0)
-    {
-      double closest[3], dist2;
-      this->Locator->FindClosestPoint(x, closest, this->Cell, t, subId, dist2);
-      ++this->Missed;
-      if (t < 0)
-      {
-        return -1;
-      }
-      x[0] = closest[0];
-      x[1] = closest[1];
-    }
-    this->Last = static_cast<std::uint32_t>(t);
-    return this->weigh(t, x, weights);
-  }
-
-  std::size_t Missed = 0;
-  std::size_t Walked = 0; // queries the walk answered
-
-private:
-  static constexpr int kWalkSteps = 4096;
-
-  // The triangle across each edge (edge e from corner e to e + 1), by the
-  // same sorted edge keys as the edge table; kNone on the boundary.
-  void buildNeighbours()
-  {
-    const std::size_t count = this->Triangles.size() / 3;
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> edges(3 * count);
-    for (std::size_t i = 0; i < 3 * count; ++i)
-    {
-      const std::uint32_t a = this->Triangles[i], b = this->Triangles[i - i % 3 + (i % 3 + 1) % 3];
-      edges[i] = { edgeKey(a, b), static_cast<std::uint32_t>(i) };
-    }
-    std::sort(edges.begin(), edges.end());
-    this->Across.assign(3 * count, kNone);
-    for (std::size_t i = 0; i + 1 < edges.size(); ++i)
-    {
-      if (edges[i].first == edges[i + 1].first && (i + 2 == edges.size() || edges[i + 2].first != edges[i].first))
-      {
-        this->Across[edges[i].second] = edges[i + 1].second / 3;
-        this->Across[edges[i + 1].second] = edges[i].second / 3;
-        ++i;
-      }
-    }
-  }
-
-  // The triangle holding x reached by walking from the last one, or -1.
-  vtkIdType walk(const double x[3])
-  {
-    if (this->Across.empty())
-    {
-      return -1;
-    }
-    std::uint32_t t = this->Last;
-    for (int step = 0; step < kWalkSteps; ++step)
-    {
-      const double* p[3] = { this->corner(t, 0), this->corner(t, 1), this->corner(t, 2) };
-      const double whole = orient(p[0], p[1], p[2]);
-      if (whole == 0.0)
-      {
-        return -1;
-      }
-      int out = -1;
-      for (int k = 0; k < 3 && out < 0; ++k)
-      {
-        const int e = (k + step) % 3; // a rotating first edge: no cycle between two triangles
-        if (orient(p[e], p[(e + 1) % 3], x) * whole < 0.0)
-        {
-          out = e;
-        }
-      }
-      if (out < 0)
-      {
-        ++this->Walked;
-        return t;
-      }
-      t = this->Across[3 * static_cast<std::size_t>(t) + static_cast<std::size_t>(out)];
-      if (t == kNone)
-      {
-        return -1;
-      }
-    }
-    return -1;
-  }
-
-  vtkIdType weigh(vtkIdType t, const double x[3], double weights[3]) const
-  {
-    const double* a = this->corner(t, 0);
-    const double* b = this->corner(t, 1);
-    const double* c = this->corner(t, 2);
-    const double whole = orient(a, b, c);
-    weights[0] = weights[1] = weights[2] = 1.0 / 3.0;
-    if (whole != 0.0)
-    {
-      weights[0] = std::max(0.0, orient(x, b, c) / whole);
-      weights[1] = std::max(0.0, orient(a, x, c) / whole);
-      weights[2] = std::max(0.0, orient(a, b, x) / whole);
-      const double sum = weights[0] + weights[1] + weights[2];
-      for (int i = 0; i < 3; ++i)
-      {
-        weights[i] = sum > 0.0 ? weights[i] / sum : 1.0 / 3.0;
-      }
-    }
-    return t;
-  }
-
-  const double* corner(vtkIdType t, int i) const
-  {
-    return this->UV + 3 * static_cast<std::size_t>(this->Triangles[3 * static_cast<std::size_t>(t) + i]);
-  }
-
-  const std::vector<std::uint32_t>& Triangles;
-  vtkNew<vtkPolyData> Flat;
-  vtkNew<vtkStaticCellLocator> Locator;
-  bool Built = false;
-  std::vector<std::uint32_t> Across;
-  std::uint32_t Last = 0;
-  vtkNew<vtkGenericCell> Cell;
-  double Tolerance2 = 0.0;
-  const double* UV = nullptr;
-};
 
 // Adds `from`'s arrays to `to` but those whose name `to` has (the filter's
 // own arrays win a name clash).
@@ -950,15 +718,16 @@ void addMissingArrays(vtkDataSetAttributes* from, vtkDataSetAttributes* to)
 
 // Point data: exact at the input's vertices (InputPointId), linear in its
 // triangles elsewhere.
-void transferPoints(vtkPointSet* input, const Conversion& conversion, const vtkRuppertPlanarInput::PlaneFrame& frame,
-  TriangleLocator& locator, vtkUnstructuredGrid* output)
+std::size_t transferPoints(vtkPointSet* input, const Conversion& conversion,
+  const ruppert::TriangleValueLookup& triangles, const vtkRuppertPlanarInput::PlaneFrame& frame,
+  vtkUnstructuredGrid* output)
 {
   vtkPointData* inPoints = input->GetPointData();
   vtkPointData* outPoints = output->GetPointData();
   const vtkIdType vertexCount = output->GetNumberOfPoints();
   if (inPoints->GetNumberOfArrays() == 0 || vertexCount == 0)
   {
-    return;
+    return 0;
   }
   auto* inputIds = vtkIdTypeArray::SafeDownCast(outPoints->GetArray("InputPointId"));
   vtkNew<vtkPointData> carried;
@@ -968,6 +737,7 @@ void transferPoints(vtkPointSet* input, const Conversion& conversion, const vtkR
   vtkNew<vtkIdList> one;
   one->SetNumberOfIds(1);
   double unit[1] = { 1.0 };
+  std::size_t missed = 0;
   for (vtkIdType v = 0; v < vertexCount; ++v)
   {
     const vtkIdType inputId = inputIds ? inputIds->GetValue(v) : -1;
@@ -977,22 +747,25 @@ void transferPoints(vtkPointSet* input, const Conversion& conversion, const vtkR
       carried->InterpolatePoint(inPoints, v, one, unit); // weight 1: the value itself
       continue;
     }
-    double p[3], x[3] = { 0, 0, 0 }, weights[3];
+    double p[3], u, w;
     output->GetPoint(v, p);
-    frame.project(p, x[0], x[1]);
-    const vtkIdType t = locator.locate(x, weights);
+    frame.project(p, u, w);
+    ruppert::TriangleValueLookup::Location at = triangles.locate(u, w);
+    missed += at.inside ? 0 : 1;
     for (int i = 0; i < 3; ++i)
     {
-      corners->SetId(i, t < 0 ? 0 : conversion.triangles[3 * static_cast<std::size_t>(t) + static_cast<std::size_t>(i)]);
+      corners->SetId(i, at.triangle < 0 ? 0 : conversion.triangles[3 * static_cast<std::size_t>(at.triangle) + i]);
     }
-    carried->InterpolatePoint(inPoints, v, corners, weights);
+    carried->InterpolatePoint(inPoints, v, corners, at.weights);
   }
   addMissingArrays(carried, outPoints);
+  return missed;
 }
 
 // Cell data and InputCellId: the input cell holding each centroid.
-void transferCells(vtkPointSet* input, const Conversion& conversion, const vtkRuppertPlanarInput::PlaneFrame& frame,
-  TriangleLocator& locator, vtkUnstructuredGrid* output)
+std::size_t transferCells(vtkPointSet* input, const Conversion& conversion,
+  const ruppert::TriangleValueLookup& triangles, const vtkRuppertPlanarInput::PlaneFrame& frame,
+  vtkUnstructuredGrid* output)
 {
   vtkCellData* inCells = input->GetCellData();
   const vtkIdType cellCount = output->GetNumberOfCells();
@@ -1006,10 +779,11 @@ void transferCells(vtkPointSet* input, const Conversion& conversion, const vtkRu
     copied->CopyAllocate(inCells, cellCount);
   }
   vtkNew<vtkIdList> cellPoints;
+  std::size_t missed = 0;
   for (vtkIdType c = 0; c < cellCount; ++c)
   {
     output->GetCellPoints(c, cellPoints);
-    double x[3] = { 0, 0, 0 };
+    double x[2] = { 0, 0 };
     const vtkIdType corners = std::min<vtkIdType>(3, cellPoints->GetNumberOfIds());
     for (vtkIdType i = 0; i < corners; ++i)
     {
@@ -1019,9 +793,9 @@ void transferCells(vtkPointSet* input, const Conversion& conversion, const vtkRu
       x[0] += u / static_cast<double>(corners);
       x[1] += v / static_cast<double>(corners);
     }
-    double weights[3];
-    const vtkIdType t = locator.locate(x, weights);
-    const vtkIdType source = t < 0 ? -1 : conversion.triangleCell[static_cast<std::size_t>(t)];
+    const ruppert::TriangleValueLookup::Location at = triangles.locate(x[0], x[1]);
+    missed += at.inside ? 0 : 1;
+    const vtkIdType source = at.triangle < 0 ? -1 : conversion.triangleCell[static_cast<std::size_t>(at.triangle)];
     inputCellIds->SetValue(c, source);
     if (copyCells)
     {
@@ -1030,17 +804,18 @@ void transferCells(vtkPointSet* input, const Conversion& conversion, const vtkRu
   }
   addMissingArrays(copied, output->GetCellData());
   output->GetCellData()->AddArray(inputCellIds);
+  return missed;
 }
 
 } // namespace
 
 std::size_t transferFields(vtkPointSet* input, const Conversion& conversion,
-  const vtkRuppertPlanarInput::PlaneFrame& frame, vtkUnstructuredGrid* output)
+  const ruppert::TriangleValueLookup& triangles, const vtkRuppertPlanarInput::PlaneFrame& frame,
+  vtkUnstructuredGrid* output)
 {
-  TriangleLocator locator(input, conversion, frame);
-  transferPoints(input, conversion, frame, locator, output);
-  transferCells(input, conversion, frame, locator, output);
-  return locator.Missed;
+  return transferPoints(input, conversion, triangles, frame, output) +
+    transferCells(input, conversion, triangles, frame, output);
 }
 
 } // namespace vtkRuppertMeshInput
+

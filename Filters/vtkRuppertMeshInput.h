@@ -39,13 +39,16 @@
 // in the input triangle holding each output vertex (the input vertices are
 // copied exactly, by InputPointId), cell data are copied from the input cell
 // whose triangle holds each output triangle's centroid, and InputCellId says
-// which. The input triangles are located by a walk across their shared
-// edges from the last one found (the output comes in spatial order), and
-// where the walk leaves the triangles (a hole, a concave boundary) or runs
-// past 4096 steps by a vtkStaticCellLocator over them in the mesh plane,
-// built on first use. At 1 M triangles the walk answers every query: 0.8 s
-// for the fields of 1 M vertices and triangles, where the locator alone took
-// 2.1 s (its build 0.66 s, 1.4 us per FindCell).
+// which. The input triangles are located in the plane by the engine's
+// ruppert::TriangleValueLookup (a uniform grid of about one cell per
+// triangle), the same one that serves the AreaArray bounds.
+//
+// Orientation: cells may come either way round (a mesh seen from the other
+// side of its plane, or clockwise files); a 2D cell's corners are used as
+// given, the fold check compares the sides of each shared edge, and areas,
+// seeds and lookups do not depend on the turn. Cells of both turns in one
+// connected mesh are a fold only where two of them share an edge from the
+// same side.
 //
 // Problems are thrown as vtkRuppertPlanarInput::GraphError (one line). A
 // private header of the RuppertMesh::RuppertMeshFilters module.
@@ -60,11 +63,47 @@
 #include <vector>
 
 class vtkPointSet;
+namespace ruppert
+{
+class TriangleValueLookup;
+}
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
 namespace vtkRuppertMeshInput
 {
+
+// Cells of one kind, flat: the input cell id of each and its point ids.
+struct CellList
+{
+  std::vector<std::uint32_t> cell;     // the input cell id of each
+  std::vector<std::uint32_t> start{ 0 }; // where each one's points start in `points`
+  std::vector<std::uint32_t> points;
+
+  std::size_t size() const { return this->cell.size(); }
+  const std::uint32_t* of(std::size_t c) const { return this->points.data() + this->start[c]; }
+  int count(std::size_t c) const { return static_cast<int>(this->start[c + 1] - this->start[c]); }
+  void add(vtkIdType id, const vtkIdType* ids, vtkIdType n)
+  {
+    this->cell.push_back(static_cast<std::uint32_t>(id));
+    this->points.insert(this->points.end(), ids, ids + n);
+    this->start.push_back(static_cast<std::uint32_t>(this->points.size()));
+  }
+};
+
+// The input's cells, read in one walk: 2D cells as rings of corners
+// (`faces`: triangles, quads, pixels in ring order, polygons; a quadratic
+// cell's corners), lines and polylines, vertices and polyvertices, triangle
+// strips (ignored by every reading, counted for a warning).
+struct InputCells
+{
+  CellList faces, lines, vertices, strips;
+  bool allTriangles = true; // every 2D cell a VTK_TRIANGLE
+};
+
+// Throws on a 3D cell, a cell type none of the readings takes, or a point id
+// out of range (one line naming the cell).
+InputCells readCells(vtkPointSet* input);
 
 // vtkRuppertMeshFilter::MeshInputModes as resolved: REFINE_MESH, REMESH or
 // CONSTRAIN_EDGES. Auto: REFINE_MESH for an input with 2D cells that is a
@@ -72,13 +111,12 @@ namespace vtkRuppertMeshInput
 // pieces) or whose 2D cells are all triangles; CONSTRAIN_EDGES otherwise.
 // An input without 2D cells is CONSTRAIN_EDGES in every mode (its lines are
 // constraints either way).
-// Throws on a 3D cell whatever the mode.
-int resolveMode(vtkPointSet* input, int meshInput, bool gridInput);
+int resolveMode(const InputCells& cells, vtkPointSet* input, int meshInput, bool gridInput);
 
 // The input as polydata for the PSLG reading (CONSTRAIN_EDGES): the input
 // itself when it is polydata; an unstructured grid's vertices, lines and 2D
 // cells (polys) otherwise, sharing its points and point data.
-vtkSmartPointer<vtkPolyData> asPolyData(vtkPointSet* input);
+vtkSmartPointer<vtkPolyData> asPolyData(vtkPointSet* input, const InputCells& cells);
 
 struct Conversion
 {
@@ -109,21 +147,29 @@ struct Conversion
 // Reads the input's cells as a mesh (mode REFINE_MESH or REMESH).
 // regionArray / areaArray: the filter's RegionArrayName and AreaArrayName
 // (null or empty: the cell array Region if any / none).
-Conversion convert(vtkPointSet* input, int mode, const char* regionArray, const char* areaArray);
+Conversion convert(
+  vtkPointSet* input, const InputCells& cells, int mode, const char* regionArray, const char* areaArray);
 
-// Once the plane is known: throws when two cells sharing an edge lie on the
-// same side of it (a folded, inverted cell) and returns the cells' total area
-// in the plane, which the mesh's area must match (cells that overlap without
-// sharing an edge cover less than that).
-double checkCells(const Conversion& conversion, vtkPointSet* input, const vtkRuppertPlanarInput::PlaneFrame& frame);
-
-// The input's points in the plane: u, v per point.
+// The input's points in the plane: u, v per point (projected once; every
+// step below takes these).
 std::vector<double> planeCoordinates(vtkPointSet* input, const vtkRuppertPlanarInput::PlaneFrame& frame);
 
+// The total area of `triangles` (three point ids each) over points `uv` (u,
+// v per point), either turn: the input cells' and the mesh's.
+double triangleArea(const std::vector<double>& uv, const std::vector<std::uint32_t>& triangles);
+
+// Once the plane is known (`uv`, planeCoordinates): throws when two cells
+// sharing an edge lie on the same side of it (a folded, inverted cell) and
+// returns the cells' total area in the plane, which the mesh's area must
+// match (cells that overlap without sharing an edge cover less than that).
+double checkCells(const Conversion& conversion, const std::vector<double>& uv);
+
 // The input's point data onto `output`'s vertices and its cell data onto
-// its triangles, with the cell array InputCellId (see the file comment).
-// Returns the input triangles an output centroid was not found in (0).
+// its triangles, with the cell array InputCellId (see the file comment);
+// `triangles` locates Conversion::triangles in the plane. Returns the output
+// points and centroids found in no input triangle (the closest one used; 0).
 std::size_t transferFields(vtkPointSet* input, const Conversion& conversion,
-  const vtkRuppertPlanarInput::PlaneFrame& frame, vtkUnstructuredGrid* output);
+  const ruppert::TriangleValueLookup& triangles, const vtkRuppertPlanarInput::PlaneFrame& frame,
+  vtkUnstructuredGrid* output);
 
 } // namespace vtkRuppertMeshInput

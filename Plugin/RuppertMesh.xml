@@ -55,9 +55,14 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
           <DataType value="vtkUnstructuredGrid"/>
+          <DataType value="vtkMultiBlockDataSet"/>
+          <DataType value="vtkPartitionedDataSet"/>
+          <DataType value="vtkPartitionedDataSetCollection"/>
         </DataTypeDomain>
         <Documentation>
-          Polydata or an unstructured grid in a plane. A PSLG: lines,
+          Polydata or an unstructured grid in a plane, or a multiblock (or
+          partitioned) dataset of them: each block one region, blocks that
+          share a border meshed as one conforming mesh. A PSLG: lines,
           polylines and polygons give the segments, vertices the isolated
           points; triangle strips are ignored. A mesh (an unstructured grid,
           or polydata of triangles only; see Mesh Input): refined as

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -192,13 +193,36 @@ std::string placeText(const RefusalPlace& place)
   return text.str();
 }
 
+// The statistics the summary sentence names, by their MeshStatisticTable.h
+// keys: each key's field data array is the table's, not spelled here.
+struct SummaryStatistics
+{
+  vtkFieldData* fieldData;
+
+  static const char* arrayOf(const char* key)
+  {
+    for (const ruppert::StatisticSpec& spec : ruppert::statisticTable())
+    {
+      if (std::strcmp(spec.key, key) == 0)
+      {
+        return spec.vtkArray;
+      }
+    }
+    throw Failure{ std::string("internal error: no statistic ") + key + " in MeshStatisticTable.h", kExitInput };
+  }
+  double real(const char* key) const { return statistic(this->fieldData, arrayOf(key)); }
+  long long count(const char* key) const { return ruppert_mesh::count(this->fieldData, arrayOf(key)); }
+  std::string text(const char* key) const { return fieldString(this->fieldData, arrayOf(key)); }
+  bool has(const char* key) const { return this->fieldData->GetArray(arrayOf(key)) != nullptr; }
+};
+
 // "; 3 splits refused (2 resolution limit, 1 thin fan; first at (x, y))",
 // empty when refinement refused nothing.
-std::string refusalsText(vtkFieldData* fieldData)
+std::string refusalsText(const SummaryStatistics& stats)
 {
-  const long long resolution = count(fieldData, "RefusedAtResolutionLimit");
-  const long long thinFan = count(fieldData, "RefusedThinFan");
-  const long long rounding = count(fieldData, "RefusedBoundaryRounding");
+  const long long resolution = stats.count("refused_at_resolution_limit");
+  const long long thinFan = stats.count("refused_thin_fan");
+  const long long rounding = stats.count("refused_boundary_rounding");
   const long long total = resolution + thinFan + rounding;
   if (total == 0)
   {
@@ -213,7 +237,7 @@ std::string refusalsText(vtkFieldData* fieldData)
       causes += (causes.empty() ? "" : ", ") + std::to_string(n) + " " + cause;
     }
   }
-  const std::vector<RefusalPlace> places = refusalPlaces(fieldData);
+  const std::vector<RefusalPlace> places = refusalPlaces(stats.fieldData);
   if (!places.empty())
   {
     causes += "; first at " + placeText(places.front());
@@ -255,66 +279,71 @@ void writeStatsJson(const Options& options, vtkUnstructuredGrid* mesh, const std
 
 void printSummary(const Options& options, vtkUnstructuredGrid* mesh)
 {
-  vtkFieldData* fieldData = mesh->GetFieldData();
-  auto n = [&](const char* name) { return count(fieldData, name); };
+  const SummaryStatistics stats{ mesh->GetFieldData() };
   const char* triangleSplits = options.placement == vtkRuppertMeshFilter::CIRCUMCENTER
     ? " at circumcenters, "
     : (options.placement == vtkRuppertMeshFilter::LOCALLY_OPTIMAL ? " in triangles (locally optimal points), "
                                                                    : " in triangles (off-centers or circumcenters), ");
   std::ostringstream text;
-  text << options.input << ": " << n("InputVertices") << " vertices and " << n("InputSegments")
-       << " segments meshed into " << n("Triangles") << " triangles on " << n("OutputVertices") << " vertices ("
-       << n("SteinerPoints") << " Steiner points: " << n("SegmentSplitVertices") << " on segments, "
-       << n("TriangleSplitVertices") << triangleSplits << n("IntersectionVertices") << " at segment crossings). ";
+  text << options.input << ": " << stats.count("input_vertices") << " vertices and "
+       << stats.count("input_segments") << " segments meshed into " << stats.count("triangles") << " triangles on "
+       << stats.count("output_vertices") << " vertices (" << stats.count("steiner_points")
+       << " Steiner points: " << stats.count("segment_split_vertices") << " on segments, "
+       << stats.count("triangle_split_vertices") << triangleSplits << stats.count("intersection_vertices")
+       << " at segment crossings). ";
   text.setf(std::ios::fixed);
   text.precision(2);
-  const double maxAngleBound = statistic(fieldData, "MaximumAngleBound");
-  text << "Angles from " << statistic(fieldData, "MinAngleReached") << " to "
-       << statistic(fieldData, "MaxAngleReached") << " degrees (bound " << options.minAngle;
+  const double maxAngleBound = stats.real("max_angle_bound");
+  text << "Angles from " << stats.real("min_angle") << " to " << stats.real("max_angle") << " degrees (bound "
+       << options.minAngle;
   if (maxAngleBound > 0.0)
   {
     text << ", at most " << maxAngleBound;
   }
   text << ")";
-  if (n("TrianglesBelowBoundAtSmallInputAngles") > 0)
+  if (stats.count("triangles_below_bound_at_small_input_angles") > 0)
   {
-    text << ", " << n("TrianglesBelowBoundAtSmallInputAngles") << " triangles below it at small input angles";
+    text << ", " << stats.count("triangles_below_bound_at_small_input_angles")
+         << " triangles below it at small input angles";
   }
-  if (n("TrianglesAboveMaxAngleAtInputAngles") > 0)
+  if (stats.count("triangles_above_max_angle_at_input_angles") > 0)
   {
-    text << ", " << n("TrianglesAboveMaxAngleAtInputAngles") << " above " << maxAngleBound << " at input angles";
+    text << ", " << stats.count("triangles_above_max_angle_at_input_angles") << " above " << maxAngleBound
+         << " at input angles";
   }
   {
     std::ostringstream places; // default stream format for the coordinates
-    places << refusalsText(fieldData);
+    places << refusalsText(stats);
     text << places.str();
   }
-  const bool budgetReached = options.maxSteiner >= 0 && n("SteinerPoints") >= options.maxSteiner;
+  const bool budgetReached = options.maxSteiner >= 0 && stats.count("steiner_points") >= options.maxSteiner;
   text << "; "
-       << (n("Converged") ? "converged"
-                          : (budgetReached ? "stopped at the Steiner point budget"
-                                           : "did not converge (see the warnings)"));
+       << (stats.count("converged")
+              ? "converged"
+              : (budgetReached ? "stopped at the Steiner point budget" : "did not converge (see the warnings)"));
   text.precision(3);
-  text << " in " << statistic(fieldData, "Seconds") << " s. ";
-  if (fieldData->GetArray("SmoothingSweeps"))
+  text << " in " << stats.real("seconds") << " s. ";
+  if (stats.has("smoothing.sweeps"))
   {
     text.precision(2);
-    text << "Smoothing (" << n("SmoothingSweeps") << " sweeps) moved " << n("SmoothedVertices") << " of "
-         << n("SmoothingFreeVertices") << " free vertices: min angle "
-         << statistic(fieldData, "MinAngleBeforeSmoothing") << " -> " << statistic(fieldData, "MinAngleAfterSmoothing")
-         << ", mean min angle " << statistic(fieldData, "MeanMinAngleBeforeSmoothing") << " -> "
-         << statistic(fieldData, "MeanMinAngleAfterSmoothing") << ". ";
+    text << "Smoothing (" << stats.count("smoothing.sweeps") << " sweeps) moved "
+         << stats.count("smoothing.moved_vertices") << " of " << stats.count("smoothing.free_vertices")
+         << " free vertices: min angle "
+         << stats.real("smoothing.before.min_angle") << " -> " << stats.real("smoothing.after.min_angle")
+         << ", mean min angle " << stats.real("smoothing.before.mean_min_angle") << " -> "
+         << stats.real("smoothing.after.mean_min_angle") << ". ";
   }
-  text << "Input repair: " << n("MergedDuplicatePoints") << " duplicate points merged, "
-       << n("DroppedZeroLengthSegments") << " zero-length and " << n("DroppedRepeatedSegments")
-       << " repeated segments dropped, " << n("SegmentIntersections") << " crossings and "
-       << n("PointsSplittingSegments") << " points on segments split. Domain: " << n("ClosedLoopFaces")
-       << " closed-loop faces, " << n("HolesFromNesting") << " holes from nesting, " << n("HolesFromSeeds")
-       << " from hole points (hole rule: " << fieldString(fieldData, "HoleRule") << "). Written to " << options.output;
+  text << "Input repair: " << stats.count("merged_duplicate_points") << " duplicate points merged, "
+       << stats.count("dropped_zero_length_segments") << " zero-length and "
+       << stats.count("dropped_repeated_segments") << " repeated segments dropped, "
+       << stats.count("segment_intersections") << " crossings and " << stats.count("points_splitting_segments")
+       << " points on segments split. Domain: " << stats.count("closed_loop_faces") << " closed-loop faces, "
+       << stats.count("holes_from_nesting") << " holes from nesting, " << stats.count("holes_from_seeds")
+       << " from hole points (hole rule: " << stats.text("hole_rule") << "). Written to " << options.output;
   if (options.quadratic)
   {
     text << " as quadratic triangles on " << mesh->GetNumberOfPoints() << " nodes ("
-         << mesh->GetNumberOfPoints() - n("OutputVertices") << " at edge midpoints)";
+         << mesh->GetNumberOfPoints() - stats.count("output_vertices") << " at edge midpoints)";
   }
   text << ".";
   std::cout << text.str() << std::endl;

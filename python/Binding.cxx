@@ -86,14 +86,17 @@ int choiceValue(const ruppert::OptionSpec& spec, const std::string& name)
 // face offers it: it is private to ruppertmesh's refinement of a given mesh
 // (triangulate 'r', ruppertmesh.refine), which hands the engine the mesh's
 // constraint edges as segments and one region seed per connected set of its
-// triangles (ruppertmesh/_refine.py).
+// triangles (ruppertmesh/_refine.py). Its name is the engine's
+// toString(HoleRule::RegionSeedsOnly), which the module exports as
+// REGION_SEEDS_ONLY_HOLE_RULE for _engine.py.
 ruppert::HoleRule holeRuleNamed(const std::string& name)
 {
-  if (name == "region-seeds-only")
+  if (name == ruppert::toString(ruppert::HoleRule::RegionSeedsOnly))
   {
     return ruppert::HoleRule::RegionSeedsOnly;
   }
-  return choiceValue(ruppert::option::HoleRule, name) == 2 ? ruppert::HoleRule::Seeds : ruppert::HoleRule::Nesting;
+  const int seeds = ruppert::option::choiceNamed(ruppert::option::HoleRule, "seeds")->value;
+  return choiceValue(ruppert::option::HoleRule, name) == seeds ? ruppert::HoleRule::Seeds : ruppert::HoleRule::Nesting;
 }
 
 // One statistic's value as Python has it.
@@ -422,6 +425,7 @@ NB_MODULE(_core, m)
     "MeshOptionTable.h: every option's key, kind, default, range, choices and spelling on every face.");
   m.def("statistic_table", &statisticTable,
     "MeshStatisticTable.h: every statistic's key (the stats dict's), field data array name and kind.");
+  m.attr("REGION_SEEDS_ONLY_HOLE_RULE") = ruppert::toString(ruppert::HoleRule::RegionSeedsOnly);
   m.def("vertex_kinds", &vertexKinds, "The names of the engine's VertexKind values, by value.");
   m.def("locate", &locate, nb::arg("points"), nb::arg("triangles"), nb::arg("queries"),
     "For each query, the index of the triangle holding it (-1 if none) and its barycentric coordinates.");

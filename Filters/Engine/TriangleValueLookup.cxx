@@ -22,7 +22,8 @@ double orient(const double* a, const double* b, const double* c)
 
 TriangleValueLookup::TriangleValueLookup(const double* points, std::size_t /*pointCount*/,
   const std::uint32_t* triangles, std::size_t triangleCount, const double* values)
-  : values_(values, values + triangleCount)
+  : values_(values ? values : nullptr, values ? values + triangleCount : nullptr)
+  , turned_(triangleCount, false)
 {
   corners_.resize(6 * triangleCount);
   double high[2] = { -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
@@ -45,6 +46,7 @@ TriangleValueLookup::TriangleValueLookup(const double* points, std::size_t /*poi
       // Clockwise (a mesh seen from the other side of its plane): turned.
       std::swap(c[2], c[4]);
       std::swap(c[3], c[5]);
+      turned_[t] = true;
     }
   }
   if (triangleCount == 0)
@@ -112,24 +114,42 @@ std::size_t TriangleValueLookup::cellOf(double v, double low, double inverse, st
   return k >= double(count) ? count - 1 : std::size_t(k);
 }
 
-double TriangleValueLookup::leastOutside(const double* q, const std::uint32_t* begin, const std::uint32_t* end) const
+void TriangleValueLookup::cellTriangles(
+  double x, double y, const std::uint32_t*& begin, const std::uint32_t*& end) const
 {
-  double best = 0.0;
-  double bestWeight = -std::numeric_limits<double>::infinity();
-  for (const std::uint32_t* t = begin; t != end; ++t)
+  const std::size_t cell =
+    cellOf(y, low_[1], inverse_[1], cells_[1]) * cells_[0] + cellOf(x, low_[0], inverse_[0], cells_[0]);
+  begin = cellTriangles_.data() + cellStart_[cell];
+  end = cellTriangles_.data() + cellStart_[cell + 1];
+}
+
+double TriangleValueLookup::insideness(const double* q, std::uint32_t t) const
+{
+  const double* c = &corners_[6 * std::size_t(t)];
+  const double total = orient(c, c + 2, c + 4);
+  double smallest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i)
   {
-    const double* c = &corners_[6 * std::size_t(*t)];
-    const double total = orient(c, c + 2, c + 4);
-    double smallest = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < 3; ++i)
+    const double w = total > 0.0 ? orient(q, c + 2 * ((i + 1) % 3), c + 2 * ((i + 2) % 3)) / total : -1.0;
+    smallest = std::min(smallest, w);
+  }
+  return smallest;
+}
+
+std::uint32_t TriangleValueLookup::leastOutside(
+  const double* q, const std::uint32_t* begin, const std::uint32_t* end) const
+{
+  std::uint32_t best = 0;
+  double bestWeight = -std::numeric_limits<double>::infinity();
+  const std::size_t count = begin != end ? std::size_t(end - begin) : corners_.size() / 6;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const std::uint32_t t = begin != end ? begin[i] : static_cast<std::uint32_t>(i);
+    const double weight = insideness(q, t);
+    if (weight > bestWeight)
     {
-      const double w = total > 0.0 ? orient(q, c + 2 * ((i + 1) % 3), c + 2 * ((i + 2) % 3)) / total : -1.0;
-      smallest = std::min(smallest, w);
-    }
-    if (smallest > bestWeight)
-    {
-      bestWeight = smallest;
-      best = values_[*t];
+      bestWeight = weight;
+      best = t;
     }
   }
   return best;
@@ -142,16 +162,13 @@ double TriangleValueLookup::operator()(double x, double y) const
     return 0.0;
   }
   const double q[2] = { x, y };
-  const std::size_t cell =
-    cellOf(y, low_[1], inverse_[1], cells_[1]) * cells_[0] + cellOf(x, low_[0], inverse_[0], cells_[0]);
-  const std::uint32_t* begin = cellTriangles_.data() + cellStart_[cell];
-  const std::uint32_t* end = cellTriangles_.data() + cellStart_[cell + 1];
+  const std::uint32_t *begin, *end;
+  cellTriangles(x, y, begin, end);
   bool found = false;
   double value = 0.0;
   for (const std::uint32_t* t = begin; t != end; ++t)
   {
-    const double* c = &corners_[6 * std::size_t(*t)];
-    if (orient(q, c, c + 2) >= 0.0 && orient(q, c + 2, c + 4) >= 0.0 && orient(q, c + 4, c) >= 0.0)
+    if (insideness(q, *t) >= 0.0)
     {
       // Several hold it only on their common boundary: the smallest bound
       // (<= 0 and NaN, no bound, lose to any bound).
@@ -163,23 +180,51 @@ double TriangleValueLookup::operator()(double x, double y) const
       found = true;
     }
   }
-  if (found)
+  return found ? value : values_[leastOutside(q, begin, end)];
+}
+
+TriangleValueLookup::Location TriangleValueLookup::locate(double x, double y) const
+{
+  Location at;
+  if (corners_.empty())
   {
-    return value;
+    return at;
   }
-  if (begin != end)
+  const double q[2] = { x, y };
+  const std::uint32_t *begin, *end;
+  cellTriangles(x, y, begin, end);
+  for (const std::uint32_t* t = begin; t != end && !at.inside; ++t)
   {
-    return leastOutside(q, begin, end);
-  }
-  const std::vector<std::uint32_t> all = [&] {
-    std::vector<std::uint32_t> every(values_.size());
-    for (std::size_t t = 0; t < every.size(); ++t)
+    if (insideness(q, *t) >= 0.0)
     {
-      every[t] = static_cast<std::uint32_t>(t);
+      at.triangle = *t;
+      at.inside = true;
     }
-    return every;
-  }();
-  return leastOutside(q, all.data(), all.data() + all.size());
+  }
+  if (!at.inside)
+  {
+    at.triangle = leastOutside(q, begin, end);
+  }
+  const double* c = &corners_[6 * std::size_t(at.triangle)];
+  const double total = orient(c, c + 2, c + 4);
+  if (total > 0.0)
+  {
+    double sum = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      at.weights[i] = std::max(0.0, orient(q, c + 2 * ((i + 1) % 3), c + 2 * ((i + 2) % 3)) / total);
+      sum += at.weights[i];
+    }
+    for (double& w : at.weights)
+    {
+      w = sum > 0.0 ? w / sum : 1.0 / 3.0;
+    }
+  }
+  if (turned_[std::size_t(at.triangle)])
+  {
+    std::swap(at.weights[1], at.weights[2]);
+  }
+  return at;
 }
 
 } // namespace ruppert

@@ -12,6 +12,17 @@ if(ruppert_pvpython AND TARGET RuppertMesh AND TARGET verify-mesh)
   set_tests_properties(MeshInput.AdaptiveLoop PROPERTIES TIMEOUT 120 LABELS "mesh-input")
 endif()
 
+# Composite input as the GUI builds it (GroupDatasets of two Delaunay2D
+# squares), bad leaves, and a clockwise .node/.ele through the tool; every
+# mesh through the verifier (test_block_input.py).
+if(ruppert_pvpython AND TARGET RuppertMesh AND TARGET verify-mesh AND TARGET ruppert-mesh)
+  add_test(NAME MeshInput.BlockInput
+    COMMAND ${ruppert_pvpython} ${CMAKE_CURRENT_SOURCE_DIR}/test_block_input.py
+      $<TARGET_FILE:RuppertMesh> $<TARGET_FILE:verify-mesh> $<TARGET_FILE:ruppert-mesh>
+      ${CMAKE_CURRENT_BINARY_DIR}/block-work)
+  set_tests_properties(MeshInput.BlockInput PROPERTIES TIMEOUT 120 LABELS "mesh-input")
+endif()
+
 if(NOT ruppert_pvpython OR NOT TARGET RuppertMeshFiltersPython OR NOT TARGET RuppertMesh OR NOT ruppert_domain_venv)
   message(STATUS "Testing/MeshInput: needs pvpython, the VTK Python wrapping, the plugin and Python; not added")
   return()

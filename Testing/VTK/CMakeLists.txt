@@ -30,6 +30,10 @@ ruppert_vtk_gtest(TestSizeField)
 # again, a size field on mesh input, bad cells.
 ruppert_vtk_gtest(TestMeshInput MeshVerifier VTK::FiltersCore)
 
+# Composite input (issue 21): a multiblock of two adjoining squares meshed as
+# one conforming mesh, a region a block; bad leaves; clockwise mesh input.
+ruppert_vtk_gtest(TestBlockInput MeshVerifier VTK::FiltersCore)
+
 # Issue 14's options through the filter: SteinerPlacement with OffCenters,
 # MaximumAngle, TraceFile, and the refusal statistics.
 ruppert_vtk_gtest(TestRefinementOptions MeshVerifier)

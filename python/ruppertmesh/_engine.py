@@ -23,9 +23,9 @@ OPTIONS = {row["key"]: row for row in _core.option_table()}
 
 # A hole rule that is not an option of the table (no face offers it):
 # HoleRule::RegionSeedsOnly, only the faces holding a region seed are meshed.
-# Private to the refinement of a given mesh (_refine.py); Binding.cxx's
-# holeRuleNamed knows it by this name.
-REGION_SEEDS_ONLY = "region-seeds-only"
+# Private to the refinement of a given mesh (_refine.py); the binding
+# exports the engine's name of it (Binding.cxx's holeRuleNamed knows it).
+REGION_SEEDS_ONLY = _core.REGION_SEEDS_ONLY_HOLE_RULE
 
 # MeshStatisticTable.h: every statistic's key and field data array name.
 STATISTICS = tuple(_core.statistic_table())

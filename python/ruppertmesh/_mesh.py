@@ -137,9 +137,9 @@ def refine(points, triangles, min_angle=default("min_angle"), max_area=default("
     """Refine a triangle mesh to the bounds (Triangle's -r).
 
     points      (n, 2) the mesh's vertices
-    triangles   (m, 3) vertex indices, counter-clockwise: the starting mesh;
-                the domain is the union of the triangles (a hole where there
-                are none)
+    triangles   (m, 3) vertex indices: the starting mesh; the domain is the
+                union of the triangles (a hole where there are none). A
+                clockwise triangle is turned (the output is counter-clockwise)
     triangle_max_area (m,) an area bound per triangle (<= 0 or NaN: none): a
                 new triangle meets the bound of the old triangle holding its
                 centroid (Triangle's convention)
@@ -155,7 +155,7 @@ def refine(points, triangles, min_angle=default("min_angle"), max_area=default("
     the same defaults and ranges; the domain and hole rule are the mesh's).
     MeshResult.segment_input is the index into `segments` of each
     constrained edge, -1 on the mesh's boundary and interfaces.
-    Bad meshes (clockwise or overlapping triangles, indices out of range,
+    Bad meshes (degenerate or overlapping triangles, indices out of range,
     per-triangle arrays of the wrong length) raise ValueError.
     """
     import numpy as np

@@ -28,8 +28,12 @@ between old triangles takes the smaller bound). The edges between different
 bounds are not constraints: they flip and split like any other. A bound <= 0
 (or NaN, or infinite) means none.
 
+Triangles may come either way round: a clockwise one is turned (corners 1
+and 2 swapped), as the filter and the tool take it; PyPI triangle's -r
+leaves such a mesh unrefined and its triangles inverted.
+
 Bad meshes raise ValueError with one line: an index out of range, a
-clockwise or degenerate triangle, an edge on more than two triangles or on
+degenerate triangle, an edge on more than two triangles or on
 two triangles on the same side of it (folded, overlapping), triangles
 covering the same ground (their areas add up to more than the union's), a
 segment that is not an edge of the mesh, or per-triangle arrays of the
@@ -38,7 +42,7 @@ wrong length.
 
 import numpy as np
 
-from . import _core, _engine
+from . import _core, _engine, _triangle
 
 
 class MeshInputForEngine:
@@ -101,21 +105,28 @@ def prepare(vertices, triangles, segments=None, triangle_attributes=None, triang
     q = p / scale
     u, v = q[:, 1] - q[:, 0], q[:, 2] - q[:, 0]
     twice = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
-    bad = np.flatnonzero(twice <= 0)
+    bad = np.flatnonzero(twice == 0)
     if len(bad):
         t = int(bad[0])
-        raise ValueError("triangles[%d] = %s is %s (%d such triangles): triangles must be counter-clockwise"
-                         % (t, tris[t].tolist(), "clockwise" if twice[t] < 0 else "degenerate (zero area)",
-                            len(bad)))
+        raise ValueError("triangles[%d] = %s is degenerate (zero area; %d such triangles)"
+                         % (t, tris[t].tolist(), len(bad)))
+    # A clockwise triangle (a mesh written the other way round, or seen from
+    # below) is turned, as the filter and the tool take it: its corners 1
+    # and 2 swapped.
+    clockwise = twice < 0
+    tris[clockwise] = tris[clockwise][:, [0, 2, 1]]
+    p[clockwise] = p[clockwise][:, [0, 2, 1]]
+    twice = np.abs(twice)
 
-    # Edges: directed sides (a, b) of counter-clockwise triangles; a mesh
+    # Edges: directed sides (a, b) of counter-clockwise triangles (side k
+    # from corner k to k + 1: _triangle's side opposite corner k + 2); a mesh
     # has each directed side at most once and each undirected edge on at
     # most two triangles.
     a = tris[:, [0, 1, 2]].ravel()
     b = tris[:, [1, 2, 0]].ravel()
-    undirected = np.minimum(a, b) * n + np.maximum(a, b)
-    keys, inverse, uses = np.unique(undirected, return_inverse=True, return_counts=True)
-    inverse = inverse.reshape(-1)
+    edge_pairs, side_edge, uses = _triangle._edge_table(tris, n)
+    keys = edge_pairs[:, 0] * n + edge_pairs[:, 1]
+    inverse = side_edge[:, [2, 0, 1]].ravel()
     if uses.max() > 2:
         e = int(np.flatnonzero(uses > 2)[0])
         on = np.flatnonzero(inverse == e) // 3

@@ -363,20 +363,21 @@ def voronoi(points):
     bb, cc = (b * b).sum(axis=1), (c * c).sum(axis=1)
     centers = corners[:, 0] + np.stack([(c[:, 1] * bb - b[:, 1] * cc) / d, (b[:, 0] * cc - c[:, 0] * bb) / d], axis=1)
 
-    n = len(points)
-    a_side = triangles[:, [0, 1, 2]].ravel()
-    b_side = triangles[:, [1, 2, 0]].ravel()
-    keys = np.minimum(a_side, b_side) * n + np.maximum(a_side, b_side)
-    order = np.argsort(keys, kind="stable")
-    sorted_keys = keys[order]
-    pair = np.flatnonzero(sorted_keys[1:] == sorted_keys[:-1])
-    edges = np.stack([order[pair] // 3, order[pair + 1] // 3], axis=1)
-    paired = np.zeros(len(keys), dtype=bool)
-    paired[order[pair]] = True
-    paired[order[pair + 1]] = True
-    hull = order[~paired[order]]  # hull sides, in edge key order
+    # The sides (opposite corner i: corner i + 1 to i + 2, counter-clockwise)
+    # and the triangles across them, in edge order: an edge joins the
+    # circumcenters of its two triangles (the lower first), a hull side
+    # gives a ray.
+    _, side_edge, uses = _edge_table(triangles, len(points))
+    across = _neighbors(side_edge).ravel().astype(np.int64)
+    side_edge = side_edge.ravel()
+    side_triangle = np.arange(len(side_edge)) // 3
+    inner = np.flatnonzero(across > side_triangle)
+    inner = inner[np.argsort(side_edge[inner])]
+    edges = np.stack([side_triangle[inner], across[inner]], axis=1)
+    hull = np.flatnonzero(uses[side_edge] == 1)
+    hull = hull[np.argsort(side_edge[hull])]  # hull sides, in edge order
     ray_origins = hull // 3
-    step = points[b_side[hull]] - points[a_side[hull]]
+    step = points[triangles[:, [2, 0, 1]].ravel()[hull]] - points[triangles[:, [1, 2, 0]].ravel()[hull]]
     directions = np.stack([step[:, 1], -step[:, 0]], axis=1)
     return (np.ascontiguousarray(centers), edges.astype(np.int32), ray_origins.astype(np.int32),
             np.ascontiguousarray(directions))

@@ -336,9 +336,9 @@ def test_bad_meshes():
     wrong = t.copy()
     wrong[3, 1] = len(v)
     bad({"vertices": v, "triangles": wrong}, "rq30", r"triangles\[3\].*out of range")
-    flipped = t.copy()
-    flipped[5] = flipped[5, ::-1]
-    bad({"vertices": v, "triangles": flipped}, "rq30", r"triangles\[5\].*clockwise")
+    flat = t.copy()
+    flat[5, 2] = flat[5, 1]
+    bad({"vertices": v, "triangles": flat}, "rq30", r"triangles\[5\].*degenerate")
     bad({"vertices": v, "triangles": np.vstack([t, t[:1]])}, "r", "overlap")
     # A second sheet over part of the mesh: edges used consistently, areas
     # adding up to more than the union's.
@@ -355,6 +355,26 @@ def test_bad_meshes():
          np.array([[0, _not_neighbour(t, 0)]])}, "rp", "not an edge")
     with pytest.raises(ValueError, match="triangle_max_area"):
         ruppertmesh.refine(v, t, triangle_max_area=np.ones(len(t) + 1))
+
+
+def test_clockwise_triangles_are_turned():
+    """A clockwise triangle, or a whole clockwise mesh, refines as its
+    counter-clockwise twin (the filter and the tool turn them too; PyPI
+    triangle leaves such a mesh unrefined and inverted)."""
+    out = random_delaunay(2, n=60)
+    v, t = out["vertices"], out["triangles"]
+    one = t.copy()
+    one[5] = one[5, ::-1]
+    every = t[:, ::-1].copy()
+    for opts in ("rq30", "rpa0.01"):
+        ours = ruppertmesh.triangulate({"vertices": v, "triangles": t}, opts)
+        for turned in (one, every):
+            theirs = ruppertmesh.triangulate({"vertices": v, "triangles": turned}, opts)
+            assert np.array_equal(theirs["vertices"], ours["vertices"]), opts
+            assert np.array_equal(theirs["triangles"], ours["triangles"]), opts
+            assert (area_of(theirs["vertices"], theirs["triangles"]) > 0).all()
+    refined = ruppertmesh.refine(v, every, min_angle=30)
+    assert np.array_equal(refined.triangles, ruppertmesh.refine(v, t, min_angle=30).triangles)
 
 
 def _is_edge(t, a, b):
