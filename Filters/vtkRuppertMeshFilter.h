@@ -5,10 +5,12 @@
 // vtkPolyData into a planar straight-line graph, runs the engine, and turns
 // the mesh back into a vtkUnstructuredGrid of triangles.
 //
-// Input (vtkPolyData or vtkUnstructuredGrid, port 0). A mesh (MeshInput:
-// an unstructured grid, or polydata whose 2D cells are all triangles, under
-// Auto) is refined as Triangle's -r does: see SetMeshInput and
-// vtkRuppertMeshInput.h. Other polydata is a PSLG:
+// Input (vtkPolyData or vtkUnstructuredGrid, port 0, or a multiblock or
+// partitioned dataset of them: a region a leaf, the leaves one grid with
+// their shared points merged, see vtkRuppertBlockInput.h). A mesh
+// (MeshInput: an unstructured grid, or polydata whose 2D cells are all
+// triangles, under Auto) is refined as Triangle's -r does: see SetMeshInput
+// and vtkRuppertMeshInput.h. Other polydata is a PSLG:
 //   * lines and polylines: every pair of consecutive points is a segment;
 //   * polygons: closed loops, every edge a segment including the closing one;
 //   * vertices and polyvertices: isolated points the mesh must contain;

@@ -107,28 +107,29 @@ def mesh_blocks(blocks):
     return simple.servermanager.Fetch(bad), errors
 
 
-first_leaf = vtkPolyData()
-first_leaf.ShallowCopy(leaves[0])
+def one_leaf_error(leaf, needle, what):
+    """A multiblock of the first square and `leaf`: one error containing
+    needle, an empty output."""
+    first_leaf = vtkPolyData()
+    first_leaf.ShallowCopy(leaves[0])
+    blocks = vtkMultiBlockDataSet()
+    blocks.SetBlock(0, first_leaf)
+    blocks.SetBlock(1, leaf)
+    out, errors = mesh_blocks(blocks)
+    check(len(errors) == 1 and needle in errors[0] and out.GetNumberOfCells() == 0,
+          "(b) %s: one error, empty output: %s" % (what, errors))
+
+
 image = vtkImageData()
 image.SetDimensions(2, 2, 1)
-blocks = vtkMultiBlockDataSet()
-blocks.SetBlock(0, first_leaf)
-blocks.SetBlock(1, image)
-out, errors = mesh_blocks(blocks)
-check(len(errors) == 1 and "block 1 is a vtkImageData" in errors[0] and out.GetNumberOfCells() == 0,
-      "(b) an image leaf: one error, empty output: %s" % errors)
+one_leaf_error(image, "block 1 is a vtkImageData", "an image leaf")
 corners = vtkPoints()
 for p in [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]:
     corners.InsertNextPoint(p)
 tetra = vtkUnstructuredGrid()
 tetra.SetPoints(corners)
 tetra.InsertNextCell(VTK_TETRA, 4, [0, 1, 2, 3])
-blocks = vtkMultiBlockDataSet()
-blocks.SetBlock(0, first_leaf)
-blocks.SetBlock(1, tetra)
-out, errors = mesh_blocks(blocks)
-check(len(errors) == 1 and "block 1: cell 0 is a vtkTetra, a 3D cell" in errors[0] and out.GetNumberOfCells() == 0,
-      "(b) a tetra in a leaf: one error, empty output: %s" % errors)
+one_leaf_error(tetra, "block 1: cell 0 is a vtkTetra, a 3D cell", "a tetra in a leaf")
 
 
 # ---------------------------------------------------------------- (c)

@@ -1,13 +1,17 @@
 // FilterTestSupport.h — what the VTK filter tests share: catching VTK's
 // error and warning events, building a vtkPolyData beside the PSLG the
 // independent verifier should see, and reading the mesh back out of the
-// filter's vtkUnstructuredGrid.
+// filter's vtkUnstructuredGrid; a filter run on a dataset and a 3D cell for
+// the mesh input tests.
 #pragma once
 
 #include "MeshVerifier.h"
 
+#include "vtkRuppertMeshFilter.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCellType.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -65,6 +69,47 @@ private:
   }
   vtkNew<vtkCallbackCommand> Command;
 };
+
+// The filter (one process) on `input` at `minAngle` and `maxArea`: a copy
+// of its output and the errors it reported.
+struct FilterRun
+{
+  vtkSmartPointer<vtkUnstructuredGrid> mesh;
+  int errors = 0;
+  std::string lastError;
+};
+
+inline FilterRun runFilter(vtkDataObject* input, double minAngle, double maxArea)
+{
+  vtkNew<vtkRuppertMeshFilter> filter;
+  MessageCounter messages(filter);
+  filter->SetController(nullptr);
+  filter->SetInputData(input);
+  filter->SetMinimumAngle(minAngle);
+  filter->SetMaximumArea(maxArea);
+  filter->Update();
+  FilterRun run;
+  run.errors = messages.errors;
+  run.lastError = messages.lastError;
+  run.mesh = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  run.mesh->ShallowCopy(filter->GetOutput());
+  return run;
+}
+
+// One tetrahedron, the unit corner: a grid of a 3D cell.
+inline vtkSmartPointer<vtkUnstructuredGrid> unitTetra()
+{
+  vtkNew<vtkPoints> corners;
+  corners->InsertNextPoint(0, 0, 0);
+  corners->InsertNextPoint(1, 0, 0);
+  corners->InsertNextPoint(0, 1, 0);
+  corners->InsertNextPoint(0, 0, 1);
+  auto tetra = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  tetra->SetPoints(corners);
+  const vtkIdType t[4] = { 0, 1, 2, 3 };
+  tetra->InsertNextCell(VTK_TETRA, 4, t);
+  return tetra;
+}
 
 // Builds a vtkPolyData and, alongside, the PSLG the verifier should see.
 struct PolyBuilder

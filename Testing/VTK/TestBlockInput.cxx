@@ -7,11 +7,11 @@
 // verifier: the blocks' boundary edges (the shared border among them) must
 // be chains of mesh edges, the area the union's.
 #include "FilterTestSupport.h"
+#include "MeshInputTestSupport.h"
 
 #include "vtkRuppertMeshFilter.h"
 
 #include "vtkCellData.h"
-#include "vtkDelaunay2D.h"
 #include "vtkImageData.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkPartitionedDataSet.h"
@@ -25,8 +25,6 @@
 
 namespace
 {
-
-using filtertest::MessageCounter;
 
 // The square [x0, x0 + 1] x [0, 1] sampled on a 5 x 5 grid (plus a few
 // inner points off the grid), triangulated by vtkDelaunay2D: two squares
@@ -46,12 +44,7 @@ vtkSmartPointer<vtkPolyData> triangulatedSquare(double x0)
   points->InsertNextPoint(x0 + 0.62, 0.71, 0.0);
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(points);
-  vtkNew<vtkDelaunay2D> delaunay;
-  delaunay->SetInputData(cloud);
-  delaunay->Update();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(delaunay->GetOutput());
-  return out;
+  return filtertest::delaunayOf(cloud);
 }
 
 // The blocks' points (each coordinate once) and every block's boundary
@@ -102,28 +95,11 @@ meshcheck::Pslg blockBorders(const std::vector<vtkPolyData*>& blocks)
   return pslg;
 }
 
-struct Meshed
-{
-  vtkSmartPointer<vtkUnstructuredGrid> mesh;
-  int errors = 0;
-  std::string lastError;
-};
+using Meshed = filtertest::FilterRun;
 
 Meshed meshOf(vtkDataObject* input, double minAngle, double maxArea)
 {
-  vtkNew<vtkRuppertMeshFilter> filter;
-  MessageCounter messages(filter);
-  filter->SetController(nullptr);
-  filter->SetInputData(input);
-  filter->SetMinimumAngle(minAngle);
-  filter->SetMaximumArea(maxArea);
-  filter->Update();
-  Meshed result;
-  result.errors = messages.errors;
-  result.lastError = messages.lastError;
-  result.mesh = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  result.mesh->ShallowCopy(filter->GetOutput());
-  return result;
+  return filtertest::runFilter(input, minAngle, maxArea);
 }
 
 // The verifier on `mesh` against the blocks' borders, at `minAngle` and
@@ -225,19 +201,10 @@ TEST(BlockInput, ALeafOfAnotherTypeOrWithA3DCellIsOneError)
   EXPECT_EQ(meshed.mesh->GetNumberOfCells(), 0);
   EXPECT_NE(meshed.lastError.find("block 1 is a vtkImageData"), std::string::npos) << meshed.lastError;
 
-  vtkNew<vtkPoints> corners;
-  corners->InsertNextPoint(0, 0, 0);
-  corners->InsertNextPoint(1, 0, 0);
-  corners->InsertNextPoint(0, 1, 0);
-  corners->InsertNextPoint(0, 0, 1);
-  vtkNew<vtkUnstructuredGrid> tetra;
-  tetra->SetPoints(corners);
-  const vtkIdType t[4] = { 0, 1, 2, 3 };
-  tetra->InsertNextCell(VTK_TETRA, 4, t);
   vtkNew<vtkMultiBlockDataSet> withTetra;
   withTetra->SetNumberOfBlocks(2);
   withTetra->SetBlock(0, triangulatedSquare(0.0));
-  withTetra->SetBlock(1, tetra);
+  withTetra->SetBlock(1, filtertest::unitTetra());
   meshed = meshOf(withTetra, 20.0, 0.0);
   EXPECT_EQ(meshed.errors, 1);
   EXPECT_EQ(meshed.mesh->GetNumberOfCells(), 0);

@@ -6,11 +6,11 @@
 // folded cell. (Testing/MeshInput compares with Triangle and runs the plugin
 // and the tool.)
 #include "FilterTestSupport.h"
+#include "MeshInputTestSupport.h"
 
 #include "vtkRuppertMeshFilter.h"
 
 #include "vtkCellData.h"
-#include "vtkDelaunay2D.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkPointData.h"
@@ -45,12 +45,7 @@ vtkSmartPointer<vtkPolyData> delaunayOfRandomPoints()
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(points);
   cloud->GetPointData()->AddArray(size);
-  vtkNew<vtkDelaunay2D> delaunay;
-  delaunay->SetInputData(cloud);
-  delaunay->Update();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(delaunay->GetOutput());
-  return out;
+  return filtertest::delaunayOf(cloud);
 }
 
 // The dataset's points and its boundary edges (edges of one 2D cell): the
@@ -121,17 +116,9 @@ std::set<vtkIdType> keptInputPoints(vtkUnstructuredGrid* mesh)
 
 vtkSmartPointer<vtkUnstructuredGrid> meshOf(vtkDataObject* input, double minAngle, double maxArea, int* errors)
 {
-  vtkNew<vtkRuppertMeshFilter> filter;
-  MessageCounter messages(filter);
-  filter->SetController(nullptr);
-  filter->SetInputData(input);
-  filter->SetMinimumAngle(minAngle);
-  filter->SetMaximumArea(maxArea);
-  filter->Update();
-  *errors = messages.errors;
-  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  out->ShallowCopy(filter->GetOutput());
-  return out;
+  const filtertest::FilterRun run = filtertest::runFilter(input, minAngle, maxArea);
+  *errors = run.errors;
+  return run.mesh;
 }
 
 TEST(MeshInput, DelaunayRefinedAndRefinedAgainWithAQuarterOfTheAreaBound)
@@ -227,16 +214,7 @@ TEST(MeshInput, FoldedCellAndThreeDimensionalCellAreOneError)
   EXPECT_EQ(meshOf(folded, 20.0, 0.0, &errors)->GetNumberOfCells(), 0);
   EXPECT_EQ(errors, 1);
 
-  vtkNew<vtkPoints> corners;
-  corners->InsertNextPoint(0, 0, 0);
-  corners->InsertNextPoint(1, 0, 0);
-  corners->InsertNextPoint(0, 1, 0);
-  corners->InsertNextPoint(0, 0, 1);
-  vtkNew<vtkUnstructuredGrid> tetra;
-  tetra->SetPoints(corners);
-  const vtkIdType t[4] = { 0, 1, 2, 3 };
-  tetra->InsertNextCell(VTK_TETRA, 4, t);
-  EXPECT_EQ(meshOf(tetra, 20.0, 0.0, &errors)->GetNumberOfCells(), 0);
+  EXPECT_EQ(meshOf(filtertest::unitTetra(), 20.0, 0.0, &errors)->GetNumberOfCells(), 0);
   EXPECT_EQ(errors, 1);
 }
 
