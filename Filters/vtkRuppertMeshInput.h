@@ -44,11 +44,11 @@
 // triangle), the same one that serves the AreaArray bounds.
 //
 // Orientation: cells may come either way round (a mesh seen from the other
-// side of its plane, or clockwise files); a 2D cell's corners are used as
-// given, the fold check compares the sides of each shared edge, and areas,
-// seeds and lookups do not depend on the turn. Cells of both turns in one
-// connected mesh are a fold only where two of them share an edge from the
-// same side.
+// side of its plane, clockwise files, a mesh of mixed turns); the
+// constraints are undirected edges, the fold check compares the sides of
+// each shared edge, and areas, seeds and lookups do not depend on the turn,
+// so a clockwise cell is meshed as its counter-clockwise twin. Only two
+// cells on the same side of their shared edge (a fold) are an error.
 //
 // Problems are thrown as vtkRuppertPlanarInput::GraphError (one line). A
 // private header of the RuppertMesh::RuppertMeshFilters module.

@@ -22,7 +22,7 @@ double orient(const double* a, const double* b, const double* c)
 
 TriangleValueLookup::TriangleValueLookup(const double* points, std::size_t /*pointCount*/,
   const std::uint32_t* triangles, std::size_t triangleCount, const double* values)
-  : values_(values ? values : nullptr, values ? values + triangleCount : nullptr)
+  : values_(values, values ? values + triangleCount : values)
   , turned_(triangleCount, false)
 {
   corners_.resize(6 * triangleCount);

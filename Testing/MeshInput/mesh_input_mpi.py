@@ -1,10 +1,12 @@
 """Mesh input under MPI: an unstructured grid read in pieces is gathered and
-refined as one, the same mesh as one process makes; a 3D cell on one rank is
-an error on every rank, no rank left waiting.
+refined as one, the same mesh as one process makes; so is a multiblock of
+two adjoining squares (GroupDatasets of two Delaunay2D Planes, a region a
+block); a 3D cell on one rank is an error on every rank, no rank left
+waiting.
 
     [mpiexec -n N] pvbatch mesh_input_mpi.py PLUGIN MESH.vtu BAD.vtu COUNT_FILE
-With one process the mesh's triangle count is written to COUNT_FILE; with
-more it must be the same (the field data Triangles, the whole mesh's count,
+With one process the meshes' triangle counts are written to COUNT_FILE; with
+more they must be the same (the field data Triangles, the whole mesh's count,
 on every rank; rank 0 keeps a piece of it). pvbatch runs the script on
 rank 0, the other ranks serve its proxies.
 Exits 1 when a check fails.
@@ -29,8 +31,8 @@ def check(condition, message):
         failures.append(message)
 
 
-def mesh_of(path):
-    mesh = RuppertMesh(Input=XMLUnstructuredGridReader(FileName=[path]))  # noqa: F405
+def mesh_of(source):
+    mesh = RuppertMesh(Input=source)  # noqa: F405
     mesh.MinimumAngle = 30.0
     mesh.MaximumArea = 0.002
     mesh.UpdatePipeline()
@@ -41,17 +43,24 @@ def mesh_of(path):
     return out, (int(field.GetValue(0)) if field else 0), own
 
 
-out, whole, own = mesh_of(good)
-check(whole > 0 and own > 0, "%d ranks: the grid meshed, %d triangles, %d of them this rank's" % (ranks, whole, own))
+squares = [Delaunay2D(Input=Plane(Origin=[x0, 0, 0], Point1=[x0 + 1, 0, 0], Point2=[x0, 1, 0],  # noqa: F405
+                                   XResolution=4, YResolution=4)) for x0 in (0.0, 1.0)]
+counts = []
+for what, source in (("the grid", XMLUnstructuredGridReader(FileName=[good])),  # noqa: F405
+                     ("two grouped squares", GroupDatasets(Input=squares))):  # noqa: F405
+    out, whole, own = mesh_of(source)
+    check(whole > 0 and own > 0, "%d ranks: %s meshed, %d triangles, %d of them this rank's" % (ranks, what, whole, own))
+    counts.append(whole)
+    if ranks > 1:
+        check(own < whole, "%s: rank 0 keeps its piece only (%d of %d)" % (what, own, whole))
 if ranks == 1:
     with open(count_file, "w") as stream:
-        stream.write("%d\n" % whole)
+        stream.write(" ".join("%d" % n for n in counts) + "\n")
 else:
-    expected = int(open(count_file).read()) if os.path.exists(count_file) else -1
-    check(whole == expected, "the same mesh as one process (%d triangles, one process %d)" % (whole, expected))
-    check(own < whole, "rank 0 keeps its piece only (%d of %d)" % (own, whole))
+    expected = [int(n) for n in open(count_file).read().split()] if os.path.exists(count_file) else []
+    check(counts == expected, "the same meshes as one process (%s triangles, one process %s)" % (counts, expected))
 
-out, whole, own = mesh_of(bad)
+out, whole, own = mesh_of(XMLUnstructuredGridReader(FileName=[bad]))  # noqa: F405
 check(out.GetNumberOfCells() == 0, "a 3D cell: an empty output, no rank left waiting")
 if failures:
     sys.exit(1)
