@@ -432,8 +432,8 @@ bool readInputCells(vtkRuppertMeshFilter* filter, vtkPointSet* input, bool gridI
 // Mesh input, once the plane is known: the region seeds of the cells,
 // projected like the points; the input's points in the plane; the fold
 // check; the cells' area; their triangles located in the plane.
-bool addCellSeeds(vtkRuppertMeshFilter* filter, vtkPointSet* input, vtkRuppertPlanarInput::PlanarGraph& graph,
-  MeshInputState& mesh)
+bool placeMeshInputInPlane(
+  vtkRuppertMeshFilter* filter, vtkPointSet* input, vtkRuppertPlanarInput::PlanarGraph& graph, MeshInputState& mesh)
 {
   return reportGraphErrors(filter, [&] {
     const vtkRuppertMeshInput::Conversion& conversion = mesh.conversion;
@@ -743,14 +743,20 @@ int vtkRuppertMeshFilter::RequestData(
   output->Initialize();
   const ValidWhenEmpty validWhenEmpty{ output };
   // The inputs as FillInputPortInformation declares them; a composite
-  // input's leaves as one grid, a region each.
+  // input's leaves as one grid, a region each (a bad leaf is this rank's
+  // problem, reported on every rank under MPI).
   vtkSmartPointer<vtkPointSet> input = vtkPointSet::GetData(inputVector[0], 0);
+  std::string blockProblem;
   if (auto* blocks = vtkCompositeDataSet::GetData(inputVector[0], 0))
   {
-    if (!reportGraphErrors(
-          this, [&] { input = vtkRuppertBlockInput::combineBlocks(blocks, this->RegionArrayName); }))
+    try
     {
-      return 1;
+      input = vtkRuppertBlockInput::combineBlocks(blocks, this->RegionArrayName);
+    }
+    catch (const vtkRuppertPlanarInput::GraphError& error)
+    {
+      blockProblem = error.message;
+      input = nullptr;
     }
   }
   vtkPointSet* seeds = optionalInput<vtkPointSet>(inputVector, 1);
@@ -760,7 +766,12 @@ int vtkRuppertMeshFilter::RequestData(
 
   if (vtkRuppertDistributed::isDistributed(this->Controller, pieces))
   {
-    this->MeshAcrossRanks(input, seeds, sizeInput, piece, pieces, ghostLevels, output);
+    this->MeshAcrossRanks(input, seeds, sizeInput, piece, pieces, ghostLevels, output, blockProblem);
+    return 1;
+  }
+  if (!blockProblem.empty())
+  {
+    vtkErrorMacro(<< blockProblem);
     return 1;
   }
   // One process: the whole input came in (RequestUpdateExtent asked for
@@ -784,7 +795,7 @@ int vtkRuppertMeshFilter::RequestData(
 }
 
 void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPointSet* input, vtkPointSet* seeds, vtkDataSet* sizeInput,
-  int piece, int pieces, int ghostLevels, vtkUnstructuredGrid* output)
+  int piece, int pieces, int ghostLevels, vtkUnstructuredGrid* output, const std::string& inputProblem)
 {
   // Under MPI (see vtkRuppertDistributed.h): gather the pieces, mesh the
   // same whole input on every rank, agree on success, keep this rank's part.
@@ -794,9 +805,9 @@ void vtkRuppertMeshFilter::MeshAcrossRanks(vtkPointSet* input, vtkPointSet* seed
   // polygons); whether any rank had one is agreed on, so that MeshInput Auto
   // refines the whole as it would one grid. A 3D cell is one rank's error,
   // reported on every rank below.
-  std::string pieceProblem;
+  std::string pieceProblem = inputProblem;
   vtkSmartPointer<vtkPolyData> piecePoly;
-  if (input)
+  if (input && pieceProblem.empty())
   {
     try
     {
@@ -925,7 +936,7 @@ bool vtkRuppertMeshFilter::MeshWhole(vtkPointSet* input, vtkPointSet* seeds, vtk
     vtkWarningMacro(<< graph.ignoredStrips << " triangle strip(s) ignored: only vertices, lines "
                     "and polygons describe a PSLG");
   }
-  if (meshInput && !addCellSeeds(this, input, graph, mesh))
+  if (meshInput && !placeMeshInputInPlane(this, input, graph, mesh))
   {
     return false;
   }

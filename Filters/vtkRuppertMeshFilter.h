@@ -141,6 +141,8 @@
 #include "RuppertMeshFiltersModule.h" // for export macro
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include <string> // for MeshAcrossRanks
+
 namespace ruppert
 {
 struct OptionSpec;
@@ -588,8 +590,10 @@ protected:
   // Under MPI with the output asked for in one piece per rank: gather the
   // input pieces, mesh the whole on every rank, agree on success and keep
   // piece `piece` of `pieces` in `output`. Collective: every rank calls it.
+  // `inputProblem`: this rank's input could not be read (a bad leaf of a
+  // composite input), the error of every rank.
   void MeshAcrossRanks(vtkPointSet* input, vtkPointSet* seeds, vtkDataSet* sizeInput, int piece, int pieces,
-    int ghostLevels, vtkUnstructuredGrid* output);
+    int ghostLevels, vtkUnstructuredGrid* output, const std::string& inputProblem);
   // Mesh one whole input into `output`; false when it reported an error (or
   // was aborted), with an empty output. With `partsController` (under MPI,
   // every rank with the same input) a large size-bounded mesh is refined in

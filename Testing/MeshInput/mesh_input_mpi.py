@@ -1,8 +1,8 @@
 """Mesh input under MPI: an unstructured grid read in pieces is gathered and
 refined as one, the same mesh as one process makes; so is a multiblock of
 two adjoining squares (GroupDatasets of two Delaunay2D Planes, a region a
-block); a 3D cell on one rank is an error on every rank, no rank left
-waiting.
+block); a 3D cell on one rank, or a block of another type, is an error on
+every rank, no rank left waiting.
 
     [mpiexec -n N] pvbatch mesh_input_mpi.py PLUGIN MESH.vtu BAD.vtu COUNT_FILE
 With one process the meshes' triangle counts are written to COUNT_FILE; with
@@ -62,5 +62,8 @@ else:
 
 out, whole, own = mesh_of(XMLUnstructuredGridReader(FileName=[bad]))  # noqa: F405
 check(out.GetNumberOfCells() == 0, "a 3D cell: an empty output, no rank left waiting")
+image = Wavelet(WholeExtent=[0, 4, 0, 4, 0, 0])  # noqa: F405
+out, whole, own = mesh_of(GroupDatasets(Input=[squares[0], image]))  # noqa: F405
+check(out.GetNumberOfCells() == 0, "an image block: an empty output, no rank left waiting")
 if failures:
     sys.exit(1)
