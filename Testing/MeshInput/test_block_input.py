@@ -70,6 +70,9 @@ for x0 in (0.0, 1.0):
     squares.append(simple.Delaunay2D(Input=plane))
 group = simple.GroupDatasets(Input=squares)
 mesher = RuppertMesh(Input=group)
+domain = mesher.GetProperty("Input").SMProperty.GetDomain("input_type")
+check(domain.IsInDomain(group.SMProxy, 0) and not domain.IsInDomain(simple.Wavelet().SMProxy, 0),
+      "(a) the input domain offers the filter on the group (not on an image)")
 mesher.MinimumAngle = 30.0
 mesher.MaximumArea = 0.01
 mesher.UpdatePipeline()

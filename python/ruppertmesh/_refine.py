@@ -141,11 +141,14 @@ def prepare(vertices, triangles, segments=None, triangle_attributes=None, triang
         raise ValueError("triangles %d and %d are on the same side of their edge (%d, %d): triangles overlap"
                          % (on[0], on[1], key // n, key % n))
 
-    order = np.argsort(inverse, kind="stable")
-    pair = inverse[order[1:]] == inverse[order[:-1]]
-    first_side, second_side = order[:-1][pair], order[1:][pair]
+    # Interior edges, in edge order: the side of the lower triangle (t1) and
+    # the triangle across it (t2).
+    across = _triangle._neighbors(side_edge)[:, [2, 0, 1]].ravel().astype(np.int64)
+    own = np.arange(len(across)) // 3
+    first_side = np.flatnonzero(across > own)
+    first_side = first_side[np.argsort(inverse[first_side])]
     inner_edges = inverse[first_side]  # edge id of each interior edge
-    t1, t2 = first_side // 3, second_side // 3
+    t1, t2 = own[first_side], across[first_side]
     boundary = uses == 1
 
     constraint = boundary.copy()
