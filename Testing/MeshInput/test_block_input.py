@@ -12,8 +12,9 @@ Run by pvpython:
       border;
   (b) a leaf of another type (an image) and a 3D cell in a leaf: one error
       line naming the block, an empty output;
-  (c) the tool on a .node/.ele pair whose triangles are clockwise: the same
-      mesh as on the counter-clockwise pair, through the verifier.
+  (c) the tool on a .node/.ele pair whose triangles are clockwise, and the
+      plugin on the clockwise polydata: the same mesh as the tool makes of
+      the counter-clockwise pair, through the verifier.
 Exits 1 when a check fails.
 """
 import os
@@ -165,6 +166,18 @@ check(from_cw.GetNumberOfCells() == from_ccw.GetNumberOfCells() > 0,
       "(c) clockwise .ele: %d triangles, as counter-clockwise (%d)" % (from_cw.GetNumberOfCells(), from_ccw.GetNumberOfCells()))
 points, segments = block_borders([leaves[0]])
 verify(from_cw, points, segments, "(c) tool on a clockwise .ele", min_angle=30.0, max_area=0.01, expected_area=1.0)
+# The plugin on the same square with every triangle turned clockwise.
+turned = vtkPolyData()
+turned.DeepCopy(leaves[0])
+for c in range(turned.GetNumberOfCells()):
+    turned.ReverseCell(c)
+producer = simple.TrivialProducer()
+producer.GetClientSideObject().SetOutput(turned)
+plugin_cw = RuppertMesh(Input=producer, MinimumAngle=30.0, MaximumArea=0.01)
+from_plugin = simple.servermanager.Fetch(plugin_cw)
+check(from_plugin.GetNumberOfCells() == from_ccw.GetNumberOfCells(),
+      "(c) the plugin on clockwise triangles: %d triangles, as the tool on counter-clockwise ones" % from_plugin.GetNumberOfCells())
+verify(from_plugin, points, segments, "(c) plugin on clockwise triangles", min_angle=30.0, max_area=0.01, expected_area=1.0)
 
 print("%d check(s) failed" % len(check.failures))
 sys.exit(1 if check.failures else 0)
