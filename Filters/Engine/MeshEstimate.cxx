@@ -179,21 +179,27 @@ void refuseIfTooLarge(const MeshEstimate& estimate, const MeshOptions& options)
   {
     return;
   }
-  const std::string asks = std::string(estimate.bound) + " asks for about " + formatCount(estimate.triangles) +
-    " triangles";
-  const std::uint64_t limit = memoryLimitBytes(options);
   const double needed = estimate.triangles * bytesPerTriangle(options);
+  // Reading /proc/meminfo (the kernel formats the whole file) costs ~80 us, more
+  // than meshing a few hundred triangles; a mesh needing less than
+  // kAlwaysAffordableBytes is not checked against what is available (an explicit
+  // maxMemoryBytes still is: it costs nothing).
+  const bool askAvailable = options.maxMemoryBytes != 0 || needed > kAlwaysAffordableBytes;
+  const std::uint64_t limit = askAvailable ? memoryLimitBytes(options) : 0;
+  const auto asks = [&] {
+    return std::string(estimate.bound) + " asks for about " + formatCount(estimate.triangles) + " triangles";
+  };
   if (limit > 0 && needed > double(limit))
   {
     const std::string allowed = options.maxMemoryBytes > 0
       ? "the memory limit is " + formatBytes(double(limit))
       : formatBytes(double(limit)) + " are available";
-    throw TooLarge(asks + " (about " + formatBytes(needed) + "); " + allowed +
+    throw TooLarge(asks() + " (about " + formatBytes(needed) + "); " + allowed +
       " (MeshOptions::maxMemoryBytes, the filter's MaximumMemory, ruppert-mesh --max-memory)");
   }
   if (estimate.triangles > kMaxTriangles)
   {
-    throw TooLarge(asks + "; the engine's 32-bit indices hold at most about " + formatCount(kMaxTriangles));
+    throw TooLarge(asks() + "; the engine's 32-bit indices hold at most about " + formatCount(kMaxTriangles));
   }
 }
 

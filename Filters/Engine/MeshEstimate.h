@@ -51,6 +51,10 @@ constexpr double kEdgeBoundGrading = 2.0;
 // that copy the mesh into bigger structures.
 constexpr double kEngineBytesPerTriangle = 60.0;
 
+// refuseIfTooLarge does not ask the system what is available for a mesh
+// needing less than this (64 MiB, about a million triangles).
+constexpr double kAlwaysAffordableBytes = 64.0 * 1024.0 * 1024.0;
+
 // Triangle slots are 32-bit half-edge indices / 3: no mesh beyond this.
 constexpr double kMaxTriangles = 4294967295.0 / 3.0;
 
