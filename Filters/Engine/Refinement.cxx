@@ -93,6 +93,7 @@ Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const Refi
     tileOrigin_[1] = lo[1];
     tilesPerUnit_ = std::ldexp(1.0, order) / span;
   }
+  tileLast_ = std::ldexp(1.0, bad_.tileGridOrder()) - 1.0;
   pieceEnds_.reserve(2 * std::max<std::size_t>(kinds_.capacity(), mesh_.vertexCount()));
   pieceEnds_.assign(2 * std::size_t(mesh_.vertexCount()), kNone);
   findAcuteApexes();

@@ -203,6 +203,7 @@ private:
   BadTriangleQueue bad_;
   double tileOrigin_[2] = { 0.0, 0.0 };
   double tilesPerUnit_ = 0.0;
+  double tileLast_ = 0.0; // the last tile cell, 2^(bad_.tileGridOrder()) - 1: tileCell's clamp
   std::vector<EncroachedSegment> encroached_;
   std::vector<std::uint32_t> pieceEnds_; // per vertex: the input-like vertices ending its segment piece
   std::vector<char> acuteApex_;          // per vertex: two subsegments meet there at less than 90 degrees

@@ -163,12 +163,12 @@ bool Refiner::isExemptSkinny(std::uint32_t t, std::uint32_t shortest) const
 
 void Refiner::tileCell(const double* point, std::uint32_t* cell) const
 {
-  // The point's cell in the queue's fine tile grid.
-  const double last = std::ldexp(1.0, bad_.tileGridOrder()) - 1.0;
+  // The point's cell in the queue's fine tile grid (tileLast_: its last cell,
+  // set once with the grid; an ldexp per call was 1.5% of a run).
   for (int k = 0; k < 2; ++k)
   {
     const double x = (point[k] - tileOrigin_[k]) * tilesPerUnit_;
-    cell[k] = std::uint32_t(std::min(last, std::max(0.0, x)));
+    cell[k] = std::uint32_t(std::min(tileLast_, std::max(0.0, x)));
   }
 }
 

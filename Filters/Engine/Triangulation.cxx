@@ -29,14 +29,8 @@ void Triangulation::reserve(std::size_t vertices)
   region.reserve(2 * vertices);
 }
 
-std::uint32_t Triangulation::allocateTriangle()
+std::uint32_t Triangulation::appendTriangleSlot()
 {
-  if (!freeTriangles.empty())
-  {
-    const std::uint32_t t = freeTriangles.back();
-    freeTriangles.pop_back();
-    return t;
-  }
   const std::uint32_t t = slotCount_++;
   if (3 * std::size_t(slotCount_) > corner.size())
   {
@@ -56,25 +50,6 @@ std::uint32_t Triangulation::allocateTriangle()
     region.resize(slots, 0);
   }
   return t;
-}
-
-void Triangulation::setTriangle(std::uint32_t t, std::uint32_t a, std::uint32_t b, std::uint32_t c)
-{
-  corner[3 * t] = a;
-  corner[3 * t + 1] = b;
-  corner[3 * t + 2] = c;
-  vertexEdge[a] = 3 * t;
-  vertexEdge[b] = 3 * t + 1;
-  vertexEdge[c] = 3 * t + 2;
-}
-
-void Triangulation::link(std::uint32_t e, std::uint32_t f)
-{
-  twin[e] = f;
-  if (f != kNone)
-  {
-    twin[f] = e;
-  }
 }
 
 void Triangulation::initialize(const double* a, const double* b, const double* c)
@@ -311,15 +286,40 @@ void Triangulation::commitCavity(std::uint32_t v)
   }
   // Record what each boundary edge carries before the cavity slots are reused.
   std::vector<BoundaryEdge>& edges = boundaryScratch_;
-  edges.clear();
-  for (const std::uint32_t e : cavityBoundary)
+  edges.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
   {
-    edges.push_back({ corner[e], corner[nextEdge(e)], twin[e], segment[e], region[triangleOf(e)] });
+    const std::uint32_t e = cavityBoundary[k];
+    edges[k] = { corner[e], corner[nextEdge(e)], twin[e], segment[e], region[triangleOf(e)] };
   }
-  for (const std::uint32_t t : cavityTriangles)
+  // The fan's slots: as if the cavity's triangles were pushed on the free
+  // list and n slots then popped: the cavity's in reverse order first, then
+  // the free list's, then new ones. A Bowyer-Watson cavity has n >= m (m + 2,
+  // m + 1 for an open fan), so its slots are taken without the round trip.
+  const std::size_t m = cavityTriangles.size();
+  newTriangles.resize(n);
+  if (n >= m)
   {
-    corner[3 * t] = kNone;
-    freeTriangles.push_back(t);
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      newTriangles[k] = cavityTriangles[m - 1 - k];
+    }
+    for (std::size_t k = m; k < n; ++k)
+    {
+      newTriangles[k] = allocateTriangle();
+    }
+  }
+  else
+  {
+    for (const std::uint32_t t : cavityTriangles)
+    {
+      corner[3 * t] = kNone;
+      freeTriangles.push_back(t);
+    }
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      newTriangles[k] = allocateTriangle();
+    }
   }
   // The fan: triangle k is (from_k, to_k, v); its edge to_k->v is the twin of
   // triangle k+1's edge v->from_{k+1} because to_k == from_{k+1}.
@@ -327,11 +327,6 @@ void Triangulation::commitCavity(std::uint32_t v)
   // first and last triangles get the two halves of the split edge as
   // boundary edges.
   const bool openFan = cavitySplitEdge != kNone && twin[cavitySplitEdge] == kNone;
-  newTriangles.clear();
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    newTriangles.push_back(allocateTriangle());
-  }
   for (std::size_t k = 0; k < n; ++k)
   {
     const BoundaryEdge& b = edges[k];

@@ -187,9 +187,37 @@ public:
   void deleteTriangle(std::uint32_t t);
 
 private:
-  std::uint32_t allocateTriangle();
-  void setTriangle(std::uint32_t t, std::uint32_t a, std::uint32_t b, std::uint32_t c);
-  void link(std::uint32_t e, std::uint32_t f); // make e and f twins (f may be kNone)
+  // A free slot (the free list's last), else a new one. Inline: commitCavity
+  // takes several per insertion.
+  std::uint32_t allocateTriangle()
+  {
+    if (!freeTriangles.empty())
+    {
+      const std::uint32_t t = freeTriangles.back();
+      freeTriangles.pop_back();
+      return t;
+    }
+    return appendTriangleSlot();
+  }
+  std::uint32_t appendTriangleSlot(); // a slot past the last, the arrays grown when full
+  void setTriangle(std::uint32_t t, std::uint32_t a, std::uint32_t b, std::uint32_t c)
+  {
+    std::uint32_t* k = &corner[3 * std::size_t(t)];
+    k[0] = a;
+    k[1] = b;
+    k[2] = c;
+    vertexEdge[a] = 3 * t;
+    vertexEdge[b] = 3 * t + 1;
+    vertexEdge[c] = 3 * t + 2;
+  }
+  void link(std::uint32_t e, std::uint32_t f) // make e and f twins (f may be kNone)
+  {
+    twin[e] = f;
+    if (f != kNone)
+    {
+      twin[f] = e;
+    }
+  }
 
   mutable std::uint32_t randomState_ = 0x9e3779b9u; // xorshift state for locate()
   std::uint32_t slotCount_ = 0;
