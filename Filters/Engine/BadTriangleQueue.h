@@ -71,8 +71,8 @@ public:
     , fineTiles_(1 << (2 * tileGridOrder_))
     , coarseTiles_(1 << (2 * coarseGridOrder_))
     , firstSkinny_((fineTiles_ + coarseTiles_) * kTiledSizeLevels)
-    , buckets_(std::size_t(firstSkinny_) + kSkinnyLevels)
-    , nonEmpty_((buckets_.size() + 63) / 64, 0)
+    , listOf_(std::size_t(firstSkinny_) + kSkinnyLevels, kNoList)
+    , nonEmpty_((listOf_.size() + 63) / 64, 0)
     , nonEmptyWords_((nonEmpty_.size() + 63) / 64, 0)
   {
   }
@@ -129,7 +129,13 @@ public:
 
   void push(int bucket, const BadTriangle& t)
   {
-    std::vector<BadTriangle>& entries = buckets_[bucket];
+    std::uint32_t& list = listOf_[bucket];
+    if (list == kNoList)
+    {
+      list = std::uint32_t(lists_.size());
+      lists_.emplace_back();
+    }
+    std::vector<BadTriangle>& entries = lists_[list];
     if (entries.empty())
     {
       const std::size_t word = std::size_t(bucket) / 64;
@@ -159,7 +165,7 @@ public:
     const std::size_t word = topSummary_ * 64 + highestBit(nonEmptyWords_[topSummary_]);
     bucket = int(word * 64 + highestBit(nonEmpty_[word]));
     --size_;
-    std::vector<BadTriangle>& entries = buckets_[bucket];
+    std::vector<BadTriangle>& entries = lists_[listOf_[bucket]];
     const BadTriangle t = entries.back();
     entries.pop_back();
     if (entries.empty())
@@ -202,7 +208,13 @@ private:
   int fineTiles_;
   int coarseTiles_;
   int firstSkinny_; // buckets below are size buckets
-  std::vector<std::vector<BadTriangle>> buckets_;
+  // A bucket's entries are lists_[listOf_[bucket]], the list made at its first
+  // push (kNoList before): of the thousands of buckets a run uses a few, and
+  // a vector header each (24 bytes, 44 kB at one tile) was most of a small
+  // mesh's memory, each page of it a page fault in a fresh process.
+  static constexpr std::uint32_t kNoList = 0xffffffffu;
+  std::vector<std::uint32_t> listOf_;
+  std::vector<std::vector<BadTriangle>> lists_;
   std::vector<std::uint64_t> nonEmpty_;      // bit b % 64 of word b / 64: bucket b has entries
   std::vector<std::uint64_t> nonEmptyWords_; // bit w % 64 of word w / 64: nonEmpty_[w] != 0
   std::size_t topSummary_ = 0;               // no nonEmptyWords_ word above this is non-zero
