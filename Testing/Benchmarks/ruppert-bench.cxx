@@ -1,7 +1,7 @@
 // ruppert-bench — one benchmark case, one mesher, one process.
 //
 //   ruppert-bench --mesher ours|cgal|ours-vtk --input square-hole|FILE.poly
-//                 [-q DEG] [-a AREA] [--max-edge S]
+//                 [-q DEG] [-a AREA] [--max-edge S] [--repeat N]
 //   ruppert-bench --input square-hole|FILE.poly --write-poly OUT.poly
 //
 // The first form meshes the input once with the named mesher and prints one
@@ -82,6 +82,10 @@ struct Case
   // --placement: SteinerPlacement (ours, ours-vtk); the engine's default unless given.
   ruppert::SteinerPlacement placement = ruppert::MeshOptions().placement;
   bool relocate = true; // --no-relocation: MeshOptions::relocateSteinerPoints off (ours, ours-vtk)
+  // --repeat N (ours): mesh N times in this process; seconds is the best call,
+  // first_seconds the first (a fresh process's: cold caches, page faults), as
+  // a Python caller timing its best of N calls (faces_bench.py's triangle) sees.
+  int repeat = 1;
 };
 
 // What every mesher reports.
@@ -94,6 +98,7 @@ struct Result
   std::uint64_t steinerPoints = 0;
   double minAngle = 0.0;
   double seconds = 0.0;
+  double firstSeconds = 0.0; // ours with --repeat: the first call's seconds
 };
 
 double secondsSince(std::chrono::steady_clock::time_point start)
@@ -154,10 +159,16 @@ Result runOurs(const ruppert::MeshInput& input, const Case& c)
   options.threads = c.threads;
   options.placement = c.placement;
   options.relocateSteinerPoints = c.relocate;
-  const auto start = std::chrono::steady_clock::now();
-  const ruppert::MeshOutput out = ruppert::generateMesh(input, options);
   Result r;
-  r.seconds = secondsSince(start);
+  ruppert::MeshOutput out;
+  for (int call = 0; call < std::max(1, c.repeat); ++call)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    out = ruppert::generateMesh(input, options);
+    const double seconds = secondsSince(start);
+    r.firstSeconds = call == 0 ? seconds : r.firstSeconds;
+    r.seconds = call == 0 ? seconds : std::min(r.seconds, seconds);
+  }
   r.vertices = out.stats.outputVertices;
   r.triangles = out.stats.triangles;
   r.steinerPoints = out.stats.steinerPoints;
@@ -298,7 +309,8 @@ Result runOursVtk(const ruppert::MeshInput& input, const Case& c)
   }
   std::fprintf(problem.empty() ? stdout : stderr,
     "usage: ruppert-bench --mesher ours|cgal|ours-vtk --input square-hole|FILE.poly [-q DEG] [-a AREA] "
-    "[--max-edge S] [-j THREADS] [--placement off-center|circumcenter|locally-optimal] [--no-relocation]\n"
+    "[--max-edge S] [-j THREADS] [--placement off-center|circumcenter|locally-optimal] [--no-relocation] "
+    "[--repeat N]\n"
     "       ruppert-bench --input square-hole|FILE.poly --write-poly OUT.poly\n");
   std::exit(problem.empty() ? 0 : 2);
 }
@@ -357,6 +369,10 @@ Case parseArguments(int argc, char** argv)
     else if (arg == "--write-poly")
     {
       c.writePoly = value;
+    }
+    else if (arg == "--repeat")
+    {
+      c.repeat = std::max(1, int(number(value, "--repeat")));
     }
     else if (arg == "-j")
     {
@@ -449,11 +465,13 @@ int main(int argc, char** argv)
     getrusage(RUSAGE_SELF, &usage); // ru_maxrss: kilobytes on Linux
     std::printf("{\"mesher\": %s, \"input\": %s, \"angle\": %.17g, \"max_area\": %.17g, \"max_edge\": %.17g, "
                 "\"input_vertices\": %llu, \"input_segments\": %llu, \"vertices\": %llu, \"triangles\": %llu, "
-                "\"steiner_points\": %llu, \"min_angle\": %.6f, \"seconds\": %.6f, \"peak_rss_kb\": %ld, "
+                "\"steiner_points\": %llu, \"min_angle\": %.6f, \"seconds\": %.6f, \"first_seconds\": %.6f, "
+                "\"repeat\": %d, \"peak_rss_kb\": %ld, "
                 "\"cgal_version\": %s}\n",
       jsonString(c.mesher).c_str(), jsonString(c.input).c_str(), c.angle, c.maxArea, c.maxEdge,
       (unsigned long long)r.inputVertices, (unsigned long long)r.inputSegments, (unsigned long long)r.vertices,
       (unsigned long long)r.triangles, (unsigned long long)r.steinerPoints, r.minAngle, r.seconds,
+      c.mesher == "ours" ? r.firstSeconds : r.seconds, c.mesher == "ours" ? c.repeat : 1,
       long(usage.ru_maxrss), jsonString(CGAL_VERSION_STR).c_str());
     return 0;
   }
