@@ -129,44 +129,68 @@ void mergeCoincidentPoints(const MeshInput& input, RepairedInput& out)
 // Segments: drop zero-length ones, keep the first of repeated ones.
 void cleanSegments(const MeshInput& input, RepairedInput& out)
 {
-  struct Key
-  {
-    std::uint32_t lo, hi, id;
-  };
-  std::vector<Key> keys;
-  keys.reserve(input.segments.size() / 2);
-  for (std::size_t s = 0; s < input.segments.size() / 2; ++s)
+  // A segment repeats an earlier one when it joins the same two unique
+  // points; the first (smallest id) of each such group is kept, in input
+  // order with its direction. The groups are found by a counting sort on the
+  // lower endpoint (stable: ids ascending in each run), then by the upper
+  // endpoint inside each run, which holds the segments at one point: a few,
+  // sorted in place. O(segments + points), where a comparison sort of all the
+  // keys was 15% of a 3000-segment CDT.
+  const std::size_t count = input.segments.size() / 2;
+  const std::size_t points = out.points.size() / 2;
+  std::vector<std::uint32_t> lo(count), hi(count), runStart(points + 1, 0);
+  std::vector<char> dropped(count, 0);
+  for (std::size_t s = 0; s < count; ++s)
   {
     const std::uint32_t a = out.inputToUnique[input.segments[2 * s]];
     const std::uint32_t b = out.inputToUnique[input.segments[2 * s + 1]];
+    lo[s] = std::min(a, b);
+    hi[s] = std::max(a, b);
     if (a == b)
     {
       ++out.zeroLengthSegments;
+      dropped[s] = 1;
       continue;
     }
-    keys.push_back({ std::min(a, b), std::max(a, b), std::uint32_t(s) });
+    ++runStart[lo[s] + 1];
   }
-  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-    return a.lo != b.lo ? a.lo < b.lo : (a.hi != b.hi ? a.hi < b.hi : a.id < b.id);
-  });
-  std::vector<Key> kept;
-  kept.reserve(keys.size());
-  for (std::size_t i = 0; i < keys.size(); ++i)
+  std::partial_sum(runStart.begin(), runStart.end(), runStart.begin());
+  std::vector<std::uint32_t> byLow(runStart[points]);
   {
-    if (i > 0 && keys[i].lo == keys[i - 1].lo && keys[i].hi == keys[i - 1].hi)
+    std::vector<std::uint32_t> next(runStart.begin(), runStart.end() - 1);
+    for (std::size_t s = 0; s < count; ++s)
     {
-      ++out.repeatedSegments;
+      if (!dropped[s])
+      {
+        byLow[next[lo[s]]++] = std::uint32_t(s);
+      }
+    }
+  }
+  for (std::size_t v = 0; v < points; ++v)
+  {
+    const auto first = byLow.begin() + runStart[v], last = byLow.begin() + runStart[v + 1];
+    if (last - first < 2)
+    {
       continue;
     }
-    kept.push_back(keys[i]);
+    std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return hi[a] != hi[b] ? hi[a] < hi[b] : a < b; });
+    for (auto i = first + 1; i < last; ++i)
+    {
+      if (hi[*i] == hi[*(i - 1)])
+      {
+        ++out.repeatedSegments;
+        dropped[*i] = 1;
+      }
+    }
   }
-  // Back to input order, with each segment's original direction.
-  std::sort(kept.begin(), kept.end(), [](const Key& a, const Key& b) { return a.id < b.id; });
-  for (const Key& k : kept)
+  for (std::size_t s = 0; s < count; ++s)
   {
-    out.segments.push_back(out.inputToUnique[input.segments[2 * k.id]]);
-    out.segments.push_back(out.inputToUnique[input.segments[2 * k.id + 1]]);
-    out.segmentInputId.push_back(k.id);
+    if (!dropped[s])
+    {
+      out.segments.push_back(out.inputToUnique[input.segments[2 * s]]);
+      out.segments.push_back(out.inputToUnique[input.segments[2 * s + 1]]);
+      out.segmentInputId.push_back(std::uint32_t(s));
+    }
   }
 }
 
