@@ -195,15 +195,21 @@ void Triangulation::findCavity(const double* p, std::uint32_t start, std::uint32
   // triangle beyond it) the cavity boundary is an open chain from the split
   // edge's destination around to its origin.
   const std::uint32_t firstEdge = splitEdge == kNone ? 3 * start : nextEdge(splitEdge);
-  edgeStack_.clear();
-  edgeStack_.push_back(prevEdge(firstEdge));
-  edgeStack_.push_back(nextEdge(firstEdge));
-  edgeStack_.push_back(firstEdge);
-  const std::uint32_t splitTwin = splitEdge == kNone ? kNone : twin[splitEdge];
-  while (!edgeStack_.empty())
+  // The depth-first stack of edges to look across, in a buffer that only
+  // grows (indexing it costs less than the vector's push and pop).
+  if (edgeStack_.size() < 64)
   {
-    const std::uint32_t e = edgeStack_.back();
-    edgeStack_.pop_back();
+    edgeStack_.resize(64);
+  }
+  std::uint32_t* stack = edgeStack_.data();
+  std::size_t top = 0;
+  stack[top++] = prevEdge(firstEdge);
+  stack[top++] = nextEdge(firstEdge);
+  stack[top++] = firstEdge;
+  const std::uint32_t splitTwin = splitEdge == kNone ? kNone : twin[splitEdge];
+  while (top > 0)
+  {
+    const std::uint32_t e = stack[--top];
     const std::uint32_t f = twin[e];
     bool grow = false;
     if (f != kNone)
@@ -235,8 +241,13 @@ void Triangulation::findCavity(const double* p, std::uint32_t start, std::uint32
     const std::uint32_t t = triangleOf(f);
     corner[3 * t] |= kCavityMark;
     cavityTriangles.push_back(t);
-    edgeStack_.push_back(prevEdge(f));
-    edgeStack_.push_back(nextEdge(f));
+    if (top + 2 > edgeStack_.size())
+    {
+      edgeStack_.resize(2 * edgeStack_.size());
+      stack = edgeStack_.data();
+    }
+    stack[top++] = prevEdge(f);
+    stack[top++] = nextEdge(f);
   }
   for (const std::uint32_t t : cavityTriangles)
   {
