@@ -214,9 +214,42 @@ bool hasClosedLoop(const Triangulation& mesh, std::uint32_t outsideVertex)
 {
   // Every face but the outside is bounded by a loop (nesting gives each a
   // depth of 1 or more): the segments close a loop exactly when they cut the
-  // plane into more than one face.
-  const Faces faces = labelFaces(mesh, outsideVertex, false);
-  return faces.outside != kUnvisited && faces.depth.size() > 1;
+  // plane into more than one face, that is when the outside face (the one at
+  // the outside vertex) is not every live triangle. Only that face is
+  // flooded, not every face labelled (carveDomain labels them all next).
+  const std::uint32_t slots = mesh.triangleSlots();
+  std::uint32_t start = kNone;
+  for (std::uint32_t e = 0; e < 3 * slots && start == kNone; ++e)
+  {
+    if (mesh.corner[e] == outsideVertex && mesh.isAlive(triangleOf(e)))
+    {
+      start = triangleOf(e);
+    }
+  }
+  if (start == kNone)
+  {
+    return false;
+  }
+  std::vector<char> reached(slots, 0);
+  std::vector<std::uint32_t> stack(1, start);
+  reached[start] = 1;
+  std::uint32_t count = 1;
+  while (!stack.empty())
+  {
+    const std::uint32_t t = stack.back();
+    stack.pop_back();
+    for (std::uint32_t e = 3 * t; e < 3 * t + 3; ++e)
+    {
+      const std::uint32_t f = mesh.twin[e];
+      if (f != kNone && !mesh.isConstrained(e) && !reached[triangleOf(f)])
+      {
+        reached[triangleOf(f)] = 1;
+        ++count;
+        stack.push_back(triangleOf(f));
+      }
+    }
+  }
+  return count < mesh.liveTriangleCount();
 }
 
 DomainResult carveDomain(Triangulation& mesh, DomainMode mode, HoleRule rule, std::uint32_t outsideVertex,
