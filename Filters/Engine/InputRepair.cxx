@@ -83,27 +83,37 @@ void validate(const MeshInput& input)
 void mergeCoincidentPoints(const MeshInput& input, RepairedInput& out)
 {
   const std::size_t n = input.points.size() / 2;
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
   const double* p = input.points.data();
-  std::sort(order.begin(), order.end(), [p](std::uint32_t a, std::uint32_t b) {
-    if (p[2 * a] != p[2 * b])
+  // The coordinates sorted with their index beside them (no indirection per
+  // comparison); the order of (x, y, index) is total, so the result is too.
+  struct Keyed
+  {
+    double x, y;
+    std::uint32_t index;
+  };
+  std::vector<Keyed> order(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    order[i] = { p[2 * i], p[2 * i + 1], std::uint32_t(i) };
+  }
+  std::sort(order.begin(), order.end(), [](const Keyed& a, const Keyed& b) {
+    if (a.x != b.x)
     {
-      return p[2 * a] < p[2 * b];
+      return a.x < b.x;
     }
-    if (p[2 * a + 1] != p[2 * b + 1])
+    if (a.y != b.y)
     {
-      return p[2 * a + 1] < p[2 * b + 1];
+      return a.y < b.y;
     }
-    return a < b;
+    return a.index < b.index;
   });
   std::vector<std::uint32_t> representative(n);
   for (std::size_t i = 0; i < n;)
   {
     std::size_t j = i;
-    while (j < n && p[2 * order[j]] == p[2 * order[i]] && p[2 * order[j] + 1] == p[2 * order[i] + 1])
+    while (j < n && order[j].x == order[i].x && order[j].y == order[i].y)
     {
-      representative[order[j]] = order[i]; // order[i] is the smallest index of the group
+      representative[order[j].index] = order[i].index; // order[i] is the smallest index of the group
       ++j;
     }
     out.mergedPoints += std::uint32_t(j - i - 1);

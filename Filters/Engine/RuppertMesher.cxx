@@ -325,22 +325,24 @@ void MeshingRun::triangulatePoints()
 
   // Bowyer-Watson insertion in Hilbert order, each walk starting from the
   // triangle the previous insertion made.
-  std::vector<std::uint32_t> order(mesh_.vertexCount() - 3);
-  std::iota(order.begin(), order.end(), 3u);
-  std::vector<std::uint32_t> key(mesh_.vertexCount(), 0);
+  // Sorted as (Hilbert index, vertex) packed in 64 bits: the order of a stable
+  // sort by the index alone, without its buffer and indirect comparisons.
+  std::vector<std::uint64_t> order(mesh_.vertexCount() - 3);
   const double cell = span_ > 0.0 ? 65535.0 / span_ : 0.0;
-  for (const std::uint32_t v : order)
+  for (std::uint32_t v = 3; v < mesh_.vertexCount(); ++v)
   {
     const double* p = mesh_.point(v);
     const double gx = std::min(65535.0, std::max(0.0, (p[0] - (center_[0] - 0.5 * span_)) * cell));
     const double gy = std::min(65535.0, std::max(0.0, (p[1] - (center_[1] - 0.5 * span_)) * cell));
-    key[v] = hilbertIndex(std::uint32_t(gx), std::uint32_t(gy), 16); // grid 2^16 x 2^16
+    const std::uint64_t key = hilbertIndex(std::uint32_t(gx), std::uint32_t(gy), 16); // grid 2^16 x 2^16
+    order[v - 3] = key << 32 | v;
   }
-  std::stable_sort(order.begin(), order.end(), [&key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  std::sort(order.begin(), order.end());
   std::uint32_t last = 0;
   std::size_t done = 0;
-  for (const std::uint32_t v : order)
+  for (const std::uint64_t entry : order)
   {
+    const std::uint32_t v = std::uint32_t(entry);
     const std::uint32_t t = mesh_.locate(mesh_.point(v), last);
     mesh_.findCavity(mesh_.point(v), t);
     mesh_.commitCavity(v);
