@@ -222,7 +222,9 @@ private:
       throw Aborted(std::string("meshing aborted during ") + phase);
     }
   }
-  double scaled(double c) const { return std::ldexp(c, scaleExponent_); }
+  // c * 2^scaleExponent_: one multiplication by the power of two (correctly
+  // rounded, as ldexp is) where that power is a normal double, else ldexp.
+  double scaled(double c) const { return scale_ > 0.0 ? c * scale_ : std::ldexp(c, scaleExponent_); }
   void constrainConvexHull();
   RefinementSettings refinementSettings();
   // writeOutput()'s steps, each releasing what it was the last to read:
@@ -241,6 +243,7 @@ private:
   RepairedInput repaired_;
   int scaleExponent_ = 0;
   double unscale_ = 1.0;
+  double scale_ = 1.0; // 2^scaleExponent_, 0 when that is not a normal double
   double center_[2] = { 0.0, 0.0 };
   double span_ = 0.0;
   // Vertices: 0-2 the enclosing triangle, then the box corners (box mode),
@@ -287,6 +290,7 @@ void MeshingRun::repairAndScale()
   int exponent = 0;
   std::frexp(maxAbs, &exponent);
   scaleExponent_ = -exponent;
+  scale_ = std::abs(scaleExponent_) <= 1022 ? std::ldexp(1.0, scaleExponent_) : 0.0;
   unscale_ = std::ldexp(1.0, exponent);
   center_[0] = scaled(0.5 * lo[0] + 0.5 * hi[0]);
   center_[1] = scaled(0.5 * lo[1] + 0.5 * hi[1]);
