@@ -222,7 +222,9 @@ private:
       throw Aborted(std::string("meshing aborted during ") + phase);
     }
   }
-  double scaled(double c) const { return std::ldexp(c, scaleExponent_); }
+  // c * 2^scaleExponent_: one multiplication by the power of two (correctly
+  // rounded, as ldexp is) where that power is a normal double, else ldexp.
+  double scaled(double c) const { return scale_ > 0.0 ? c * scale_ : std::ldexp(c, scaleExponent_); }
   void constrainConvexHull();
   RefinementSettings refinementSettings();
   // writeOutput()'s steps, each releasing what it was the last to read:
@@ -241,6 +243,7 @@ private:
   RepairedInput repaired_;
   int scaleExponent_ = 0;
   double unscale_ = 1.0;
+  double scale_ = 1.0; // 2^scaleExponent_, 0 when that is not a normal double
   double center_[2] = { 0.0, 0.0 };
   double span_ = 0.0;
   // Vertices: 0-2 the enclosing triangle, then the box corners (box mode),
@@ -287,6 +290,7 @@ void MeshingRun::repairAndScale()
   int exponent = 0;
   std::frexp(maxAbs, &exponent);
   scaleExponent_ = -exponent;
+  scale_ = std::abs(scaleExponent_) <= 1022 ? std::ldexp(1.0, scaleExponent_) : 0.0;
   unscale_ = std::ldexp(1.0, exponent);
   center_[0] = scaled(0.5 * lo[0] + 0.5 * hi[0]);
   center_[1] = scaled(0.5 * lo[1] + 0.5 * hi[1]);
@@ -325,22 +329,24 @@ void MeshingRun::triangulatePoints()
 
   // Bowyer-Watson insertion in Hilbert order, each walk starting from the
   // triangle the previous insertion made.
-  std::vector<std::uint32_t> order(mesh_.vertexCount() - 3);
-  std::iota(order.begin(), order.end(), 3u);
-  std::vector<std::uint32_t> key(mesh_.vertexCount(), 0);
+  // Sorted as (Hilbert index, vertex) packed in 64 bits: the order of a stable
+  // sort by the index alone, without its buffer and indirect comparisons.
+  std::vector<std::uint64_t> order(mesh_.vertexCount() - 3);
   const double cell = span_ > 0.0 ? 65535.0 / span_ : 0.0;
-  for (const std::uint32_t v : order)
+  for (std::uint32_t v = 3; v < mesh_.vertexCount(); ++v)
   {
     const double* p = mesh_.point(v);
     const double gx = std::min(65535.0, std::max(0.0, (p[0] - (center_[0] - 0.5 * span_)) * cell));
     const double gy = std::min(65535.0, std::max(0.0, (p[1] - (center_[1] - 0.5 * span_)) * cell));
-    key[v] = hilbertIndex(std::uint32_t(gx), std::uint32_t(gy), 16); // grid 2^16 x 2^16
+    const std::uint64_t key = hilbertIndex(std::uint32_t(gx), std::uint32_t(gy), 16); // grid 2^16 x 2^16
+    order[v - 3] = key << 32 | v;
   }
-  std::stable_sort(order.begin(), order.end(), [&key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  std::sort(order.begin(), order.end());
   std::uint32_t last = 0;
   std::size_t done = 0;
-  for (const std::uint32_t v : order)
+  for (const std::uint64_t entry : order)
   {
+    const std::uint32_t v = std::uint32_t(entry);
     const std::uint32_t t = mesh_.locate(mesh_.point(v), last);
     mesh_.findCavity(mesh_.point(v), t);
     mesh_.commitCavity(v);
