@@ -7,11 +7,13 @@ vtk_module_add_module(RuppertMesh::RuppertMeshFilters
     vtkRuppertMeshFilter
     vtkTrianglePolyReader
   # The filter's parts in plain C++, not VTK classes, so their headers are
-  # private (neither installed nor wrapped): the planar input (plane, PSLG,
-  # seeds), the point data transfer, the QuadraticTriangles conversion, the
+  # private (neither installed nor wrapped): the engine's vectors adopted by
+  # VTK arrays, the planar input (plane, PSLG, seeds), the point data
+  # transfer, the triangles' measures, the QuadraticTriangles conversion, the
   # size field, the TraceFile CSV, and the gathering and spreading of pieces
   # under MPI.
   SOURCES
+    vtkRuppertAdoptedArrays.cxx
     vtkRuppertDistributed.cxx
     vtkRuppertMeshInput.cxx
     vtkRuppertOutputGrid.cxx
@@ -20,7 +22,9 @@ vtk_module_add_module(RuppertMesh::RuppertMeshFilters
     vtkRuppertQuadraticTriangles.cxx
     vtkRuppertSizeField.cxx
     vtkRuppertTraceFile.cxx
+    vtkRuppertTriangleQuality.cxx
   PRIVATE_HEADERS
+    vtkRuppertAdoptedArrays.h
     vtkRuppertDistributed.h
     vtkRuppertMeshInput.h
     vtkRuppertOutputGrid.h
@@ -28,7 +32,8 @@ vtk_module_add_module(RuppertMesh::RuppertMeshFilters
     vtkRuppertPointData.h
     vtkRuppertQuadraticTriangles.h
     vtkRuppertSizeField.h
-    vtkRuppertTraceFile.h)
+    vtkRuppertTraceFile.h
+    vtkRuppertTriangleQuality.h)
 vtk_module_link(RuppertMesh::RuppertMeshFilters PRIVATE RuppertEngine)
 # Linking the engine gives its public headers (Filters/Engine/include); the
 # filter also drives the parallel refinement itself (ParallelMesher.h, under

@@ -1,7 +1,9 @@
 // vtkRuppertOutputGrid.cxx — see the header.
 #include "vtkRuppertOutputGrid.h"
 
+#include "vtkRuppertAdoptedArrays.h"
 #include "vtkRuppertPointData.h"
+#include "vtkRuppertTriangleQuality.h"
 
 #include "MeshStatisticTable.h"
 
@@ -26,7 +28,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
+#include <new>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,105 +40,6 @@ namespace vtkRuppertOutputGrid
 
 namespace
 {
-
-// Quality of one triangle (a, b, c), from the same formulas the refinement
-// criteria use:
-//   * the angle at a vertex is atan2(|u x v|, u . v) for its two edge vectors
-//     u, v — accurate for angles near 0 and 180 degrees, unlike acos;
-//   * area = |u x v| / 2;
-//   * circumradius R = (product of edge lengths) / (4 area), so the
-//     radius-edge ratio R / shortest edge equals 1 / (2 sin(smallest angle)):
-//     Ruppert's bound B = sqrt(2) is the 20.7 degree angle bound.
-struct TriangleQuality
-{
-  double minAngle;
-  double maxAngle;
-  double area;
-  double radiusEdgeRatio;
-};
-
-// The angle in degrees at corner i of (corner[0], corner[1], corner[2]), as
-// atan2(|u x v|, u . v) for the edge vectors u, v leaving it (computed as atan
-// of the ratio where u . v != 0: half atan2's time in glibc). twiceArea
-// becomes at least |u x v|.
-double angleAtCorner(const double* const corner[3], int i, double& twiceArea)
-{
-  const double* p = corner[i];
-  const double* q = corner[(i + 1) % 3];
-  const double* r = corner[(i + 2) % 3];
-  const double ux = q[0] - p[0], uy = q[1] - p[1];
-  const double vx = r[0] - p[0], vy = r[1] - p[1];
-  const double cross = std::abs(ux * vy - uy * vx);
-  const double dot = ux * vx + uy * vy;
-  twiceArea = std::max(twiceArea, cross);
-  constexpr double kPi = 3.14159265358979323846;
-  const double radians = dot > 0.0 ? std::atan(cross / dot)
-    : (dot < 0.0 ? kPi - std::atan(cross / -dot) : std::atan2(cross, dot));
-  return radians * (180.0 / kPi);
-}
-
-TriangleQuality measureTriangleAnyScale(const double* a, const double* b, const double* c)
-{
-  const double* const corner[3] = { a, b, c };
-  double angle[3];
-  double edgeLength[3]; // edgeLength[i]: the edge opposite corner i
-  double twiceArea = 0.0;
-  for (int i = 0; i < 3; ++i)
-  {
-    angle[i] = angleAtCorner(corner, i, twiceArea);
-    const double* q = corner[(i + 1) % 3];
-    const double* r = corner[(i + 2) % 3];
-    edgeLength[i] = std::hypot(r[0] - q[0], r[1] - q[1]);
-  }
-  TriangleQuality quality;
-  quality.minAngle = std::min({ angle[0], angle[1], angle[2] });
-  quality.maxAngle = std::max({ angle[0], angle[1], angle[2] });
-  quality.area = 0.5 * twiceArea;
-  const double shortest = std::min({ edgeLength[0], edgeLength[1], edgeLength[2] });
-  const double circumradius =
-    edgeLength[0] * edgeLength[1] * edgeLength[2] / (2.0 * twiceArea);
-  quality.radiusEdgeRatio = (twiceArea > 0.0 && shortest > 0.0)
-    ? circumradius / shortest
-    : std::numeric_limits<double>::infinity();
-  return quality;
-}
-
-// The same measures with two arctangents instead of three and no hypot: the
-// smallest angle is the one opposite the shortest edge, the largest the one
-// opposite the longest, and R / shortest edge = (product of the two other
-// edges) / (2 |u x v|). Squared edge lengths are used directly while they can
-// neither overflow nor underflow; other triangles take the hypot path above.
-TriangleQuality measureTriangle(const double* a, const double* b, const double* c)
-{
-  const double* const corner[3] = { a, b, c };
-  double lengthSquared[3]; // opposite corner i
-  for (int i = 0; i < 3; ++i)
-  {
-    const double* q = corner[(i + 1) % 3];
-    const double* r = corner[(i + 2) % 3];
-    lengthSquared[i] = (r[0] - q[0]) * (r[0] - q[0]) + (r[1] - q[1]) * (r[1] - q[1]);
-  }
-  int shortest = 0, longest = 0;
-  for (int i = 1; i < 3; ++i)
-  {
-    shortest = lengthSquared[i] < lengthSquared[shortest] ? i : shortest;
-    longest = lengthSquared[i] > lengthSquared[longest] ? i : longest;
-  }
-  if (!(lengthSquared[shortest] > 1e-280) || !(lengthSquared[longest] < 1e280))
-  {
-    return measureTriangleAnyScale(a, b, c);
-  }
-  double twiceArea = 0.0;
-  TriangleQuality quality;
-  quality.minAngle = angleAtCorner(corner, shortest, twiceArea);
-  quality.maxAngle = longest == shortest ? quality.minAngle : angleAtCorner(corner, longest, twiceArea);
-  quality.area = 0.5 * twiceArea;
-  const double others =
-    std::sqrt(lengthSquared[(shortest + 1) % 3]) * std::sqrt(lengthSquared[(shortest + 2) % 3]);
-  quality.radiusEdgeRatio =
-    twiceArea > 0.0 ? others / (2.0 * twiceArea) : std::numeric_limits<double>::infinity();
-  return quality;
-}
 
 vtkSmartPointer<vtkDoubleArray> namedDoubleArray(const char* name, vtkIdType tuples)
 {
@@ -254,13 +159,10 @@ void release(std::vector<T>& v)
   std::vector<T>().swap(v);
 }
 
-// The triangles as a vtkCellArray: 32-bit offsets and connectivity when the
-// ids fit (half the memory of vtkIdType's), 64-bit otherwise.
 template <typename IdArray>
-vtkSmartPointer<vtkCellArray> triangleCells(const std::vector<std::uint32_t>& triangles)
+vtkSmartPointer<IdArray> triangleOffsets(vtkIdType count)
 {
   using Id = typename IdArray::ValueType;
-  const vtkIdType count = static_cast<vtkIdType>(triangles.size() / 3);
   auto offsets = vtkSmartPointer<IdArray>::New();
   offsets->SetNumberOfValues(count + 1);
   Id* offset = offsets->GetPointer(0);
@@ -268,51 +170,112 @@ vtkSmartPointer<vtkCellArray> triangleCells(const std::vector<std::uint32_t>& tr
   {
     offset[t] = static_cast<Id>(3 * t);
   }
-  auto connectivity = vtkSmartPointer<IdArray>::New();
+  return offsets;
+}
+
+// The triangles as a vtkCellArray, offsets 0, 3, 6, ... When the ids fit in
+// 32 bits (half the memory of vtkIdType's) the engine's triangles are the
+// connectivity as they are: the array adopts their buffer, no copy. Larger
+// meshes get 64-bit ids. `triangles` is left empty.
+vtkSmartPointer<vtkCellArray> triangleCells(std::vector<std::uint32_t>& triangles)
+{
+  const vtkIdType count = static_cast<vtkIdType>(triangles.size() / 3);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  if (3 * count < static_cast<vtkIdType>(std::numeric_limits<std::int32_t>::max()))
+  {
+    auto connectivity = vtkSmartPointer<vtkTypeInt32Array>::New();
+    vtkRuppertAdoptedArrays::adopt(triangles, connectivity.Get());
+    cells->SetData(triangleOffsets<vtkTypeInt32Array>(count), connectivity);
+    return cells;
+  }
+  auto connectivity = vtkSmartPointer<vtkTypeInt64Array>::New();
   connectivity->SetNumberOfValues(3 * count);
   std::copy(triangles.begin(), triangles.end(), connectivity->GetPointer(0));
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
-  cells->SetData(offsets, connectivity);
+  release(triangles);
+  cells->SetData(triangleOffsets<vtkTypeInt64Array>(count), connectivity);
   return cells;
 }
 
-// The per-triangle arrays, reading the corners from the cell array just made.
-template <typename IdArray>
-void measureTriangles(vtkCellArray* cells, const std::vector<double>& points, vtkDoubleArray* minAngle,
-  vtkDoubleArray* maxAngle, vtkDoubleArray* area, vtkDoubleArray* radiusEdge)
+// The per-triangle measures (vtkRuppertTriangleQuality.h), reading the
+// corners from the cell array just made and the engine's plane coordinates,
+// each array written once.
+void addQualityArrays(vtkCellArray* cells, const std::vector<double>& points, vtkCellData* cellData)
 {
-  const auto* corner = IdArray::FastDownCast(cells->GetConnectivityArray())->GetPointer(0);
   const vtkIdType count = cells->GetNumberOfCells();
-  for (vtkIdType t = 0; t < count; ++t)
+  auto minAngle = namedDoubleArray("MinAngle", count);
+  auto maxAngle = namedDoubleArray("MaxAngle", count);
+  auto area = namedDoubleArray("Area", count);
+  auto radiusEdge = namedDoubleArray("RadiusEdgeRatio", count);
+  const vtkRuppertTriangleQuality::Measures out{ minAngle->GetPointer(0), maxAngle->GetPointer(0),
+    area->GetPointer(0), radiusEdge->GetPointer(0) };
+  if (auto* ids32 = vtkTypeInt32Array::FastDownCast(cells->GetConnectivityArray()))
   {
-    const double* p[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      p[k] = &points[2 * static_cast<std::size_t>(corner[3 * t + k])];
-    }
-    const TriangleQuality quality = measureTriangle(p[0], p[1], p[2]);
-    minAngle->SetValue(t, quality.minAngle);
-    maxAngle->SetValue(t, quality.maxAngle);
-    area->SetValue(t, quality.area);
-    radiusEdge->SetValue(t, quality.radiusEdgeRatio);
+    vtkRuppertTriangleQuality::measureTriangles(ids32->GetPointer(0), count, points.data(), out);
   }
+  else
+  {
+    auto* ids64 = vtkTypeInt64Array::FastDownCast(cells->GetConnectivityArray());
+    vtkRuppertTriangleQuality::measureTriangles(ids64->GetPointer(0), count, points.data(), out);
+  }
+  cellData->AddArray(minAngle);
+  cellData->AddArray(maxAngle);
+  cellData->AddArray(area);
+  cellData->AddArray(radiusEdge);
 }
 
-} // namespace
-
-// Step 4: the mesh as a vtkUnstructuredGrid of triangles with its arrays,
-// back in the input's plane in 3D. The engine's arrays are released as soon
-// as they are copied, so the grid does not come on top of the whole output.
-void fillGrid(ruppert::MeshOutput& mesh, const vtkRuppertPlanarInput::PlanarGraph& graph,
-  vtkPolyData* input, const ruppert::MeshOptions& options, vtkUnstructuredGrid* grid)
+// Region: the engine's attribute per triangle (0 past its array's end). The
+// engine's array is adopted when it holds any other value than +0. Without
+// regions every value is +0: the array is then calloc's, whose pages the
+// kernel backs with memory only when they are written (reading them maps one
+// shared page of zeros), so the 8 bytes per triangle cost no memory.
+vtkSmartPointer<vtkDoubleArray> regionArray(std::vector<double>& region, vtkIdType count)
 {
-  const vtkIdType vertexCount = static_cast<vtkIdType>(mesh.points.size() / 2);
-  const vtkIdType triangleCount = static_cast<vtkIdType>(mesh.triangles.size() / 3);
-  const std::vector<vtkIdType> vertexInputIds =
-    vtkRuppertPointData::inputIdsOfVertices(mesh, graph);
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName("Region");
+  const bool zeros = std::all_of(
+    region.begin(), region.end(), [](double value) { return value == 0.0 && !std::signbit(value); });
+  if (!zeros && region.size() == static_cast<std::size_t>(count))
+  {
+    vtkRuppertAdoptedArrays::adopt(region, array.Get());
+    return array;
+  }
+  if (count == 0)
+  {
+    return array;
+  }
+  void* values = std::calloc(static_cast<std::size_t>(count), sizeof(double));
+  if (!values)
+  {
+    throw std::bad_alloc();
+  }
+  if (!zeros)
+  {
+    std::copy(region.begin(), region.begin() + std::min(region.size(), static_cast<std::size_t>(count)),
+      static_cast<double*>(values));
+  }
+  array->SetArray(static_cast<double*>(values), count, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  release(region);
+  return array;
+}
 
-  // Input vertices are the input's points themselves (no round trip through
-  // the plane coordinates); Steiner points are lifted from the plane.
+// VertexKind: the engine's kinds adopted (an 8-bit enum, the unsigned chars
+// VTK writes), VertexKind::Input past their end.
+vtkSmartPointer<vtkUnsignedCharArray> vertexKindArray(std::vector<ruppert::VertexKind>& kinds, vtkIdType count)
+{
+  auto array = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  array->SetName("VertexKind");
+  kinds.resize(static_cast<std::size_t>(count), ruppert::VertexKind::Input);
+  vtkRuppertAdoptedArrays::adopt(kinds, array.Get());
+  return array;
+}
+
+// The vertices in 3D: input vertices are the input's points themselves (no
+// round trip through the plane coordinates); Steiner points are lifted from
+// the plane.
+vtkSmartPointer<vtkPoints> liftedPoints(const std::vector<double>& planar,
+  const vtkRuppertPlanarInput::PlaneFrame& frame, vtkPolyData* input, const vtkIdType* vertexInputIds)
+{
+  const vtkIdType vertexCount = static_cast<vtkIdType>(planar.size() / 2);
   auto coordinates = vtkSmartPointer<vtkDoubleArray>::New();
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(vertexCount);
@@ -320,99 +283,72 @@ void fillGrid(ruppert::MeshOutput& mesh, const vtkRuppertPlanarInput::PlanarGrap
   for (vtkIdType v = 0; v < vertexCount; ++v)
   {
     double* p = xyz + 3 * v;
-    const vtkIdType inputId = vertexInputIds[static_cast<std::size_t>(v)];
-    if (inputId >= 0)
+    if (vertexInputIds[v] >= 0)
     {
-      input->GetPoint(inputId, p);
+      input->GetPoint(vertexInputIds[v], p);
     }
     else
     {
-      graph.frame.lift(mesh.points[2 * v], mesh.points[2 * v + 1], p);
+      frame.lift(planar[2 * v], planar[2 * v + 1], p);
     }
   }
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(coordinates);
-  grid->SetPoints(points);
+  return points;
+}
 
-  const bool ids32 = 3 * triangleCount < static_cast<vtkIdType>(std::numeric_limits<std::int32_t>::max());
-  vtkSmartPointer<vtkCellArray> cells =
-    ids32 ? triangleCells<vtkTypeInt32Array>(mesh.triangles) : triangleCells<vtkTypeInt64Array>(mesh.triangles);
-  release(mesh.triangles);
+void addPlaneAndEdges(vtkFieldData* fieldData, const ruppert::MeshOutput& mesh,
+  const vtkRuppertPlanarInput::PlaneFrame& frame)
+{
+  auto segmentEdges = vtkSmartPointer<vtkIdTypeArray>::New();
+  segmentEdges->SetName("SegmentEdges");
+  segmentEdges->SetNumberOfComponents(2);
+  segmentEdges->SetNumberOfTuples(static_cast<vtkIdType>(mesh.segmentEdges.size() / 2));
+  std::copy(mesh.segmentEdges.begin(), mesh.segmentEdges.begin() + 2 * segmentEdges->GetNumberOfTuples(),
+    segmentEdges->GetPointer(0));
+  fieldData->AddArray(segmentEdges);
+  addVector(fieldData, "PlaneOrigin", frame.origin);
+  addVector(fieldData, "PlaneAxisU", frame.axisU);
+  addVector(fieldData, "PlaneAxisV", frame.axisV);
+  addVector(fieldData, "PlaneNormal", frame.normal);
+}
+
+} // namespace
+
+// Step 4: the mesh as a vtkUnstructuredGrid of triangles with its arrays,
+// back in the input's plane in 3D. Each array is written once, straight into
+// the VTK array that keeps it; the engine's triangles, regions and vertex
+// kinds are adopted (no copy), and its plane coordinates are released after
+// the last reader, so the grid comes on top of little more than itself.
+void fillGrid(ruppert::MeshOutput& mesh, const vtkRuppertPlanarInput::PlanarGraph& graph,
+  vtkPolyData* input, const ruppert::MeshOptions& options, vtkUnstructuredGrid* grid)
+{
+  const vtkIdType vertexCount = static_cast<vtkIdType>(mesh.points.size() / 2);
+  const vtkIdType triangleCount = static_cast<vtkIdType>(mesh.triangles.size() / 3);
+  std::vector<vtkIdType> vertexInputIds = vtkRuppertPointData::inputIdsOfVertices(mesh, graph);
+
+  const vtkSmartPointer<vtkCellArray> cells = triangleCells(mesh.triangles);
   grid->SetCells(VTK_TRIANGLE, cells);
-
-  // Measured in the plane coordinates, which the orthonormal frame makes the
-  // same as in 3D.
-  auto minAngle = namedDoubleArray("MinAngle", triangleCount);
-  auto maxAngle = namedDoubleArray("MaxAngle", triangleCount);
-  auto area = namedDoubleArray("Area", triangleCount);
-  auto radiusEdge = namedDoubleArray("RadiusEdgeRatio", triangleCount);
-  if (ids32)
-  {
-    measureTriangles<vtkTypeInt32Array>(cells, mesh.points, minAngle, maxAngle, area, radiusEdge);
-  }
-  else
-  {
-    measureTriangles<vtkTypeInt64Array>(cells, mesh.points, minAngle, maxAngle, area, radiusEdge);
-  }
-  auto region = namedDoubleArray("Region", triangleCount);
-  for (vtkIdType t = 0; t < triangleCount; ++t)
-  {
-    region->SetValue(t,
-      static_cast<std::size_t>(t) < mesh.triangleRegion.size() ? mesh.triangleRegion[t] : 0.0);
-  }
-  release(mesh.triangleRegion);
-  grid->GetCellData()->AddArray(minAngle);
-  grid->GetCellData()->AddArray(maxAngle);
-  grid->GetCellData()->AddArray(area);
-  grid->GetCellData()->AddArray(radiusEdge);
-  grid->GetCellData()->AddArray(region);
+  addQualityArrays(cells, mesh.points, grid->GetCellData());
+  grid->GetCellData()->AddArray(regionArray(mesh.triangleRegion, triangleCount));
 
   // The input's arrays first: the filter's own (added after) win a name clash.
   vtkRuppertPointData::transferPointData(
     input->GetPointData(), graph, options, mesh, vertexInputIds, grid->GetPointData());
-
-  auto kinds = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  kinds->SetName("VertexKind");
-  kinds->SetNumberOfValues(vertexCount);
-  for (vtkIdType v = 0; v < vertexCount; ++v)
-  {
-    kinds->SetValue(v,
-      static_cast<std::size_t>(v) < mesh.vertexKinds.size()
-        ? static_cast<unsigned char>(mesh.vertexKinds[v])
-        : static_cast<unsigned char>(ruppert::VertexKind::Input));
-  }
-  grid->GetPointData()->AddArray(kinds);
+  grid->GetPointData()->AddArray(vertexKindArray(mesh.vertexKinds, vertexCount));
+  grid->SetPoints(liftedPoints(mesh.points, graph.frame, input, vertexInputIds.data()));
   release(mesh.points);
-  release(mesh.vertexKinds);
 
   // Merged duplicates map to one vertex; it records the first input point.
   auto inputIds = vtkSmartPointer<vtkIdTypeArray>::New();
   inputIds->SetName("InputPointId");
-  inputIds->SetNumberOfValues(vertexCount);
-  for (vtkIdType v = 0; v < vertexCount; ++v)
-  {
-    inputIds->SetValue(v, vertexInputIds[static_cast<std::size_t>(v)]);
-  }
+  vtkRuppertAdoptedArrays::adopt(vertexInputIds, inputIds.Get());
   grid->GetPointData()->AddArray(inputIds);
 
   vtkFieldData* fieldData = grid->GetFieldData();
   addStatistics(fieldData, mesh.stats, options);
   addRefusalPlaces(fieldData, mesh.stats, graph.frame);
-  auto segmentEdges = vtkSmartPointer<vtkIdTypeArray>::New();
-  segmentEdges->SetName("SegmentEdges");
-  segmentEdges->SetNumberOfComponents(2);
-  segmentEdges->SetNumberOfTuples(static_cast<vtkIdType>(mesh.segmentEdges.size() / 2));
-  for (std::size_t i = 0; i + 1 < mesh.segmentEdges.size(); i += 2)
-  {
-    segmentEdges->SetTypedComponent(static_cast<vtkIdType>(i / 2), 0, mesh.segmentEdges[i]);
-    segmentEdges->SetTypedComponent(static_cast<vtkIdType>(i / 2), 1, mesh.segmentEdges[i + 1]);
-  }
-  fieldData->AddArray(segmentEdges);
-  addVector(fieldData, "PlaneOrigin", graph.frame.origin);
-  addVector(fieldData, "PlaneAxisU", graph.frame.axisU);
-  addVector(fieldData, "PlaneAxisV", graph.frame.axisV);
-  addVector(fieldData, "PlaneNormal", graph.frame.normal);
+  addPlaneAndEdges(fieldData, mesh, graph.frame);
 }
-
 
 } // namespace vtkRuppertOutputGrid

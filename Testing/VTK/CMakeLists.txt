@@ -17,6 +17,11 @@ endfunction()
 
 ruppert_vtk_gtest(TestRuppertMeshFilter MeshVerifier)
 
+# How the output arrays are made (issue 22): the triangle measures' own
+# arctangent and the engine's vectors adopted by VTK arrays (the private
+# headers Filters/vtkRuppertTriangleQuality.h, vtkRuppertAdoptedArrays.h).
+ruppert_vtk_gtest(TestOutputArrays MeshVerifier)
+
 # QuadraticTriangles: the filter's option and the conversion behind it (whose
 # private header, Filters/vtkRuppertQuadraticTriangles.h, the test includes).
 ruppert_vtk_gtest(TestQuadraticTriangles)
