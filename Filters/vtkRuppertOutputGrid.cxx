@@ -24,6 +24,14 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -269,10 +277,41 @@ vtkSmartPointer<vtkUnsignedCharArray> vertexKindArray(std::vector<ruppert::Verte
   return array;
 }
 
+// The engine's working memory, freed when it returned, back to the system
+// before the grid is allocated (glibc keeps freed blocks below its mmap
+// threshold in its heap: about 10 bytes per triangle after a run).
+void returnFreedMemory()
+{
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
+
+// Gives the memory of the whole pages of `values` before `end` back to the
+// system while the vector lives on (Linux: madvise; those values then read
+// as 0). For a large vector read once, front to back, whose memory should
+// not wait for the end of the pass to be reused.
+void releasePagesBefore(std::vector<double>& values, std::size_t end)
+{
+#if defined(__linux__)
+  static const std::uintptr_t page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const std::uintptr_t from = (reinterpret_cast<std::uintptr_t>(values.data()) + page - 1) / page * page;
+  const std::uintptr_t to = reinterpret_cast<std::uintptr_t>(values.data() + end) / page * page;
+  if (to > from)
+  {
+    madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED);
+  }
+#else
+  (void)values;
+  (void)end;
+#endif
+}
+
 // The vertices in 3D: input vertices are the input's points themselves (no
 // round trip through the plane coordinates); Steiner points are lifted from
-// the plane.
-vtkSmartPointer<vtkPoints> liftedPoints(const std::vector<double>& planar,
+// the plane. `planar` is consumed: its pages are given back as the pass goes
+// (every 1 MB), so that the 3D points do not come on top of the 2D ones.
+vtkSmartPointer<vtkPoints> liftedPoints(std::vector<double>& planar,
   const vtkRuppertPlanarInput::PlaneFrame& frame, vtkPolyData* input, const vtkIdType* vertexInputIds)
 {
   const vtkIdType vertexCount = static_cast<vtkIdType>(planar.size() / 2);
@@ -280,6 +319,7 @@ vtkSmartPointer<vtkPoints> liftedPoints(const std::vector<double>& planar,
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(vertexCount);
   double* xyz = coordinates->GetPointer(0);
+  constexpr vtkIdType kVerticesPerRelease = 65536; // 1 MB of plane coordinates
   for (vtkIdType v = 0; v < vertexCount; ++v)
   {
     double* p = xyz + 3 * v;
@@ -291,7 +331,12 @@ vtkSmartPointer<vtkPoints> liftedPoints(const std::vector<double>& planar,
     {
       frame.lift(planar[2 * v], planar[2 * v + 1], p);
     }
+    if ((v + 1) % kVerticesPerRelease == 0)
+    {
+      releasePagesBefore(planar, 2 * static_cast<std::size_t>(v + 1));
+    }
   }
+  release(planar);
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetData(coordinates);
   return points;
@@ -323,6 +368,7 @@ void addPlaneAndEdges(vtkFieldData* fieldData, const ruppert::MeshOutput& mesh,
 void fillGrid(ruppert::MeshOutput& mesh, const vtkRuppertPlanarInput::PlanarGraph& graph,
   vtkPolyData* input, const ruppert::MeshOptions& options, vtkUnstructuredGrid* grid)
 {
+  returnFreedMemory();
   const vtkIdType vertexCount = static_cast<vtkIdType>(mesh.points.size() / 2);
   const vtkIdType triangleCount = static_cast<vtkIdType>(mesh.triangles.size() / 3);
   std::vector<vtkIdType> vertexInputIds = vtkRuppertPointData::inputIdsOfVertices(mesh, graph);
@@ -337,7 +383,6 @@ void fillGrid(ruppert::MeshOutput& mesh, const vtkRuppertPlanarInput::PlanarGrap
     input->GetPointData(), graph, options, mesh, vertexInputIds, grid->GetPointData());
   grid->GetPointData()->AddArray(vertexKindArray(mesh.vertexKinds, vertexCount));
   grid->SetPoints(liftedPoints(mesh.points, graph.frame, input, vertexInputIds.data()));
-  release(mesh.points);
 
   // Merged duplicates map to one vertex; it records the first input point.
   auto inputIds = vtkSmartPointer<vtkIdTypeArray>::New();

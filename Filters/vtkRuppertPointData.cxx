@@ -415,6 +415,14 @@ void transferPointData(vtkPointData* inputData, const PlanarGraph& graph,
     return;
   }
   const vtkIdType vertexCount = static_cast<vtkIdType>(vertexInputIds.size());
+  // VTK leaves some arrays out of an interpolation (vtkIdTypeArrays such as
+  // the .poly reader's VertexId, global and pedigree ids): when none is left
+  // to carry, there is nothing to look up per vertex either.
+  outputData->InterpolateAllocate(inputData, vertexCount);
+  if (outputData->GetNumberOfArrays() == 0)
+  {
+    return;
+  }
   // For the second rule: the first mesh edge on an input segment ending at
   // each vertex (the same edge directStencils() takes).
   std::vector<std::uint32_t> segmentEdgeOf(vertexInputIds.size(), ruppert::kNoVertex);
@@ -445,7 +453,6 @@ void transferPointData(vtkPointData* inputData, const PlanarGraph& graph,
   }
 
   std::unique_ptr<InteriorStencils> interior;
-  outputData->InterpolateAllocate(inputData, vertexCount);
   auto ids = vtkSmartPointer<vtkIdList>::New();
   Stencil stencil;
   const std::vector<double>& planar = graph.input.points;

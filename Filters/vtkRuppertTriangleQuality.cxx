@@ -70,6 +70,58 @@ TriangleQuality measureTriangleAnyScale(const double* a, const double* b, const 
   return quality;
 }
 
+// The angle in degrees whose tangent is cross / dot (cross >= 0), as
+// atan2(cross, dot) is, with one arctangent of the ratio.
+inline double angleOf(double cross, double dot)
+{
+  const double radians = dot > 0.0 ? arctangent(cross / dot)
+    : (dot < 0.0 ? kPi - arctangent(cross / -dot) : (cross > 0.0 ? kHalfPi : 0.0));
+  return radians * (180.0 / kPi);
+}
+
+// The same measures with two arctangents instead of three and no hypot: the
+// smallest angle is the one opposite the shortest edge, the largest the one
+// opposite the longest; |u x v| is the same at every corner (twice the
+// area), and R / shortest edge = (product of the two other edges) / (2 |u x v|).
+// Squared edge lengths are used directly while they can neither overflow nor
+// underflow; other triangles take the hypot path above.
+inline TriangleQuality measure(const double* a, const double* b, const double* c)
+{
+  // Edge i is opposite corner i, from corner i + 1 to corner i + 2; the
+  // edges leaving corner i are edge i + 2 and minus edge i + 1.
+  const double ex[3] = { c[0] - b[0], a[0] - c[0], b[0] - a[0] };
+  const double ey[3] = { c[1] - b[1], a[1] - c[1], b[1] - a[1] };
+  double lengthSquared[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    lengthSquared[i] = ex[i] * ex[i] + ey[i] * ey[i];
+  }
+  int shortest = 0, longest = 0;
+  for (int i = 1; i < 3; ++i)
+  {
+    shortest = lengthSquared[i] < lengthSquared[shortest] ? i : shortest;
+    longest = lengthSquared[i] > lengthSquared[longest] ? i : longest;
+  }
+  if (!(lengthSquared[shortest] > 1e-280) || !(lengthSquared[longest] < 1e280))
+  {
+    return measureTriangleAnyScale(a, b, c);
+  }
+  constexpr int kNext[3] = { 1, 2, 0 };
+  constexpr int kAfterNext[3] = { 2, 0, 1 };
+  const double twiceArea = std::abs(ex[1] * ey[2] - ey[1] * ex[2]);
+  auto dotAt = [&](int i) {
+    return -(ex[kNext[i]] * ex[kAfterNext[i]] + ey[kNext[i]] * ey[kAfterNext[i]]);
+  };
+  TriangleQuality quality;
+  quality.minAngle = angleOf(twiceArea, dotAt(shortest));
+  quality.maxAngle = longest == shortest ? quality.minAngle : angleOf(twiceArea, dotAt(longest));
+  quality.area = 0.5 * twiceArea;
+  const double others = std::sqrt(lengthSquared[kNext[shortest]]) * std::sqrt(lengthSquared[kAfterNext[shortest]]);
+  quality.radiusEdgeRatio =
+    twiceArea > 0.0 ? others / (2.0 * twiceArea) : std::numeric_limits<double>::infinity();
+  return quality;
+}
+
 // Corner ids as indices into the (x, y) pairs.
 template <typename Id>
 void measureAll(const Id* corners, vtkIdType count, const double* points, const Measures& out)
@@ -91,7 +143,7 @@ void measureAll(const Id* corners, vtkIdType count, const double* points, const 
     }
 #endif
     const Id* c = corners + 3 * t;
-    const TriangleQuality quality = measureTriangle(points + 2 * static_cast<std::size_t>(c[0]),
+    const TriangleQuality quality = measure(points + 2 * static_cast<std::size_t>(c[0]),
       points + 2 * static_cast<std::size_t>(c[1]), points + 2 * static_cast<std::size_t>(c[2]));
     out.minAngle[t] = quality.minAngle;
     out.maxAngle[t] = quality.maxAngle;
@@ -129,41 +181,9 @@ double arctangent(double x)
   return inverted ? kHalfPi - angle : angle;
 }
 
-// The same measures with two arctangents instead of three and no hypot: the
-// smallest angle is the one opposite the shortest edge, the largest the one
-// opposite the longest, and R / shortest edge = (product of the two other
-// edges) / (2 |u x v|). Squared edge lengths are used directly while they can
-// neither overflow nor underflow; other triangles take the hypot path above.
 TriangleQuality measureTriangle(const double* a, const double* b, const double* c)
 {
-  const double* const corner[3] = { a, b, c };
-  double lengthSquared[3]; // opposite corner i
-  for (int i = 0; i < 3; ++i)
-  {
-    const double* q = corner[(i + 1) % 3];
-    const double* r = corner[(i + 2) % 3];
-    lengthSquared[i] = (r[0] - q[0]) * (r[0] - q[0]) + (r[1] - q[1]) * (r[1] - q[1]);
-  }
-  int shortest = 0, longest = 0;
-  for (int i = 1; i < 3; ++i)
-  {
-    shortest = lengthSquared[i] < lengthSquared[shortest] ? i : shortest;
-    longest = lengthSquared[i] > lengthSquared[longest] ? i : longest;
-  }
-  if (!(lengthSquared[shortest] > 1e-280) || !(lengthSquared[longest] < 1e280))
-  {
-    return measureTriangleAnyScale(a, b, c);
-  }
-  double twiceArea = 0.0;
-  TriangleQuality quality;
-  quality.minAngle = angleAtCorner(corner, shortest, twiceArea);
-  quality.maxAngle = longest == shortest ? quality.minAngle : angleAtCorner(corner, longest, twiceArea);
-  quality.area = 0.5 * twiceArea;
-  const double others =
-    std::sqrt(lengthSquared[(shortest + 1) % 3]) * std::sqrt(lengthSquared[(shortest + 2) % 3]);
-  quality.radiusEdgeRatio =
-    twiceArea > 0.0 ? others / (2.0 * twiceArea) : std::numeric_limits<double>::infinity();
-  return quality;
+  return measure(a, b, c);
 }
 
 void measureTriangles(const vtkTypeInt32* corners, vtkIdType count, const double* points, const Measures& out)

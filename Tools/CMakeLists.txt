@@ -12,17 +12,21 @@ find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 add_library(RuppertMeshTool STATIC
   CommandLine.cxx
   InputReaders.cxx
+  LegacyGridWriter.cxx
   StatsReport.cxx
   TableDescription.cxx
   TriangleMeshFiles.cxx
-  VtkMessages.cxx)
+  VtkMessages.cxx
+  XmlGridWriter.cxx)
 target_include_directories(RuppertMeshTool PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(RuppertMeshTool
   PUBLIC RuppertMesh::RuppertMeshFilters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   # MeshOptionTable.h (CommandLine.h's defaults) and MeshStatisticTable.h:
   # the options and statistics the tool spells.
   RuppertEngine
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json VTK::IOLegacy VTK::IOXML)
+  # The writers' headers derive from VTK's writers.
+  PUBLIC VTK::IOCore VTK::IOLegacy VTK::IOXML
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(ruppert-mesh ruppert-mesh.cxx)
 target_link_libraries(ruppert-mesh PRIVATE

@@ -6,15 +6,18 @@
 //   InputReaders.h  reading INPUT and the --size-field background;
 //   VtkMessages.h   VTK's errors and warnings collected, the progress line;
 //   StatsReport.h   the --stats JSON (nlohmann/json) and the summary;
-//   ToolFailure.h   the one-line failure and its exit status.
+//   ToolFailure.h   the one-line failure and its exit status;
+//   LegacyGridWriter.h, XmlGridWriter.h  the .vtk and .vtu writers.
 // A failure ends with exactly one line on stderr and a non-zero exit status.
 #include "CommandLine.h"
 #include "InputReaders.h"
+#include "LegacyGridWriter.h"
 #include "StatsReport.h"
 #include "TableDescription.h"
 #include "ToolFailure.h"
 #include "TriangleMeshFiles.h"
 #include "VtkMessages.h"
+#include "XmlGridWriter.h"
 
 #include "vtkRuppertMeshFilter.h"
 
@@ -24,8 +27,6 @@
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkUnstructuredGridWriter.h"
-#include "vtkXMLUnstructuredGridWriter.h"
 
 #include <exception>
 #include <fstream>
@@ -84,7 +85,7 @@ bool writeMesh(vtkUnstructuredGrid* mesh, const Options& options, ProgressLine& 
   int written = 0;
   if (lowerExtension(options.output) == ".vtu")
   {
-    vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    vtkNew<XmlGridWriter> writer; // VTK's, with a faster base64 encoder
     writer->SetInputData(mesh);
     writer->SetFileName(options.output.c_str());
     // Inline base64 ("binary"), not raw appended data: Debian 12's expat
@@ -101,7 +102,7 @@ bool writeMesh(vtkUnstructuredGrid* mesh, const Options& options, ProgressLine& 
   }
   else
   {
-    vtkNew<vtkUnstructuredGridWriter> writer;
+    vtkNew<LegacyGridWriter> writer; // VTK's bytes, without its copy of the cells
     writer->SetInputData(mesh);
     writer->SetFileName(options.output.c_str());
     writer->SetFileTypeToBinary();

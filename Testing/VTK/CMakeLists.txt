@@ -46,6 +46,9 @@ ruppert_vtk_gtest(TestRefinementOptions MeshVerifier)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 ruppert_vtk_gtest(TestToolReport RuppertMeshTool MeshVerifier nlohmann_json::nlohmann_json)
 
+# ruppert-mesh's legacy writer (Tools/LegacyGridWriter.h) against VTK's.
+ruppert_vtk_gtest(TestToolWriters RuppertMeshTool MeshVerifier VTK::IOLegacy)
+
 # The reader test compares against the engine's own parser, so it links the
 # engine directly too.
 add_executable(TestTrianglePolyReader TestTrianglePolyReader.cxx)

@@ -1,0 +1,122 @@
+// XmlGridWriter.cxx — see the header.
+#include "XmlGridWriter.h"
+
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+
+#include <algorithm>
+
+namespace ruppert_mesh
+{
+
+vtkStandardNewMacro(Base64Stream);
+vtkStandardNewMacro(XmlGridWriter);
+
+namespace
+{
+
+constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+constexpr std::size_t kBufferCharacters = 49152; // a multiple of 4
+
+// Three bytes as four characters (six bits each, high bits first).
+inline void encodeTriplet(unsigned char a, unsigned char b, unsigned char c, char* out)
+{
+  out[0] = kAlphabet[a >> 2];
+  out[1] = kAlphabet[((a & 0x03) << 4) | (b >> 4)];
+  out[2] = kAlphabet[((b & 0x0f) << 2) | (c >> 6)];
+  out[3] = kAlphabet[c & 0x3f];
+}
+
+} // namespace
+
+Base64Stream::Base64Stream()
+{
+  this->Encoded.reserve(kBufferCharacters);
+}
+
+bool Base64Stream::flush()
+{
+  if (!this->Encoded.empty())
+  {
+    this->Stream->write(this->Encoded.data(), static_cast<std::streamsize>(this->Encoded.size()));
+    this->Encoded.clear();
+  }
+  return !this->Stream->fail();
+}
+
+int Base64Stream::StartWriting()
+{
+  if (!this->Superclass::StartWriting())
+  {
+    return 0;
+  }
+  this->PendingCount = 0;
+  this->Encoded.clear();
+  return 1;
+}
+
+int Base64Stream::Write(void const* data, std::size_t length)
+{
+  const unsigned char* in = static_cast<const unsigned char*>(data);
+  const unsigned char* end = in + length;
+  // Complete a triplet left over from the last call.
+  while (this->PendingCount > 0 && this->PendingCount < 3 && in != end)
+  {
+    if (this->PendingCount == 2)
+    {
+      char out[4];
+      encodeTriplet(this->Pending[0], this->Pending[1], *in++, out);
+      this->Encoded.insert(this->Encoded.end(), out, out + 4);
+      this->PendingCount = 0;
+      break;
+    }
+    this->Pending[this->PendingCount++] = *in++;
+  }
+  while (end - in >= 3)
+  {
+    if (this->Encoded.size() + 4 > kBufferCharacters && !this->flush())
+    {
+      return 0;
+    }
+    const std::size_t triplets =
+      std::min(static_cast<std::size_t>(end - in) / 3, (kBufferCharacters - this->Encoded.size()) / 4);
+    const std::size_t at = this->Encoded.size();
+    this->Encoded.resize(at + 4 * triplets);
+    char* out = this->Encoded.data() + at;
+    for (std::size_t t = 0; t < triplets; ++t, in += 3, out += 4)
+    {
+      encodeTriplet(in[0], in[1], in[2], out);
+    }
+  }
+  while (in != end)
+  {
+    this->Pending[this->PendingCount++] = *in++;
+  }
+  return 1;
+}
+
+int Base64Stream::EndWriting()
+{
+  if (this->PendingCount > 0)
+  {
+    // One byte left: two characters and "=="; two bytes: three and "=".
+    char out[4];
+    encodeTriplet(this->Pending[0], this->PendingCount == 2 ? this->Pending[1] : 0, 0, out);
+    out[3] = '=';
+    if (this->PendingCount == 1)
+    {
+      out[2] = '=';
+    }
+    this->Encoded.insert(this->Encoded.end(), out, out + 4);
+    this->PendingCount = 0;
+  }
+  return this->flush() ? 1 : 0;
+}
+
+XmlGridWriter::XmlGridWriter()
+{
+  vtkNew<Base64Stream> encoder;
+  this->SetDataStream(encoder);
+}
+
+} // namespace ruppert_mesh

@@ -1,0 +1,59 @@
+// XmlGridWriter — ruppert-mesh's .vtu writer: VTK's
+// vtkXMLUnstructuredGridWriter with a faster base64 encoder.
+//
+// The tool writes inline base64 ("binary" data mode; raw appended data
+// cannot be read by ParaView 5.11 with Debian 12's expat). VTK 9.2's
+// vtkBase64OutputStream encodes three bytes at a time and hands each four
+// characters to the ostream, a call per four characters: a third of the time
+// of writing a large mesh. Base64Stream encodes the same characters (RFC 4648,
+// '=' padding, no line breaks) into a 48 KB buffer and writes it whole.
+#pragma once
+
+#include "vtkOutputStream.h"
+#include "vtkXMLUnstructuredGridWriter.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace ruppert_mesh
+{
+
+class Base64Stream : public vtkOutputStream
+{
+public:
+  static Base64Stream* New();
+  vtkTypeMacro(Base64Stream, vtkOutputStream);
+  int StartWriting() override;
+  int Write(void const* data, std::size_t length) override;
+  int EndWriting() override;
+
+protected:
+  Base64Stream();
+  ~Base64Stream() override = default;
+
+private:
+  Base64Stream(const Base64Stream&) = delete;
+  void operator=(const Base64Stream&) = delete;
+  bool flush();
+
+  unsigned char Pending[2] = { 0, 0 }; // bytes of an unfinished triplet
+  std::size_t PendingCount = 0;
+  std::vector<char> Encoded; // characters not yet written
+};
+
+class XmlGridWriter : public vtkXMLUnstructuredGridWriter
+{
+public:
+  static XmlGridWriter* New();
+  vtkTypeMacro(XmlGridWriter, vtkXMLUnstructuredGridWriter);
+
+protected:
+  XmlGridWriter();
+  ~XmlGridWriter() override = default;
+
+private:
+  XmlGridWriter(const XmlGridWriter&) = delete;
+  void operator=(const XmlGridWriter&) = delete;
+};
+
+} // namespace ruppert_mesh
