@@ -391,6 +391,8 @@ void fillGrid(ruppert::MeshOutput& mesh, const vtkRuppertPlanarInput::PlanarGrap
   grid->GetPointData()->AddArray(inputIds);
 
   vtkFieldData* fieldData = grid->GetFieldData();
+  // Room for every array at once (AddArray grows the list one by one).
+  fieldData->AllocateArrays(static_cast<int>(ruppert::statisticTable().count) + 8);
   addStatistics(fieldData, mesh.stats, options);
   addRefusalPlaces(fieldData, mesh.stats, graph.frame);
   addPlaneAndEdges(fieldData, mesh, graph.frame);

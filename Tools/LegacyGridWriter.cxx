@@ -3,6 +3,11 @@
 
 #include "vtkByteSwap.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkInformation.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkObjectFactory.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
@@ -10,7 +15,9 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 namespace ruppert_mesh
@@ -70,6 +77,139 @@ bool writeCellTypes(ostream& stream, vtkUnsignedCharArray* types)
   return !stream.fail();
 }
 
+// The legacy type name of the arrays writeFieldArrays writes, or null.
+const char* legacyTypeName(vtkAbstractArray* array)
+{
+  switch (array->GetDataType())
+  {
+    case VTK_DOUBLE:
+      return "double";
+    case VTK_FLOAT:
+      return "float";
+    case VTK_INT:
+      return "int";
+    case VTK_UNSIGNED_CHAR:
+      return "unsigned_char";
+    case VTK_ID_TYPE:
+      return "vtkIdType"; // written as 32-bit ints, as VTK does
+    default:
+      return nullptr;
+  }
+}
+
+// Whether VTK would write `attributes` as one FIELD of plain arrays: no
+// active attribute (SCALARS, VECTORS, ...), every array of a type above,
+// named without characters VTK escapes, with no component names or
+// information (METADATA); and at least one array.
+bool plainFieldArrays(vtkDataSetAttributes* attributes)
+{
+  if (!attributes || attributes->GetNumberOfArrays() == 0)
+  {
+    return false;
+  }
+  for (int a = 0; a < vtkDataSetAttributes::NUM_ATTRIBUTES; ++a)
+  {
+    if (attributes->GetAbstractAttribute(a))
+    {
+      return false;
+    }
+  }
+  for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* array = attributes->GetAbstractArray(i);
+    const char* name = array ? array->GetName() : nullptr;
+    if (!name || !*name || !legacyTypeName(array) || !vtkDataArray::SafeDownCast(array) ||
+      array->HasAComponentName() || (array->HasInformation() && array->GetInformation()->GetNumberOfKeys() > 0))
+    {
+      return false;
+    }
+    for (const char* c = name; *c; ++c)
+    {
+      if (!std::isalnum(static_cast<unsigned char>(*c)) && *c != '_')
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// `label count` and the FIELD of plain arrays as VTK writes it, each array's
+// values big-endian through a small buffer (VTK writes them one at a time).
+template <typename T>
+bool writeValues(ostream& stream, vtkAbstractArray* array)
+{
+  const T* values = static_cast<const T*>(array->GetVoidPointer(0));
+  const vtkIdType count = array->GetNumberOfValues();
+  switch (array->GetDataType())
+  {
+    case VTK_ID_TYPE:
+      return writeBigEndian<vtkTypeInt32>(stream, values, count);
+    case VTK_UNSIGNED_CHAR:
+      stream.write(static_cast<const char*>(array->GetVoidPointer(0)), static_cast<std::streamsize>(count));
+      return !stream.fail();
+    default:
+      return writeBigEndian<T>(stream, values, count);
+  }
+}
+
+bool writeFieldArrays(ostream& stream, vtkDataSetAttributes* attributes, const char* label, vtkIdType count)
+{
+  stream << label << " " << count << "\n";
+  stream << "FIELD FieldData " << attributes->GetNumberOfArrays() << "\n";
+  for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* array = attributes->GetAbstractArray(i);
+    stream << array->GetName() << " " << array->GetNumberOfComponents() << " " << array->GetNumberOfTuples() << " "
+           << legacyTypeName(array) << "\n";
+    bool written = false;
+    switch (array->GetDataType())
+    {
+      case VTK_DOUBLE:
+        written = writeValues<double>(stream, array);
+        break;
+      case VTK_FLOAT:
+        written = writeValues<float>(stream, array);
+        break;
+      case VTK_INT:
+        written = writeValues<int>(stream, array);
+        break;
+      case VTK_UNSIGNED_CHAR:
+        written = writeValues<unsigned char>(stream, array);
+        break;
+      default:
+        written = writeValues<vtkIdType>(stream, array);
+        break;
+    }
+    stream << "\n";
+    if (!written || stream.fail())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// POINTS as VTK writes double or float points without metadata; false
+// (nothing written) for any other.
+bool plainPoints(vtkPoints* points)
+{
+  vtkDataArray* data = points ? points->GetData() : nullptr;
+  return data && (data->GetDataType() == VTK_DOUBLE || data->GetDataType() == VTK_FLOAT) &&
+    data->GetNumberOfComponents() == 3 && !data->HasAComponentName() &&
+    !(data->HasInformation() && data->GetInformation()->GetNumberOfKeys() > 0);
+}
+
+bool writePoints(ostream& stream, vtkPoints* points)
+{
+  vtkDataArray* data = points->GetData();
+  stream << "POINTS " << points->GetNumberOfPoints() << " " << legacyTypeName(data) << "\n";
+  const bool written = data->GetDataType() == VTK_DOUBLE ? writeValues<double>(stream, data)
+                                                         : writeValues<float>(stream, data);
+  stream << "\n";
+  return written && !stream.fail();
+}
+
 } // namespace
 
 void LegacyGridWriter::WriteData()
@@ -92,10 +232,11 @@ void LegacyGridWriter::WriteData()
   if (written)
   {
     *stream << "DATASET UNSTRUCTURED_GRID\n";
-    written = this->WriteDataSetData(stream, input) && this->WritePoints(stream, input->GetPoints()) &&
+    written = this->WriteDataSetData(stream, input) && (plainPoints(input->GetPoints()) ? writePoints(*stream, input->GetPoints())
+                                         : this->WritePoints(stream, input->GetPoints()) != 0) &&
       (ids32 ? writeCells<vtkTypeInt32Array>(*stream, cells) : writeCells<vtkTypeInt64Array>(*stream, cells)) &&
-      writeCellTypes(*stream, input->GetCellTypesArray()) && this->WriteCellData(stream, input) &&
-      this->WritePointData(stream, input);
+      writeCellTypes(*stream, input->GetCellTypesArray()) && this->writeAttributes(stream, input, true) &&
+      this->writeAttributes(stream, input, false);
   }
   if (!written)
   {
@@ -105,6 +246,18 @@ void LegacyGridWriter::WriteData()
     return;
   }
   this->CloseVTKFile(stream);
+}
+
+bool LegacyGridWriter::writeAttributes(ostream* stream, vtkUnstructuredGrid* grid, bool cells)
+{
+  vtkDataSetAttributes* attributes =
+    cells ? static_cast<vtkDataSetAttributes*>(grid->GetCellData()) : grid->GetPointData();
+  if (!plainFieldArrays(attributes))
+  {
+    return cells ? this->WriteCellData(stream, grid) != 0 : this->WritePointData(stream, grid) != 0;
+  }
+  return cells ? writeFieldArrays(*stream, attributes, "CELL_DATA", grid->GetNumberOfCells())
+               : writeFieldArrays(*stream, attributes, "POINT_DATA", grid->GetNumberOfPoints());
 }
 
 } // namespace ruppert_mesh

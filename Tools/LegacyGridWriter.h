@@ -7,13 +7,18 @@
 // array: 36 bytes per triangle on top of the mesh, and a second at 7 M
 // triangles. This writer writes the same bytes — OFFSETS and CONNECTIVITY
 // as big-endian vtktypeint64, CELL_TYPES as big-endian int32 — straight
-// from the grid's offsets, connectivity and types through a small buffer.
-// The header, points, field, cell and point data are VTK's own code; ASCII
-// files, polyhedra and cell arrays of other types than 32- or 64-bit
-// integers go to VTK's writer whole.
+// from the grid's offsets, connectivity and types through a small buffer;
+// and cell and point data made of plain arrays (double, float, int,
+// unsigned char, vtkIdType; no active attribute, no metadata), which VTK
+// writes one value per ostream call, in blocks, and so the points. The
+// header and field data are VTK's own code, as are cell and point data of any other
+// kind; ASCII files, polyhedra and cell arrays of other types than 32- or
+// 64-bit integers go to VTK's writer whole.
 #pragma once
 
 #include "vtkUnstructuredGridWriter.h"
+
+class vtkUnstructuredGrid;
 
 namespace ruppert_mesh
 {
@@ -30,6 +35,10 @@ protected:
   void WriteData() override;
 
 private:
+  // The cell or point data: as one FIELD of plain arrays (see the .cxx), or
+  // by VTK's writer when they are anything else.
+  bool writeAttributes(ostream* stream, vtkUnstructuredGrid* grid, bool cells);
+
   LegacyGridWriter(const LegacyGridWriter&) = delete;
   void operator=(const LegacyGridWriter&) = delete;
 };

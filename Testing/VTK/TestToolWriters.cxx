@@ -12,6 +12,8 @@
 #include "MeshVerifier.h"
 
 #include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkPointData.h"
 #include "vtkNew.h"
 #include "vtkRuppertMeshFilter.h"
 #include "vtkSmartPointer.h"
@@ -98,8 +100,22 @@ TEST(LegacyGridWriter, WritesVtksBytesAndTheMeshReadsBack)
   input.polygon(outer);
   input.square(0.4, 0.4, 0.6, 0.6, hole);
   input.polygon(hole);
-  for (bool quadratic : { false, true })
+  // A point array the mesh carries: as a plain array (written in blocks)
+  // and as the active scalars (VTK's writer writes the point data).
+  vtkNew<vtkDoubleArray> f;
+  f->SetName("f");
+  for (vtkIdType i = 0; i < input.polyData->GetNumberOfPoints(); ++i)
   {
+    f->InsertNextValue(0.25 * static_cast<double>(i));
+  }
+  input.polyData->GetPointData()->AddArray(f);
+  for (int run = 0; run < 3; ++run)
+  {
+    const bool quadratic = run == 1;
+    if (run == 2)
+    {
+      input.polyData->GetPointData()->SetScalars(f);
+    }
     vtkNew<vtkRuppertMeshFilter> filter;
     filter->SetInputData(input.polyData);
     filter->SetMinimumAngle(30.0);
@@ -108,10 +124,12 @@ TEST(LegacyGridWriter, WritesVtksBytesAndTheMeshReadsBack)
     filter->Update();
     vtkUnstructuredGrid* grid = filter->GetOutput();
     ASSERT_GT(grid->GetNumberOfCells(), 500);
-    expectSameFile(grid, quadratic ? "writer-quadratic" : "writer-linear");
-    expectSameXmlFile(grid, quadratic ? "xml-quadratic-lz4" : "xml-linear-lz4", true);
-    expectSameXmlFile(grid, quadratic ? "xml-quadratic" : "xml-linear", false);
-    if (quadratic)
+    ASSERT_NE(grid->GetPointData()->GetArray("f"), nullptr);
+    const char* names[3] = { "linear", "quadratic", "scalars" };
+    expectSameFile(grid, (std::string("writer-") + names[run]).c_str());
+    expectSameXmlFile(grid, (std::string("xml-lz4-") + names[run]).c_str(), true);
+    expectSameXmlFile(grid, (std::string("xml-") + names[run]).c_str(), false);
+    if (run != 0)
     {
       continue;
     }
