@@ -1,10 +1,20 @@
 // XmlGridWriter.cxx — see the header.
 #include "XmlGridWriter.h"
 
+#include "vtkAOSDataArrayTemplate.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ruppert_mesh
 {
@@ -27,7 +37,105 @@ inline void encodeTriplet(unsigned char a, unsigned char b, unsigned char c, cha
   out[3] = kAlphabet[c & 0x3f];
 }
 
+// Per-component ranges and, for several components, the range of the
+// Euclidean norm (its square's range, then square roots), NaN skipped.
+template <typename T>
+void cacheTypedRanges(vtkAOSDataArrayTemplate<T>* array)
+{
+  const int components = array->GetNumberOfComponents();
+  const vtkIdType tuples = array->GetNumberOfTuples();
+  const T* values = array->GetPointer(0);
+  std::vector<double> ranges(2 * static_cast<std::size_t>(components));
+  for (int c = 0; c < components; ++c)
+  {
+    ranges[2 * c] = VTK_DOUBLE_MAX;
+    ranges[2 * c + 1] = VTK_DOUBLE_MIN;
+  }
+  double norm[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
+  for (vtkIdType t = 0; t < tuples; ++t)
+  {
+    double squared = 0.0;
+    for (int c = 0; c < components; ++c)
+    {
+      const double v = static_cast<double>(values[t * components + c]);
+      squared += v * v;
+      if (!std::isnan(v))
+      {
+        ranges[2 * c] = std::min(ranges[2 * c], v);
+        ranges[2 * c + 1] = std::max(ranges[2 * c + 1], v);
+      }
+    }
+    if (!std::isnan(squared))
+    {
+      norm[0] = std::min(norm[0], squared);
+      norm[1] = std::max(norm[1], squared);
+    }
+  }
+  vtkInformation* info = array->GetInformation();
+  vtkNew<vtkInformationVector> perComponent;
+  perComponent->SetNumberOfInformationObjects(components);
+  for (int c = 0; c < components; ++c)
+  {
+    perComponent->GetInformationObject(c)->Set(vtkDataArray::COMPONENT_RANGE(), &ranges[2 * c], 2);
+  }
+  info->Set(vtkAbstractArray::PER_COMPONENT(), perComponent);
+  if (components > 1 && norm[0] <= norm[1])
+  {
+    const double range[2] = { std::sqrt(norm[0]), std::sqrt(norm[1]) };
+    info->Set(vtkDataArray::L2_NORM_RANGE(), range, 2);
+  }
+}
+
+void cacheArrayRange(vtkDataArray* array)
+{
+  if (!array || array->GetNumberOfTuples() == 0)
+  {
+    return;
+  }
+  if (auto* d = vtkAOSDataArrayTemplate<double>::FastDownCast(array))
+  {
+    cacheTypedRanges(d);
+  }
+  else if (auto* f = vtkAOSDataArrayTemplate<float>::FastDownCast(array))
+  {
+    cacheTypedRanges(f);
+  }
+  else if (auto* i = vtkAOSDataArrayTemplate<int>::FastDownCast(array))
+  {
+    cacheTypedRanges(i);
+  }
+  else if (auto* l = vtkAOSDataArrayTemplate<long long>::FastDownCast(array))
+  {
+    cacheTypedRanges(l);
+  }
+  else if (auto* u = vtkAOSDataArrayTemplate<unsigned char>::FastDownCast(array))
+  {
+    cacheTypedRanges(u);
+  }
+}
+
 } // namespace
+
+void cacheRanges(vtkUnstructuredGrid* grid)
+{
+  for (vtkDataSetAttributes* attributes :
+    { static_cast<vtkDataSetAttributes*>(grid->GetPointData()), static_cast<vtkDataSetAttributes*>(grid->GetCellData()) })
+  {
+    for (int a = 0; a < attributes->GetNumberOfArrays(); ++a)
+    {
+      cacheArrayRange(attributes->GetArray(a));
+    }
+  }
+  if (grid->GetPoints())
+  {
+    cacheArrayRange(grid->GetPoints()->GetData());
+  }
+  if (grid->GetCells())
+  {
+    cacheArrayRange(grid->GetCells()->GetConnectivityArray());
+  }
+  cacheArrayRange(grid->GetCellTypesArray());
+}
 
 Base64Stream::Base64Stream()
 {

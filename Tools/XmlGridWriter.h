@@ -15,6 +15,8 @@
 #include <cstddef>
 #include <vector>
 
+class vtkUnstructuredGrid;
+
 namespace ruppert_mesh
 {
 
@@ -55,5 +57,14 @@ private:
   XmlGridWriter(const XmlGridWriter&) = delete;
   void operator=(const XmlGridWriter&) = delete;
 };
+
+// The value ranges the XML writer writes (RangeMin, RangeMax) of the
+// grid's point and cell arrays, points and connectivity, computed in one
+// typed pass each and cached in the arrays' information, where
+// vtkDataArray::GetRange finds them: VTK 9.2 computes them through its
+// generic range machinery, half the time of writing a large mesh. The
+// values are VTK's (component ranges skipping NaN, the Euclidean norm's
+// range for arrays of several components).
+void cacheRanges(vtkUnstructuredGrid* grid);
 
 } // namespace ruppert_mesh

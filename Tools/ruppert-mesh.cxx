@@ -94,6 +94,7 @@ bool writeMesh(vtkUnstructuredGrid* mesh, const Options& options, ProgressLine& 
     // that mode could not be opened in ParaView on the very machine we target.
     writer->SetDataModeToBinary();
     writer->SetCompressorTypeToLZ4(); // several times faster than zlib on big meshes
+    cacheRanges(mesh);                // the RangeMin/RangeMax the writer writes, in one pass
     if (!options.quiet)
     {
       progress.watch(writer, "writing");

@@ -3,7 +3,7 @@
 // vtkUnstructuredGridWriter, for linear and quadratic meshes and for 32- and
 // 64-bit cell arrays; the .vtu writer with its own base64 encoder
 // (Tools/XmlGridWriter.h) those of vtkXMLUnstructuredGridWriter, compressed
-// or not. The file read back is the mesh, which the independent verifier
+// or not, with the ranges cacheRanges computed. The file read back is the mesh, which the independent verifier
 // checks.
 #include "LegacyGridWriter.h"
 #include "XmlGridWriter.h"
@@ -70,11 +70,15 @@ void expectSameXmlFile(vtkUnstructuredGrid* grid, const char* name, bool lz4)
 {
   const std::string theirs = outputPath((std::string(name) + "-vtk.vtu").c_str());
   const std::string ours = outputPath((std::string(name) + "-ours.vtu").c_str());
+  // Ours first, on a copy whose ranges only cacheRanges computed.
+  vtkNew<vtkUnstructuredGrid> copy;
+  copy->DeepCopy(grid);
+  ruppert_mesh::cacheRanges(copy);
   vtkNew<vtkXMLUnstructuredGridWriter> reference;
   vtkNew<ruppert_mesh::XmlGridWriter> writer;
-  for (vtkXMLUnstructuredGridWriter* w : { reference.Get(), static_cast<vtkXMLUnstructuredGridWriter*>(writer) })
+  for (vtkXMLUnstructuredGridWriter* w : { static_cast<vtkXMLUnstructuredGridWriter*>(writer), reference.Get() })
   {
-    w->SetInputData(grid);
+    w->SetInputData(w == reference.Get() ? grid : copy.Get());
     w->SetFileName((w == reference.Get() ? theirs : ours).c_str());
     w->SetDataModeToBinary();
     if (lz4)
