@@ -17,6 +17,11 @@ endfunction()
 
 ruppert_vtk_gtest(TestRuppertMeshFilter MeshVerifier)
 
+# How the output arrays are made (issue 22): the triangle measures' own
+# arctangent and the engine's vectors adopted by VTK arrays (the private
+# headers Filters/vtkRuppertTriangleQuality.h, vtkRuppertAdoptedArrays.h).
+ruppert_vtk_gtest(TestOutputArrays MeshVerifier)
+
 # QuadraticTriangles: the filter's option and the conversion behind it (whose
 # private header, Filters/vtkRuppertQuadraticTriangles.h, the test includes).
 ruppert_vtk_gtest(TestQuadraticTriangles)
@@ -44,6 +49,9 @@ ruppert_vtk_gtest(TestRefinementOptions MeshVerifier)
 # does not see.
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 ruppert_vtk_gtest(TestToolReport RuppertMeshTool MeshVerifier nlohmann_json::nlohmann_json)
+
+# ruppert-mesh's legacy writer (Tools/LegacyGridWriter.h) against VTK's.
+ruppert_vtk_gtest(TestToolWriters RuppertMeshTool MeshVerifier VTK::IOLegacy)
 
 # The reader test compares against the engine's own parser, so it links the
 # engine directly too.
