@@ -12,6 +12,7 @@
 // (and several meshes can be made at once from a thread pool). The engine's
 // progress callback takes the GIL back briefly to look for a pending signal:
 // Ctrl-C aborts the run and raises KeyboardInterrupt.
+#include "NumpyArrays.h"
 #include "PointLocation.h"
 
 #include "MeshOptionTable.h"
@@ -38,20 +39,12 @@ namespace nb = nanobind;
 namespace
 {
 
-using PointArray = nb::ndarray<const double, nb::shape<-1, 2>, nb::c_contig, nb::device::cpu>;
-using PairArray = nb::ndarray<const std::uint32_t, nb::shape<-1, 2>, nb::c_contig, nb::device::cpu>;
-using TripleArray = nb::ndarray<const std::uint32_t, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
-using RegionArray = nb::ndarray<const double, nb::shape<-1, 4>, nb::c_contig, nb::device::cpu>;
-using ValueArray = nb::ndarray<const double, nb::shape<-1>, nb::c_contig, nb::device::cpu>;
-
-// A numpy array of the given shape owning `values` (moved, not copied).
-template <typename T>
-nb::ndarray<nb::numpy, T> toNumpy(std::vector<T>&& values, std::initializer_list<std::size_t> shape)
-{
-  auto* owned = new std::vector<T>(std::move(values));
-  nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<T>*>(p); });
-  return nb::ndarray<nb::numpy, T>(owned->data(), shape, owner);
-}
+using ruppert::python::PairArray;
+using ruppert::python::PointArray;
+using ruppert::python::RegionArray;
+using ruppert::python::TripleArray;
+using ruppert::python::ValueArray;
+using ruppert::python::toNumpy;
 
 template <typename Array>
 auto flatten(const Array& array, std::size_t width)
@@ -425,6 +418,7 @@ NB_MODULE(_core, m)
   m.def("vertex_kinds", &vertexKinds, "The names of the engine's VertexKind values, by value.");
   m.def("locate", &locate, nb::arg("points"), nb::arg("triangles"), nb::arg("queries"),
     "For each query, the index of the triangle holding it (-1 if none) and its barycentric coordinates.");
+  ruppert::python::defineTriangleFunctions(m);
   m.def("read_poly", &readPoly, nb::arg("path"),
     "A Triangle .poly or .node file as a dict of arrays (triangle's keys, 0-based). ValueError when malformed.");
 }

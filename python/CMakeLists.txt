@@ -21,7 +21,12 @@ find_package(nanobind CONFIG REQUIRED)
 nanobind_add_module(_core NB_STATIC
   Binding.cxx
   PointLocation.cxx
+  TriangleBinding.cxx
+  TriangleOutput.cxx
 )
+# The segments' order compares dot products numpy used to make: the same
+# roundings, no fused multiply-adds.
+set_source_files_properties(TriangleOutput.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(_core PRIVATE RuppertEngine)
 # TriangleValueLookup.h (the per-triangle area bounds' field) is one of the
 # engine's private headers: its folder by name (Filters/Engine/CMakeLists.txt).

@@ -4,6 +4,7 @@
 Usage:
   faces_bench.py [--build DIR] [--sizes 100,1k,10k,100k,1M] [--with-10m] [--repeat N]
                  [--faces LIST] [--output FILE.md] [--check]
+  faces_bench.py --doc-inputs [--build DIR] [--switches pq30] [--rounds N] [--output FILE.md]
 
 The input is the unit square with the square hole [0.4, 0.6]^2 (area 0.96),
 minimum angle 30 degrees, the area bound 1.44 / N for about N triangles.
@@ -32,6 +33,16 @@ the process that many times, the Python and pvbatch faces repeat the call in
 one process. Columns: vs Triangle = Triangle's seconds / this row's (> 1: we
 are faster); x floor = this row's seconds / the floor's (triangle, no
 switches); B/tri = peak RSS / triangles.
+
+--doc-inputs: instead, Triangle's documentation inputs (every triangle.get_data
+name without a numbered suffix: A, face, square_circle_hole, ...) through
+ruppertmesh.triangulate(tri, SWITCHES) and triangle.triangulate(tri, SWITCHES)
+in one venv process, the two calls alternating for --rounds rounds (at most
+10 s an input, at least 5 rounds; best of each: the machine's noise hits both alike). Columns: triangles of each,
+microseconds of each, ratio = Triangle's / ours (> 1: we are faster). An input
+our engine refuses (box: every face is a hole, which Triangle leaves empty)
+shows the error. An input of vertices only is run without p (with p Triangle
+eats every triangle of a set of points).
 
 --check (ctest's Benchmark.FacesSmoke): exit 1 unless every face gave a mesh
 with triangles; nothing about times.
@@ -126,6 +137,85 @@ def python_worker(face, area, repeat, points_file):
     if face == "mesh" and not os.path.exists(points_file):
         np.save(points_file, np.ascontiguousarray(result.points))
     print(json.dumps({"triangles": int(count(result)), "seconds": best}))
+
+
+DOC_SUFFIXES = (".node", ".poly")
+DOC_BUDGET_SECONDS = 10   # per input, after at least 5 rounds
+
+
+def doc_input_names():
+    """triangle.get_data's inputs that are not outputs of Triangle (no .1, .2, .v in the name)."""
+    import triangle
+    folder = os.path.join(os.path.dirname(triangle.__file__), "data")
+    return sorted({f[:-5] for f in os.listdir(folder) if f.endswith(DOC_SUFFIXES) and "." not in f[:-5]})
+
+
+def doc_inputs_worker(given, rounds):
+    """In the venv: one JSON line per documentation input, ours and Triangle's calls interleaved."""
+    import ruppertmesh
+    import triangle
+
+    for name in doc_input_names():
+        switches = given
+        tri = triangle.get_data(name)
+        if "segments" not in tri:
+            switches = switches.replace("p", "")  # vertices only: Triangle's p would eat every triangle
+        row = {"name": name, "switches": switches}
+        calls = {"ours": lambda: ruppertmesh.triangulate(tri, switches),  # noqa: E731
+                 "triangle": lambda: triangle.triangulate(tri, switches)}  # noqa: E731
+        try:
+            for key, call in calls.items():
+                row[key + "_triangles"] = len(call().get("triangles", ()))  # warm up; Triangle may eat all
+        except ValueError as error:
+            row["error"] = str(error)
+            print(json.dumps(row), flush=True)
+            continue
+        best = {key: float("inf") for key in calls}
+        begun = time.perf_counter()
+        for done in range(rounds):
+            if done >= 5 and time.perf_counter() - begun > DOC_BUDGET_SECONDS:
+                break  # greenland: a few rounds are plenty
+            for key, call in calls.items():
+                start = time.perf_counter()
+                call()
+                best[key] = min(best[key], time.perf_counter() - start)
+        row.update({key + "_seconds": s for key, s in best.items()})
+        print(json.dumps(row), flush=True)
+
+
+def doc_inputs_table(rows):
+    lines = ["| input | switches | triangles (ours / Triangle) | ours us | Triangle us | Triangle / ours |",
+             "|---|---|---|---|---|---|"]
+    for r in rows:
+        if "error" in r:
+            lines.append("| %s | %s | %s | | | |" % (r["name"], r["switches"], r["error"][:80]))
+            continue
+        lines.append("| %s | %s | %d / %d | %.1f | %.1f | %.2f |" % (
+            r["name"], r["switches"], r["ours_triangles"], r["triangle_triangles"], r["ours_seconds"] * 1e6,
+            r["triangle_seconds"] * 1e6, r["triangle_seconds"] / r["ours_seconds"]))
+    return lines
+
+
+def run_doc_inputs(args, python):
+    """--doc-inputs: the table of Triangle's documentation inputs (Markdown on stdout)."""
+    cmd = [python, os.path.abspath(__file__), "--doc-inputs-worker", args.switches, str(args.rounds)]
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
+    if done.returncode != 0:
+        print(done.stderr, file=sys.stderr)
+        return 1
+    rows = [json.loads(line) for line in done.stdout.splitlines() if line.startswith("{")]
+    text = "\n".join(["# ruppertmesh.triangulate vs triangle.triangulate on Triangle's documentation inputs", "",
+                      "- machine: %s; date %s UTC; load average (1 min) %.2f" % (
+                          machine(), datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M"),
+                          os.getloadavg()[0]),
+                      "- command: `%s`" % " ".join(["Testing/Benchmarks/faces_bench.py"] + sys.argv[1:]),
+                      "- one venv process, the two calls alternating, best of %d each (microseconds)" % args.rounds,
+                      ""] + doc_inputs_table(rows)) + "\n"
+    print(text)
+    if args.output:
+        with open(args.output, "w") as f:
+            f.write(text)
+    return 0
 
 
 def pvbatch_worker(plugin, area, repeat):
@@ -298,12 +388,20 @@ def main():
     parser.add_argument("--timeout", type=float, default=600, help="seconds per process")
     parser.add_argument("--output", help="also write the Markdown here")
     parser.add_argument("--check", action="store_true", help="exit 1 unless every face gave a mesh")
+    parser.add_argument("--doc-inputs", action="store_true",
+                        help="time triangulate against Triangle on triangle.get_data's inputs instead")
+    parser.add_argument("--switches", default="pq30", help="--doc-inputs: Triangle's switches (default pq30)")
+    parser.add_argument("--rounds", type=int, default=300, help="--doc-inputs: best of N interleaved calls")
     parser.add_argument("--python-worker", nargs=4, help=argparse.SUPPRESS)
+    parser.add_argument("--doc-inputs-worker", nargs=2, help=argparse.SUPPRESS)
     parser.add_argument("--pvbatch-worker", nargs=3, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.python_worker:
         face, area, repeat, points_file = args.python_worker
         python_worker(face, float(area), int(repeat), points_file)
+        return 0
+    if args.doc_inputs_worker:
+        doc_inputs_worker(args.doc_inputs_worker[0], int(args.doc_inputs_worker[1]))
         return 0
     if args.pvbatch_worker:
         plugin, area, repeat = args.pvbatch_worker
@@ -317,6 +415,8 @@ def main():
              "pvbatch": args.pvbatch,
              "plugin": args.plugin or os.path.join(build, "lib", "paraview-5.11", "plugins", "RuppertMesh",
                                                    "RuppertMesh.so")}
+    if args.doc_inputs:
+        return run_doc_inputs(args, tools["python"])
     faces = [f for f in args.faces.split(",") if f]
     unknown = [f for f in faces if f not in ALL_FACES]
     labels = [s for s in args.sizes.split(",") if s]

@@ -142,8 +142,17 @@ def rows_array(values, name, count, dtype, what="rows"):
     return array
 
 
-def indices_out(array):
-    """Engine indices (uint32) as int32 when they fit, else int64; kNoVertex becomes -1."""
+def indices_out(array, below=None):
+    """Engine indices (uint32) as int32 when they fit, else int64; kNoVertex
+    becomes -1. below: a bound every index other than kNoVertex is under
+    (None: look). When they fit, the engine's buffer itself is returned as
+    int32 (no copy): an index below 2**31 has the same bits, and kNoVertex's
+    are -1's."""
+    if below is None:
+        used = array[array != NO_VERTEX]
+        below = int(used.max()) + 1 if used.size else 0
+    if below <= 2**31:
+        return array.view(np.int32)
     wide = array.astype(np.int64)
     wide[array == NO_VERTEX] = -1
     if wide.size == 0 or wide.max() < 2**31:

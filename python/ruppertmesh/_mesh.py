@@ -35,12 +35,13 @@ class MeshResult:
 
     def __init__(self, raw):
         self.points = raw["points"]
-        self.triangles = _engine.indices_out(raw["triangles"])
-        self.segments = _engine.indices_out(raw["segment_edges"])
+        vertices = len(self.points)  # every vertex index is below it
+        self.triangles = _engine.indices_out(raw["triangles"], vertices)
+        self.segments = _engine.indices_out(raw["segment_edges"], vertices)
         self.segment_input = _engine.indices_out(raw["segment_edge_input"])
         self.vertex_kinds = raw["vertex_kinds"]
         self.region = raw["region"]
-        self.input_point_to_vertex = _engine.indices_out(raw["input_point_to_vertex"])
+        self.input_point_to_vertex = _engine.indices_out(raw["input_point_to_vertex"], vertices)
         self.stats = raw["stats"]
         self.warnings = list(raw["warnings"])
         self._quality = None

@@ -42,8 +42,7 @@ import re
 
 import numpy as np
 
-from . import _engine
-from . import _refine
+from . import _core, _engine, _refine
 from ._attributes import interpolate_vertex_attributes
 
 # One switch: its letter and, for q, a, S and o, the number that may follow.
@@ -97,114 +96,90 @@ def _column(values, name, count, dtype):
     return _engine.rows_array(values, name, count, dtype)
 
 
-def _edge_table(triangles, vertex_count):
-    """The mesh's edges: unique (a < b) pairs, for every triangle side (t, i)
-    (the side opposite corner i) its edge id, and per edge the count of
-    triangles on it (1: the boundary)."""
-    a = triangles[:, [1, 2, 0]].astype(np.int64)
-    b = triangles[:, [2, 0, 1]].astype(np.int64)
-    keys = np.minimum(a, b) * vertex_count + np.maximum(a, b)
-    unique, side_edge, count = np.unique(keys.ravel(), return_inverse=True, return_counts=True)
-    edges = np.stack([unique // vertex_count, unique % vertex_count], axis=1)
-    return edges, side_edge.reshape(-1, 3), count
+def _markers(tri, key, count):
+    """tri[key] (one marker a row) as a contiguous int64 vector; empty when not given."""
+    if tri.get(key) is None:
+        return _NO_MARKERS
+    return np.ascontiguousarray(_column(tri[key], key, count, np.int64)[:, 0])
 
 
-def _neighbors(side_edge):
-    """neighbors[t, i]: the triangle across the side opposite corner i, -1 at the boundary."""
-    flat = side_edge.ravel()
-    order = np.argsort(flat, kind="stable")
-    neighbors = np.full(flat.shape, -1, dtype=np.int64)
-    pair = flat[order[1:]] == flat[order[:-1]]
-    first, second = order[:-1][pair], order[1:][pair]
-    neighbors[first] = second // 3
-    neighbors[second] = first // 3
-    return neighbors.reshape(-1, 3).astype(np.int32)
+# Parsed switch strings (parse_switches is a pure function of the string;
+# triangulate only reads the dict): most programs use a handful.
+_PARSED = {}
+_NO_MARKERS = np.zeros(0, dtype=np.int64)
+_NO_TABLE = np.zeros((0, 0))
+_NO_SEGMENTS = np.zeros((0, 2), dtype=np.uint32)
 
 
-def _keys(pairs, vertex_count):
-    pairs = pairs.astype(np.int64)
-    return np.minimum(pairs[:, 0], pairs[:, 1]) * vertex_count + np.maximum(pairs[:, 0], pairs[:, 1])
-
-
-def _first_input_point(to_vertex, vertex_count):
-    """For each engine vertex, the first input point that became it (-1: a Steiner point)."""
-    first = np.full(vertex_count, -1, dtype=np.int64)
-    inside = np.flatnonzero(to_vertex != _engine.NO_VERTEX)
-    vertex, at = np.unique(to_vertex[inside], return_index=True)
-    first[vertex] = inside[at]
-    return first
-
-
-def _segments_in_input_order(raw, vertices, segments):
-    """The pieces of the input segments ordered as Triangle lists them: by
-    input segment, along it from its first end, each piece pointing the
-    segment's way (an unrefined segment comes out as it went in)."""
-    seg = raw["segment_edges"].astype(np.int64).reshape(-1, 2)
-    seg_input = raw["segment_edge_input"].astype(np.int64)
-    if len(seg) == 0:
-        return seg, seg_input
-    points = raw["points"]
-    ends = segments.astype(np.int64)[seg_input]
-    start, direction = vertices[ends[:, 0]], vertices[ends[:, 1]] - vertices[ends[:, 0]]
-    along = [((points[seg[:, k]] - start) * direction).sum(axis=1) for k in (0, 1)]
-    seg = np.where((along[0] <= along[1])[:, None], seg, seg[:, ::-1])
-    order = np.lexsort((np.minimum(along[0], along[1]), seg_input))
-    return seg[order], seg_input[order]
-
-
-def _vertex_markers(vertex_count, input_markers, seg, seg_input, seg_marker, boundary_edges):
-    """Triangle's vertex markers: an input vertex's nonzero marker; else the
-    nonzero marker of a segment through the vertex (the first such segment in
-    input order); else 1 on the mesh's boundary, 0 inside."""
-    markers = np.zeros(vertex_count, dtype=np.int64)
-    markers[:len(input_markers)] = input_markers
-    if len(seg):
-        # Hull edges (c) come after every input segment.
-        rank = np.concatenate([seg_input, np.full(len(seg) - len(seg_input), len(seg_input))])
-        by_input = np.argsort(rank, kind="stable")
-        ends = seg[by_input].ravel()
-        marks = np.repeat(seg_marker[by_input], 2)
-        nonzero = marks != 0
-        vertex, first_at = np.unique(ends[nonzero], return_index=True)
-        unset = markers[vertex] == 0
-        markers[vertex[unset]] = marks[nonzero][first_at[unset]]
-    boundary = np.unique(boundary_edges)
-    markers[boundary] = np.where(markers[boundary] == 0, 1, markers[boundary])
-    return markers
+def _switches(opts):
+    sw = _PARSED.get(opts) if isinstance(opts, str) else None
+    if sw is None:
+        sw = parse_switches(opts)
+        if len(_PARSED) < 256:
+            _PARSED[opts] = sw
+    return sw
 
 
 def triangulate(tri, opts=""):
     """Triangulate the dictionary `tri` as PyPI triangle's
     triangle.triangulate(tri, opts) does (module docstring: keys, switches,
     differences). Returns a new dictionary of numpy arrays."""
-    sw = parse_switches(opts)
+    sw = _switches(opts)
     if "vertices" not in tri:
         raise ValueError("tri: the key 'vertices' is required")
     vertices = _engine.points_array(tri["vertices"], "vertices", allow_empty=False)
     n_in = len(vertices)
     attributes = None
     if tri.get("vertex_attributes") is not None:
-        attributes = _column(tri["vertex_attributes"], "vertex_attributes", n_in, np.float64)
-    vertex_markers_in = np.zeros(n_in, dtype=np.int64)
-    if tri.get("vertex_markers") is not None:
-        vertex_markers_in = _column(tri["vertex_markers"], "vertex_markers", n_in, np.int64)[:, 0]
+        attributes = np.ascontiguousarray(_column(tri["vertex_attributes"], "vertex_attributes", n_in, np.float64))
+    vertex_markers = _markers(tri, "vertex_markers", n_in)
 
-    segments = holes = regions = None
-    segment_markers_in = None
-    prepared = None
+    segments, holes, segment_markers = _NO_SEGMENTS, None, _NO_MARKERS
     if sw["r"]:
         raw, prepared = _refine_mesh(tri, sw, vertices)
-        segments = prepared.segments
+        segments = np.ascontiguousarray(prepared.segments, dtype=np.uint32)
+        output_count = prepared.output_count
         if sw["p"]:
             holes = _engine.points_array(tri.get("holes"), "holes")
-            segment_markers_in = np.zeros(len(segments), dtype=np.int64)
+            segment_markers = np.zeros(len(segments), dtype=np.int64)
             if tri.get("segment_markers") is not None:
-                segment_markers_in[:prepared.segment_count] = _column(
-                    tri["segment_markers"], "segment_markers", prepared.segment_count, np.int64)[:, 0]
-    elif sw["p"]:
-        segments = _engine.index_array(tri.get("segments"), "segments", n_in)
-        if tri.get("segment_markers") is not None:
-            segment_markers_in = _column(tri["segment_markers"], "segment_markers", len(segments), np.int64)[:, 0]
+                segment_markers[:prepared.segment_count] = _markers(tri, "segment_markers", prepared.segment_count)
+        mesh_attributes = None if attributes is None else \
+            _refine.vertex_attributes(vertices, prepared.triangles, attributes, raw)
+        triangle_attributes = None if prepared.attributes is None else \
+            prepared.attributes[prepared.first[raw["component"]]]  # each new triangle lies in one set
+    else:
+        raw, segments, holes, regions = _mesh_pslg(tri, sw, vertices)
+        output_count = len(segments)
+        if sw["p"]:
+            segment_markers = _markers(tri, "segment_markers", len(segments))
+        mesh_attributes = None if attributes is None else \
+            interpolate_vertex_attributes(vertices, segments, attributes, raw)
+        triangle_attributes = raw["region"].reshape(-1, 1) if sw["A"] and regions is not None and len(regions) \
+            else None
+
+    # Triangle's numbering, edges, segments, markers, neighbours and o2
+    # nodes in one pass in C++ (TriangleOutput.h).
+    hull = sw["c"] and not sw["r"]
+    out = _core.triangle_output(
+        vertices, segments, vertex_markers, segment_markers,
+        _NO_TABLE if attributes is None else attributes, _NO_TABLE if attributes is None else mesh_attributes,
+        raw["points"], raw["triangles"], raw["segment_edges"], raw["segment_edge_input"],
+        raw["input_point_to_vertex"], output_count, sw["p"] or hull, hull, sw["e"], sw["o2"], sw["n"],
+        triangle_attributes)
+    if sw["p"] and tri.get("holes") is not None and len(holes):
+        out["holes"] = holes.copy()
+    if sw["p"] and tri.get("regions") is not None:
+        out["regions"] = np.array(tri["regions"], dtype=np.float64, ndmin=2)
+    return out
+
+
+def _mesh_pslg(tri, sw, vertices):
+    """The engine's raw output for tri as a PSLG (no r), and the segments,
+    holes and regions it was given."""
+    segments, holes, regions = _NO_SEGMENTS, None, None
+    if sw["p"]:
+        segments = _engine.index_array(tri.get("segments"), "segments", len(vertices))
         holes = _engine.points_array(tri.get("holes"), "holes")
         if tri.get("regions") is not None and (sw["A"] or sw["a_regions"]):
             regions = _engine.regions_array(tri["regions"])
@@ -212,104 +187,12 @@ def triangulate(tri, opts=""):
                 regions[:, 2] = 0.0
             if not sw["a_regions"]:
                 regions[:, 3] = 0.0
-    if not sw["r"]:
-        domain = "hull" if (sw["c"] or not sw["p"]) else "interior"
-        refine = sw["q"] is not None or sw["a"] is not None or (regions is not None and (regions[:, 3] > 0).any())
-        raw = _engine.run(vertices, segments, holes, regions, min_angle=sw["q"] or 0.0, max_area=sw["a"],
-                          max_steiner=sw["S"], domain=domain, hole_rule="seeds", conforming=sw["D"],
-                          refine=refine, segment_splitting=_SPLITTING[sw["Y"]])
-
-    # Triangle's numbering: vertex i < len(vertices) is input vertex i (also
-    # when it is outside the domain or a duplicate, then in no triangle), the
-    # Steiner points follow in the engine's order.
-    to_vertex = raw["input_point_to_vertex"].astype(np.int64)
-    first = _first_input_point(to_vertex, len(raw["points"]))
-    steiner = np.flatnonzero(first < 0)
-    renumber = first.copy()
-    renumber[steiner] = n_in + np.arange(len(steiner))
-    points = np.vstack([vertices, raw["points"][steiner]])
-    triangles = renumber[raw["triangles"].astype(np.int64)]
-    n = len(points)
-    edges, side_edge, edge_count = _edge_table(triangles, n)
-    boundary_edge = edge_count == 1
-
-    # Segments: the pieces of input segments, then with c the hull edges
-    # that are not on one.
-    seg, seg_input = _segments_in_input_order(raw, vertices, segments)
-    if prepared is not None:
-        # Refining: the given segments and the mesh's boundary are Triangle's
-        # segments, the interfaces between attributes are not.
-        keep = seg_input < prepared.output_count
-        seg, seg_input = seg[keep], seg_input[keep]
-    seg = renumber[seg]
-    seg_marker = np.zeros(len(seg), dtype=np.int64)
-    if segment_markers_in is not None and len(seg):
-        seg_marker = segment_markers_in[seg_input]
-    edge_key = _keys(edges, n)
-    seg_edge = np.searchsorted(edge_key, _keys(seg, n)) if len(seg) else np.zeros(0, dtype=np.int64)
-    seg_on_boundary = boundary_edge[seg_edge]
-    if sw["c"] and not sw["r"]:
-        on_segment = np.zeros(len(edges), dtype=bool)
-        on_segment[seg_edge] = True
-        hull = np.flatnonzero(boundary_edge & ~on_segment)
-        seg = np.vstack([seg.reshape(-1, 2), edges[hull]])
-        seg_marker = np.concatenate([seg_marker, np.zeros(len(hull), dtype=np.int64)])
-        seg_on_boundary = np.concatenate([seg_on_boundary, np.ones(len(hull), dtype=bool)])
-        seg_edge = np.concatenate([seg_edge, hull])
-    final_seg_marker = np.where(seg_marker != 0, seg_marker, seg_on_boundary.astype(np.int64))
-
-    vertex_markers = _vertex_markers(n, vertex_markers_in, seg, seg_input, seg_marker, edges[boundary_edge])
-
-    out = {}
-    vertex_attributes = None
-    if attributes is not None and prepared is not None:
-        vertex_attributes = np.vstack(
-            [attributes, _refine.vertex_attributes(vertices, prepared.triangles, attributes, raw)[steiner]])
-    elif attributes is not None:
-        vertex_attributes = np.vstack(
-            [attributes, interpolate_vertex_attributes(vertices, segments, attributes, raw)[steiner]])
-
-    edge_markers = None
-    if sw["e"] or sw["o2"]:
-        edge_markers = boundary_edge.astype(np.int64)
-        edge_markers[seg_edge] = final_seg_marker
-
-    if sw["o2"]:
-        # One node at the midpoint of every edge, after the corners; a
-        # triangle's nodes 3, 4, 5 are on the sides opposite its corners 0,
-        # 1, 2 (Triangle's order).
-        mid = 0.5 * (points[edges[:, 0]] + points[edges[:, 1]])
-        points = np.vstack([points, mid])
-        triangles = np.hstack([triangles, (n + side_edge).astype(triangles.dtype)])
-        vertex_markers = np.concatenate([vertex_markers, edge_markers])
-        if vertex_attributes is not None:
-            vertex_attributes = np.vstack(
-                [vertex_attributes, 0.5 * (vertex_attributes[edges[:, 0]] + vertex_attributes[edges[:, 1]])])
-
-    out["vertices"] = np.ascontiguousarray(points)
-    if vertex_attributes is not None:
-        out["vertex_attributes"] = vertex_attributes
-    out["vertex_markers"] = vertex_markers.astype(np.int32).reshape(-1, 1)
-    out["triangles"] = np.ascontiguousarray(triangles, dtype=np.int32)
-    if prepared is not None:
-        if prepared.attributes is not None:
-            # Each new triangle lies in one set of equal attributes.
-            out["triangle_attributes"] = prepared.attributes[prepared.first[raw["component"]]]
-    elif sw["A"] and regions is not None and len(regions):
-        out["triangle_attributes"] = raw["region"].reshape(-1, 1).copy()
-    if sw["n"]:
-        out["neighbors"] = _neighbors(side_edge)
-    if sw["p"] or (sw["c"] and not sw["r"]):
-        out["segments"] = seg.astype(np.int32).reshape(-1, 2)
-        out["segment_markers"] = final_seg_marker.astype(np.int32).reshape(-1, 1)
-    if sw["e"]:
-        out["edges"] = edges.astype(np.int32)
-        out["edge_markers"] = edge_markers.astype(np.int32).reshape(-1, 1)
-    if sw["p"] and tri.get("holes") is not None and len(holes):
-        out["holes"] = holes.copy()
-    if sw["p"] and tri.get("regions") is not None:
-        out["regions"] = np.array(tri["regions"], dtype=np.float64, ndmin=2)
-    return out
+    domain = "hull" if (sw["c"] or not sw["p"]) else "interior"
+    refine = sw["q"] is not None or sw["a"] is not None or (regions is not None and (regions[:, 3] > 0).any())
+    raw = _engine.run(vertices, segments, holes, regions, min_angle=sw["q"] or 0.0, max_area=sw["a"],
+                      max_steiner=sw["S"], domain=domain, hole_rule="seeds", conforming=sw["D"],
+                      refine=refine, segment_splitting=_SPLITTING[sw["Y"]])
+    return raw, segments, holes, regions
 
 
 _SPLITTING = ("allowed", "not-on-boundary", "not-on-segments")
@@ -335,8 +218,11 @@ def _refine_mesh(tri, sw, vertices):
 
 
 def delaunay(points):
-    """The Delaunay triangulation of points: (m, 3) int32 vertex indices (triangle.delaunay)."""
-    return triangulate({"vertices": points}, "")["triangles"]
+    """The Delaunay triangulation of points: (m, 3) int32 vertex indices (triangle.delaunay);
+    triangulate({'vertices': points}, '')['triangles'] without the rest of its dictionary."""
+    vertices = _engine.points_array(points, "vertices", allow_empty=False)
+    raw = _engine.run(vertices, None, None, None, min_angle=0.0, domain="hull", hole_rule="seeds", refine=False)
+    return _core.delaunay_triangles(raw["input_point_to_vertex"], raw["points"], raw["triangles"])
 
 
 def convex_hull(points):

@@ -1,0 +1,123 @@
+// TriangleBinding.cxx — ruppertmesh._core.triangle_output and
+// delaunay_triangles: TriangleOutput.h for numpy (ruppertmesh/_triangle.py).
+#include "NumpyArrays.h"
+#include "TriangleOutput.h"
+
+namespace ruppert
+{
+namespace python
+{
+namespace
+{
+
+// triangulate's dictionary, keys in PyPI triangle's order up to
+// edge_markers (the caller adds holes and regions). The engine's arrays are
+// those of _core.generate_mesh (in the r case with input_point_to_vertex
+// in the caller's numbering); an empty marker or attribute array means none.
+nb::dict triangleOutput(const PointArray& vertices, const PairArray& segments, const MarkerArray& vertexMarkers,
+  const MarkerArray& segmentMarkers, const TableArray& vertexAttributes, const TableArray& meshAttributes,
+  const PointArray& meshPoints, const TripleArray& meshTriangles, const PairArray& segmentEdges,
+  const IndexArray& segmentEdgeInput, const IndexArray& inputPointToVertex, std::size_t outputSegmentCount,
+  bool wantSegments, bool hullSegments, bool wantEdges, bool quadratic, bool wantNeighbors,
+  nb::object triangleAttributes)
+{
+  const std::size_t n = vertices.shape(0);
+  if (inputPointToVertex.shape(0) != n || segmentEdgeInput.shape(0) != segmentEdges.shape(0) ||
+    (vertexMarkers.shape(0) != 0 && vertexMarkers.shape(0) != n) ||
+    (segmentMarkers.shape(0) != 0 && segmentMarkers.shape(0) != segments.shape(0)))
+  {
+    throw nb::value_error("triangle_output: arrays of mismatched lengths");
+  }
+  TriangleOutputInput in;
+  in.vertices = vertices.data();
+  in.vertexCount = n;
+  in.segments = segments.data();
+  in.segmentCount = segments.shape(0);
+  in.vertexMarkers = vertexMarkers.shape(0) ? vertexMarkers.data() : nullptr;
+  in.segmentMarkers = segmentMarkers.shape(0) ? segmentMarkers.data() : nullptr;
+  if (vertexAttributes.shape(0) != 0)
+  {
+    if (vertexAttributes.shape(0) != n || meshAttributes.shape(0) != meshPoints.shape(0) ||
+      meshAttributes.shape(1) != vertexAttributes.shape(1))
+    {
+      throw nb::value_error("triangle_output: attribute arrays of mismatched shapes");
+    }
+    in.vertexAttributes = vertexAttributes.data();
+    in.meshAttributes = meshAttributes.data();
+    in.attributeCount = vertexAttributes.shape(1);
+  }
+  in.meshPoints = meshPoints.data();
+  in.meshPointCount = meshPoints.shape(0);
+  in.meshTriangles = meshTriangles.data();
+  in.triangleCount = meshTriangles.shape(0);
+  in.segmentEdges = segmentEdges.data();
+  in.segmentEdgeInput = segmentEdgeInput.data();
+  in.segmentEdgeCount = segmentEdges.shape(0);
+  in.inputPointToVertex = inputPointToVertex.data();
+  in.outputSegmentCount = outputSegmentCount;
+  in.hullSegments = hullSegments;
+  in.wantEdges = wantEdges;
+  in.quadratic = quadratic;
+  in.wantNeighbors = wantNeighbors;
+
+  TriangleOutput out;
+  {
+    nb::gil_scoped_release release;
+    out = makeTriangleOutput(in);
+  }
+  const std::size_t count = out.vertices.size() / 2, m = in.triangleCount, k = in.attributeCount;
+  const std::size_t s = out.segments.size() / 2, e = out.edges.size() / 2;
+  nb::dict dict;
+  dict["vertices"] = toNumpy(std::move(out.vertices), { count, 2 });
+  if (in.vertexAttributes)
+  {
+    dict["vertex_attributes"] = toNumpy(std::move(out.vertexAttributes), { count, k });
+  }
+  dict["vertex_markers"] = toNumpy(std::move(out.vertexMarkers), { count, 1 });
+  dict["triangles"] = toNumpy(std::move(out.triangles), { m, quadratic ? 6u : 3u });
+  if (!triangleAttributes.is_none())
+  {
+    dict["triangle_attributes"] = triangleAttributes;
+  }
+  if (wantNeighbors)
+  {
+    dict["neighbors"] = toNumpy(std::move(out.neighbors), { m, 3 });
+  }
+  if (wantSegments)
+  {
+    dict["segments"] = toNumpy(std::move(out.segments), { s, 2 });
+    dict["segment_markers"] = toNumpy(std::move(out.segmentMarkers), { s, 1 });
+  }
+  if (wantEdges)
+  {
+    dict["edges"] = toNumpy(std::move(out.edges), { e, 2 });
+    dict["edge_markers"] = toNumpy(std::move(out.edgeMarkers), { e, 1 });
+  }
+  return dict;
+}
+
+// delaunay(): the engine's triangles in triangulate's numbering, int32.
+nb::ndarray<nb::numpy, std::int32_t> delaunayTriangles(const IndexArray& inputPointToVertex,
+  const PointArray& meshPoints, const TripleArray& meshTriangles)
+{
+  std::vector<std::int32_t> triangles = renumberedTriangles(inputPointToVertex.data(), inputPointToVertex.shape(0),
+    meshPoints.shape(0), meshTriangles.data(), meshTriangles.shape(0));
+  return toNumpy(std::move(triangles), { meshTriangles.shape(0), 3 });
+}
+
+} // namespace
+
+void defineTriangleFunctions(nb::module_& m)
+{
+  m.def("triangle_output", &triangleOutput, nb::arg("vertices"), nb::arg("segments"), nb::arg("vertex_markers"),
+    nb::arg("segment_markers"), nb::arg("vertex_attributes"), nb::arg("mesh_attributes"), nb::arg("points"),
+    nb::arg("triangles"), nb::arg("segment_edges"), nb::arg("segment_edge_input"), nb::arg("input_point_to_vertex"),
+    nb::arg("output_segment_count"), nb::arg("want_segments"), nb::arg("hull_segments"), nb::arg("want_edges"),
+    nb::arg("quadratic"), nb::arg("want_neighbors"), nb::arg("triangle_attributes").none(),
+    "triangulate's dictionary (vertices ... edge_markers) from generate_mesh's arrays (TriangleOutput.h).");
+  m.def("delaunay_triangles", &delaunayTriangles, nb::arg("input_point_to_vertex"), nb::arg("points"),
+    nb::arg("triangles"), "generate_mesh's triangles in triangulate's vertex numbering, int32.");
+}
+
+} // namespace python
+} // namespace ruppert
