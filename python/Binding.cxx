@@ -212,7 +212,7 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   const std::string& domain, const std::string& holeRule, bool conforming, const std::string& placement,
   bool refine, int smooth, const std::string& segmentSplitting, int threads, std::int64_t maxMemory,
   double maxAngle, bool relocate, const PointArray& areaPoints, const TripleArray& areaTriangles,
-  const ValueArray& areaBounds)
+  const ValueArray& areaBounds, bool withStats)
 {
   ruppert::MeshInput input;
   input.points = flatten(points, 2);
@@ -320,7 +320,7 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   out["segment_edge_input"] = toNumpy(std::move(mesh.segmentEdgeInputSegment), { edgeCount });
   out["input_point_to_vertex"] = toNumpy(std::move(mesh.inputPointToVertex), { inputCount });
   out["warnings"] = mesh.warnings;
-  out["stats"] = statsDict(mesh.stats, options);
+  out["stats"] = withStats ? nb::object(statsDict(mesh.stats, options)) : nb::none();
   return out;
 }
 
@@ -408,9 +408,10 @@ NB_MODULE(_core, m)
     nb::arg("max_steiner"), nb::arg("domain"), nb::arg("hole_rule"), nb::arg("conforming"),
     nb::arg("placement"), nb::arg("refine"), nb::arg("smooth"), nb::arg("segment_splitting"),
     nb::arg("threads"), nb::arg("max_memory"), nb::arg("max_angle"), nb::arg("relocate"),
-    nb::arg("area_points"), nb::arg("area_triangles"), nb::arg("area_bounds"),
+    nb::arg("area_points"), nb::arg("area_triangles"), nb::arg("area_bounds"), nb::arg("stats") = true,
     "Mesh a PSLG; a dict of arrays (points, triangles, vertex_kinds, region, segment_edges, "
-    "segment_edge_input, input_point_to_vertex), warnings and stats. ValueError on bad input.");
+    "segment_edge_input, input_point_to_vertex), warnings and stats (None when stats is False). "
+    "ValueError on bad input.");
   m.def("option_table", &optionTable,
     "MeshOptionTable.h: every option's key, kind, default, range, choices and spelling on every face.");
   m.def("statistic_table", &statisticTable,

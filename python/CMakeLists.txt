@@ -18,7 +18,7 @@ if(NOT nanobind_DIR)
 endif()
 find_package(nanobind CONFIG REQUIRED)
 
-nanobind_add_module(_core NB_STATIC
+nanobind_add_module(_core NB_STATIC NOMINSIZE NOSTRIP
   Binding.cxx
   PointLocation.cxx
   TriangleBinding.cxx

@@ -76,6 +76,21 @@ struct EdgeTable
   }
 };
 
+// Insertion sort: a bucket holds the few sides at one vertex.
+void sortSmall(std::uint64_t* begin, std::uint64_t* end)
+{
+  for (std::uint64_t* i = begin + 1; i < end; ++i)
+  {
+    const std::uint64_t value = *i;
+    std::uint64_t* j = i;
+    for (; j > begin && *(j - 1) > value; --j)
+    {
+      *j = *(j - 1);
+    }
+    *j = value;
+  }
+}
+
 // Buckets of sides by their low end (counting sort), each bucket sorted by
 // (high end, side): equal sides are then next to each other, lowest first.
 EdgeTable makeEdgeTable(const std::vector<std::int32_t>& triangles, std::size_t vertexCount)
@@ -113,7 +128,7 @@ EdgeTable makeEdgeTable(const std::vector<std::int32_t>& triangles, std::size_t 
   for (std::size_t v = 0; v < vertexCount; ++v)
   {
     table.startOf[v] = static_cast<std::uint32_t>(table.firstSide.size());
-    std::sort(entries.begin() + bucket[v], entries.begin() + bucket[v + 1]);
+    sortSmall(entries.data() + bucket[v], entries.data() + bucket[v + 1]);
     for (std::size_t k = bucket[v]; k < bucket[v + 1]; ++k)
     {
       const auto high = static_cast<std::uint32_t>(entries[k] >> 32);
@@ -124,7 +139,8 @@ EdgeTable makeEdgeTable(const std::vector<std::int32_t>& triangles, std::size_t 
       }
       else
       {
-        table.ends.insert(table.ends.end(), { static_cast<std::uint32_t>(v), high });
+        table.ends.push_back(static_cast<std::uint32_t>(v));
+        table.ends.push_back(high);
         table.firstSide.push_back(side);
         table.secondSide.push_back(kNone);
       }

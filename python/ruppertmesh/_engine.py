@@ -97,9 +97,8 @@ def points_array(value, name, columns=2, allow_empty=True):
         array = array.reshape(1, columns)
     if array.ndim != 2 or array.shape[1] != columns:
         raise ValueError("%s: expected shape (n, %d), got %s" % (name, columns, array.shape))
-    bad = ~np.isfinite(array).all(axis=1)
-    if bad.any():
-        row = int(np.flatnonzero(bad)[0])
+    if not np.isfinite(array).all():  # one reduction; the row only when there is one
+        row = int(np.flatnonzero(~np.isfinite(array).all(axis=1))[0])
         raise ValueError("%s[%d] is not finite: %s" % (name, row, array[row].tolist()))
     return array
 
@@ -122,9 +121,8 @@ def index_array(value, name, point_count, columns=2):
     elif array.dtype.kind not in "iub":
         raise ValueError("%s: indices must be integers, got dtype %s" % (name, array.dtype))
     wide = array.astype(np.int64)
-    bad = ((wide < 0) | (wide >= point_count)).any(axis=1)
-    if bad.any():
-        row = int(np.flatnonzero(bad)[0])
+    if wide.min() < 0 or wide.max() >= point_count:
+        row = int(np.flatnonzero(((wide < 0) | (wide >= point_count)).any(axis=1))[0])
         raise ValueError("%s[%d] = %s: index out of range for %d points" % (name, row, wide[row].tolist(), point_count))
     return np.ascontiguousarray(wide, dtype=np.uint32)
 
@@ -165,18 +163,19 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
         domain=default("domain"), hole_rule=default("hole_rule"), conforming=default("conforming"),
         placement=default("placement"), refine=default("refine"), smooth=default("smooth"),
         segment_splitting=default("segment_splitting"), threads=default("threads"), max_memory=default("max_memory"),
-        max_angle=default("max_angle"), relocate=default("relocate"), area_lookup=None):
+        max_angle=default("max_angle"), relocate=default("relocate"), area_lookup=None, stats=True):
     """The engine's raw output (a dict, see Binding.cxx) for checked arrays
-    and options (MeshOptionTable.h's ranges and names). area_lookup: None, or
+    and options (MeshOptionTable.h's ranges and names); stats=False leaves
+    the statistics out (raw['stats'] is None). area_lookup: None, or
     (points (n, 2), triangles (m, 3), bounds (m,)) of a triangle mesh: the
     engine's area field is the bound of the triangle holding the point
     (Triangle's -ra; <= 0 or NaN: no bound there)."""
     points = points_array(points, "points", allow_empty=False)
-    segments = index_array(segments, "segments", len(points))
-    holes = points_array(holes, "holes")
-    regions = regions_array(regions)
+    segments = _NO_PAIRS if segments is None else index_array(segments, "segments", len(points))
+    holes = _NO_POINTS if holes is None else points_array(holes, "holes")
+    regions = _NO_REGIONS if regions is None else regions_array(regions)
     if area_lookup is None:
-        area = (np.zeros((0, 2)), np.zeros((0, 3), dtype=np.uint32), np.zeros(0))
+        area = (_NO_POINTS, _NO_TRIPLES, _NO_VALUES)
     else:
         area_points = points_array(area_lookup[0], "area_lookup points", allow_empty=False)
         area_triangles = index_array(area_lookup[1], "area_lookup triangles", len(area_points), columns=3)
@@ -184,19 +183,43 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
         if len(area_bounds) != len(area_triangles):
             raise ValueError("area_lookup: %d bounds for %d triangles" % (len(area_bounds), len(area_triangles)))
         area = (area_points, area_triangles, area_bounds)
+    # Positional, in generate_mesh's order (Binding.cxx).
     return _core.generate_mesh(
-        points, segments, holes, regions,
-        min_angle=checked("min_angle", 0.0 if min_angle is None else min_angle),
-        max_area=checked("max_area", max_area), max_edge=checked("max_edge", max_edge),
-        max_steiner=checked("max_steiner", max_steiner), domain=checked("domain", domain),
-        hole_rule=hole_rule if hole_rule == REGION_SEEDS_ONLY else checked("hole_rule", hole_rule),
-        conforming=checked("conforming", conforming),
-        placement=checked("placement", placement), refine=checked("refine", refine),
-        smooth=checked("smooth", smooth), segment_splitting=checked("segment_splitting", segment_splitting),
-        threads=checked("threads", threads),
-        max_memory=-1 if max_memory is None else checked("max_memory", max_memory),
-        max_angle=checked("max_angle", max_angle), relocate=checked("relocate", relocate),
-        area_points=area[0], area_triangles=area[1], area_bounds=area[2])
+        points, segments, holes, regions, _once("min_angle", 0.0 if min_angle is None else min_angle),
+        _once("max_area", max_area), _once("max_edge", max_edge), _once("max_steiner", max_steiner),
+        _once("domain", domain), hole_rule if hole_rule == REGION_SEEDS_ONLY else _once("hole_rule", hole_rule),
+        _once("conforming", conforming), _once("placement", placement), _once("refine", refine),
+        _once("smooth", smooth), _once("segment_splitting", segment_splitting), _once("threads", threads),
+        -1 if max_memory is None else _once("max_memory", max_memory), _once("max_angle", max_angle),
+        _once("relocate", relocate), area[0], area[1], area[2], stats)
+
+
+# run()'s empty arrays (the binding only reads them).
+_NO_POINTS = np.zeros((0, 2))
+_NO_PAIRS = np.zeros((0, 2), dtype=np.uint32)
+_NO_TRIPLES = np.zeros((0, 3), dtype=np.uint32)
+_NO_REGIONS = np.zeros((0, 4))
+_NO_VALUES = np.zeros(0)
+for _empty in (_NO_POINTS, _NO_PAIRS, _NO_TRIPLES, _NO_REGIONS, _NO_VALUES):
+    _empty.flags.writeable = False
+
+# checked()'s answers by (key, type, value): a program passes the same few
+# values again and again (the defaults above all), and checking is most of
+# a small call's Python time. Bad values raise every time (never stored).
+_CHECKED = {}
+
+
+def _once(key, value):
+    memo = (key, type(value), value)
+    try:
+        return _CHECKED[memo]
+    except KeyError:
+        result = checked(key, value)
+    except TypeError:  # an unhashable value
+        return checked(key, value)
+    if len(_CHECKED) < 4096:
+        _CHECKED[memo] = result
+    return result
 
 
 def regions_array(regions):
@@ -217,8 +240,7 @@ def regions_array(regions):
     if array.shape[1] == 3:
         array = np.hstack([array, np.zeros((len(array), 1))])
     array[np.isnan(array[:, 3]), 3] = 0.0
-    bad = ~np.isfinite(array).all(axis=1)
-    if bad.any():
-        row = int(np.flatnonzero(bad)[0])
+    if not np.isfinite(array).all():
+        row = int(np.flatnonzero(~np.isfinite(array).all(axis=1))[0])
         raise ValueError("regions[%d] is not finite: %s" % (row, array[row].tolist()))
     return np.ascontiguousarray(array)

@@ -191,7 +191,7 @@ def _mesh_pslg(tri, sw, vertices):
     refine = sw["q"] is not None or sw["a"] is not None or (regions is not None and (regions[:, 3] > 0).any())
     raw = _engine.run(vertices, segments, holes, regions, min_angle=sw["q"] or 0.0, max_area=sw["a"],
                       max_steiner=sw["S"], domain=domain, hole_rule="seeds", conforming=sw["D"],
-                      refine=refine, segment_splitting=_SPLITTING[sw["Y"]])
+                      refine=refine, segment_splitting=_SPLITTING[sw["Y"]], stats=False)
     return raw, segments, holes, regions
 
 
@@ -221,7 +221,8 @@ def delaunay(points):
     """The Delaunay triangulation of points: (m, 3) int32 vertex indices (triangle.delaunay);
     triangulate({'vertices': points}, '')['triangles'] without the rest of its dictionary."""
     vertices = _engine.points_array(points, "vertices", allow_empty=False)
-    raw = _engine.run(vertices, None, None, None, min_angle=0.0, domain="hull", hole_rule="seeds", refine=False)
+    raw = _engine.run(vertices, None, None, None, min_angle=0.0, domain="hull", hole_rule="seeds", refine=False,
+                      stats=False)
     return _core.delaunay_triangles(raw["input_point_to_vertex"], raw["points"], raw["triangles"])
 
 
