@@ -1,7 +1,8 @@
 // Binding.cxx — the module ruppertmesh._core: the engine (RuppertMesher.h)
 // for numpy.
 //
-// Deliberately thin. The Python side (ruppertmesh/_engine.py) checks the
+// Deliberately thin (triangulate's dictionary is TriangleBinding.cxx's;
+// NumpyArrays.h has the array types). The Python side (ruppertmesh/_engine.py) checks the
 // arrays (shapes, finite coordinates, index ranges) and hands them over as
 // C-contiguous float64 and uint32 arrays, which nanobind passes here without
 // a copy. The mesh comes back as numpy arrays that own the engine's vectors

@@ -1,7 +1,8 @@
 # python/: the compiled part of the Python package ruppertmesh, the module
 # ruppertmesh._core (Binding.cxx: numpy arrays to MeshInput and back, the GIL
 # released while the engine runs; PointLocation.cxx for the vertex attribute
-# interpolation). Everything else of the package is pure Python in
+# interpolation; TriangleOutput.cxx and TriangleBinding.cxx for triangulate's
+# dictionary: numbering, edges, segments, markers, neighbours, o2 nodes). Everything else of the package is pure Python in
 # ruppertmesh/. Added by the top-level CMakeLists when RUPPERT_BUILD_PYTHON is
 # ON, which pyproject.toml sets for `pip install .`.
 #
@@ -18,7 +19,9 @@ if(NOT nanobind_DIR)
 endif()
 find_package(nanobind CONFIG REQUIRED)
 
-nanobind_add_module(_core NB_STATIC NOMINSIZE NOSTRIP
+# NOMINSIZE: nanobind would compile these sources with -Os; TriangleOutput.cxx
+# does a pass over every triangle of every triangulate() call.
+nanobind_add_module(_core NB_STATIC NOMINSIZE
   Binding.cxx
   PointLocation.cxx
   TriangleBinding.cxx

@@ -105,6 +105,19 @@ nb::ndarray<nb::numpy, std::int32_t> delaunayTriangles(const IndexArray& inputPo
   return toNumpy(std::move(triangles), { meshTriangles.shape(0), 3 });
 }
 
+// For each of `count` engine vertices the first input point that became it, -1 for none.
+nb::ndarray<nb::numpy, std::int64_t> firstInputPointsArray(const IndexArray& inputPointToVertex, std::size_t count)
+{
+  for (std::size_t i = 0; i < inputPointToVertex.shape(0); ++i)
+  {
+    if (inputPointToVertex.data()[i] != 0xffffffffu && inputPointToVertex.data()[i] >= count)
+    {
+      throw nb::value_error("first_input_points: a vertex index is out of range");
+    }
+  }
+  return toNumpy(firstInputPoints(inputPointToVertex.data(), inputPointToVertex.shape(0), count), { count });
+}
+
 } // namespace
 
 void defineTriangleFunctions(nb::module_& m)
@@ -115,6 +128,8 @@ void defineTriangleFunctions(nb::module_& m)
     nb::arg("output_segment_count"), nb::arg("want_segments"), nb::arg("hull_segments"), nb::arg("want_edges"),
     nb::arg("quadratic"), nb::arg("want_neighbors"), nb::arg("triangle_attributes").none(),
     "triangulate's dictionary (vertices ... edge_markers) from generate_mesh's arrays (TriangleOutput.h).");
+  m.def("first_input_points", &firstInputPointsArray, nb::arg("input_point_to_vertex"), nb::arg("count"),
+    "For each of count engine vertices, the first input point that became it (-1: a Steiner point), int64.");
   m.def("delaunay_triangles", &delaunayTriangles, nb::arg("input_point_to_vertex"), nb::arg("points"),
     nb::arg("triangles"), "generate_mesh's triangles in triangulate's vertex numbering, int32.");
 }

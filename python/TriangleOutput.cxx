@@ -398,6 +398,20 @@ TriangleOutput makeTriangleOutput(const TriangleOutputInput& in)
   return out;
 }
 
+std::vector<std::int64_t> firstInputPoints(const std::uint32_t* inputPointToVertex, std::size_t vertexCount,
+  std::size_t meshPointCount)
+{
+  std::vector<std::int64_t> first(meshPointCount, -1);
+  for (std::size_t i = vertexCount; i-- > 0;)
+  {
+    if (inputPointToVertex[i] != kNone)
+    {
+      first[inputPointToVertex[i]] = static_cast<std::int64_t>(i); // the lowest i is written last
+    }
+  }
+  return first;
+}
+
 std::vector<std::int32_t> renumberedTriangles(const std::uint32_t* inputPointToVertex, std::size_t vertexCount,
   std::size_t meshPointCount, const std::uint32_t* meshTriangles, std::size_t triangleCount)
 {

@@ -73,5 +73,10 @@ TriangleOutput makeTriangleOutput(const TriangleOutputInput& in);
 std::vector<std::int32_t> renumberedTriangles(const std::uint32_t* inputPointToVertex, std::size_t vertexCount,
   std::size_t meshPointCount, const std::uint32_t* meshTriangles, std::size_t triangleCount);
 
+// For each engine vertex, the first input point that became it; -1 for a
+// Steiner point (ruppertmesh/_attributes.py).
+std::vector<std::int64_t> firstInputPoints(const std::uint32_t* inputPointToVertex, std::size_t vertexCount,
+  std::size_t meshPointCount);
+
 } // namespace python
 } // namespace ruppert

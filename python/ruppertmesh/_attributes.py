@@ -26,31 +26,22 @@ import numpy as np
 from . import _core, _engine
 
 
-def _first_of_merged(to_vertex, vertex_count):
-    """For each vertex, the first input point that became it (-1: none)."""
-    first = np.full(vertex_count, -1, dtype=np.int64)
-    inside = np.flatnonzero(to_vertex != _engine.NO_VERTEX)
-    vertices, at = np.unique(to_vertex[inside], return_index=True)
-    first[vertices] = inside[at]
-    return first
-
-
 def interpolate_vertex_attributes(input_points, input_segments, attributes, raw):
     """attributes (n_in, k) of the input points, interpolated to the vertices
     of the engine output `raw`; (n, k) float64."""
     points = raw["points"]
     result = np.zeros((len(points), attributes.shape[1]))
-    first = _first_of_merged(raw["input_point_to_vertex"].astype(np.int64), len(points))
+    first = _core.first_input_points(raw["input_point_to_vertex"], len(points))
     known = first >= 0
     result[known] = attributes[first[known]]
     if known.all():
         return result
 
     coarse = _engine.run(input_points, input_segments, None, None, min_angle=0.0, domain="hull",
-                         hole_rule="seeds", refine=False)
+                         hole_rule="seeds", refine=False, stats=False)
     coarse_points = coarse["points"]
     coarse_values = np.zeros((len(coarse_points), attributes.shape[1]))
-    coarse_first = _first_of_merged(coarse["input_point_to_vertex"].astype(np.int64), len(coarse_points))
+    coarse_first = _core.first_input_points(coarse["input_point_to_vertex"], len(coarse_points))
     have = coarse_first >= 0
     coarse_values[have] = attributes[coarse_first[have]]
     if not have.all():
