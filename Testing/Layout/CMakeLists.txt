@@ -1,6 +1,6 @@
 # Testing/Layout: rules on the shape of the sources rather than on what they
 # do. Functions one can hold: no C++ function in Filters/ (the engine
-# included) or Tools/ longer than RUPPERT_MAX_FUNCTION_LINES lines, from its
+# included), Tools/ or python/ (the module ruppertmesh._core) longer than RUPPERT_MAX_FUNCTION_LINES lines, from its
 # signature to its closing brace (function_lengths.py, which measures with
 # PyPI's lizard).
 #
@@ -30,7 +30,7 @@ set_tests_properties(Layout.Venv PROPERTIES
 add_test(NAME Layout.FunctionLengths
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/function_lengths.py check
     --venv ${ruppert_layout_venv} --max-lines ${RUPPERT_MAX_FUNCTION_LINES}
-    --root ${PROJECT_SOURCE_DIR} Filters Tools)
+    --root ${PROJECT_SOURCE_DIR} Filters Tools python)
 set_tests_properties(Layout.FunctionLengths PROPERTIES
   FIXTURES_REQUIRED layout-venv
   SKIP_RETURN_CODE 77
