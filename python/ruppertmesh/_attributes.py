@@ -26,25 +26,26 @@ import numpy as np
 from . import _core, _engine
 
 
-def interpolate_vertex_attributes(input_points, input_segments, attributes, raw):
-    """attributes (n_in, k) of the input points, interpolated to the vertices
-    of the engine output `raw`; (n, k) float64."""
+def interpolate_vertex_attributes(input_points, input_segments, attributes, raw, arrays_checked=False):
+    """attributes (n_in, k) float64 of the input points, interpolated to the
+    vertices of the engine output `raw`; (n, k) float64. arrays_checked:
+    input_points and input_segments are what _engine.points_array and
+    index_array made of them (triangulate's), not to be checked again."""
     points = raw["points"]
-    result = np.zeros((len(points), attributes.shape[1]))
     first = _core.first_input_points(raw["input_point_to_vertex"], len(points))
     known = first >= 0
-    result[known] = attributes[first[known]]
+    result = attributes[first]  # the rows of Steiner points (first -1) are set below
     if known.all():
         return result
 
     coarse = _engine.run(input_points, input_segments, None, None, min_angle=0.0, domain="hull",
-                         hole_rule="seeds", refine=False, stats=False)
+                         hole_rule="seeds", refine=False, stats=False, arrays_checked=arrays_checked)
     coarse_points = coarse["points"]
-    coarse_values = np.zeros((len(coarse_points), attributes.shape[1]))
     coarse_first = _core.first_input_points(coarse["input_point_to_vertex"], len(coarse_points))
     have = coarse_first >= 0
-    coarse_values[have] = attributes[coarse_first[have]]
+    coarse_values = attributes[coarse_first]
     if not have.all():
+        coarse_values[~have] = 0.0
         # Crossings: linear along an input segment through them.
         segments = np.asarray(input_segments, dtype=np.int64).reshape(-1, 2)
         edges = coarse["segment_edges"].astype(np.int64)

@@ -163,17 +163,23 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
         domain=default("domain"), hole_rule=default("hole_rule"), conforming=default("conforming"),
         placement=default("placement"), refine=default("refine"), smooth=default("smooth"),
         segment_splitting=default("segment_splitting"), threads=default("threads"), max_memory=default("max_memory"),
-        max_angle=default("max_angle"), relocate=default("relocate"), area_lookup=None, stats=True):
+        max_angle=default("max_angle"), relocate=default("relocate"), area_lookup=None, stats=True,
+        arrays_checked=False):
     """The engine's raw output (a dict, see Binding.cxx) for checked arrays
     and options (MeshOptionTable.h's ranges and names); stats=False leaves
-    the statistics out (raw['stats'] is None). area_lookup: None, or
+    the statistics out (raw['stats'] is None). arrays_checked: points,
+    segments, holes and regions are already what points_array, index_array
+    and regions_array made of them (or None), as in triangulate's calls: they
+    are not looked at again. area_lookup: None, or
     (points (n, 2), triangles (m, 3), bounds (m,)) of a triangle mesh: the
     engine's area field is the bound of the triangle holding the point
     (Triangle's -ra; <= 0 or NaN: no bound there)."""
-    points = points_array(points, "points", allow_empty=False)
-    segments = _NO_PAIRS if segments is None else index_array(segments, "segments", len(points))
-    holes = _NO_POINTS if holes is None else points_array(holes, "holes")
-    regions = _NO_REGIONS if regions is None else regions_array(regions)
+    if not arrays_checked:
+        points = points_array(points, "points", allow_empty=False)
+    segments = _NO_PAIRS if segments is None else \
+        segments if arrays_checked else index_array(segments, "segments", len(points))
+    holes = _NO_POINTS if holes is None else holes if arrays_checked else points_array(holes, "holes")
+    regions = _NO_REGIONS if regions is None else regions if arrays_checked else regions_array(regions)
     if area_lookup is None:
         area = (_NO_POINTS, _NO_TRIPLES, _NO_VALUES)
     else:

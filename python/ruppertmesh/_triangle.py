@@ -154,7 +154,7 @@ def triangulate(tri, opts=""):
         if sw["p"]:
             segment_markers = _markers(tri, "segment_markers", len(segments))
         mesh_attributes = None if attributes is None else \
-            interpolate_vertex_attributes(vertices, segments, attributes, raw)
+            interpolate_vertex_attributes(vertices, segments, attributes, raw, arrays_checked=True)
         triangle_attributes = raw["region"].reshape(-1, 1) if sw["A"] and regions is not None and len(regions) \
             else None
 
@@ -191,7 +191,7 @@ def _mesh_pslg(tri, sw, vertices):
     refine = sw["q"] is not None or sw["a"] is not None or (regions is not None and (regions[:, 3] > 0).any())
     raw = _engine.run(vertices, segments, holes, regions, min_angle=sw["q"] or 0.0, max_area=sw["a"],
                       max_steiner=sw["S"], domain=domain, hole_rule="seeds", conforming=sw["D"],
-                      refine=refine, segment_splitting=_SPLITTING[sw["Y"]], stats=False)
+                      refine=refine, segment_splitting=_SPLITTING[sw["Y"]], stats=False, arrays_checked=True)
     return raw, segments, holes, regions
 
 
@@ -222,7 +222,7 @@ def delaunay(points):
     triangulate({'vertices': points}, '')['triangles'] without the rest of its dictionary."""
     vertices = _engine.points_array(points, "vertices", allow_empty=False)
     raw = _engine.run(vertices, None, None, None, min_angle=0.0, domain="hull", hole_rule="seeds", refine=False,
-                      stats=False)
+                      stats=False, arrays_checked=True)
     return _core.delaunay_triangles(raw["input_point_to_vertex"], raw["points"], raw["triangles"])
 
 
