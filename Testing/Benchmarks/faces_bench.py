@@ -141,6 +141,8 @@ def python_worker(face, area, repeat, points_file):
 
 DOC_SUFFIXES = (".node", ".poly")
 DOC_BUDGET_SECONDS = 10   # per input, after at least 5 rounds
+# Inputs left out, and why (measured 2026-12-24).
+DOC_SKIPPED = {"greenland": "vertices only, so q30 without p: Triangle runs for more than 40 s (ours: 0.09 s)"}
 
 
 def doc_input_names():
@@ -157,6 +159,9 @@ def doc_inputs_worker(given, rounds):
 
     for name in doc_input_names():
         switches = given
+        if name in DOC_SKIPPED:
+            print(json.dumps({"name": name, "switches": "", "error": "skipped: " + DOC_SKIPPED[name]}), flush=True)
+            continue
         tri = triangle.get_data(name)
         if "segments" not in tri:
             switches = switches.replace("p", "")  # vertices only: Triangle's p would eat every triangle
@@ -188,7 +193,7 @@ def doc_inputs_table(rows):
              "|---|---|---|---|---|---|"]
     for r in rows:
         if "error" in r:
-            lines.append("| %s | %s | %s | | | |" % (r["name"], r["switches"], r["error"][:80]))
+            lines.append("| %s | %s | %s | | | |" % (r["name"], r["switches"], r["error"][:100]))
             continue
         lines.append("| %s | %s | %d / %d | %.1f | %.1f | %.2f |" % (
             r["name"], r["switches"], r["ours_triangles"], r["triangle_triangles"], r["ours_seconds"] * 1e6,
