@@ -1,7 +1,8 @@
 // Binding.cxx — the module ruppertmesh._core: the engine (RuppertMesher.h)
 // for numpy.
 //
-// Deliberately thin. The Python side (ruppertmesh/_engine.py) checks the
+// Deliberately thin (triangulate's dictionary is TriangleBinding.cxx's;
+// NumpyArrays.h has the array types). The Python side (ruppertmesh/_engine.py) checks the
 // arrays (shapes, finite coordinates, index ranges) and hands them over as
 // C-contiguous float64 and uint32 arrays, which nanobind passes here without
 // a copy. The mesh comes back as numpy arrays that own the engine's vectors
@@ -12,6 +13,7 @@
 // (and several meshes can be made at once from a thread pool). The engine's
 // progress callback takes the GIL back briefly to look for a pending signal:
 // Ctrl-C aborts the run and raises KeyboardInterrupt.
+#include "NumpyArrays.h"
 #include "PointLocation.h"
 
 #include "MeshOptionTable.h"
@@ -38,20 +40,12 @@ namespace nb = nanobind;
 namespace
 {
 
-using PointArray = nb::ndarray<const double, nb::shape<-1, 2>, nb::c_contig, nb::device::cpu>;
-using PairArray = nb::ndarray<const std::uint32_t, nb::shape<-1, 2>, nb::c_contig, nb::device::cpu>;
-using TripleArray = nb::ndarray<const std::uint32_t, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
-using RegionArray = nb::ndarray<const double, nb::shape<-1, 4>, nb::c_contig, nb::device::cpu>;
-using ValueArray = nb::ndarray<const double, nb::shape<-1>, nb::c_contig, nb::device::cpu>;
-
-// A numpy array of the given shape owning `values` (moved, not copied).
-template <typename T>
-nb::ndarray<nb::numpy, T> toNumpy(std::vector<T>&& values, std::initializer_list<std::size_t> shape)
-{
-  auto* owned = new std::vector<T>(std::move(values));
-  nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<T>*>(p); });
-  return nb::ndarray<nb::numpy, T>(owned->data(), shape, owner);
-}
+using ruppert::python::PairArray;
+using ruppert::python::PointArray;
+using ruppert::python::RegionArray;
+using ruppert::python::TripleArray;
+using ruppert::python::ValueArray;
+using ruppert::python::toNumpy;
 
 template <typename Array>
 auto flatten(const Array& array, std::size_t width)
@@ -222,7 +216,7 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   const std::string& domain, const std::string& holeRule, bool conforming, const std::string& placement,
   bool refine, int smooth, const std::string& segmentSplitting, int threads, std::int64_t maxMemory,
   double maxAngle, bool relocate, const PointArray& areaPoints, const TripleArray& areaTriangles,
-  const ValueArray& areaBounds)
+  const ValueArray& areaBounds, bool withStats)
 {
   ruppert::MeshInput input;
   input.points = flatten(points, 2);
@@ -330,7 +324,7 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   out["segment_edge_input"] = toNumpy(std::move(mesh.segmentEdgeInputSegment), { edgeCount });
   out["input_point_to_vertex"] = toNumpy(std::move(mesh.inputPointToVertex), { inputCount });
   out["warnings"] = mesh.warnings;
-  out["stats"] = statsDict(mesh.stats, options);
+  out["stats"] = withStats ? nb::object(statsDict(mesh.stats, options)) : nb::none();
   return out;
 }
 
@@ -418,9 +412,10 @@ NB_MODULE(_core, m)
     nb::arg("max_steiner"), nb::arg("domain"), nb::arg("hole_rule"), nb::arg("conforming"),
     nb::arg("placement"), nb::arg("refine"), nb::arg("smooth"), nb::arg("segment_splitting"),
     nb::arg("threads"), nb::arg("max_memory"), nb::arg("max_angle"), nb::arg("relocate"),
-    nb::arg("area_points"), nb::arg("area_triangles"), nb::arg("area_bounds"),
+    nb::arg("area_points"), nb::arg("area_triangles"), nb::arg("area_bounds"), nb::arg("stats") = true,
     "Mesh a PSLG; a dict of arrays (points, triangles, vertex_kinds, region, segment_edges, "
-    "segment_edge_input, input_point_to_vertex), warnings and stats. ValueError on bad input.");
+    "segment_edge_input, input_point_to_vertex), warnings and stats (None when stats is False). "
+    "ValueError on bad input.");
   m.def("option_table", &optionTable,
     "MeshOptionTable.h: every option's key, kind, default, range, choices and spelling on every face.");
   m.def("statistic_table", &statisticTable,
@@ -429,6 +424,7 @@ NB_MODULE(_core, m)
   m.def("vertex_kinds", &vertexKinds, "The names of the engine's VertexKind values, by value.");
   m.def("locate", &locate, nb::arg("points"), nb::arg("triangles"), nb::arg("queries"),
     "For each query, the index of the triangle holding it (-1 if none) and its barycentric coordinates.");
+  ruppert::python::defineTriangleFunctions(m);
   m.def("read_poly", &readPoly, nb::arg("path"),
     "A Triangle .poly or .node file as a dict of arrays (triangle's keys, 0-based). ValueError when malformed.");
 }

@@ -1,7 +1,8 @@
 # python/: the compiled part of the Python package ruppertmesh, the module
 # ruppertmesh._core (Binding.cxx: numpy arrays to MeshInput and back, the GIL
 # released while the engine runs; PointLocation.cxx for the vertex attribute
-# interpolation). Everything else of the package is pure Python in
+# interpolation; TriangleOutput.cxx and TriangleBinding.cxx for triangulate's
+# dictionary: numbering, edges, segments, markers, neighbours, o2 nodes). Everything else of the package is pure Python in
 # ruppertmesh/. Added by the top-level CMakeLists when RUPPERT_BUILD_PYTHON is
 # ON, which pyproject.toml sets for `pip install .`.
 #
@@ -18,10 +19,17 @@ if(NOT nanobind_DIR)
 endif()
 find_package(nanobind CONFIG REQUIRED)
 
-nanobind_add_module(_core NB_STATIC
+# NOMINSIZE: nanobind would compile these sources with -Os; TriangleOutput.cxx
+# does a pass over every triangle of every triangulate() call.
+nanobind_add_module(_core NB_STATIC NOMINSIZE
   Binding.cxx
   PointLocation.cxx
+  TriangleBinding.cxx
+  TriangleOutput.cxx
 )
+# The segments' order compares dot products numpy used to make: the same
+# roundings, no fused multiply-adds.
+set_source_files_properties(TriangleOutput.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(_core PRIVATE RuppertEngine)
 # TriangleValueLookup.h (the per-triangle area bounds' field) is one of the
 # engine's private headers: its folder by name (Filters/Engine/CMakeLists.txt).
