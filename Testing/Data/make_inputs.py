@@ -906,6 +906,26 @@ def map_enclaves():
     return g, {}
 
 
+def near_duplicate_outline():
+    """Issue 23's resolution limit: the points of a wavy closed outline about
+    (700, 680), no segments (the convex hull is meshed), and one more point
+    1e-11 from one of them, about 88 units in the last place at 700. The
+    double grid has room between the two: Triangle meshes it at 30 degrees."""
+    g = Pslg("near-duplicate-points", "1551 points of a wavy outline about (700, 680) and no segments "
+             "(the convex hull is meshed), plus one point 1e-11 from one of them (about 88 ulps of "
+             "the coordinates): near-duplicate input points with room between them")
+    count = 1551
+    for k in range(count):
+        t = 2 * math.pi * k / count
+        radius = 60.0 + 14.0 * math.sin(5 * t) + 4.0 * math.cos(11 * t)
+        g.point(r9(700.0 + radius * math.cos(t)), r9(680.0 + radius * math.sin(t)))
+    # Beside a point of a concave stretch of the outline (inside the hull).
+    x, y = g.points[90]
+    g.point(x + 1e-11, y)
+    g.notes.append("vertex 1551 is vertex 90 moved by 1e-11 in x")
+    return g, {}
+
+
 INPUTS = [
     fig3_polygon,
     letter_a,
@@ -927,6 +947,7 @@ INPUTS = [
     grid_3x3,
     two_surfaces,
     map_enclaves,
+    near_duplicate_outline,
 ]
 
 
