@@ -14,6 +14,7 @@ add_library(RuppertEngine STATIC
   Refinement.cxx
   SegmentSplitting.cxx
   TriangleCriteria.cxx
+  ResolutionLimit.cxx
   Relocation.cxx
   SteinerPoints.cxx
   MeshEstimate.cxx

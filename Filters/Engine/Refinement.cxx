@@ -96,6 +96,7 @@ Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const Refi
   pieceEnds_.reserve(2 * std::max<std::size_t>(kinds_.capacity(), mesh_.vertexCount()));
   pieceEnds_.assign(2 * std::size_t(mesh_.vertexCount()), kNone);
   findAcuteApexes();
+  fitResolutionLimitToInput();
 }
 
 bool Refiner::budgetReached()

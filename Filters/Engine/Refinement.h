@@ -104,6 +104,12 @@ private:
 
   bool isInputLike(std::uint32_t v) const { return kinds_[v] != VertexKind::SegmentSplit; }
   void findAcuteApexes();
+  // ResolutionLimit.cxx: the smallest distance between two input vertices,
+  // or between a vertex and a segment it is not on, in the mesh as
+  // refinement finds it; and the resolution limit lowered toward it where the
+  // input has features that small (never below 8 ulps of the coordinates).
+  double smallestInputFeature() const;
+  void fitResolutionLimitToInput();
   void assessTriangle(std::uint32_t t);
   // The angle at corner `edge`'s origin of the wedge of the domain that holds
   // triangleOf(edge), between the subsegments (or boundary edges) on either
