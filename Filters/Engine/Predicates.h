@@ -113,10 +113,14 @@ inline double largestAngleCos(const double* a, const double* b, const double* c,
 
 // cos of a maximum angle bound in degrees (MeshOptions::maxAngleDegrees): a
 // triangle meets it when largestAngleCos is at least this; -2, below every
-// cosine, when the bound is off (0 or >= 180 degrees).
+// cosine, when the bound is off (0 or >= 180 degrees). Less a hair (1e-12,
+// about 6e-11 degrees; the verifier allows 1e-9): a right angle of exact
+// coordinates has the cosine 0 exactly, below cos(90 degrees) = 6.1e-17 in
+// doubles, and must meet a bound of 90 (non-obtuse meshes), as must the
+// rounding noise of a cosine near 0 (a few 1e-16).
 inline double maxAngleBoundCos(double maxAngleDegrees)
 {
-  return maxAngleDegrees > 0.0 && maxAngleDegrees < 180.0 ? std::cos(maxAngleDegrees * kPi / 180.0) : -2.0;
+  return maxAngleDegrees > 0.0 && maxAngleDegrees < 180.0 ? std::cos(maxAngleDegrees * kPi / 180.0) - 1e-12 : -2.0;
 }
 
 inline int orientation(const double* a, const double* b, const double* c)

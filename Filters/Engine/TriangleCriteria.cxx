@@ -208,13 +208,19 @@ void Refiner::assessTriangle(std::uint32_t t)
   if (bucket < 0 && maxAngleCos_ > -2.0)
   {
     // The largest angle is opposite the longest edge j (law of cosines on
-    // the squared lengths at hand). Above the bound it is bad, unless both
-    // edges at that corner are input subsegments: then it is an input angle.
-    // (Between a part's interfaces it is not: the union must meet the bound.)
+    // the squared lengths at hand). Above the bound it is bad, wherever it
+    // is: at an input corner too. When both edges at that corner are input
+    // subsegments, the triangle spans the whole corner, an input angle
+    // between the bound and 180 degrees (a triangle's angles are below 180).
+    // Unlike a small input angle, it can always be cut: its circumcenter lies
+    // beyond the longest edge, opposite the corner, and once inserted (or the
+    // subsegment in the way split instead, whose split point sees the corner
+    // inside the triangle) the new vertex is joined to the corner by an edge
+    // into the domain, which leaves 90 - B and 90 - A of the corner's
+    // A + B + corner = 180 on either side: each below 90 degrees.
     const std::uint32_t j = l[0] >= l[1] ? (l[0] >= l[2] ? 0 : 2) : (l[1] >= l[2] ? 1 : 2);
     const double cosLargest = angleCosFromSquaredEdges(l[(j + 1) % 3], l[(j + 2) % 3], longest);
-    const std::uint32_t e = 3 * t + j;
-    if (cosLargest < maxAngleCos_ && !(isOnInputSegment(nextEdge(e)) && isOnInputSegment(prevEdge(e))))
+    if (cosLargest < maxAngleCos_)
     {
       // Served with the oversized triangles, split at the circumcenter (beyond
       // the longest edge: the obtuse corner's triangle goes).
