@@ -11,6 +11,7 @@ add_executable(TestEngine
   TestParallelMesher.cxx
   TestOptionCombinations.cxx
   TestRefinement.cxx
+  TestMaxAngle.cxx
   TestDataInputs.cxx
   TestGrading.cxx
   TestSmoothing.cxx

@@ -434,3 +434,28 @@ TEST(Refinement, SizeFieldIsHonouredAndGrades)
   std::printf("size field 0.01 + 0.2 x on the unit square at 30 degrees: %zu triangles, %zu in x < 0.5\n", triangles,
     fineHalf);
 }
+
+// Issue 23's resolution limit: two input points 1e-11 apart at coordinates
+// near 700 (about 88 ulps; Data/near-duplicate-points.poly, the convex hull
+// of 1552 points of an outline). The double grid has room between them, and
+// Triangle meshes it at 30 degrees with every triangle good. Before the
+// limit was fitted to the input's features: 5 splits refused at the
+// resolution limit, triangles down to 14.8 degrees, not converged.
+TEST(Refinement, NearDuplicateInputPointsAreResolved)
+{
+  const testsupport::DataInput d = testsupport::loadDataInput("near-duplicate-points.poly");
+  for (const double angle : { 20.0, 30.0, 33.0 })
+  {
+    MeshOptions o;
+    o.minAngleDegrees = angle;
+    o.domain = DomainMode::ConvexHull;
+    const MeshOutput out = generateMesh(d.mesh, o);
+    EXPECT_TRUE(out.stats.converged) << angle;
+    EXPECT_EQ(out.stats.refusedAtResolutionLimit, 0u) << angle;
+    EXPECT_EQ(out.stats.trianglesBelowBoundAtSmallInputAngles, 0u) << angle;
+    EXPECT_GE(out.stats.minAngleDegrees, angle) << angle;
+    const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area, true);
+    EXPECT_TRUE(r.ok) << angle << ": " << r.summary();
+    EXPECT_EQ(r.trianglesBelowAngleBound, 0u) << angle << ": " << r.summary();
+  }
+}
