@@ -172,6 +172,20 @@ void Refiner::run()
         continue;
       }
     }
+    else if (settings_.relocateFreeVertices && isAboveMaxAngle(top.triangle) && relocateCorner(top.triangle, -2.0))
+    {
+      // Above the maximum angle bound: moving a free corner is tried before a
+      // point is inserted too. An obtuse corner v sits inside the circle on
+      // the opposite edge ab as diameter; a point inserted for the triangle
+      // (its circumcenter, just beyond ab when the angle is near 90 degrees)
+      // makes, with v and a, a triangle whose angle at the new point is
+      // 180 - 2A (A the angle at a), obtuse again whenever A < 45: with a
+      // bound of 90 that cascade never ends. Moving v (or a free a or b) out
+      // of the circle, to where every triangle of its star meets both bounds,
+      // ends it: Data/square-with-holes at -q 30 --max-angle 90 ran to the
+      // budget of 200 000 points, and converges with 603 triangles.
+      continue;
+    }
     if (splitTriangle(top.triangle, bad_.isSkinnyBucket(bucket)) == TriangleOutcome::Deferred)
     {
       // Each deferral normally comes with a subsegment split that changes the

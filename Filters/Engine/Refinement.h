@@ -167,8 +167,13 @@ private:
   bool isStillSkinny(std::uint32_t t) const;
   // Relocation.cxx: move a free corner of skinny triangle t to where every
   // triangle of its star meets the bounds, restore the constrained Delaunay
-  // property and assess what changed. False when no corner can.
-  bool relocateCorner(std::uint32_t t);
+  // property and assess what changed. False when no corner can. The move
+  // must raise the star's smallest sin^2 by more than minimumGain: 0 for a
+  // skinny triangle; below -1, any admissible move, for one above the
+  // maximum angle bound (whose smallest angle need not change).
+  bool relocateCorner(std::uint32_t t, double minimumGain = 0.0);
+  // TriangleCriteria.cxx: t's largest angle is above the maximum angle bound.
+  bool isAboveMaxAngle(std::uint32_t t) const;
   // The best admissible position for free vertex v (half-edge `fromV`
   // leaving it), and how much it raises sin^2 of its star's smallest angle;
   // false when v is not free or no candidate is admissible.

@@ -31,6 +31,10 @@
 // that raises its star's smallest angle most wins; if none is admissible, the
 // triangle is split as before.
 //
+// A triangle above the maximum angle bound is offered the same moves
+// (Refinement.cxx says why insertion alone does not end there): any
+// admissible position will do, the one with the largest smallest angle wins.
+//
 // After the move the triangulation is made constrained Delaunay again by
 // Lawson flips from the star (Triangulation::restoreDelaunayAround); a flip
 // raises the smaller of the two triangles' smallest angles, so the star's
@@ -240,13 +244,13 @@ bool Refiner::bestRelocation(std::uint32_t v, std::uint32_t fromV, double* to, d
   return admissible;
 }
 
-bool Refiner::relocateCorner(std::uint32_t t)
+bool Refiner::relocateCorner(std::uint32_t t, double minimumGain)
 {
   if (relocations >= kMovesPerVertex * std::uint64_t(mesh_.vertexCount()) + kExtraMoves)
   {
     return false;
   }
-  double gain = 0.0, best[2] = { 0.0, 0.0 };
+  double gain = minimumGain, best[2] = { 0.0, 0.0 };
   std::uint32_t moved = kNone, movedEdge = kNone;
   for (std::uint32_t i = 0; i < 3; ++i)
   {

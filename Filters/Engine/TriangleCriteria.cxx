@@ -58,6 +58,17 @@ double Refiner::wedgeAngleAt(std::uint32_t edge) const
   return total;
 }
 
+bool Refiner::isAboveMaxAngle(std::uint32_t t) const
+{
+  if (maxAngleCos_ <= -2.0)
+  {
+    return false;
+  }
+  const std::uint32_t* c = &mesh_.corner[3 * std::size_t(t)];
+  int corner = 0;
+  return largestAngleCos(mesh_.point(c[0]), mesh_.point(c[1]), mesh_.point(c[2]), corner) < maxAngleCos_;
+}
+
 bool Refiner::isAtInputAngle(std::uint32_t t) const
 {
   const double bound = settings_.minAngleDegrees * kPi / 180.0 * (1.0 + 1e-9);

@@ -7,9 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
+#include <set>
 #include <utility>
 
 using namespace ruppert;
@@ -198,10 +200,51 @@ TEST(DataInputsCorpus, MaximumAngleBoundIsMetExceptAtInputAngles)
       const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area, !d.closed);
       EXPECT_TRUE(r.ok) << f << " max " << maxAngle << ": " << r.summary();
       EXPECT_EQ(r.trianglesAboveMaxAngle, r.exemptAboveMaxAngle) << f << " max " << maxAngle;
+      // Input corners above the bound are split too (issue 23): none is left
+      // for the verifier to excuse (before: 13 inputs kept some at 110).
+      EXPECT_EQ(r.trianglesAboveMaxAngle, 0u) << f << " max " << maxAngle << ": " << r.summary();
       if (d.closed)
       {
         EXPECT_EQ(out.stats.trianglesAboveMaxAngleAtInputAngles, r.exemptAboveMaxAngle) << f << " max " << maxAngle;
       }
     }
   }
+}
+
+// Non-obtuse meshes (issue 23): a maximum angle of 90 degrees, with the
+// default minimum of 20, converges on every Data polygon (closed loops only,
+// every vertex on two segments) but five whose input angles are below 15
+// degrees, and no triangle is left above 90. Before: 1 of 56 converged
+// (exact right angles counted as above 90, and circumcenter splits of
+// near-right triangles make near-right triangles again; relocation of free
+// vertices ends that, Refinement.cxx).
+TEST(DataInputsCorpus, NinetyDegreeBoundConvergesOnPolygons)
+{
+  const std::set<std::string> known = { "lake-like.poly", "real-caspian-sea.poly", "real-chile.poly",
+    "real-indonesia.poly", "real-norway.poly" };
+  int polygons = 0;
+  for (const std::string& f : testsupport::dataFileNames())
+  {
+    const testsupport::DataInput d = testsupport::loadDataInput(f);
+    std::vector<int> degree(d.mesh.points.size() / 2, 0);
+    for (const std::uint32_t v : d.mesh.segments)
+    {
+      ++degree[v];
+    }
+    if (!d.closed || known.count(f) || std::any_of(degree.begin(), degree.end(), [](int k) { return k != 2; }))
+    {
+      continue;
+    }
+    ++polygons;
+    MeshOptions o;
+    o.maxAngleDegrees = 90.0;
+    o.maxSteinerPoints = 100000;
+    const MeshOutput out = generateMesh(d.mesh, o);
+    EXPECT_TRUE(out.stats.converged) << f;
+    const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area);
+    EXPECT_TRUE(r.ok) << f << ": " << r.summary();
+    EXPECT_EQ(r.trianglesAboveMaxAngle, 0u) << f << ": " << r.summary();
+    EXPECT_LE(out.stats.maxAngleDegrees, 90.0 + 1e-9) << f;
+  }
+  EXPECT_EQ(polygons, 51);
 }

@@ -138,11 +138,15 @@ def judge(np, ref, points, tris, subsegments, segment_of_subsegment, bound):
 def run(case, np, triangle, keep=False):
     """Triangle's mesh of the case, judged; a Reference (with the mesh in
     points, tris and subsegments when keep)."""
-    data = {"vertices": np.array(case.vertices, dtype=float).reshape(-1, 2),
-            "segments": np.array(case.segments, dtype=np.int32).reshape(-1, 2)}
-    # Each segment's number (+ 2: Triangle gives markers 0 and 1 meanings of
-    # its own) comes back on each of its subsegments, crossings and splits too.
-    data["segment_markers"] = np.arange(2, len(case.segments) + 2, dtype=np.int32).reshape(-1, 1)
+    data = {"vertices": np.array(case.vertices, dtype=float).reshape(-1, 2)}
+    if case.segments:
+        # (Without segments, none are passed: the binding fails on empty
+        # arrays; Triangle then meshes the convex hull, as the engine does.)
+        data["segments"] = np.array(case.segments, dtype=np.int32).reshape(-1, 2)
+        # Each segment's number (+ 2: Triangle gives markers 0 and 1 meanings
+        # of its own) comes back on each of its subsegments, crossings and
+        # splits too.
+        data["segment_markers"] = np.arange(2, len(case.segments) + 2, dtype=np.int32).reshape(-1, 1)
     if case.holes:
         data["holes"] = np.array(case.holes, dtype=float).reshape(-1, 2)
     out = triangle.triangulate(data, switches(case))
