@@ -118,8 +118,8 @@ private:
   double wedgeAngleAt(std::uint32_t edge) const;
   // Bad triangle t is explained by the input: a corner of it sits in a wedge
   // narrower than the angle bound (refinement cannot widen an angle between
-  // segments), or, for the maximum angle bound, its largest angle is an input
-  // angle above that bound.
+  // segments). An input angle above the maximum angle bound explains nothing:
+  // it can be cut (TriangleCriteria.cxx).
   bool isAtInputAngle(std::uint32_t t) const;
   // The final audit (Refinement.h's converged): every triangle again.
   void auditBadTriangles();
@@ -135,10 +135,6 @@ private:
   bool maySplit(std::uint32_t e) const;
   // Subsegment e is protected (MeshInput::protectedSegments): never split.
   bool isProtected(std::uint32_t e) const;
-  // Half-edge e lies on an input segment, not on a protected one (a parallel
-  // part's interface, MeshInput::protectedSegments): the angles it makes are
-  // the input's.
-  bool isOnInputSegment(std::uint32_t e) const;
   // c encroaches subsegment ab: inside its diametral circle, or, with
   // diametral lenses, inside its lens (ab seen under more than 180 - 2 alpha).
   bool encroaches(const double* a, const double* b, const double* c) const;

@@ -86,11 +86,6 @@ bool Refiner::isProtected(std::uint32_t e) const
   return settings_.protectedSegments && s < settings_.protectedSegments->size() && (*settings_.protectedSegments)[s];
 }
 
-bool Refiner::isOnInputSegment(std::uint32_t e) const
-{
-  return mesh_.isConstrained(e) && !isProtected(e);
-}
-
 bool Refiner::maySplit(std::uint32_t e) const
 {
   if (isProtected(e))
