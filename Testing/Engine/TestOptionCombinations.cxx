@@ -245,22 +245,12 @@ TEST_P(DomainCombinations, MeshPassesTheVerifierWithEveryBound)
   }
   const MeshOutput out = generateMesh(d.mesh, o);
   ASSERT_GT(out.stats.triangles, 1000u);
-  // One known loss, kept visible: letter-a's hull with the maximum angle
-  // bound. The circumcenter splits of obtuse triangles cascade into the
-  // 67.9-degree wedge between the hull edge and the input segment at
-  // (9.5, 0.4) until a triangle there reaches the resolution limit (at 110
-  // degrees with locally optimal points, 100 with either; off-centers at
-  // 110 and both at 120 converge). The run must then say so.
-  const bool knownCascade = c.file == "letter-a.poly" && c.domain == DomainMode::ConvexHull && c.maxAngle > 0.0 &&
-    c.segments == SegmentMode::Constrained;
-  if (knownCascade && !out.stats.converged)
-  {
-    EXPECT_GT(out.stats.refusedAtResolutionLimit, 0u) << "not converged, and no refusal reported";
-  }
-  else
-  {
-    EXPECT_TRUE(out.stats.converged);
-  }
+  // letter-a's hull with the maximum angle bound used to be a known loss:
+  // circumcenter splits of obtuse triangles cascaded into the 67.9-degree
+  // wedge between the hull edge and the input segment at (9.5, 0.4) until a
+  // triangle there reached the resolution limit. Since obtuse triangles are
+  // offered relocation first (issue 23), every combination converges.
+  EXPECT_TRUE(out.stats.converged);
   const bool hull = c.domain == DomainMode::ConvexHull;
   const meshcheck::Report report = testsupport::verify(out, d.mesh, o, hull ? std::nan("") : d.area, hull);
   EXPECT_TRUE(report.ok) << report.summary();
