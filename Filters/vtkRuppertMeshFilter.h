@@ -371,8 +371,9 @@ public:
   /**
    * Upper bound on every triangle angle, in degrees (aCute's maximum angle
    * bound); 0 (the default) or 180: off. A triangle with a larger angle is
-   * split like a skinny one, except where the input forces the angle (the
-   * field array TrianglesAboveMaxAngleAtInputAngles counts those). Every
+   * split like a skinny one, at input corners too (the field array
+   * TrianglesAboveMaxAngleAtInputAngles counts the triangles left above it:
+   * in a converged mesh only at input angles below MinimumAngle). Every
    * triangle has an angle of 60 degrees or more, so a bound in (0, 60] is an
    * error; 90 to 120 is the useful range (no obtuse triangles at 90).
    */

@@ -429,9 +429,9 @@
         <DoubleRangeDomain name="range" min="0" max="180"/>
         <Documentation>
           Upper bound on every triangle angle, in degrees; 0 (or 180) turns it
-          off. A triangle with a larger angle is split like a skinny one,
-          except where the input forces the angle (the field array
-          TrianglesAboveMaxAngleAtInputAngles counts those). Every triangle
+          off. A triangle with a larger angle is split like a skinny one, at
+          input corners too (the field array TrianglesAboveMaxAngleAtInputAngles
+          counts the triangles left above it). Every triangle
           has an angle of 60 degrees or more, so a bound from 0 to 60 is an
           error; 90 to 120 is the useful range (no obtuse triangles at 90).
         </Documentation>

@@ -282,7 +282,10 @@ void printSummary(const Options& options, vtkUnstructuredGrid* mesh)
   }
   if (n("TrianglesAboveMaxAngleAtInputAngles") > 0)
   {
-    text << ", " << n("TrianglesAboveMaxAngleAtInputAngles") << " above " << maxAngleBound << " at input angles";
+    // Input corners above the bound are split: what a converged run leaves
+    // above it is skinny at a small input angle; an unconverged run's, anywhere.
+    text << ", " << n("TrianglesAboveMaxAngleAtInputAngles") << " above " << maxAngleBound
+         << (n("Converged") ? " at small input angles" : "");
   }
   {
     std::ostringstream places; // default stream format for the coordinates

@@ -90,7 +90,7 @@ const StatisticSpec kRows[] = {
   { "relocations", "Relocations", K::Count, false, "Steiner points moved instead of a point inserted",
     [](S s, O) { return number(static_cast<double>(s.relocations)); } },
   { "triangles_above_max_angle_at_input_angles", "TrianglesAboveMaxAngleAtInputAngles", K::Count, false,
-    "triangles left above the maximum angle where the input forces it",
+    "triangles left above the maximum angle (converged: only at input angles below the minimum angle bound)",
     [](S s, O) { return number(s.trianglesAboveMaxAngleAtInputAngles); } },
   { "refused_at_resolution_limit", "RefusedAtResolutionLimit", K::Count, false,
     "splits refused at the resolution limit",

@@ -231,9 +231,9 @@ struct MeshOptions
   // for a large mesh. Deterministic for a given N.
   int threads = 1;
   // Maximum angle bound in degrees (aCute's); 0 (default) or >= 180: off.
-  // A triangle with an angle above it is bad and is split like a skinny one,
-  // except where the input forces the angle (an input angle above the bound,
-  // or the triangle's two edges at it on segments). Every triangle has an
+  // A triangle with an angle above it is bad and is split like a skinny one
+  // (a free corner moved first), at an input corner too: a corner a triangle
+  // spans is below 180 degrees and can be cut. Every triangle has an
   // angle of 60 or more, so a bound at or below 60 is an InputError; 90-120
   // is the useful range (no obtuse triangles at 90).
   double maxAngleDegrees = 0.0;
@@ -300,8 +300,9 @@ struct MeshStats
   // MeshOptions::relocateSteinerPoints: Steiner points moved instead of a
   // point inserted (counts moves; a point can move more than once).
   std::uint64_t relocations = 0;
-  // Triangles left above MeshOptions::maxAngleDegrees where the input forces
-  // it (0 without a maximum angle bound).
+  // Triangles left above MeshOptions::maxAngleDegrees (0 without a maximum
+  // angle bound). In a converged run only skinny ones at input angles below
+  // the minimum angle bound: an input corner above the bound is split.
   std::uint32_t trianglesAboveMaxAngleAtInputAngles = 0;
   // Splits refinement refused, by cause (RefusalCause), and where the first
   // few happened (at most kRecordedRefusals). A refusal is not a failure:
