@@ -308,8 +308,10 @@ void printSummary(const Options& options, vtkUnstructuredGrid* mesh)
   }
   if (stats.count("triangles_above_max_angle_at_input_angles") > 0)
   {
+    // Input corners above the bound are split: what a converged run leaves
+    // above it is skinny at a small input angle; an unconverged run's, anywhere.
     text << ", " << stats.count("triangles_above_max_angle_at_input_angles") << " above " << maxAngleBound
-         << " at input angles";
+         << (stats.count("converged") ? " at small input angles" : "");
   }
   {
     std::ostringstream places; // default stream format for the coordinates

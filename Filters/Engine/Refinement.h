@@ -104,6 +104,12 @@ private:
 
   bool isInputLike(std::uint32_t v) const { return kinds_[v] != VertexKind::SegmentSplit; }
   void findAcuteApexes();
+  // ResolutionLimit.cxx: the smallest distance between two input vertices,
+  // or between a vertex and a segment it is not on, in the mesh as
+  // refinement finds it; and the resolution limit lowered toward it where the
+  // input has features that small (never below 8 ulps of the coordinates).
+  double smallestInputFeature() const;
+  void fitResolutionLimitToInput();
   void assessTriangle(std::uint32_t t);
   // The angle at corner `edge`'s origin of the wedge of the domain that holds
   // triangleOf(edge), between the subsegments (or boundary edges) on either
@@ -112,8 +118,8 @@ private:
   double wedgeAngleAt(std::uint32_t edge) const;
   // Bad triangle t is explained by the input: a corner of it sits in a wedge
   // narrower than the angle bound (refinement cannot widen an angle between
-  // segments), or, for the maximum angle bound, its largest angle is an input
-  // angle above that bound.
+  // segments). An input angle above the maximum angle bound explains nothing:
+  // it can be cut (TriangleCriteria.cxx).
   bool isAtInputAngle(std::uint32_t t) const;
   // The final audit (Refinement.h's converged): every triangle again.
   void auditBadTriangles();
@@ -129,10 +135,6 @@ private:
   bool maySplit(std::uint32_t e) const;
   // Subsegment e is protected (MeshInput::protectedSegments): never split.
   bool isProtected(std::uint32_t e) const;
-  // Half-edge e lies on an input segment, not on a protected one (a parallel
-  // part's interface, MeshInput::protectedSegments): the angles it makes are
-  // the input's.
-  bool isOnInputSegment(std::uint32_t e) const;
   // c encroaches subsegment ab: inside its diametral circle, or, with
   // diametral lenses, inside its lens (ab seen under more than 180 - 2 alpha).
   bool encroaches(const double* a, const double* b, const double* c) const;
@@ -161,8 +163,13 @@ private:
   bool isStillSkinny(std::uint32_t t) const;
   // Relocation.cxx: move a free corner of skinny triangle t to where every
   // triangle of its star meets the bounds, restore the constrained Delaunay
-  // property and assess what changed. False when no corner can.
-  bool relocateCorner(std::uint32_t t);
+  // property and assess what changed. False when no corner can. The move
+  // must raise the star's smallest sin^2 by more than minimumGain: 0 for a
+  // skinny triangle; below -1, any admissible move, for one above the
+  // maximum angle bound (whose smallest angle need not change).
+  bool relocateCorner(std::uint32_t t, double minimumGain = 0.0);
+  // TriangleCriteria.cxx: t's largest angle is above the maximum angle bound.
+  bool isAboveMaxAngle(std::uint32_t t) const;
   // The best admissible position for free vertex v (half-edge `fromV`
   // leaving it), and how much it raises sin^2 of its star's smallest angle;
   // false when v is not free or no candidate is admissible.
