@@ -125,8 +125,10 @@ class Runner:
 
     def run_triangle(self, poly, switches, extra_holes=()):
         np = self.np
-        data = {"vertices": np.array(poly.vertices, dtype=float).reshape(-1, 2),
-                "segments": np.array(poly.segments, dtype=np.int32).reshape(-1, 2)}
+        data = {"vertices": np.array(poly.vertices, dtype=float).reshape(-1, 2)}
+        if poly.segments:
+            # Triangle's binding reads past an empty segment array (near-duplicate-points has none).
+            data["segments"] = np.array(poly.segments, dtype=np.int32).reshape(-1, 2)
         holes = list(poly.holes) + list(extra_holes)
         if holes:
             data["holes"] = np.array(holes, dtype=float)
