@@ -42,7 +42,7 @@ import re
 
 import numpy as np
 
-from . import _core, _engine, _refine
+from . import _core, _edges, _engine, _refine
 from ._attributes import interpolate_vertex_attributes
 
 # One switch: its letter and, for q, a, S and o, the number that may follow.
@@ -254,8 +254,8 @@ def voronoi(points):
     # and the triangles across them, in edge order: an edge joins the
     # circumcenters of its two triangles (the lower first), a hull side
     # gives a ray.
-    _, side_edge, uses = _edge_table(triangles, len(points))
-    across = _neighbors(side_edge).ravel().astype(np.int64)
+    _, side_edge, uses = _edges.edge_table(triangles, len(points))
+    across = _edges.neighbors(side_edge).ravel().astype(np.int64)
     side_edge = side_edge.ravel()
     side_triangle = np.arange(len(side_edge)) // 3
     inner = np.flatnonzero(across > side_triangle)
