@@ -235,6 +235,19 @@ inline std::string failuresOf(const meshcheck::Report& report)
   return text.str();
 }
 
+// The unit square with the hole [0.4, 0.6]^2 meshed at 30 degrees and area
+// 0.001, as the output-array and writer tests make it: through the verifier.
+inline void expectSquareWithHoleMeshVerified(const ExtractedMesh& mesh, const meshcheck::Pslg& pslg)
+{
+  meshcheck::Criteria criteria;
+  criteria.minAngleDegrees = 30.0;
+  criteria.maxArea = 0.001;
+  criteria.expectedArea = 0.96;
+  criteria.checkDomainByParity = true;
+  const meshcheck::Report report = meshcheck::verifyMesh(mesh.points, mesh.triangles, pslg, criteria);
+  EXPECT_TRUE(report.ok) << failuresOf(report);
+}
+
 inline double fieldValue(vtkUnstructuredGrid* grid, const char* name)
 {
   vtkDataArray* array = grid->GetFieldData()->GetArray(name);

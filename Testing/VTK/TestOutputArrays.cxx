@@ -144,13 +144,7 @@ vtkSmartPointer<vtkUnstructuredGrid> meshOfSquareWithHole(PolyBuilder& input, do
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   grid->ShallowCopy(filter->GetOutput());
   const ExtractedMesh mesh = extract(grid);
-  meshcheck::Criteria criteria;
-  criteria.minAngleDegrees = 30.0;
-  criteria.maxArea = 0.001;
-  criteria.expectedArea = 0.96;
-  criteria.checkDomainByParity = true;
-  const meshcheck::Report report = meshcheck::verifyMesh(mesh.points, mesh.triangles, input.pslg, criteria);
-  EXPECT_TRUE(report.ok) << failuresOf(report);
+  expectSquareWithHoleMeshVerified(mesh, input.pslg);
   return grid; // the filter, and its output, are gone: the copy holds the arrays
 }
 

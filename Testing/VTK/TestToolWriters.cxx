@@ -152,13 +152,7 @@ TEST(LegacyGridWriter, WritesVtksBytesAndTheMeshReadsBack)
     reader->Update();
     const ExtractedMesh mesh = extract(reader->GetOutput());
     ASSERT_EQ(mesh.triangles.size(), static_cast<std::size_t>(3 * grid->GetNumberOfCells()));
-    meshcheck::Criteria criteria;
-    criteria.minAngleDegrees = 30.0;
-    criteria.maxArea = 0.001;
-    criteria.expectedArea = 0.96;
-    criteria.checkDomainByParity = true;
-    const meshcheck::Report report = meshcheck::verifyMesh(mesh.points, mesh.triangles, input.pslg, criteria);
-    EXPECT_TRUE(report.ok) << failuresOf(report);
+    expectSquareWithHoleMeshVerified(mesh, input.pslg);
   }
 }
 
