@@ -298,6 +298,18 @@ void Refiner::reportProgress()
 
 Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t, bool skinny)
 {
+  if (!skinny)
+  {
+    // Above the maximum angle bound with its obtuse corner on the boundary
+    // and its longest edge a subsegment: split that at the foot of the
+    // altitude from the corner, two right triangles (SegmentSplitting.cxx).
+    std::uint32_t edge = kNone;
+    double foot[2];
+    if (altitudeFoot(t, edge, foot))
+    {
+      return splitSegment(edge, foot) ? TriangleOutcome::Split : TriangleOutcome::Dropped;
+    }
+  }
   const std::uint32_t* c = &mesh_.corner[3 * std::size_t(t)];
   const double* p0 = mesh_.point(c[0]);
   const double* p1 = mesh_.point(c[1]);

@@ -142,7 +142,13 @@ private:
   // Moves the split point p of boundary edge e back inside if it rounded
   // beyond the edge.
   void keepInsideBoundaryEdge(std::uint32_t e, double* p) const;
-  bool splitSegment(std::uint32_t e);
+  // Split subsegment e at its split point (splitPoint), or at `at` when
+  // given (a point strictly between its ends: the altitude foot below).
+  bool splitSegment(std::uint32_t e, const double* at = nullptr);
+  // Maximum angle bound: t is obtuse beyond the bound and its longest edge is
+  // a subsegment that may be split; the foot of the altitude from the obtuse
+  // corner onto it (SegmentSplitting.cxx). False: split t as any other.
+  bool altitudeFoot(std::uint32_t t, std::uint32_t& edge, double* foot) const;
   enum class TriangleOutcome
   {
     Split,
@@ -213,6 +219,8 @@ private:
   double tileLast_ = 0.0; // the last tile cell, 2^(bad_.tileGridOrder()) - 1: tileCell's clamp
   std::vector<EncroachedSegment> encroached_;
   std::vector<std::uint32_t> pieceEnds_; // per vertex: the input-like vertices ending its segment piece
+  std::vector<std::uint32_t> smallApexList_; // the vertices smallApex_ marks
+  std::vector<char> smallApex_;          // per vertex: two subsegments meet there below the minimum angle bound
   std::vector<char> acuteApex_;          // per vertex: two subsegments meet there at less than 90 degrees
   std::uint64_t insertionsSinceProgress_ = 0;
   std::uint64_t nextTraceAt_ = 0;

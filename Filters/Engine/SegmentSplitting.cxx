@@ -49,6 +49,7 @@ void Refiner::findAcuteApexes()
     return x.vertex != y.vertex ? x.vertex < y.vertex : x.angle < y.angle;
   });
   acuteApex_.assign(mesh_.vertexCount(), 0);
+  smallApex_.assign(mesh_.vertexCount(), 0);
   for (std::size_t i = 0; i < directions.size();)
   {
     std::size_t j = i;
@@ -62,6 +63,11 @@ void Refiner::findAcuteApexes()
       if (next - directions[k].angle < kPi / 3.0)
       {
         acuteApex_[directions[i].vertex] = 1;
+      }
+      if (next - directions[k].angle < settings_.minAngleDegrees * kPi / 180.0 && !smallApex_[directions[i].vertex])
+      {
+        smallApex_[directions[i].vertex] = 1;
+        smallApexList_.push_back(directions[i].vertex);
       }
     }
     i = j;
@@ -202,10 +208,15 @@ void Refiner::keepInsideBoundaryEdge(std::uint32_t e, double* p) const
   // Left where it is: the fan check refuses the split.
 }
 
-bool Refiner::splitSegment(std::uint32_t e)
+bool Refiner::splitSegment(std::uint32_t e, const double* at)
 {
   double p[2];
-  if (!splitPoint(e, p))
+  if (at != nullptr)
+  {
+    p[0] = at[0];
+    p[1] = at[1];
+  }
+  else if (!splitPoint(e, p))
   {
     const double* a = mesh_.point(mesh_.origin(e));
     const double* b = mesh_.point(mesh_.destination(e));
@@ -247,6 +258,90 @@ bool Refiner::splitSegment(std::uint32_t e)
   ++segmentSplits;
   afterInsertion();
   return true;
+}
+
+} // namespace ruppert
+
+namespace ruppert
+{
+
+bool Refiner::altitudeFoot(std::uint32_t t, std::uint32_t& edge, double* foot) const
+{
+  // A triangle vab above the maximum angle bound has its obtuse corner v
+  // opposite its longest edge ab, and v lies inside ab's diametral circle.
+  // Its circumcenter lies beyond ab; when ab is a subsegment the walk toward
+  // it stops there and ab would be split at its midpoint m, which leaves one
+  // of vam and vmb obtuse at m unless v is right above m. The foot f of the
+  // altitude from v is the classical fix: vaf and vfb are right-angled at f,
+  // non-obtuse, and the new edge vf runs into the domain.
+  if (maxAngleCos_ <= -2.0 || !isAboveMaxAngle(t))
+  {
+    return false;
+  }
+  const std::uint32_t* c = &mesh_.corner[3 * std::size_t(t)];
+  const double l[3] = { squaredDistance(mesh_.point(c[0]), mesh_.point(c[1])),
+    squaredDistance(mesh_.point(c[1]), mesh_.point(c[2])), squaredDistance(mesh_.point(c[2]), mesh_.point(c[0])) };
+  const std::uint32_t j = l[0] >= l[1] ? (l[0] >= l[2] ? 0 : 2) : (l[1] >= l[2] ? 1 : 2);
+  edge = 3 * t + j;
+  if (!mesh_.isConstrained(edge) || !maySplit(edge))
+  {
+    return false;
+  }
+  // Where v is a free Steiner point (relocation could not move it out of
+  // ab's circle), not near an input angle below the minimum angle bound: a
+  // small apex within 4 |ab| of ab's midpoint. Feet from free points there
+  // cascaded: the trailing edge of curved-airfoil-naca0012-100 (16.7 degrees)
+  // ran to the budget at --max-angle 90 with them and converges without.
+  // Elsewhere they help: with feet from boundary corners only, 22 of the 56
+  // Data polygons converged at -q 30 --max-angle 90; with these, 29.
+  const std::uint32_t v = mesh_.apex(edge);
+  if (kinds_[v] == VertexKind::TriangleSplit)
+  {
+    const double* pa = mesh_.point(mesh_.origin(edge));
+    const double* pb = mesh_.point(mesh_.destination(edge));
+    const double mid[2] = { 0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]) };
+    for (const std::uint32_t w : smallApexList_)
+    {
+      if (squaredDistance(mesh_.point(w), mid) < 16.0 * l[j])
+      {
+        return false;
+      }
+    }
+  }
+  // Nor on a segment that ends at an input angle below the minimum angle
+  // bound: there the split points stay on the concentric shells (and their
+  // midpoints), so that the two segments of the narrow wedge keep split
+  // points at the same distances from its apex; a foot anywhere else on them
+  // starts the ping-pong the shells prevent (real-benelux, 8.8 degrees, ran
+  // to the budget with feet there). Wedges between the bound and 60 degrees
+  // take feet: lake-like (23.8 degrees) converges only with them.
+  const std::uint32_t a = mesh_.origin(edge), b = mesh_.destination(edge);
+  for (const std::uint32_t u : { a, b })
+  {
+    const std::uint32_t ends[2] = { isInputLike(u) ? u : pieceEnds_[2 * std::size_t(u)],
+      isInputLike(u) ? u : pieceEnds_[2 * std::size_t(u) + 1] };
+    for (const std::uint32_t e : ends)
+    {
+      if (e != kNone && smallApex_[e])
+      {
+        return false;
+      }
+    }
+  }
+  // f = a + s (b - a), s = (v - a).(b - a) / |b - a|^2. The angles at a and
+  // b are acute (the obtuse one is at v), so 0 < s < 1 up to rounding.
+  const double* pa = mesh_.point(a);
+  const double* pb = mesh_.point(b);
+  const double* pv = mesh_.point(v);
+  const double dx = pb[0] - pa[0], dy = pb[1] - pa[1];
+  const double s = ((pv[0] - pa[0]) * dx + (pv[1] - pa[1]) * dy) / l[j];
+  if (!(s > 0.0 && s < 1.0) || !(std::sqrt(l[j]) > settings_.resolutionLimit))
+  {
+    return false;
+  }
+  foot[0] = pa[0] + s * dx;
+  foot[1] = pa[1] + s * dy;
+  return !(foot[0] == pa[0] && foot[1] == pa[1]) && !(foot[0] == pb[0] && foot[1] == pb[1]);
 }
 
 } // namespace ruppert
