@@ -213,15 +213,17 @@ TEST(DataInputsCorpus, MaximumAngleBoundIsMetExceptAtInputAngles)
 
 // Non-obtuse meshes (issue 23): a maximum angle of 90 degrees, with the
 // default minimum of 20, converges on every Data polygon (closed loops only,
-// every vertex on two segments) but five whose input angles are below 15
+// every vertex on two segments) but four whose input angles are below 9
 // degrees, and no triangle is left above 90. Before: 1 of 56 converged
 // (exact right angles counted as above 90, and circumcenter splits of
 // near-right triangles make near-right triangles again; relocation of free
-// vertices ends that, Refinement.cxx).
+// vertices ends that, Refinement.cxx); then 51 (lake-like, 14.75 degrees,
+// cascaded next to a 23.8-degree wedge until the altitude-foot splits of
+// subsegments, SegmentSplitting.cxx).
 TEST(DataInputsCorpus, NinetyDegreeBoundConvergesOnPolygons)
 {
-  const std::set<std::string> known = { "lake-like.poly", "real-caspian-sea.poly", "real-chile.poly",
-    "real-indonesia.poly", "real-norway.poly" };
+  const std::set<std::string> known = { "real-caspian-sea.poly", "real-chile.poly", "real-indonesia.poly",
+    "real-norway.poly" };
   int polygons = 0;
   for (const std::string& f : testsupport::dataFileNames())
   {
@@ -246,5 +248,44 @@ TEST(DataInputsCorpus, NinetyDegreeBoundConvergesOnPolygons)
     EXPECT_EQ(r.trianglesAboveMaxAngle, 0u) << f << ": " << r.summary();
     EXPECT_LE(out.stats.maxAngleDegrees, 90.0 + 1e-9) << f;
   }
-  EXPECT_EQ(polygons, 51);
+  EXPECT_EQ(polygons, 52);
+}
+
+// Both bounds together, 30 and 90 degrees (every triangle between the
+// 30-60-90 triangle and the equilateral): the Data polygons that converge
+// (docs/quality.md's table, 29 of 56; 24 before the altitude-foot splits),
+// checked through the verifier with no triangle above 90 and none below 30
+// outside input angles. The others run to the budget (docs/quality.md).
+TEST(DataInputsCorpus, ThirtyAndNinetyDegreeBoundsConvergeWhereMeasured)
+{
+  const std::set<std::string> converging = { "comb.poly", "curved-airfoil-naca0012-100.poly",
+    "curved-airfoil-naca2412-100-blunt.poly", "curved-blob-s1-h8-64.poly", "curved-gear-z12.poly",
+    "curved-glyphs-bobbed-dejavu-sans-bold-coarse.poly", "curved-glyphs-mesh-dejavu-serif.poly",
+    "curved-glyphs-ruppert-dejavu-sans.poly", "curved-glyphs-triangle-liberation-serif.poly", "fig24-1deg.poly",
+    "fig24-small-angle.poly", "fig3-polygon.poly", "hole-by-point-only.poly", "letter-a.poly", "letter-r.poly",
+    "nested-squares-d10.poly", "nested-squares-d100.poly", "nested-squares-d1000.poly",
+    "nested-squares-d10000.poly", "nested-squares-d1000000.poly", "nested-squares-filled-d100.poly",
+    "random-pslg-2.poly", "real-glyph-ampersand-garamond.poly", "real-glyph-at.poly", "real-glyph-b-serif.poly",
+    "real-glyph-command.poly", "square-nested-holes.poly", "square-with-holes.poly", "two-surfaces.poly" };
+  int meshed = 0;
+  for (const std::string& f : testsupport::dataFileNames())
+  {
+    if (!converging.count(f))
+    {
+      continue;
+    }
+    ++meshed;
+    const testsupport::DataInput d = testsupport::loadDataInput(f);
+    MeshOptions o;
+    o.minAngleDegrees = 30.0;
+    o.maxAngleDegrees = 90.0;
+    o.maxSteinerPoints = 200000;
+    const MeshOutput out = generateMesh(d.mesh, o);
+    EXPECT_TRUE(out.stats.converged) << f;
+    const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area);
+    EXPECT_TRUE(r.ok) << f << ": " << r.summary();
+    EXPECT_EQ(r.trianglesAboveMaxAngle, 0u) << f << ": " << r.summary();
+    EXPECT_LE(out.stats.maxAngleDegrees, 90.0 + 1e-9) << f;
+  }
+  EXPECT_EQ(meshed, 29);
 }
