@@ -80,3 +80,33 @@ TEST(MaxAngle, NinetyDegreeBoundConvergesOnDataPolygons)
     }
   }
 }
+
+// The altitude foot (SegmentSplitting.cxx): the triangle (0, 0), (3, 0),
+// (1, 0.8) is obtuse at its input corner (1, 0.8) (119.5 degrees) and its
+// longest edge is an input segment. Split at the foot (1, 0) of the altitude
+// it makes two right triangles (38.7-51.3-90 and 21.8-68.2-90) that meet
+// both bounds at once. Before: the circumcenter lay outside, the segment was
+// split at its middle, and a cascade of near-right triangles followed (32
+// triangles, 22 Steiner points).
+TEST(MaxAngle, ObtuseCornerOverASegmentIsSplitAtTheAltitudeFoot)
+{
+  MeshInput in;
+  in.points = { 0.0, 0.0, 3.0, 0.0, 1.0, 0.8 };
+  in.segments = { 0, 1, 1, 2, 2, 0 };
+  MeshOptions o;
+  o.maxAngleDegrees = 90.0;
+  const MeshOutput out = generateMesh(in, o);
+  EXPECT_TRUE(out.stats.converged);
+  EXPECT_EQ(out.stats.triangles, 2u);
+  ASSERT_EQ(out.points.size(), 8u);
+  bool foot = false;
+  for (std::size_t v = 0; v < 4; ++v)
+  {
+    foot = foot || (std::fabs(out.points[2 * v] - 1.0) < 1e-12 && std::fabs(out.points[2 * v + 1]) < 1e-12);
+  }
+  EXPECT_TRUE(foot);
+  const meshcheck::Report r = testsupport::verify(out, in, o, 1.2);
+  EXPECT_TRUE(r.ok) << r.summary();
+  EXPECT_EQ(r.trianglesAboveMaxAngle, 0u) << r.summary();
+  EXPECT_LE(out.stats.maxAngleDegrees, 90.0 + 1e-9);
+}
