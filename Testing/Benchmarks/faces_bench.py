@@ -28,9 +28,9 @@ Faces (--faces, comma-separated; default all):
 Every (size, face) runs as its own process (peak RSS = ru_maxrss of that child,
 from wait4, as run_benchmarks.py does); the Python faces run in the venv
 (<build>/python-venv: ruppertmesh, PyPI triangle, numpy). Seconds are the best
-of --repeat runs for sizes up to 100k (one run above): the engine, the Python
-and pvbatch faces repeat the call in one process (as Triangle's row), the tool
-and the C++ filter run the process that many times (cold calls). Columns: vs Triangle = Triangle's seconds / this row's (> 1: we
+of --repeat runs for sizes up to 100k (one run above): the engine, the C++
+filter, the Python and pvbatch faces repeat the call in one process (as
+Triangle's row), the tool runs the process that many times (cold calls). Columns: vs Triangle = Triangle's seconds / this row's (> 1: we
 are faster); x floor = this row's seconds / the floor's (triangle, no
 switches); B/tri = peak RSS / triangles.
 
@@ -282,11 +282,9 @@ def run_face(face, n, tools, work, repeat, timeout):
     if face in ("engine", "filter"):
         cmd = [tools["bench"], "--mesher", "ours" if face == "engine" else "ours-vtk", "--input", "square-hole",
                "-q", "%g" % ANGLE, "-a", repr(area)]
-        if face == "engine":
-            # The best of the calls in one process, as Triangle's row is timed (warm caches); the
-            # filter's row stays the best of cold processes (ruppert-bench repeats only the engine).
-            cmd += ["--repeat", str(runs)]
-            runs = 1
+        # The best of the calls in one process, as Triangle's row is timed (warm caches).
+        cmd += ["--repeat", str(runs)]
+        runs = 1
         best, rss = None, 0
         for _ in range(runs):
             code, out, err, peak, wall = run_process(cmd, timeout)
@@ -479,9 +477,9 @@ def main():
            " final mesh's vertices by Triangle, no switches; its triangles fill the hole, the convex hull); peak RSS: the whole"
            " process (ru_maxrss); load: the 1-minute load average when the row's process ended (2 cores, shared)"
            % args.repeat,
-           "- the engine (ruppert-bench --repeat N), pvbatch and the Python faces (Triangle included): best of N"
-           " calls in one warm process; the tool and the C++ filter: best of N processes, each one cold call, so"
-           " at 100 and 1k triangles they pay first-call costs (page faults, cold caches) the others do not",
+           "- the engine and the C++ filter (ruppert-bench --repeat N), pvbatch and the Python faces (Triangle"
+           " included): best of N calls in one warm process; the tool: best of N processes, each one cold call, so"
+           " at 100 and 1k triangles it pays first-call costs (page faults, cold caches) the others do not",
            ""]
     text = "\n".join(out + table(results, labels)) + "\n"
     print(text)

@@ -82,7 +82,7 @@ struct Case
   // --placement: SteinerPlacement (ours, ours-vtk); the engine's default unless given.
   ruppert::SteinerPlacement placement = ruppert::MeshOptions().placement;
   bool relocate = true; // --no-relocation: MeshOptions::relocateSteinerPoints off (ours, ours-vtk)
-  // --repeat N (ours): mesh N times in this process; seconds is the best call,
+  // --repeat N (ours, ours-vtk): mesh N times in this process; seconds is the best call,
   // first_seconds the first (a fresh process's: cold caches, page faults), as
   // a Python caller timing its best of N calls (faces_bench.py's triangle) sees.
   int repeat = 1;
@@ -280,10 +280,16 @@ Result runOursVtk(const ruppert::MeshInput& input, const Case& c)
   filter->SetMinimumAngle(c.angle);
   filter->SetMaximumArea(c.maxArea);
   filter->SetMaximumEdgeLength(c.maxEdge);
-  const auto start = std::chrono::steady_clock::now();
-  filter->Update();
   Result r;
-  r.seconds = secondsSince(start);
+  for (int call = 0; call < std::max(1, c.repeat); ++call)
+  {
+    filter->Modified(); // each call meshes again, as a changed property would
+    const auto start = std::chrono::steady_clock::now();
+    filter->Update();
+    const double seconds = secondsSince(start);
+    r.firstSeconds = call == 0 ? seconds : r.firstSeconds;
+    r.seconds = call == 0 ? seconds : std::min(r.seconds, seconds);
+  }
 
   vtkUnstructuredGrid* mesh = filter->GetOutput();
   if (!mesh || mesh->GetNumberOfCells() == 0)
@@ -463,6 +469,7 @@ int main(int argc, char** argv)
 
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage); // ru_maxrss: kilobytes on Linux
+    const bool repeats = c.mesher == "ours" || c.mesher == "ours-vtk"; // the meshers --repeat repeats
     std::printf("{\"mesher\": %s, \"input\": %s, \"angle\": %.17g, \"max_area\": %.17g, \"max_edge\": %.17g, "
                 "\"input_vertices\": %llu, \"input_segments\": %llu, \"vertices\": %llu, \"triangles\": %llu, "
                 "\"steiner_points\": %llu, \"min_angle\": %.6f, \"seconds\": %.6f, \"first_seconds\": %.6f, "
@@ -471,7 +478,7 @@ int main(int argc, char** argv)
       jsonString(c.mesher).c_str(), jsonString(c.input).c_str(), c.angle, c.maxArea, c.maxEdge,
       (unsigned long long)r.inputVertices, (unsigned long long)r.inputSegments, (unsigned long long)r.vertices,
       (unsigned long long)r.triangles, (unsigned long long)r.steinerPoints, r.minAngle, r.seconds,
-      c.mesher == "ours" ? r.firstSeconds : r.seconds, c.mesher == "ours" ? c.repeat : 1,
+      repeats ? r.firstSeconds : r.seconds, repeats ? c.repeat : 1,
       long(usage.ru_maxrss), jsonString(CGAL_VERSION_STR).c_str());
     return 0;
   }
