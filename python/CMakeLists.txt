@@ -22,6 +22,7 @@ find_package(nanobind CONFIG REQUIRED)
 # NOMINSIZE: nanobind would compile these sources with -Os; TriangleOutput.cxx
 # does a pass over every triangle of every triangulate() call.
 nanobind_add_module(_core NB_STATIC NOMINSIZE
+  AttributeInterpolation.cxx
   Binding.cxx
   PointLocation.cxx
   TriangleBinding.cxx
@@ -29,7 +30,8 @@ nanobind_add_module(_core NB_STATIC NOMINSIZE
 )
 # The segments' order compares dot products numpy used to make: the same
 # roundings, no fused multiply-adds.
-set_source_files_properties(TriangleOutput.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# Likewise the attributes' weighted sums (numpy's einsum made them).
+set_source_files_properties(TriangleOutput.cxx AttributeInterpolation.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(_core PRIVATE RuppertEngine)
 # TriangleValueLookup.h (the per-triangle area bounds' field) is one of the
 # engine's private headers: its folder by name (Filters/Engine/CMakeLists.txt).

@@ -1,5 +1,6 @@
 // TriangleBinding.cxx — ruppertmesh._core.triangle_output and
 // delaunay_triangles: TriangleOutput.h for numpy (ruppertmesh/_triangle.py).
+#include "AttributeInterpolation.h"
 #include "NumpyArrays.h"
 #include "TriangleOutput.h"
 
@@ -118,6 +119,46 @@ nb::ndarray<nb::numpy, std::int64_t> firstInputPointsArray(const IndexArray& inp
   return toNumpy(firstInputPoints(inputPointToVertex.data(), inputPointToVertex.shape(0), count), { count });
 }
 
+using FirstArray = nb::ndarray<const std::int64_t, nb::shape<-1>, nb::c_contig, nb::device::cpu>;
+
+// The mesh vertices' attributes from the input points' (AttributeInterpolation.h).
+nb::ndarray<nb::numpy, double> interpolateAttributesArray(const TableArray& attributes, const FirstArray& first,
+  const PointArray& points, const PointArray& coarsePoints, const TripleArray& coarseTriangles,
+  const FirstArray& coarseFirst)
+{
+  const std::size_t n = attributes.shape(0), k = attributes.shape(1), m = points.shape(0);
+  const std::size_t coarseCount = coarsePoints.shape(0);
+  bool inRange = first.shape(0) == m && coarseFirst.shape(0) == coarseCount;
+  for (std::size_t v = 0; inRange && v < m; ++v)
+  {
+    inRange = first.data()[v] < std::int64_t(n);
+  }
+  for (std::size_t v = 0; inRange && v < coarseCount; ++v)
+  {
+    inRange = coarseFirst.data()[v] >= 0 && coarseFirst.data()[v] < std::int64_t(n);
+  }
+  for (std::size_t i = 0; inRange && i < 3 * coarseTriangles.shape(0); ++i)
+  {
+    inRange = coarseTriangles.data()[i] < coarseCount;
+  }
+  if (!inRange)
+  {
+    throw nb::value_error("interpolate_attributes: arrays of mismatched lengths or indices out of range");
+  }
+  CoarseTriangulation coarse;
+  coarse.points = coarsePoints.data();
+  coarse.pointCount = coarseCount;
+  coarse.triangles = coarseTriangles.data();
+  coarse.triangleCount = coarseTriangles.shape(0);
+  coarse.firstInput = coarseFirst.data();
+  std::vector<double> values;
+  {
+    nb::gil_scoped_release release;
+    values = interpolateAttributes(attributes.data(), k, first.data(), points.data(), m, coarse);
+  }
+  return toNumpy(std::move(values), { m, k });
+}
+
 } // namespace
 
 void defineTriangleFunctions(nb::module_& m)
@@ -130,6 +171,10 @@ void defineTriangleFunctions(nb::module_& m)
     "triangulate's dictionary (vertices ... edge_markers) from generate_mesh's arrays (TriangleOutput.h).");
   m.def("first_input_points", &firstInputPointsArray, nb::arg("input_point_to_vertex"), nb::arg("count"),
     "For each of count engine vertices, the first input point that became it (-1: a Steiner point), int64.");
+  m.def("interpolate_attributes", &interpolateAttributesArray, nb::arg("attributes"), nb::arg("first"),
+    nb::arg("points"), nb::arg("coarse_points"), nb::arg("coarse_triangles"), nb::arg("coarse_first"),
+    "The mesh vertices' attributes: an input vertex's own, a Steiner point's interpolated in the coarse "
+    "triangulation (every coarse vertex an input point), float64.");
   m.def("delaunay_triangles", &delaunayTriangles, nb::arg("input_point_to_vertex"), nb::arg("points"),
     nb::arg("triangles"), "generate_mesh's triangles in triangulate's vertex numbering, int32.");
 }

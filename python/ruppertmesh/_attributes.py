@@ -43,22 +43,24 @@ def interpolate_vertex_attributes(input_points, input_segments, attributes, raw,
     coarse_points = coarse["points"]
     coarse_first = _core.first_input_points(coarse["input_point_to_vertex"], len(coarse_points))
     have = coarse_first >= 0
-    coarse_values = attributes[coarse_first]
-    if not have.all():
-        coarse_values[~have] = 0.0
-        # Crossings: linear along an input segment through them.
-        segments = np.asarray(input_segments, dtype=np.int64).reshape(-1, 2)
-        edges = coarse["segment_edges"].astype(np.int64)
-        on = coarse["segment_edge_input"].astype(np.int64)
-        for v in np.flatnonzero(~have):
-            touching = np.flatnonzero((edges == v).any(axis=1))
-            if len(touching) == 0:
-                continue
-            a, b = segments[on[touching[0]]]
-            d = input_points[b] - input_points[a]
-            t = float(np.dot(coarse_points[v] - input_points[a], d) / np.dot(d, d))
-            t = min(max(t, 0.0), 1.0)
-            coarse_values[v] = (1.0 - t) * attributes[a] + t * attributes[b]
+    if have.all():  # no crossings: the lookups and sums in one pass in C++ (AttributeInterpolation.h)
+        return _core.interpolate_attributes(np.ascontiguousarray(attributes, dtype=np.float64), first, points,
+                                            coarse_points, coarse["triangles"], coarse_first)
+    coarse_values = attributes[coarse_first]  # crossings (first -1) are set below
+    coarse_values[~have] = 0.0
+    # Crossings: linear along an input segment through them.
+    segments = np.asarray(input_segments, dtype=np.int64).reshape(-1, 2)
+    edges = coarse["segment_edges"].astype(np.int64)
+    on = coarse["segment_edge_input"].astype(np.int64)
+    for v in np.flatnonzero(~have):
+        touching = np.flatnonzero((edges == v).any(axis=1))
+        if len(touching) == 0:
+            continue
+        a, b = segments[on[touching[0]]]
+        d = input_points[b] - input_points[a]
+        t = float(np.dot(coarse_points[v] - input_points[a], d) / np.dot(d, d))
+        t = min(max(t, 0.0), 1.0)
+        coarse_values[v] = (1.0 - t) * attributes[a] + t * attributes[b]
 
     queries = np.ascontiguousarray(points[~known])
     triangle, weights = _core.locate(coarse_points, coarse["triangles"], queries)
