@@ -128,8 +128,28 @@ Expansion<16> exactArea2(const ScaledPoint& a, const ScaledPoint& b, const Scale
 
 } // namespace
 
+namespace
+{
+int signOf(double v)
+{
+  return (v > 0.0) - (v < 0.0);
+}
+} // namespace
+
 int orientationExact(const double* a, const double* b, const double* c)
 {
+  // The determinant is left - right, left = (a.x - c.x)(b.y - c.y) and right
+  // = (a.y - c.y)(b.x - c.x). The sign of each term is known exactly from
+  // comparisons (a difference of doubles rounds to zero only when they are
+  // equal, and never changes sign): when a term is zero, or the two have
+  // opposite signs, that decides, with no magnitudes. Collinear points on an
+  // axis-parallel line, the common case here, end at this step.
+  const int left = signOf(a[0] - c[0]) * signOf(b[1] - c[1]);
+  const int right = signOf(a[1] - c[1]) * signOf(b[0] - c[0]);
+  if (left != right || left == 0)
+  {
+    return left != 0 ? left : -right;
+  }
   ExponentRange range;
   for (const double* p : { a, b, c })
   {
