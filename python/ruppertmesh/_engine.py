@@ -97,7 +97,7 @@ def points_array(value, name, columns=2, allow_empty=True):
         array = array.reshape(1, columns)
     if array.ndim != 2 or array.shape[1] != columns:
         raise ValueError("%s: expected shape (n, %d), got %s" % (name, columns, array.shape))
-    if not np.isfinite(array).all():  # one reduction; the row only when there is one
+    if not np.logical_and.reduce(np.isfinite(array), axis=None):  # one reduction; the row only when there is one
         row = int(np.flatnonzero(~np.isfinite(array).all(axis=1))[0])
         raise ValueError("%s[%d] is not finite: %s" % (name, row, array[row].tolist()))
     return array
@@ -121,10 +121,11 @@ def index_array(value, name, point_count, columns=2):
     elif array.dtype.kind not in "iub":
         raise ValueError("%s: indices must be integers, got dtype %s" % (name, array.dtype))
     wide = array.astype(np.int64)
-    if wide.min() < 0 or wide.max() >= point_count:
+    # One reduction: as unsigned, a negative index is above every count.
+    if np.maximum.reduce(wide.view(np.uint64), axis=None) >= point_count:
         row = int(np.flatnonzero(((wide < 0) | (wide >= point_count)).any(axis=1))[0])
         raise ValueError("%s[%d] = %s: index out of range for %d points" % (name, row, wide[row].tolist(), point_count))
-    return np.ascontiguousarray(wide, dtype=np.uint32)
+    return wide.astype(np.uint32, order="C")
 
 
 def rows_array(values, name, count, dtype, what="rows"):
@@ -189,15 +190,42 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
         if len(area_bounds) != len(area_triangles):
             raise ValueError("area_lookup: %d bounds for %d triangles" % (len(area_bounds), len(area_triangles)))
         area = (area_points, area_triangles, area_bounds)
+    given = (min_angle, max_area, max_edge, max_steiner, domain, hole_rule, conforming, placement, refine, smooth,
+             segment_splitting, threads, max_memory, max_angle, relocate)
     # Positional, in generate_mesh's order (Binding.cxx).
-    return _core.generate_mesh(
-        points, segments, holes, regions, _once("min_angle", 0.0 if min_angle is None else min_angle),
-        _once("max_area", max_area), _once("max_edge", max_edge), _once("max_steiner", max_steiner),
-        _once("domain", domain), hole_rule if hole_rule == REGION_SEEDS_ONLY else _once("hole_rule", hole_rule),
-        _once("conforming", conforming), _once("placement", placement), _once("refine", refine),
-        _once("smooth", smooth), _once("segment_splitting", segment_splitting), _once("threads", threads),
-        -1 if max_memory is None else _once("max_memory", max_memory), _once("max_angle", max_angle),
-        _once("relocate", relocate), area[0], area[1], area[2], stats)
+    return _core.generate_mesh(points, segments, holes, regions, *_checked_options(given), area[0], area[1],
+                               area[2], stats)
+
+
+def _checked_options(given):
+    """run()'s options in generate_mesh's order, checked: one lookup for a
+    combination seen before (keyed with the values' types, as _once is)."""
+    memo = given + tuple(map(type, given))
+    try:
+        return _CHECKED_RUNS[memo]
+    except KeyError:
+        pass
+    except TypeError:  # an unhashable value
+        return _check_options(*given)
+    result = _check_options(*given)
+    if len(_CHECKED_RUNS) < 1024:
+        _CHECKED_RUNS[memo] = result
+    return result
+
+
+def _check_options(min_angle, max_area, max_edge, max_steiner, domain, hole_rule, conforming, placement, refine,
+                   smooth, segment_splitting, threads, max_memory, max_angle, relocate):
+    return (_once("min_angle", 0.0 if min_angle is None else min_angle), _once("max_area", max_area),
+            _once("max_edge", max_edge), _once("max_steiner", max_steiner), _once("domain", domain),
+            hole_rule if hole_rule == REGION_SEEDS_ONLY else _once("hole_rule", hole_rule),
+            _once("conforming", conforming), _once("placement", placement), _once("refine", refine),
+            _once("smooth", smooth), _once("segment_splitting", segment_splitting), _once("threads", threads),
+            -1 if max_memory is None else _once("max_memory", max_memory), _once("max_angle", max_angle),
+            _once("relocate", relocate))
+
+
+# _checked_options' answers (a program passes a few combinations of options).
+_CHECKED_RUNS = {}
 
 
 # run()'s empty arrays (the binding only reads them).
