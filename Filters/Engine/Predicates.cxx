@@ -118,6 +118,24 @@ constexpr int kOrientationCeiling = 500;
 constexpr int kInCircleCeiling = 250;
 constexpr int kCrossingCeiling = 0;
 
+// a * b exactly, as an expansion of two components (no underflow: the
+// caller's range check).
+Expansion<2> exactProduct(double a, double b)
+{
+  Expansion<2> p;
+  double product, error;
+  exact::twoProduct(a, b, product, error);
+  if (error != 0.0)
+  {
+    p.component[p.size++] = error;
+  }
+  if (product != 0.0)
+  {
+    p.component[p.size++] = product;
+  }
+  return p;
+}
+
 // Twice the signed area of abc, exactly: (a - c) x (b - c).
 Expansion<16> exactArea2(const ScaledPoint& a, const ScaledPoint& b, const ScaledPoint& c)
 {
@@ -164,6 +182,21 @@ int orientationExact(const double* a, const double* b, const double* c)
   if (!s.exact)
   {
     return wideOrientation(a, b, c);
+  }
+  if (s.k == 0)
+  {
+    // Nearby points (a split point and its segment's ends, mostly): the four
+    // differences are exact doubles, and the two products are then exact
+    // as two doubles each (no underflow: the range check above).
+    double acx, acy, bcx, bcy, tail[4];
+    exact::twoSum(a[0], -c[0], acx, tail[0]);
+    exact::twoSum(a[1], -c[1], acy, tail[1]);
+    exact::twoSum(b[0], -c[0], bcx, tail[2]);
+    exact::twoSum(b[1], -c[1], bcy, tail[3]);
+    if (tail[0] == 0.0 && tail[1] == 0.0 && tail[2] == 0.0 && tail[3] == 0.0)
+    {
+      return (exactProduct(acx, bcy) - exactProduct(acy, bcx)).sign();
+    }
   }
   return exactArea2(scaled(a, s.k), scaled(b, s.k), scaled(c, s.k)).sign();
 }
