@@ -165,6 +165,15 @@ TEST(PredicatesOracle, OrientationAgreesWithCgal)
       const Point b = scaled({ p[0] + j * d[0], p[1] + j * d[1] }, s);
       const Point c = scaled({ p[0] + k * d[0], p[1] + k * d[1] }, s);
       oracle.orientation(a, b, c);
+      // Axis-parallel lines (one coordinate shared by all three points, or
+      // by two), on them and an ulp off: the cases the terms' signs decide.
+      const Point h0 = scaled({ p[0] + i, p[1] }, s), h1 = scaled({ p[0] + j, p[1] }, s);
+      const Point v0 = scaled({ p[0], p[1] + i }, s), v1 = scaled({ p[0], p[1] + j }, s);
+      oracle.orientation(h0, h1, scaled({ p[0] + k, p[1] }, s));
+      oracle.orientation(v0, v1, scaled({ p[0], p[1] + k }, s));
+      oracle.orientation(h0, h1, nudged(scaled({ p[0] + k, p[1] }, s), 1, int(rng() % 7) - 3));
+      oracle.orientation(v0, v1, nudged(scaled({ p[0], p[1] + k }, s), 0, int(rng() % 7) - 3));
+      oracle.orientation(h0, v1, scaled({ p[0] + k, p[1] + j }, s));
       // Exact midpoints of dyadic points (sums of 50-bit multiples of 2^-50 are exact).
       const Point m0{ std::ldexp(randomInteger(rng, std::int64_t(1) << 50), -50),
         std::ldexp(randomInteger(rng, std::int64_t(1) << 50), -50) };
