@@ -23,15 +23,17 @@ done
 fifo_dir="$(mktemp -d)"
 trap 'kill "${xvfb_pid:-0}" 2>/dev/null || true; wait "${xvfb_pid:-0}" 2>/dev/null || true; rm -rf "$fifo_dir"' EXIT
 
+# start_xvfb [:N]: Xvfb on the display given, or on one it chooses (the
+# lowest free one) when none is.
 start_xvfb() {
   rm -f "$fifo_dir/display"
   mkfifo "$fifo_dir/display"
   # shellcheck disable=SC2086  # the server arguments are words on purpose
-  Xvfb -displayfd 3 -nolisten tcp $server_args 3>"$fifo_dir/display" 2>"$fifo_dir/xvfb.log" &
+  Xvfb ${1:-} -displayfd 3 -nolisten tcp $server_args 3>"$fifo_dir/display" 2>"$fifo_dir/xvfb.log" &
   xvfb_pid=$!
   if ! read -r -t 30 display < "$fifo_dir/display"; then
-    echo "xvfb-run-free.sh: Xvfb did not start: $(cat "$fifo_dir/xvfb.log")" >&2
-    exit 1
+    wait "$xvfb_pid" 2>/dev/null || true
+    return 1
   fi
   export DISPLAY=":$display"
 }
@@ -40,7 +42,7 @@ start_xvfb() {
 # server connection" (seen on this shared machine while other sessions' X
 # servers come and go), the server is started afresh and the command run once
 # more; any other failure is the command's own.
-start_xvfb
+start_xvfb || { echo "xvfb-run-free.sh: Xvfb did not start: $(cat "$fifo_dir/xvfb.log")" >&2; exit 1; }
 set +e
 "$@" 2> >(tee "$fifo_dir/stderr" >&2)
 status=$?
@@ -49,7 +51,17 @@ if [ "$status" -ne 0 ] && grep -q "bad X server connection" "$fifo_dir/stderr" 2
   echo "xvfb-run-free.sh: lost the X server on $DISPLAY; starting a new one and running again" >&2
   kill "$xvfb_pid" 2>/dev/null || true
   wait "$xvfb_pid" 2>/dev/null || true
-  start_xvfb
+  # Not the lowest free display again (the same one failed twice in a row
+  # once, 2026-12-24): a random one from :100 to :999, a few tries.
+  restarted=0
+  for _ in 1 2 3 4 5; do
+    if start_xvfb ":$((RANDOM % 900 + 100))"; then
+      restarted=1
+      break
+    fi
+  done
+  [ "$restarted" -eq 1 ] || { echo "xvfb-run-free.sh: no new Xvfb started: $(cat "$fifo_dir/xvfb.log")" >&2; exit 1; }
+  echo "xvfb-run-free.sh: running again on $DISPLAY" >&2
   "$@"
   exit $?
 fi

@@ -211,6 +211,19 @@ TEST(DataInputsCorpus, MaximumAngleBoundIsMetExceptAtInputAngles)
   }
 }
 
+// A Data input meshed with a maximum angle bound o.maxAngleDegrees: converged,
+// through the verifier, and no triangle above the bound.
+static void expectConvergedWithinTheMaxAngle(
+  const testsupport::DataInput& d, const MeshOptions& o, const std::string& f)
+{
+  const MeshOutput out = generateMesh(d.mesh, o);
+  EXPECT_TRUE(out.stats.converged) << f;
+  const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area);
+  EXPECT_TRUE(r.ok) << f << ": " << r.summary();
+  EXPECT_EQ(r.trianglesAboveMaxAngle, 0u) << f << ": " << r.summary();
+  EXPECT_LE(out.stats.maxAngleDegrees, o.maxAngleDegrees + 1e-9) << f;
+}
+
 // Non-obtuse meshes (issue 23): a maximum angle of 90 degrees, with the
 // default minimum of 20, converges on every Data polygon (closed loops only,
 // every vertex on two segments) but four whose input angles are below 9
@@ -241,12 +254,7 @@ TEST(DataInputsCorpus, NinetyDegreeBoundConvergesOnPolygons)
     MeshOptions o;
     o.maxAngleDegrees = 90.0;
     o.maxSteinerPoints = 100000;
-    const MeshOutput out = generateMesh(d.mesh, o);
-    EXPECT_TRUE(out.stats.converged) << f;
-    const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area);
-    EXPECT_TRUE(r.ok) << f << ": " << r.summary();
-    EXPECT_EQ(r.trianglesAboveMaxAngle, 0u) << f << ": " << r.summary();
-    EXPECT_LE(out.stats.maxAngleDegrees, 90.0 + 1e-9) << f;
+    expectConvergedWithinTheMaxAngle(d, o, f);
   }
   EXPECT_EQ(polygons, 52);
 }
@@ -280,12 +288,7 @@ TEST(DataInputsCorpus, ThirtyAndNinetyDegreeBoundsConvergeWhereMeasured)
     o.minAngleDegrees = 30.0;
     o.maxAngleDegrees = 90.0;
     o.maxSteinerPoints = 200000;
-    const MeshOutput out = generateMesh(d.mesh, o);
-    EXPECT_TRUE(out.stats.converged) << f;
-    const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area);
-    EXPECT_TRUE(r.ok) << f << ": " << r.summary();
-    EXPECT_EQ(r.trianglesAboveMaxAngle, 0u) << f << ": " << r.summary();
-    EXPECT_LE(out.stats.maxAngleDegrees, 90.0 + 1e-9) << f;
+    expectConvergedWithinTheMaxAngle(d, o, f);
   }
   EXPECT_EQ(meshed, 29);
 }
