@@ -17,7 +17,7 @@ SHOWN = ("engine", "tool (ruppert-mesh, --stats", "C++ filter", "pvbatch", "rupp
 
 
 def read_ratios(paths):
-    """{face: [(size, ratio)]} from the benchmark's Markdown tables."""
+    """{face: [(size, ratio)]} from the benchmark's Markdown tables, by size."""
     ratios = {}
     for path in paths:
         with open(path) as f:
@@ -26,9 +26,9 @@ def read_ratios(paths):
                 if len(cells) < 5 or cells[0] not in SIZE or not re.match(r"^[0-9.]+$", cells[4]):
                     continue
                 face = next((s for s in SHOWN if cells[1].startswith(s)), None)
-                if face is not None:
-                    ratios.setdefault(cells[1], []).append((SIZE[cells[0]], float(cells[4])))
-    return ratios
+                if face is not None:  # a later table's row for the same face and size wins
+                    ratios.setdefault(cells[1], {})[SIZE[cells[0]]] = float(cells[4])
+    return {face: sorted(by_size.items()) for face, by_size in ratios.items()}
 
 
 def main():
@@ -42,7 +42,6 @@ def main():
 
     fig, ax = plt.subplots(figsize=(7, 4.2), dpi=110)
     for face, points in sorted(read_ratios(args.tables).items()):
-        points.sort()
         ax.plot([p[0] for p in points], [p[1] for p in points], marker="o", label=face)
     ax.axhline(1.0, color="black", linewidth=0.8)
     ax.set_xscale("log")
