@@ -10,6 +10,7 @@
 #include "vtkCellType.h"
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
@@ -17,6 +18,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
@@ -130,6 +132,48 @@ struct EdgeRecord
 
 } // namespace
 
+// Points at exactly equal coordinates are one point: a mesh whose cells
+// each bring their own copies of their corners (a reader's, or the pieces of
+// a distributed mesh gathered under MPI, which repeat the points along the
+// parts' borders) shares its edges only through the coordinates. Every cell
+// is read with the first of each set of equal points, so the edge keys see a
+// shared edge as shared, not as two boundaries on top of each other.
+static void mergeCoincidentPoints(vtkPointSet* input, InputCells& cells)
+{
+  const auto n = static_cast<std::size_t>(input->GetNumberOfPoints());
+  std::vector<double> xyz(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    input->GetPoint(static_cast<vtkIdType>(i), &xyz[3 * i]);
+  }
+  const auto at = [&xyz](std::uint32_t i) { return &xyz[3 * std::size_t(i)]; };
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&at](std::uint32_t a, std::uint32_t b) {
+    return std::lexicographical_compare(at(a), at(a) + 3, at(b), at(b) + 3) ||
+      (std::equal(at(a), at(a) + 3, at(b)) && a < b);
+  });
+  std::vector<std::uint32_t> first(n);
+  bool merged = false;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const bool same = k > 0 && std::equal(at(order[k]), at(order[k]) + 3, at(order[k - 1]));
+    first[order[k]] = same ? first[order[k - 1]] : order[k];
+    merged = merged || same;
+  }
+  if (!merged)
+  {
+    return;
+  }
+  for (CellList* list : { &cells.faces, &cells.lines, &cells.vertices, &cells.strips })
+  {
+    for (std::uint32_t& point : list->points)
+    {
+      point = first[point];
+    }
+  }
+}
+
 InputCells readCells(vtkPointSet* input)
 {
   const vtkIdType pointCount = input->GetNumberOfPoints();
@@ -139,8 +183,15 @@ InputCells readCells(vtkPointSet* input)
   }
   InputCells cells;
   vtkNew<vtkIdList> scratch;
+  // A distributed piece's ghost cells are another rank's cells: the gathered
+  // whole has them once, from their owner.
+  vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
   for (vtkIdType id = 0; id < input->GetNumberOfCells(); ++id)
   {
+    if (ghosts && (ghosts->GetValue(id) & vtkDataSetAttributes::DUPLICATECELL))
+    {
+      continue;
+    }
     vtkIdType count;
     const vtkIdType* ids;
     input->GetCellPoints(id, count, ids, scratch);
@@ -187,6 +238,7 @@ InputCells readCells(vtkPointSet* input)
         ": only triangles, quads, polygons, lines and vertices can be meshed" };
     }
   }
+  mergeCoincidentPoints(input, cells);
   return cells;
 }
 

@@ -1,7 +1,7 @@
 """Mesh input under MPI: an unstructured grid read in pieces is gathered and
 refined as one, the same mesh as one process makes; so is a multiblock of
 two adjoining squares (GroupDatasets of two Delaunay2D Planes, a region a
-block); a 3D cell on one rank, or a block of another type, is an error on
+block), and so is the filter's own output refined again; a 3D cell on one rank, or a block of another type, is an error on
 every rank, no rank left waiting.
 
     [mpiexec -n N] pvbatch mesh_input_mpi.py PLUGIN MESH.vtu BAD.vtu COUNT_FILE
@@ -46,8 +46,15 @@ def mesh_of(source):
 squares = [Delaunay2D(Input=Plane(Origin=[x0, 0, 0], Point1=[x0 + 1, 0, 0], Point2=[x0, 1, 0],  # noqa: F405
                                    XResolution=4, YResolution=4)) for x0 in (0.0, 1.0)]
 counts = []
+# The filter's own output (a part on each rank, ghost cells and the points on
+# the parts' borders repeated) refined again with a quarter of its area bound.
+# A Plane (all on rank 0) triangulated: 800 triangles.
+coarse = RuppertMesh(Input=Triangulate(Input=Plane(XResolution=20, YResolution=20)),  # noqa: F405
+                     MinimumAngle=30.0)
+coarse.UpdatePipeline()  # as a user who looked at it first: its parts then carry a layer of ghost cells
 for what, source in (("the grid", XMLUnstructuredGridReader(FileName=[good])),  # noqa: F405
-                     ("two grouped squares", GroupDatasets(Input=squares))):  # noqa: F405
+                     ("two grouped squares", GroupDatasets(Input=squares)),  # noqa: F405
+                     ("the filter's own output", coarse)):
     out, whole, own = mesh_of(source)
     check(whole > 0 and own > 0, "%d ranks: %s meshed, %d triangles, %d of them this rank's" % (ranks, what, whole, own))
     counts.append(whole)
