@@ -128,7 +128,7 @@ private:
   // since the previous one.
   void traceSample(bool last = false);
   void tileCell(const double* point, std::uint32_t* cell) const; // its cell in the queue's tile grid
-  bool isExemptSkinny(std::uint32_t t, std::uint32_t shortestEdge) const;
+  bool isExemptSkinny(std::uint32_t shortestEdge) const;
   void checkSubsegmentsOf(std::uint32_t t);
   bool encroachedByApex(std::uint32_t e) const;
   // Subsegment e may get Steiner points (SegmentSplitting).

@@ -117,7 +117,7 @@ void Refiner::auditBadTriangles()
   }
 }
 
-bool Refiner::isExemptSkinny(std::uint32_t t, std::uint32_t shortest) const
+bool Refiner::isExemptSkinny(std::uint32_t shortest) const
 {
   // Rule 1: the smallest angle sits at the corner opposite the shortest
   // edge. If both edges at that corner are subsegments, the angle is the
@@ -168,7 +168,6 @@ bool Refiner::isExemptSkinny(std::uint32_t t, std::uint32_t shortest) const
       }
     }
   }
-  (void)t;
   return false;
 }
 
@@ -208,7 +207,7 @@ void Refiner::assessTriangle(std::uint32_t t)
   if (skinnyRatio_ > 0.0)
   {
     const double ratio = radiusEdgeRatioSquared(l[0], l[1], l[2], cross);
-    if (ratio > skinnyRatio_ && !isExemptSkinny(t, 3 * t + shortest))
+    if (ratio > skinnyRatio_ && !isExemptSkinny(3 * t + shortest))
     {
       // Above every oversized one; finest first with off-centers, worst first
       // with circumcenters (see BadTriangleQueue.h).
