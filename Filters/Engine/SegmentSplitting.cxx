@@ -260,11 +260,6 @@ bool Refiner::splitSegment(std::uint32_t e, const double* at)
   return true;
 }
 
-} // namespace ruppert
-
-namespace ruppert
-{
-
 bool Refiner::altitudeFoot(std::uint32_t t, std::uint32_t& edge, double* foot) const
 {
   // A triangle vab above the maximum angle bound has its obtuse corner v
@@ -294,11 +289,11 @@ bool Refiner::altitudeFoot(std::uint32_t t, std::uint32_t& edge, double* foot) c
   // ran to the budget at --max-angle 90 with them and converges without.
   // Elsewhere they help: with feet from boundary corners only, 22 of the 56
   // Data polygons converged at -q 30 --max-angle 90; with these, 29.
-  const std::uint32_t v = mesh_.apex(edge);
+  const std::uint32_t a = mesh_.origin(edge), b = mesh_.destination(edge), v = mesh_.apex(edge);
+  const double* pa = mesh_.point(a);
+  const double* pb = mesh_.point(b);
   if (kinds_[v] == VertexKind::TriangleSplit)
   {
-    const double* pa = mesh_.point(mesh_.origin(edge));
-    const double* pb = mesh_.point(mesh_.destination(edge));
     const double mid[2] = { 0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]) };
     for (const std::uint32_t w : smallApexList_)
     {
@@ -315,7 +310,6 @@ bool Refiner::altitudeFoot(std::uint32_t t, std::uint32_t& edge, double* foot) c
   // starts the ping-pong the shells prevent (real-benelux, 8.8 degrees, ran
   // to the budget with feet there). Wedges between the bound and 60 degrees
   // take feet: lake-like (23.8 degrees) converges only with them.
-  const std::uint32_t a = mesh_.origin(edge), b = mesh_.destination(edge);
   for (const std::uint32_t u : { a, b })
   {
     const std::uint32_t ends[2] = { isInputLike(u) ? u : pieceEnds_[2 * std::size_t(u)],
@@ -330,8 +324,6 @@ bool Refiner::altitudeFoot(std::uint32_t t, std::uint32_t& edge, double* foot) c
   }
   // f = a + s (b - a), s = (v - a).(b - a) / |b - a|^2. The angles at a and
   // b are acute (the obtuse one is at v), so 0 < s < 1 up to rounding.
-  const double* pa = mesh_.point(a);
-  const double* pb = mesh_.point(b);
   const double* pv = mesh_.point(v);
   const double dx = pb[0] - pa[0], dy = pb[1] - pa[1];
   const double s = ((pv[0] - pa[0]) * dx + (pv[1] - pa[1]) * dy) / l[j];
