@@ -164,7 +164,9 @@ void Refiner::run()
     {
       continue; // the triangle is gone; its slot holds another one now
     }
-    if (settings_.relocateFreeVertices && bad_.isSkinnyBucket(bucket))
+    const bool skinny = bad_.isSkinnyBucket(bucket);
+    const bool aboveMaxAngle = !skinny && isAboveMaxAngle(top.triangle);
+    if (settings_.relocateFreeVertices && skinny)
     {
       // A corner of it may have moved since it was queued; if it still fails,
       // moving a corner is tried before a new point.
@@ -173,7 +175,7 @@ void Refiner::run()
         continue;
       }
     }
-    else if (settings_.relocateFreeVertices && isAboveMaxAngle(top.triangle) && relocateCorner(top.triangle, -2.0))
+    else if (settings_.relocateFreeVertices && aboveMaxAngle && relocateCorner(top.triangle, -2.0))
     {
       // Above the maximum angle bound: moving a free corner is tried before a
       // point is inserted too. An obtuse corner v sits inside the circle on
@@ -187,7 +189,7 @@ void Refiner::run()
       // budget of 200 000 points, and converges with 603 triangles.
       continue;
     }
-    if (splitTriangle(top.triangle, bad_.isSkinnyBucket(bucket)) == TriangleOutcome::Deferred)
+    if (splitTriangle(top.triangle, skinny, aboveMaxAngle) == TriangleOutcome::Deferred)
     {
       // Each deferral normally comes with a subsegment split that changes the
       // neighbourhood; a triangle deferred again and again is stuck behind
@@ -296,9 +298,9 @@ void Refiner::reportProgress()
   }
 }
 
-Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t, bool skinny)
+Refiner::TriangleOutcome Refiner::splitTriangle(std::uint32_t t, bool skinny, bool aboveMaxAngle)
 {
-  if (!skinny)
+  if (aboveMaxAngle)
   {
     // Above the maximum angle bound with its obtuse corner on the boundary
     // and its longest edge a subsegment: split that at the foot of the

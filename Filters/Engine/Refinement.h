@@ -145,9 +145,9 @@ private:
   // Split subsegment e at its split point (splitPoint), or at `at` when
   // given (a point strictly between its ends: the altitude foot below).
   bool splitSegment(std::uint32_t e, const double* at = nullptr);
-  // Maximum angle bound: t is obtuse beyond the bound and its longest edge is
-  // a subsegment that may be split; the foot of the altitude from the obtuse
-  // corner onto it (SegmentSplitting.cxx). False: split t as any other.
+  // Maximum angle bound, for a t above it (isAboveMaxAngle): its longest
+  // edge is a subsegment that may be split; the foot of the altitude from the
+  // obtuse corner onto it (SegmentSplitting.cxx). False: split t as any other.
   bool altitudeFoot(std::uint32_t t, std::uint32_t& edge, double* foot) const;
   enum class TriangleOutcome
   {
@@ -159,7 +159,7 @@ private:
   // Split bad triangle t: at its circumcenter, or, if it is skinny, at its
   // locally optimal point (then, if a protected subsegment is in the way, at
   // its off-center) or at its off-center when that is nearer.
-  TriangleOutcome splitTriangle(std::uint32_t t, bool skinny);
+  TriangleOutcome splitTriangle(std::uint32_t t, bool skinny, bool aboveMaxAngle);
   // Insert `center` to destroy triangle t (it lies in t's circumcircle), or
   // split the subsegments it would encroach or is hidden behind instead.
   TriangleOutcome insertAt(std::uint32_t t, const double* center, bool lastChance);

@@ -269,10 +269,6 @@ bool Refiner::altitudeFoot(std::uint32_t t, std::uint32_t& edge, double* foot) c
   // of vam and vmb obtuse at m unless v is right above m. The foot f of the
   // altitude from v is the classical fix: vaf and vfb are right-angled at f,
   // non-obtuse, and the new edge vf runs into the domain.
-  if (maxAngleCos_ <= -2.0 || !isAboveMaxAngle(t))
-  {
-    return false;
-  }
   const std::uint32_t* c = &mesh_.corner[3 * std::size_t(t)];
   const double l[3] = { squaredDistance(mesh_.point(c[0]), mesh_.point(c[1])),
     squaredDistance(mesh_.point(c[1]), mesh_.point(c[2])), squaredDistance(mesh_.point(c[2]), mesh_.point(c[0])) };
