@@ -144,14 +144,11 @@ Expansion<16> exactArea2(const ScaledPoint& a, const ScaledPoint& b, const Scale
   return acx * bcy - acy * bcx;
 }
 
-} // namespace
-
-namespace
-{
 int signOf(double v)
 {
   return (v > 0.0) - (v < 0.0);
 }
+
 } // namespace
 
 int orientationExact(const double* a, const double* b, const double* c)
