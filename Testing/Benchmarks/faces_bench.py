@@ -84,13 +84,7 @@ def triangle_switches(area):
 
 def write_poly(path):
     with open(path, "w") as f:
-        f.write("# the unit square with the square hole [0.4, 0.6]^2, hole point at the centre\n")
-        f.write("%d 2 0 0\n" % len(POINTS))
-        f.writelines("%d %g %g\n" % (i, x, y) for i, (x, y) in enumerate(POINTS))
-        f.write("%d 0\n" % len(SEGMENTS))
-        f.writelines("%d %d %d\n" % (i, a, b) for i, (a, b) in enumerate(SEGMENTS))
-        f.write("%d\n" % len(HOLES))
-        f.writelines("%d %g %g\n" % (i, x, y) for i, (x, y) in enumerate(HOLES))
+        f.write(run_benchmarks.SQUARE_WITH_HOLE_POLY)
 
 
 # ---- Workers (run in the venv's Python or in pvbatch) --------------------------------
