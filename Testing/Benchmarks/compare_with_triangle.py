@@ -26,32 +26,8 @@ try:
 except ImportError:
     triangle = None
 
-
-def read_poly(path):
-    toks = []
-    with open(path) as f:
-        for line in f:
-            line = line.split("#", 1)[0].split()
-            if line:
-                toks.append(line)
-    it = iter(toks)
-    head = next(it)
-    n = int(head[0])
-    pts = []
-    first = None
-    for _ in range(n):
-        t = next(it)
-        if first is None:
-            first = int(t[0])
-        pts.append((float(t[1]), float(t[2])))
-    m = int(next(it)[0])
-    segs = []
-    for _ in range(m):
-        t = next(it)
-        segs.append((int(t[1]) - first, int(t[2]) - first))
-    h = int(next(it)[0])
-    holes = [(float(t[1]), float(t[2])) for t in (next(it) for _ in range(h))]
-    return pts, segs, holes
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from run_benchmarks import read_poly  # noqa: E402  (points, 0-based segments, hole points)
 
 
 def min_angle(vertices, tris):
