@@ -10,6 +10,7 @@ find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 # The tool's parts are a static library of their own so that tests
 # (Testing/VTK/TestToolReport.cxx) can call them; not installed.
 add_library(RuppertMeshTool STATIC
+  AppendedDataReaders.cxx
   CommandLine.cxx
   InputReaders.cxx
   LegacyGridWriter.cxx
@@ -27,6 +28,20 @@ target_link_libraries(RuppertMeshTool
   # The writers' headers derive from VTK's writers.
   PUBLIC VTK::IOCore VTK::IOLegacy VTK::IOXML
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# The XML readers switch off expat's reparse deferral (AppendedDataReaders.h:
+# Debian 12's expat has it, and VTK 9.2 then cannot read raw appended data).
+# Debian's VTK uses the system expat, so the tool calls the same library.
+find_package(EXPAT REQUIRED)
+include(CheckSymbolExists)
+set(CMAKE_REQUIRED_INCLUDES "${EXPAT_INCLUDE_DIRS}")
+set(CMAKE_REQUIRED_LIBRARIES EXPAT::EXPAT)
+check_symbol_exists(XML_SetReparseDeferralEnabled "expat.h" RUPPERT_EXPAT_HAS_REPARSE_DEFERRAL)
+unset(CMAKE_REQUIRED_INCLUDES)
+unset(CMAKE_REQUIRED_LIBRARIES)
+target_link_libraries(RuppertMeshTool PRIVATE EXPAT::EXPAT)
+target_compile_definitions(RuppertMeshTool PRIVATE
+  RUPPERT_EXPAT_HAS_REPARSE_DEFERRAL=$<BOOL:${RUPPERT_EXPAT_HAS_REPARSE_DEFERRAL}>)
 
 add_executable(ruppert-mesh ruppert-mesh.cxx)
 target_link_libraries(ruppert-mesh PRIVATE

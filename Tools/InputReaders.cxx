@@ -1,6 +1,7 @@
 // InputReaders.cxx — see the header.
 #include "InputReaders.h"
 
+#include "AppendedDataReaders.h"
 #include "CommandLine.h"
 #include "ToolFailure.h"
 #include "TriangleMeshFiles.h"
@@ -15,9 +16,6 @@
 #include "vtkPolyDataReader.h"
 #include "vtkTrivialProducer.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkXMLUnstructuredGridReader.h"
-#include "vtkXMLGenericDataObjectReader.h"
-#include "vtkXMLPolyDataReader.h"
 
 #include <fstream>
 
@@ -36,17 +34,9 @@ vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path)
     reader->SetFileName(path.c_str());
     return reader;
   }
-  if (extension == ".vtp")
+  if (extension == ".vtp" || extension == ".vtu")
   {
-    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
-  }
-  if (extension == ".vtu")
-  {
-    auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return makeXmlReader(path);
   }
   if (extension == ".ele")
   {
@@ -70,9 +60,7 @@ vtkSmartPointer<vtkAlgorithm> makeDatasetReader(const std::string& path)
     reader->SetFileName(path.c_str());
     return reader;
   }
-  auto reader = vtkSmartPointer<vtkXMLGenericDataObjectReader>::New();
-  reader->SetFileName(path.c_str());
-  return reader;
+  return makeXmlReader(path);
 }
 
 } // namespace

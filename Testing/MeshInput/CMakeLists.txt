@@ -23,6 +23,15 @@ if(ruppert_pvpython AND TARGET RuppertMesh AND TARGET verify-mesh AND TARGET rup
   set_tests_properties(MeshInput.BlockInput PROPERTIES TIMEOUT 120 LABELS "mesh-input")
 endif()
 
+# Files as ParaView saves them (appended raw data) read by the tool: a slice
+# (.vtp), a mesh (.vtu) and a size field (.vti) (test_paraview_saved_files.py).
+if(ruppert_pvpython AND TARGET verify-mesh AND TARGET ruppert-mesh)
+  add_test(NAME MeshInput.ParaViewSavedFiles
+    COMMAND ${ruppert_pvpython} ${CMAKE_CURRENT_SOURCE_DIR}/test_paraview_saved_files.py
+      $<TARGET_FILE:ruppert-mesh> $<TARGET_FILE:verify-mesh> ${CMAKE_CURRENT_BINARY_DIR}/saved-work)
+  set_tests_properties(MeshInput.ParaViewSavedFiles PROPERTIES TIMEOUT 120 LABELS "mesh-input;tool")
+endif()
+
 if(NOT ruppert_pvpython OR NOT TARGET RuppertMeshFiltersPython OR NOT TARGET RuppertMesh OR NOT ruppert_domain_venv)
   message(STATUS "Testing/MeshInput: needs pvpython, the VTK Python wrapping, the plugin and Python; not added")
   return()
