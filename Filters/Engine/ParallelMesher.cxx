@@ -46,6 +46,32 @@ std::vector<double> expectedWork(const MeshOutput& mesh, const MeshInput& input,
   return work;
 }
 
+// Room in the first part's output arrays for the whole union's (PartUnion.h
+// grows them in place): `triangles`, the expected count, with a margin (the
+// estimate runs about 10% low on the square with a hole), and half as many
+// vertices. Address space only: the pages take memory when written. If the
+// union turns out larger, or the room cannot be had, the union copies.
+void reserveForUnion(MeshOutput& out, double triangles)
+{
+  if (!(triangles > 0.0))
+  {
+    return;
+  }
+  const double margin = 1.5;
+  const std::size_t t = std::size_t(margin * triangles), v = t / 2 + 1;
+  try
+  {
+    out.triangles.reserve(3 * t);
+    out.triangleRegion.reserve(t);
+    out.points.reserve(2 * v);
+    out.vertexKinds.reserve(v);
+  }
+  catch (const std::bad_alloc&)
+  {
+    out = MeshOutput();
+  }
+}
+
 // The options with the size bounds scaled by `factor` (areas by factor,
 // lengths by its square root).
 MeshOptions scaledBounds(const MeshOptions& o, double factor)
@@ -92,7 +118,9 @@ MeshOutput PartMesher::run(RankPart* rankPart, bool& split)
     split = false;
     return exchange_ ? MeshOutput() : generateMeshSerially(input_, serial_);
   }
+  endSerialStep("split check");
   meshCoarse();
+  endSerialStep("coarse mesh");
   partition();
   findInputSegmentsOnCoarseEdges();
   parts_ = std::vector<Part>(static_cast<std::size_t>(partCount_));
@@ -100,6 +128,7 @@ MeshOutput PartMesher::run(RankPart* rankPart, bool& split)
   seedsOf_.resize(parts_.size());
   seedFaces();
   sizeInterfacePieces();
+  endSerialStep("partition");
   partOptions_ = serial_;
   partOptions_.holes = HoleRule::RegionSeedsOnly;
   std::vector<int> mine(parts_.size());
@@ -108,7 +137,7 @@ MeshOutput PartMesher::run(RankPart* rankPart, bool& split)
   {
     mine.assign(1, exchange_->rank);
   }
-  meshParts(mine);
+  meshParts(mine, "parts");
   repairInterfaces();
   if (exchange_)
   {
@@ -174,9 +203,16 @@ void PartMesher::partition()
   });
   widenAcuteInterfaceCorners(coarse_, *adjacency_, partOf_);
 }
+void PartMesher::endSerialStep(const char* step)
+{
+  const double now = threadCpuSeconds();
+  phases_.push_back({ step, -1, now - stepStart_ });
+  stepStart_ = now;
+}
+
 // 4. The parts `which`, one thread each; the caller's progress and abort
 // from here.
-void PartMesher::meshParts(const std::vector<int>& which)
+void PartMesher::meshParts(const std::vector<int>& which, const char* step)
 {
   threads_.clear();
   for (const int p : which)
@@ -191,24 +227,34 @@ void PartMesher::meshParts(const std::vector<int>& which)
       part.progress = 1.0; // no triangle of the coarse mesh fell to it
       continue;
     }
-    threads_.emplace_back([&part, &partOptions = partOptions_, &abort = abort_] {
+    const double unionTriangles = p == 0 && !exchange_ ? expected_ : 0.0;
+    threads_.emplace_back([&part, &partOptions = partOptions_, &abort = abort_, unionTriangles] {
       MeshOptions mine = partOptions;
       mine.progress = [&part, &abort](double fraction, const char*) {
         part.progress = fraction;
         return !abort.load();
       };
+      const double start = threadCpuSeconds();
       try
       {
-        part.output = generateMeshSerially(part.input, mine);
+        reserveForUnion(part.output, unionTriangles);
+        generateMeshSeriallyInto(part.input, mine, part.output);
       }
       catch (...)
       {
         part.failure = std::current_exception();
       }
+      part.cpuSeconds = threadCpuSeconds() - start;
       part.progress = 1.0;
     });
   }
+  endSerialStep("part inputs");
   waitForParts(which);
+  for (const int p : which)
+  {
+    phases_.push_back({ step, p, parts_[std::size_t(p)].cpuSeconds });
+  }
+  stepStart_ = threadCpuSeconds(); // (the wait is no step)
   rethrowAnyFailure(which);
 }
 
@@ -286,11 +332,12 @@ void PartMesher::repairInterfaces()
     {
       finer = exchange_->allGather(finer); // every process cuts the same interfaces
     }
+    endSerialStep("repair check");
     if (finer.empty())
     {
       break;
     }
-    meshParts(cutFiner(std::move(finer)));
+    meshParts(cutFiner(std::move(finer)), "repair");
   }
 }
 
@@ -506,7 +553,9 @@ MeshOutput PartMesher::unite()
     meshes.push_back({ &part.output, &part.segmentInputId });
   }
   MeshOutput out = joinParts(meshes, coarse_, splitKind_, input_);
+  endSerialStep("union");
   MeshStats& s = out.stats;
+  s.phases.insert(s.phases.begin(), phases_.begin(), phases_.end()); // after the union's copy threads'
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (options_.progress && !options_.progress(1.0, "done"))
   {

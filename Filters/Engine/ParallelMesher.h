@@ -45,6 +45,10 @@ namespace ruppert
 
 // The serial engine (RuppertMesher.cxx).
 MeshOutput generateMeshSerially(const MeshInput& input, const MeshOptions& options);
+// The same, writing the mesh into `out` (empty), whose vectors keep the
+// capacity they came with: the first part's are reserved for the whole
+// union (PartUnion.h), which then grows them in place.
+void generateMeshSeriallyInto(const MeshInput& input, const MeshOptions& options, MeshOutput& out);
 
 // MeshOptions::threads > 1: the steps above, or the serial engine when the
 // mesh is too small to be worth it.

@@ -17,6 +17,7 @@
 #include <exception>
 #include <optional>
 #include <thread>
+#include <time.h>
 #include <unordered_map>
 #include <vector>
 
@@ -74,6 +75,19 @@ inline double fineTriangleArea(const MeshOptions& o, double regionBound, double 
   return area;
 }
 
+// The CPU seconds the calling thread has used (MeshStats::phases): unlike
+// wall time, not lengthened by other processes on a loaded machine.
+inline double threadCpuSeconds()
+{
+#if defined(CLOCK_THREAD_CPUTIME_ID)
+  timespec now;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return double(now.tv_sec) + 1e-9 * double(now.tv_nsec);
+#else
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+#endif
+}
+
 // One part's PSLG and what maps its mesh back.
 struct Part
 {
@@ -82,6 +96,7 @@ struct Part
   MeshOutput output;
   std::exception_ptr failure;
   std::atomic<double> progress{ 0.0 };
+  double cpuSeconds = 0.0; // of its last meshing, on its thread
 };
 
 // The method of ParallelMesher.h, one step per method, on the state the steps
@@ -120,8 +135,11 @@ private:
   void addSegment(int p, std::uint32_t a, std::uint32_t b, std::uint32_t inputSegment, bool isProtected);
   void buildPart(int p);
   void addInterfacePieces(int p, std::uint32_t u, std::uint32_t v, std::uint32_t inputSegment);
-  // 4.
-  void meshParts(const std::vector<int>& which);
+  // The calling thread's CPU seconds since the last step ended, as the
+  // step `step` (MeshStats::phases).
+  void endSerialStep(const char* step);
+  // 4. (`step`: "parts", or "repair" for a repair round's.)
+  void meshParts(const std::vector<int>& which, const char* step);
   void waitForParts(const std::vector<int>& which);
   void rethrowAnyFailure(const std::vector<int>& which);
   // The repair rounds after 4.
@@ -160,6 +178,8 @@ private:
   std::unordered_map<PointKey, std::vector<std::uint64_t>, PointKeyHash> interfacesAt_; // coarse vertex -> its interfaces
   std::unordered_map<std::uint64_t, std::vector<double>> parametersOf_;
 
+  std::vector<MeshStats::Phase> phases_;
+  double stepStart_ = threadCpuSeconds();
   std::atomic<bool> abort_{ false };
   MeshOptions partOptions_;
   std::vector<std::thread> threads_;

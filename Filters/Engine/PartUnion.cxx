@@ -1,6 +1,8 @@
 // PartUnion.cxx — see the header.
 #include "PartUnion.h"
 
+#include "PartMesher.h"
+
 #include <algorithm>
 #include <numeric>
 #include <thread>
@@ -32,8 +34,7 @@ public:
     startFromCoarseStatistics();
     numberSharedVertices();
     placeBlocks();
-    copySharedVertices();
-    copyOwnVerticesAndTriangles();
+    copyOtherParts();
     addSegmentEdgesAndPartStatistics();
     keepEachSegmentEdgeOnce();
     findInputPoints();
@@ -45,8 +46,9 @@ private:
   void startFromCoarseStatistics();
   void numberSharedVertices();
   void placeBlocks();
-  void copySharedVertices();
-  void copyOwnVerticesAndTriangles();
+  void copyOtherParts();
+  void copyVerticesAndRegions();
+  void copyTriangles();
   void addSegmentEdgesAndPartStatistics();
   void keepEachSegmentEdgeOnce();
   void findInputPoints();
@@ -74,13 +76,12 @@ void PartJoiner::startFromCoarseStatistics()
   out_.stats.relocations = 0;
 }
 
-// Vertices. The first part's mesh is the start of the union as it is
-// (its arrays are moved, not copied): its vertices keep their numbers.
-// Then each other part's input points (coarse vertices, interface split
-// points: the only vertices two parts can share, since a part's Steiner
-// points lie inside it or on segments only it has — interfaces are never
-// split) are looked up by their coordinates, and its own vertices are
-// copied into a block of their own by the part's own thread.
+// Vertices. The first part's mesh is the start of the union as it is: its
+// vertices keep their numbers. Then each other part's input points (coarse
+// vertices, interface split points: the only vertices two parts can share,
+// since a part's Steiner points lie inside it or on segments only it has —
+// interfaces are never split) are looked up by their coordinates; its own
+// vertices get a block of their own (placeBlocks).
 void PartJoiner::numberSharedVertices()
 {
   if (!parts_.empty())
@@ -121,8 +122,8 @@ void PartJoiner::numberSharedVertices()
 }
 
 // The first part's vertices and the shared ones first, then each other
-// part's own vertices; the triangles part after part. The union's arrays
-// are the first part's, grown to the whole.
+// part's own vertices, numbered in its order; the triangles part after
+// part.
 void PartJoiner::placeBlocks()
 {
   firstVertex_.assign(parts_.size() + 1, 0);
@@ -131,69 +132,95 @@ void PartJoiner::placeBlocks()
   firstTriangle_[1] = parts_.empty() ? 0 : parts_[0].mesh->triangles.size() / 3;
   for (std::size_t p = 1; p < parts_.size(); ++p)
   {
-    const std::size_t own = std::size_t(std::count(globalOf_[p].begin(), globalOf_[p].end(), kNoVertex));
-    firstVertex_[p + 1] = firstVertex_[p] + own;
+    std::uint32_t next = std::uint32_t(firstVertex_[p]);
+    for (std::uint32_t& global : globalOf_[p])
+    {
+      global = global == kNoVertex ? next++ : global;
+    }
+    firstVertex_[p + 1] = next;
     firstTriangle_[p + 1] = firstTriangle_[p] + parts_[p].mesh->triangles.size() / 3;
   }
-  if (!parts_.empty())
-  {
-    MeshOutput& first = *parts_[0].mesh;
-    out_.points = std::move(first.points);
-    out_.vertexKinds = std::move(first.vertexKinds);
-    out_.triangles = std::move(first.triangles);
-    out_.triangleRegion = std::move(first.triangleRegion);
-  }
-  out_.points.resize(2 * firstVertex_.back());
-  out_.vertexKinds.resize(firstVertex_.back());
-  out_.triangles.resize(3 * firstTriangle_.back());
-  out_.triangleRegion.resize(firstTriangle_.back());
 }
 
-void PartJoiner::copySharedVertices()
+// The union's arrays are the first part's, grown to the whole: in place,
+// when their capacity was reserved for it (ParallelMesher.cxx does for the
+// first part's mesh), so that the first part is never copied. Two threads
+// at once, each growing and filling its own arrays: one the vertices (the
+// shared ones, then each other part's own block) and the regions, the
+// other the triangles, renumbered.
+void PartJoiner::copyOtherParts()
 {
+  if (parts_.empty())
+  {
+    return;
+  }
+  MeshOutput& first = *parts_[0].mesh;
+  out_.points = std::move(first.points);
+  out_.vertexKinds = std::move(first.vertexKinds);
+  out_.triangles = std::move(first.triangles);
+  out_.triangleRegion = std::move(first.triangleRegion);
+  double seconds[2] = { 0.0, 0.0 };
+  std::thread vertices([&] {
+    const double start = threadCpuSeconds();
+    copyVerticesAndRegions();
+    seconds[0] = threadCpuSeconds() - start;
+  });
+  std::thread triangles([&] {
+    const double start = threadCpuSeconds();
+    copyTriangles();
+    seconds[1] = threadCpuSeconds() - start;
+  });
+  vertices.join();
+  triangles.join();
+  out_.stats.phases.push_back({ "union", 0, seconds[0] });
+  out_.stats.phases.push_back({ "union", 1, seconds[1] });
+}
+
+void PartJoiner::copyVerticesAndRegions()
+{
+  MeshOutput& out = out_;
+  out.points.resize(2 * firstVertex_.back());
+  out.vertexKinds.resize(firstVertex_.back());
+  out.triangleRegion.resize(firstTriangle_.back());
   for (const auto& [id, where] : newShared_)
   {
     const MeshOutput& m = *parts_[where.first].mesh;
-    out_.points[2 * std::size_t(id)] = m.points[2 * where.second];
-    out_.points[2 * std::size_t(id) + 1] = m.points[2 * where.second + 1];
-    out_.vertexKinds[id] = kindOfSharedPoint_(keyOf(&m.points[2 * where.second]));
+    out.points[2 * std::size_t(id)] = m.points[2 * where.second];
+    out.points[2 * std::size_t(id) + 1] = m.points[2 * where.second + 1];
+    out.vertexKinds[id] = kindOfSharedPoint_(keyOf(&m.points[2 * where.second]));
+  }
+  for (std::size_t p = 1; p < parts_.size(); ++p)
+  {
+    const MeshOutput& m = *parts_[p].mesh;
+    const std::vector<std::uint32_t>& global = globalOf_[p];
+    for (std::size_t v = 0; v < global.size(); ++v)
+    {
+      const std::size_t id = global[v];
+      if (id >= firstVertex_[p]) // its own, not a shared one
+      {
+        out.points[2 * id] = m.points[2 * v];
+        out.points[2 * id + 1] = m.points[2 * v + 1];
+        out.vertexKinds[id] = m.vertexKinds[v];
+      }
+    }
+    std::copy(m.triangleRegion.begin(), m.triangleRegion.end(),
+      out.triangleRegion.begin() + std::ptrdiff_t(firstTriangle_[p]));
   }
 }
 
-// Each part after the first on a thread of its own: its own vertices into
-// its block, its triangles renumbered into theirs.
-void PartJoiner::copyOwnVerticesAndTriangles()
+void PartJoiner::copyTriangles()
 {
   MeshOutput& out = out_;
-  std::vector<std::thread> threads;
+  out.triangles.resize(3 * firstTriangle_.back());
   for (std::size_t p = 1; p < parts_.size(); ++p)
   {
-    threads.emplace_back([&, p] {
-      const MeshOutput& m = *parts_[p].mesh;
-      std::vector<std::uint32_t>& global = globalOf_[p];
-      std::uint32_t next = std::uint32_t(firstVertex_[p]);
-      for (std::size_t v = 0; v < global.size(); ++v)
-      {
-        if (global[v] == kNoVertex)
-        {
-          global[v] = next;
-          out.points[2 * std::size_t(next)] = m.points[2 * v];
-          out.points[2 * std::size_t(next) + 1] = m.points[2 * v + 1];
-          out.vertexKinds[next] = m.vertexKinds[v];
-          ++next;
-        }
-      }
-      std::uint32_t* triangle = &out.triangles[3 * firstTriangle_[p]];
-      for (std::size_t i = 0; i < m.triangles.size(); ++i)
-      {
-        triangle[i] = global[m.triangles[i]];
-      }
-      std::copy(m.triangleRegion.begin(), m.triangleRegion.end(), out.triangleRegion.begin() + std::ptrdiff_t(firstTriangle_[p]));
-    });
-  }
-  for (std::thread& thread : threads)
-  {
-    thread.join();
+    const std::vector<std::uint32_t>& corners = parts_[p].mesh->triangles;
+    const std::vector<std::uint32_t>& global = globalOf_[p];
+    std::uint32_t* triangle = &out.triangles[3 * firstTriangle_[p]];
+    for (std::size_t i = 0; i < corners.size(); ++i)
+    {
+      triangle[i] = global[corners[i]];
+    }
   }
 }
 

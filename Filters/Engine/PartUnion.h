@@ -73,17 +73,20 @@ private:
 // on (kNoVertex for an interface that is no input segment).
 struct PartMesh
 {
-  MeshOutput* mesh; // the first part's points, kinds, triangles and regions are moved into the union
+  MeshOutput* mesh; // the first part's points, kinds, triangles and regions become the union's
   const std::vector<std::uint32_t>* segmentInputId;
 };
 
-// The union: the first part's mesh as it is (moved, not copied), then each
-// other part's vertices: its input points (coarse vertices and interface
-// split points, the only ones two parts can share) found by their
-// coordinates, every other vertex copied in a block per part (on the part's
-// own thread); the vertex kinds of the coarse mesh and of the interface split
-// points (splitKind); segment edges once; the input points' vertices; the
-// statistics of the union (the input repair and domain ones: the coarse run's).
+// The union: the first part's mesh as it is (its arrays grown in place to
+// the whole when their capacity allows, else copied once), then each other
+// part's vertices: its input points (coarse vertices and interface split
+// points, the only ones two parts can share) found by their coordinates,
+// every other vertex in a block per part; the vertex arrays and the
+// triangles filled by two threads at once; the vertex kinds of the coarse
+// mesh and of the interface split points (splitKind); segment edges once;
+// the input points' vertices; the statistics of the union (the input repair
+// and domain ones: the coarse run's; MeshStats::phases gets the two copy
+// threads' CPU seconds as "union" parts 0 and 1).
 MeshOutput joinParts(std::vector<PartMesh>& parts, const MeshOutput& coarse,
   const std::unordered_map<PointKey, VertexKind, PointKeyHash>& splitKind, const MeshInput& input);
 

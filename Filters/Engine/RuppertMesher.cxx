@@ -905,9 +905,15 @@ MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
 
 MeshOutput generateMeshSerially(const MeshInput& input, const MeshOptions& options)
 {
+  MeshOutput out;
+  generateMeshSeriallyInto(input, options, out);
+  return out;
+}
+
+void generateMeshSeriallyInto(const MeshInput& input, const MeshOptions& options, MeshOutput& out)
+{
   const Clock clock;
   checkOptions(options);
-  MeshOutput out;
   MeshingRun run(input, options, out);
   // Memory that runs out anyway (the check off, an estimate too low for an
   // input whose features are finer than its bounds, other processes taking
@@ -947,7 +953,6 @@ MeshOutput generateMeshSerially(const MeshInput& input, const MeshOptions& optio
   {
     throw Aborted("meshing aborted at the end");
   }
-  return out;
 }
 
 } // namespace ruppert

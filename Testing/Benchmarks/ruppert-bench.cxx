@@ -62,6 +62,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <deque>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -99,7 +100,49 @@ struct Result
   double minAngle = 0.0;
   double seconds = 0.0;
   double firstSeconds = 0.0; // ours with --repeat: the first call's seconds
+  // ours with -j N: MeshStats::phases of the call with the smallest model,
+  // as JSON, and that model: the CPU seconds of the serial steps plus, for
+  // each step the parts run at once, the slowest part's (-1 for no parts).
+  std::string phases = "[]";
+  double modelSeconds = -1.0;
 };
+
+// The two-thread model of MeshStats::phases (see Result::modelSeconds).
+double phaseModelSeconds(const std::vector<ruppert::MeshStats::Phase>& phases)
+{
+  double serial = 0.0;
+  std::map<std::string, double> slowestPart;
+  for (const ruppert::MeshStats::Phase& phase : phases)
+  {
+    if (phase.part < 0)
+    {
+      serial += phase.cpuSeconds;
+    }
+    else
+    {
+      double& slowest = slowestPart[phase.step];
+      slowest = std::max(slowest, phase.cpuSeconds);
+    }
+  }
+  for (const auto& step : slowestPart)
+  {
+    serial += step.second;
+  }
+  return phases.empty() ? -1.0 : serial;
+}
+
+std::string phasesJson(const std::vector<ruppert::MeshStats::Phase>& phases)
+{
+  std::string json = "[";
+  char entry[128];
+  for (const ruppert::MeshStats::Phase& phase : phases)
+  {
+    std::snprintf(entry, sizeof(entry), "%s[\"%s\", %d, %.4f]", json.size() > 1 ? ", " : "", phase.step, phase.part,
+      phase.cpuSeconds);
+    json += entry;
+  }
+  return json + "]";
+}
 
 double secondsSince(std::chrono::steady_clock::time_point start)
 {
@@ -168,6 +211,12 @@ Result runOurs(const ruppert::MeshInput& input, const Case& c)
     const double seconds = secondsSince(start);
     r.firstSeconds = call == 0 ? seconds : r.firstSeconds;
     r.seconds = call == 0 ? seconds : std::min(r.seconds, seconds);
+    const double model = phaseModelSeconds(out.stats.phases);
+    if (model >= 0.0 && (r.modelSeconds < 0.0 || model < r.modelSeconds))
+    {
+      r.modelSeconds = model;
+      r.phases = phasesJson(out.stats.phases);
+    }
   }
   r.vertices = out.stats.outputVertices;
   r.triangles = out.stats.triangles;
@@ -473,13 +522,13 @@ int main(int argc, char** argv)
     std::printf("{\"mesher\": %s, \"input\": %s, \"angle\": %.17g, \"max_area\": %.17g, \"max_edge\": %.17g, "
                 "\"input_vertices\": %llu, \"input_segments\": %llu, \"vertices\": %llu, \"triangles\": %llu, "
                 "\"steiner_points\": %llu, \"min_angle\": %.6f, \"seconds\": %.6f, \"first_seconds\": %.6f, "
-                "\"repeat\": %d, \"peak_rss_kb\": %ld, "
+                "\"repeat\": %d, \"peak_rss_kb\": %ld, \"model_seconds\": %.4f, \"phases\": %s, "
                 "\"cgal_version\": %s}\n",
       jsonString(c.mesher).c_str(), jsonString(c.input).c_str(), c.angle, c.maxArea, c.maxEdge,
       (unsigned long long)r.inputVertices, (unsigned long long)r.inputSegments, (unsigned long long)r.vertices,
       (unsigned long long)r.triangles, (unsigned long long)r.steinerPoints, r.minAngle, r.seconds,
       repeats ? r.firstSeconds : r.seconds, repeats ? c.repeat : 1,
-      long(usage.ru_maxrss), jsonString(CGAL_VERSION_STR).c_str());
+      long(usage.ru_maxrss), r.modelSeconds, r.phases.c_str(), jsonString(CGAL_VERSION_STR).c_str());
     return 0;
   }
   catch (const std::exception& e)

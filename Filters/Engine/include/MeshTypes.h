@@ -332,6 +332,20 @@ struct MeshStats
   std::uint64_t smoothingMoves = 0;        // moves accepted over all sweeps
   std::uint32_t smoothingSweeps = 0;       // sweeps run (stops early when nothing moves)
   double smoothingSeconds = 0.0;
+
+  // Refinement in parts (MeshOptions::threads > 1, ParallelMesher.h): the CPU
+  // seconds of each step on the thread that ran it, in order. part -1: a
+  // step on the calling thread alone; part p >= 0: part p's share of a step
+  // all parts run at once. The two-thread time as the machine would give it
+  // unloaded is the sum over steps of the largest share (serial + the
+  // slowest part). Empty for the serial engine; no face reports it.
+  struct Phase
+  {
+    const char* step; // "split check", "coarse mesh", ..., "parts", "repair", "union"
+    int part;
+    double cpuSeconds;
+  };
+  std::vector<Phase> phases;
 };
 
 struct MeshOutput
