@@ -9,6 +9,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -23,6 +24,7 @@
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVersionMacros.h"
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -204,6 +206,36 @@ vtkSmartPointer<vtkCellArray> triangleCells(std::vector<std::uint32_t>& triangle
   return cells;
 }
 
+// The grid's distinct cell types, known to be triangles only, recorded as
+// VTK 9.2 caches them (until its types array next changes): it works them
+// out on the first GetDistinctCellTypesArray() by inserting every cell's
+// type into a std::set, about 1000 instructions a cell — which its XML
+// writer, among others, asks for (14% of ruppert-mesh's instructions for a
+// .vtu of 100 k triangles). The cache is protected; a pointer to the
+// members, formed in a derived class, reaches them on any grid.
+struct DistinctCellTypesCache : vtkUnstructuredGrid
+{
+  static void setAllOfType(vtkUnstructuredGrid* grid, unsigned char type)
+  {
+#if VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION == 2
+    vtkSmartPointer<vtkCellTypes> vtkUnstructuredGrid::*distinct = &DistinctCellTypesCache::DistinctCellTypes;
+    vtkMTimeType vtkUnstructuredGrid::*updated = &DistinctCellTypesCache::DistinctCellTypesUpdateMTime;
+    vtkUnsignedCharArray* types = grid->GetCellTypesArray();
+    if (!types || types->GetNumberOfValues() == 0)
+    {
+      return;
+    }
+    auto cellTypes = vtkSmartPointer<vtkCellTypes>::New();
+    cellTypes->InsertNextType(type);
+    grid->*distinct = cellTypes;
+    grid->*updated = types->GetMTime();
+#else
+    (void)grid;
+    (void)type;
+#endif
+  }
+};
+
 // The per-triangle measures (vtkRuppertTriangleQuality.h), reading the
 // corners from the cell array just made and the engine's plane coordinates,
 // each array written once.
@@ -375,6 +407,7 @@ void fillGrid(ruppert::MeshOutput& mesh, const vtkRuppertPlanarInput::PlanarGrap
 
   const vtkSmartPointer<vtkCellArray> cells = triangleCells(mesh.triangles);
   grid->SetCells(VTK_TRIANGLE, cells);
+  DistinctCellTypesCache::setAllOfType(grid, VTK_TRIANGLE);
   addQualityArrays(cells, mesh.points, grid->GetCellData());
   grid->GetCellData()->AddArray(regionArray(mesh.triangleRegion, triangleCount));
 

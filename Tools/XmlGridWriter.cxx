@@ -227,4 +227,15 @@ XmlGridWriter::XmlGridWriter()
   this->SetDataStream(encoder);
 }
 
+void XmlGridWriter::WriteArrayInline(
+  vtkAbstractArray* a, vtkIndent indent, const char* alternateName, int writeNumTuples)
+{
+  vtkDataArray* data = vtkDataArray::SafeDownCast(a);
+  if (data && !data->GetInformation()->Has(vtkAbstractArray::PER_COMPONENT()))
+  {
+    cacheArrayRange(data);
+  }
+  this->Superclass::WriteArrayInline(a, indent, alternateName, writeNumTuples);
+}
+
 } // namespace ruppert_mesh

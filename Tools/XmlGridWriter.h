@@ -52,6 +52,12 @@ public:
 protected:
   XmlGridWriter();
   ~XmlGridWriter() override = default;
+  // Every array's RangeMin/RangeMax cached first, as cacheRanges does (when
+  // the array has none cached): also those of the arrays VTK makes while
+  // writing, the cells' connectivity and offsets, whose ranges VTK 9.2 would
+  // compute through vtkSMPTools at about 200 instructions a value.
+  void WriteArrayInline(vtkAbstractArray* a, vtkIndent indent, const char* alternateName = nullptr,
+    int writeNumTuples = 0) override;
 
 private:
   XmlGridWriter(const XmlGridWriter&) = delete;
