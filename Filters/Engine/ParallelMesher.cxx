@@ -382,19 +382,19 @@ std::vector<std::uint64_t> PartMesher::interfacesNextToBadTriangles(double sin2B
       }
       for (const double* corner : q)
       {
-        const auto e = splitEdge_.find(keyOf(corner));
+        const PointKey key = keyOf(corner);
+        const auto e = splitEdge_.find(key);
         if (e != splitEdge_.end())
         {
           finer.push_back(e->second);
         }
-        const auto at = interfacesAt_.find(keyOf(corner));
+        const auto at = interfacesAt_.find(key);
         if (at != interfacesAt_.end())
         {
-          // A coarse vertex: its shell, for all its interfaces.
-          const std::uint64_t edge = at->second.front();
-          const std::uint32_t u = std::uint32_t(edge >> 32), v = std::uint32_t(edge & 0xffffffffu);
-          const std::uint32_t w = keyOf(&coarse_.points[2 * u]) == keyOf(corner) ? u : v;
-          finer.push_back(kShellRequest | w);
+          // A coarse vertex (the end of its first interface that lies
+          // here): its shell, for all its interfaces.
+          const auto [u, v] = edgeEnds(at->second.front());
+          finer.push_back(kShellRequest | (keyOf(&coarse_.points[2 * u]) == key ? u : v));
         }
       }
     }
@@ -432,7 +432,7 @@ std::vector<int> PartMesher::cutFiner(std::vector<std::uint64_t> finer)
   {
     piecesOf_[edge] *= 2;
     parametersOf_.erase(edge);
-    const std::uint32_t u = std::uint32_t(edge >> 32), v = std::uint32_t(edge & 0xffffffffu);
+    const auto [u, v] = edgeEnds(edge);
     for (const std::int64_t t : { neighbour(u, v), neighbour(v, u) })
     {
       if (t >= 0)

@@ -239,7 +239,8 @@ void PartJoiner::addSegmentEdgesAndPartStatistics()
       {
         continue; // an interface that is no input segment
       }
-      // Interface pieces on an input segment come from both sides: once.
+      // Interface pieces on an input segment come from both sides
+      // (keepEachSegmentEdgeOnce keeps one).
       const std::uint32_t a = global[m.segmentEdges[2 * i]], b = global[m.segmentEdges[2 * i + 1]];
       out.segmentEdges.push_back(a);
       out.segmentEdges.push_back(b);

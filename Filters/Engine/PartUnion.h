@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace ruppert
@@ -37,6 +38,11 @@ inline PointKey keyOf(const double* p)
 inline std::uint64_t edgeKey(std::uint32_t u, std::uint32_t v)
 {
   return u < v ? (std::uint64_t(u) << 32) | v : (std::uint64_t(v) << 32) | u;
+}
+// The two vertices of an edgeKey, the smaller first.
+inline std::pair<std::uint32_t, std::uint32_t> edgeEnds(std::uint64_t key)
+{
+  return { std::uint32_t(key >> 32), std::uint32_t(key & 0xffffffffu) };
 }
 
 // The kind of a vertex two parts share: a coarse vertex keeps its kind

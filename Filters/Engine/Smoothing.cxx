@@ -20,6 +20,11 @@ constexpr double kAngleMarginDegrees = 1e-6;
 constexpr double kSizeMargin = 1e-9;
 // Fractions of the ODT move tried in turn.
 constexpr double kSteps[] = { 1.0, 0.5, 0.25 };
+// A vertex with more triangles around it than this stays where it is: the
+// scan of a star stays bounded (every angle at the vertex is at least the
+// angle bound, so 360 / bound triangles at most fit around it: 12 at 30
+// degrees, 64 below 5.6).
+constexpr std::size_t kLongestStar = 64;
 
 // The free vertices and their stars in compressed rows: star i of vertex
 // vertices[i] is the counter-clockwise ring ring[start[i] .. start[i+1]),
@@ -70,7 +75,7 @@ Stars findFreeStars(const Triangulation& mesh, const std::vector<VertexKind>& ki
       stars.ring.push_back(mesh.destination(e));
       stars.tris.push_back(triangleOf(e));
       e = mesh.twin[prevEdge(e)];
-    } while (e != kNone && e != first && stars.ring.size() - mark <= 64);
+    } while (e != kNone && e != first && stars.ring.size() - mark <= kLongestStar);
     if (!free || e != first || stars.ring.size() - mark < 3)
     {
       stars.ring.resize(mark);
