@@ -15,6 +15,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <type_traits>
 
 namespace ruppert_mesh
 {
@@ -28,13 +31,60 @@ namespace
 constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 constexpr std::size_t kBufferCharacters = 49152; // a multiple of 4
 
+// Every 12 bits as their two characters (the high six bits' first): 8 KB,
+// so that three bytes take two look-ups instead of four.
+struct CharacterPairs
+{
+  char pair[4096][2];
+  CharacterPairs()
+  {
+    for (int bits = 0; bits < 4096; ++bits)
+    {
+      pair[bits][0] = kAlphabet[bits >> 6];
+      pair[bits][1] = kAlphabet[bits & 0x3f];
+    }
+  }
+};
+const CharacterPairs kPairs;
+
 // Three bytes as four characters (six bits each, high bits first).
 inline void encodeTriplet(unsigned char a, unsigned char b, unsigned char c, char* out)
 {
-  out[0] = kAlphabet[a >> 2];
-  out[1] = kAlphabet[((a & 0x03) << 4) | (b >> 4)];
-  out[2] = kAlphabet[((b & 0x0f) << 2) | (c >> 6)];
-  out[3] = kAlphabet[c & 0x3f];
+  const unsigned bits = (unsigned(a) << 16) | (unsigned(b) << 8) | unsigned(c);
+  std::memcpy(out, kPairs.pair[bits >> 12], 2);
+  std::memcpy(out + 2, kPairs.pair[bits & 0xfff], 2);
+}
+
+// The smallest and largest of `count` values `stride` apart, NaN skipped:
+// a comparison with NaN is false, so a NaN never replaces lo or hi (which
+// start at the extreme doubles). Integers are compared as themselves and
+// converted once (exact for every type written here but 64-bit ids past
+// 2^53, which VTK converts the same way).
+template <typename T>
+void valueRange(const T* values, vtkIdType count, int stride, double range[2])
+{
+  if (std::is_integral<T>::value)
+  {
+    T lo = std::numeric_limits<T>::max(), hi = std::numeric_limits<T>::lowest();
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      const T v = values[i * stride];
+      lo = v < lo ? v : lo;
+      hi = v > hi ? v : hi;
+    }
+    range[0] = count > 0 ? static_cast<double>(lo) : VTK_DOUBLE_MAX;
+    range[1] = count > 0 ? static_cast<double>(hi) : VTK_DOUBLE_MIN;
+    return;
+  }
+  double lo = VTK_DOUBLE_MAX, hi = VTK_DOUBLE_MIN;
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    const double v = static_cast<double>(values[i * stride]);
+    lo = v < lo ? v : lo;
+    hi = v > hi ? v : hi;
+  }
+  range[0] = lo;
+  range[1] = hi;
 }
 
 // Per-component ranges and, for several components, the range of the
@@ -48,28 +98,19 @@ void cacheTypedRanges(vtkAOSDataArrayTemplate<T>* array)
   std::vector<double> ranges(2 * static_cast<std::size_t>(components));
   for (int c = 0; c < components; ++c)
   {
-    ranges[2 * c] = VTK_DOUBLE_MAX;
-    ranges[2 * c + 1] = VTK_DOUBLE_MIN;
+    valueRange(values + c, tuples, components, &ranges[2 * c]);
   }
   double norm[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
-  for (vtkIdType t = 0; t < tuples; ++t)
+  for (vtkIdType t = 0; components > 1 && t < tuples; ++t)
   {
     double squared = 0.0;
     for (int c = 0; c < components; ++c)
     {
       const double v = static_cast<double>(values[t * components + c]);
       squared += v * v;
-      if (!std::isnan(v))
-      {
-        ranges[2 * c] = std::min(ranges[2 * c], v);
-        ranges[2 * c + 1] = std::max(ranges[2 * c + 1], v);
-      }
     }
-    if (!std::isnan(squared))
-    {
-      norm[0] = std::min(norm[0], squared);
-      norm[1] = std::max(norm[1], squared);
-    }
+    norm[0] = squared < norm[0] ? squared : norm[0];
+    norm[1] = squared > norm[1] ? squared : norm[1];
   }
   vtkInformation* info = array->GetInformation();
   vtkNew<vtkInformationVector> perComponent;
