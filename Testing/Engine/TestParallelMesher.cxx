@@ -15,6 +15,7 @@
 #include <thread>
 #include <map>
 #include <ostream>
+#include <set>
 #include <string>
 
 using namespace ruppert;
@@ -168,6 +169,39 @@ TEST(InParts, SameMeshOnEveryRun)
   EXPECT_EQ(first.points, second.points);
   EXPECT_EQ(first.triangles, second.triangles);
   EXPECT_GT(first.triangles.size() / 3, 40000u);
+}
+
+// The union grows the first part's arrays in place (their capacity was
+// reserved for the whole, so more of it is left than the mesh fills), and
+// every step reports its CPU seconds: each part's meshing and each of the
+// union's two copy threads under its part, the serial steps under -1.
+TEST(InParts, UnionInPlaceAndStepTimes)
+{
+  const testsupport::DataInput d = testsupport::loadDataInput("lake-like.poly");
+  MeshOptions o;
+  o.minAngleDegrees = 30;
+  o.maxArea = d.area / 60000.0;
+  o.threads = 2;
+  const MeshOutput out = generateMesh(d.mesh, o);
+  const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area);
+  EXPECT_TRUE(r.ok) << r.summary();
+  // Reserved: 1.5x the expected count (the estimate is within 10% here); a
+  // vector grown by resize alone holds the first part plus the larger part.
+  EXPECT_GT(double(out.triangles.capacity()), 1.2 * double(out.triangles.size()));
+  EXPECT_GT(double(out.points.capacity()), 1.2 * double(out.points.size()));
+  std::map<std::string, std::set<int>> partsOf;
+  for (const MeshStats::Phase& phase : out.stats.phases)
+  {
+    EXPECT_GE(phase.cpuSeconds, 0.0) << phase.step;
+    partsOf[phase.step].insert(phase.part);
+  }
+  EXPECT_EQ(partsOf["parts"], (std::set<int>{ 0, 1 }));
+  EXPECT_EQ(partsOf["union"], (std::set<int>{ -1, 0, 1 }));
+  EXPECT_EQ(partsOf["coarse mesh"], (std::set<int>{ -1 }));
+  EXPECT_EQ(partsOf["partition"], (std::set<int>{ -1 }));
+  // The serial engine reports none.
+  o.threads = 1;
+  EXPECT_TRUE(generateMesh(d.mesh, o).stats.phases.empty());
 }
 
 TEST(InParts, SizeFieldAndRegionBoundsAreHonoured)
