@@ -386,25 +386,35 @@ TEST(RuppertMeshFilterQuadratic, PropertyDefaultsOffAndIsPrinted)
 }
 
 // Turning the option on and off again re-executes the filter each time.
+// The grid's distinct cell types (which the filter records for linear
+// meshes, in VTK's cache) follow each time.
 TEST(RuppertMeshFilterQuadratic, TogglingReExecutes)
 {
   const auto input = readInput("letter-a.poly");
   vtkNew<vtkRuppertMeshFilter> filter;
+  auto expectOnlyType = [&](int type) {
+    vtkUnsignedCharArray* distinct = filter->GetOutput()->GetDistinctCellTypesArray();
+    ASSERT_EQ(distinct->GetNumberOfValues(), 1);
+    EXPECT_EQ(distinct->GetValue(0), type);
+  };
   filter->SetInputData(input);
   filter->Update();
   const vtkIdType cells = filter->GetOutput()->GetNumberOfCells();
   const vtkIdType points = filter->GetOutput()->GetNumberOfPoints();
   ASSERT_GT(cells, 0);
   EXPECT_EQ(filter->GetOutput()->GetCellType(0), VTK_TRIANGLE);
+  expectOnlyType(VTK_TRIANGLE);
   filter->QuadraticTrianglesOn();
   filter->Update();
   EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), cells);
   EXPECT_GT(filter->GetOutput()->GetNumberOfPoints(), points);
   EXPECT_EQ(filter->GetOutput()->GetCellType(cells - 1), VTK_QUADRATIC_TRIANGLE);
+  expectOnlyType(VTK_QUADRATIC_TRIANGLE);
   filter->QuadraticTrianglesOff();
   filter->Update();
   EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), cells);
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), points);
+  expectOnlyType(VTK_TRIANGLE);
   for (vtkIdType c = 0; c < cells; ++c)
   {
     ASSERT_EQ(filter->GetOutput()->GetCellType(c), VTK_TRIANGLE);
