@@ -70,13 +70,39 @@ TriangleQuality measureTriangleAnyScale(const double* a, const double* b, const 
   return quality;
 }
 
-// The angle in degrees whose tangent is cross / dot (cross >= 0), as
-// atan2(cross, dot) is, with one arctangent of the ratio.
+// atan(y) for 0 <= y <= 1 (arctangent's second and third steps, below).
+inline double arctangentUpToOne(double y)
+{
+  const int k = static_cast<int>(y * 16.0 + 0.5);
+  const double c = k * (1.0 / 16.0);
+  const double r = (y - c) / (1.0 + y * c);
+  const double z = r * r;
+  const double series =
+    r + r * z * (-1.0 / 3.0 + z * (1.0 / 5.0 + z * (-1.0 / 7.0 + z * (1.0 / 9.0 + z * (-1.0 / 11.0)))));
+  return kAtanOfSixteenths[static_cast<std::size_t>(k)] + series;
+}
+
+// The angle in degrees between the edges at a corner, from cross = |u x v|
+// and dot = u . v, as atan2(cross, dot) is: the acute angle between the
+// line of u and v (atan of cross / |dot|, taken as the smaller over the
+// larger, one division), or its supplement when dot < 0.
 inline double angleOf(double cross, double dot)
 {
-  const double radians = dot > 0.0 ? arctangent(cross / dot)
-    : (dot < 0.0 ? kPi - arctangent(cross / -dot) : (cross > 0.0 ? kHalfPi : 0.0));
-  return radians * (180.0 / kPi);
+  if (std::isnan(cross) || std::isnan(dot))
+  {
+    return std::atan2(cross, dot) * (180.0 / kPi);
+  }
+  const double along = std::abs(dot);
+  double acute = 0.0; // both zero: a degenerate corner, 0 as atan2 gives
+  if (along >= cross && along > 0.0)
+  {
+    acute = arctangentUpToOne(cross / along);
+  }
+  else if (cross > along)
+  {
+    acute = kHalfPi - arctangentUpToOne(along / cross);
+  }
+  return (dot < 0.0 ? kPi - acute : acute) * (180.0 / kPi);
 }
 
 // The same measures with two arctangents instead of three and no hypot: the
@@ -169,16 +195,7 @@ double arctangent(double x)
   {
     return std::atan(x);
   }
-  const bool inverted = x > 1.0;
-  const double y = inverted ? 1.0 / x : x;
-  const int k = static_cast<int>(y * 16.0 + 0.5);
-  const double c = k * (1.0 / 16.0);
-  const double r = (y - c) / (1.0 + y * c);
-  const double z = r * r;
-  const double series =
-    r + r * z * (-1.0 / 3.0 + z * (1.0 / 5.0 + z * (-1.0 / 7.0 + z * (1.0 / 9.0 + z * (-1.0 / 11.0)))));
-  const double angle = kAtanOfSixteenths[static_cast<std::size_t>(k)] + series;
-  return inverted ? kHalfPi - angle : angle;
+  return x > 1.0 ? kHalfPi - arctangentUpToOne(1.0 / x) : arctangentUpToOne(x);
 }
 
 TriangleQuality measureTriangle(const double* a, const double* b, const double* c)
