@@ -33,6 +33,7 @@
 // tests.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 namespace ruppert
@@ -100,15 +101,34 @@ inline double angleCosFromSquaredEdges(double l1, double l2, double opposite)
   return (l1 + l2 - opposite) / (2.0 * std::sqrt(l1 * l2));
 }
 
+// The three squared edge lengths of a triangle in order, without branches.
+inline void sortSquaredEdges(const double* l, double& lmin, double& lmid, double& lmax)
+{
+  lmin = std::min(l[0], std::min(l[1], l[2]));
+  lmax = std::max(l[0], std::max(l[1], l[2]));
+  lmid = std::max(std::min(l[0], l[1]), std::min(std::max(l[0], l[1]), l[2]));
+}
+
+// cos of the largest angle of a triangle from its three squared edge lengths
+// (law of cosines: the angle between the two shorter edges, opposite the
+// longest). The one formula the refinement's criteria, relocation, smoothing
+// and the final statistics all use, so that they agree bit for bit on
+// whether a triangle meets a maximum angle bound beta: it does when this is
+// at least cos(beta).
+inline double largestAngleCosOfSquaredEdges(const double* l)
+{
+  double lmin, lmid, lmax;
+  sortSquaredEdges(l, lmin, lmid, lmax);
+  return angleCosFromSquaredEdges(lmin, lmid, lmax);
+}
+
 // cos of the largest angle of triangle abc, and which corner holds it (0: a,
-// 1: b, 2: c; the one opposite the longest edge): (l_1 + l_2 - l_max) /
-// (2 sqrt(l_1 l_2)) from the squared lengths of the corner's two edges. A
-// triangle meets a maximum angle bound beta when this is at least cos(beta).
+// 1: b, 2: c; the one opposite the longest edge).
 inline double largestAngleCos(const double* a, const double* b, const double* c, int& corner)
 {
   const double opposite[3] = { squaredDistance(b, c), squaredDistance(c, a), squaredDistance(a, b) };
   corner = opposite[0] >= opposite[1] ? (opposite[0] >= opposite[2] ? 0 : 2) : (opposite[1] >= opposite[2] ? 1 : 2);
-  return angleCosFromSquaredEdges(opposite[(corner + 1) % 3], opposite[(corner + 2) % 3], opposite[corner]);
+  return largestAngleCosOfSquaredEdges(opposite);
 }
 
 // cos of a maximum angle bound in degrees (MeshOptions::maxAngleDegrees): a

@@ -145,6 +145,8 @@ private:
   // Split subsegment e at its split point (splitPoint), or at `at` when
   // given (a point strictly between its ends: the altitude foot below).
   bool splitSegment(std::uint32_t e, const double* at = nullptr);
+  // A small apex (smallApexList_) strictly within sqrt(squaredRadius) of p.
+  bool smallApexWithin(const double* p, double squaredRadius) const;
   // Maximum angle bound, for a t above it (isAboveMaxAngle): its longest
   // edge is a subsegment that may be split; the foot of the altitude from the
   // obtuse corner onto it (SegmentSplitting.cxx). False: split t as any other.
@@ -219,7 +221,8 @@ private:
   double tileLast_ = 0.0; // the last tile cell, 2^(bad_.tileGridOrder()) - 1: tileCell's clamp
   std::vector<EncroachedSegment> encroached_;
   std::vector<std::uint32_t> pieceEnds_; // per vertex: the input-like vertices ending its segment piece
-  std::vector<std::uint32_t> smallApexList_; // the vertices smallApex_ marks
+  std::vector<std::uint32_t> smallApexList_; // the vertices smallApex_ marks, by x
+  std::vector<double> smallApexX_;          // their x coordinates, ascending
   std::vector<char> smallApex_;          // per vertex: two subsegments meet there below the minimum angle bound
   std::vector<char> acuteApex_;          // per vertex: two subsegments meet there at less than 90 degrees
   std::uint64_t insertionsSinceProgress_ = 0;

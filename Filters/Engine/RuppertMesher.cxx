@@ -805,13 +805,14 @@ void MeshingRun::writeTrianglesAndAngles(const std::vector<std::uint32_t>& outpu
       (p1[0] - p2[0]) * (p1[0] - p2[0]) + (p1[1] - p2[1]) * (p1[1] - p2[1]),
       (p2[0] - p0[0]) * (p2[0] - p0[0]) + (p2[1] - p0[1]) * (p2[1] - p0[1]) };
     const double cross = signedArea2(p0, p1, p2);
-    const double lmin = std::min(l[0], std::min(l[1], l[2]));
-    const double lmax = std::max(l[0], std::max(l[1], l[2]));
-    const double lmid = l[0] + l[1] + l[2] - lmin - lmax;
+    double lmin, lmid, lmax;
+    sortSquaredEdges(l, lmin, lmid, lmax);
     // lmin cross^2 / (l0 l1 l2), without the triple product that
     // underflows for features 1e-100 of the input's size.
     const double sin2 = cross * cross / (lmid * lmax);
-    const double cosLargest = angleCosFromSquaredEdges(lmin, lmid, lmax);
+    // The refinement's own formula (Predicates.h): the count above the bound
+    // is of the triangles the refinement saw above it.
+    const double cosLargest = largestAngleCosOfSquaredEdges(l);
     if (sin2 < smallestSin2 || smallestAt == kNone)
     {
       smallestSin2 = sin2;

@@ -72,6 +72,35 @@ void Refiner::findAcuteApexes()
     }
     i = j;
   }
+  // By x, for altitudeFoot's look-up of the small apexes near a subsegment
+  // (a binary search on x, then the few in the strip): it used to scan them
+  // all on every call.
+  std::sort(smallApexList_.begin(), smallApexList_.end(), [this](std::uint32_t u, std::uint32_t w) {
+    return mesh_.point(u)[0] < mesh_.point(w)[0] || (mesh_.point(u)[0] == mesh_.point(w)[0] && u < w);
+  });
+  smallApexX_.clear();
+  for (const std::uint32_t w : smallApexList_)
+  {
+    smallApexX_.push_back(mesh_.point(w)[0]);
+  }
+}
+
+bool Refiner::smallApexWithin(const double* p, double squaredRadius) const
+{
+  // The strip |x - p.x| <= r holds every apex the distance test can accept:
+  // the test's (x - p.x)^2 alone is below r^2 (a hair of slack for the
+  // rounded square root), and the differences are the test's own.
+  const double r = std::sqrt(squaredRadius) * (1.0 + 1e-9);
+  const auto first = std::partition_point(
+    smallApexX_.begin(), smallApexX_.end(), [p, r](double x) { return p[0] - x > r; });
+  for (auto it = first; it != smallApexX_.end() && !(*it - p[0] > r); ++it)
+  {
+    if (squaredDistance(mesh_.point(smallApexList_[std::size_t(it - smallApexX_.begin())]), p) < squaredRadius)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool Refiner::encroaches(const double* a, const double* b, const double* c) const
@@ -291,12 +320,9 @@ bool Refiner::altitudeFoot(std::uint32_t t, std::uint32_t& edge, double* foot) c
   if (kinds_[v] == VertexKind::TriangleSplit)
   {
     const double mid[2] = { 0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]) };
-    for (const std::uint32_t w : smallApexList_)
+    if (smallApexWithin(mid, 16.0 * l[j]))
     {
-      if (squaredDistance(mesh_.point(w), mid) < 16.0 * l[j])
-      {
-        return false;
-      }
+      return false;
     }
   }
   // Nor on a segment that ends at an input angle below the minimum angle

@@ -228,8 +228,7 @@ void Refiner::assessTriangle(std::uint32_t t)
     // inside the triangle) the new vertex is joined to the corner by an edge
     // into the domain, which leaves 90 - B and 90 - A of the corner's
     // A + B + corner = 180 on either side: each below 90 degrees.
-    const std::uint32_t j = l[0] >= l[1] ? (l[0] >= l[2] ? 0 : 2) : (l[1] >= l[2] ? 1 : 2);
-    const double cosLargest = angleCosFromSquaredEdges(l[(j + 1) % 3], l[(j + 2) % 3], longest);
+    const double cosLargest = largestAngleCosOfSquaredEdges(l);
     if (cosLargest < maxAngleCos_)
     {
       // Served with the oversized triangles, split at the circumcenter (beyond
