@@ -36,7 +36,15 @@ Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const Refi
       // lenses save the segment splits near boundaries (letter-a at 20
       // degrees: 37 -> 25 triangles, Triangle 25; spokes 796 -> 485).
       // Clamped to [90, 150] degrees so that tiny bounds keep some lens.
-      const double theta = std::min(150.0, std::max(90.0, 180.0 - 2.0 * settings_.minAngleDegrees));
+      double theta = std::min(150.0, std::max(90.0, 180.0 - 2.0 * settings_.minAngleDegrees));
+      if (settings_.maxAngleLenses && settings_.maxAngleDegrees > 0.0 && settings_.maxAngleDegrees < theta)
+      {
+        // A point that sees a subsegment under more than the maximum angle
+        // bound makes the triangle on it bad (obtuse at a bound of 90); its
+        // refinement can run along the segment as a front of near-right
+        // triangles (real-chile, real-norway, real-indonesia at 90 degrees).
+        theta = std::max(90.0, settings_.maxAngleDegrees);
+      }
       const double c = std::cos(theta * kPi / 180.0);
       encroachCos2_ = c * c;
     }
@@ -469,6 +477,53 @@ void Refiner::afterInsertion()
       assessTriangle(t);
     }
   }
+}
+
+std::unique_ptr<Refiner> refineWithRetryForMaxAngle(
+  Triangulation& mesh, std::vector<VertexKind>& kinds, const RefinementSettings& settings, bool& ranTwice)
+{
+  // With a maximum angle bound, a run that does not converge is tried again
+  // from the same triangulation with lenses no wider than the bound
+  // (RefinementSettings::maxAngleLenses); the second run's mesh is kept only
+  // if it converges, so an input that converges neither way meshes as before.
+  // Neither way converges on every input: at 90 degrees the narrow lenses
+  // alone lose Data/fig24-1deg and lake-like (split points near small input
+  // angles then encroach across the wedge) and gain real-caspian-sea,
+  // real-indonesia and near-duplicate-points (docs/quality.md).
+  ranTwice = false;
+  const bool mayTryAgain = settings.maxAngleDegrees > 0.0 && settings.maxAngleDegrees < 180.0 &&
+    settings.diametralLenses && settings.splitTriangles;
+  if (!mayTryAgain)
+  {
+    auto refiner = std::make_unique<Refiner>(mesh, kinds, settings);
+    refiner->run();
+    return refiner;
+  }
+  Triangulation before = mesh;
+  std::vector<VertexKind> kindsBefore = kinds;
+  auto refiner = std::make_unique<Refiner>(mesh, kinds, settings);
+  refiner->run();
+  if (refiner->converged || refiner->stoppedAtInternalLimit)
+  {
+    return refiner;
+  }
+  Triangulation first = std::move(mesh);
+  std::vector<VertexKind> kindsFirst = std::move(kinds);
+  mesh = std::move(before);
+  kinds = std::move(kindsBefore);
+  RefinementSettings narrow = settings;
+  narrow.maxAngleLenses = true;
+  auto second = std::make_unique<Refiner>(mesh, kinds, narrow);
+  second->run();
+  if (second->converged)
+  {
+    ranTwice = true;
+    return second;
+  }
+  second.reset();
+  mesh = std::move(first);
+  kinds = std::move(kindsFirst);
+  return refiner;
 }
 
 } // namespace ruppert

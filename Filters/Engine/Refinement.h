@@ -30,6 +30,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,9 @@ struct RefinementSettings : QualityBounds
   bool offCenters = true;      // skinny triangles split at off-centers (else circumcenters)
   bool locallyOptimal = false; // with offCenters: at the locally optimal point (SteinerPoints.h)
   bool diametralLenses = true; // encroachment by lenses (false: circles, needed for conforming Delaunay)
+  // Lenses no wider than the maximum angle bound (the diametral circle at 90
+  // degrees): MeshingRun::refine's second try when the first did not converge.
+  bool maxAngleLenses = false;
   SegmentSplitting splitting = SegmentSplitting::Allowed; // which subsegments may be split
   // Per input segment id, 1 = never split (MeshInput::protectedSegments); null: none.
   const std::vector<std::uint8_t>* protectedSegments = nullptr;
@@ -234,5 +238,11 @@ private:
   std::vector<char> starLinkConstrained_; // and whether each ring edge is a subsegment
     bool needsAudit_ = false; // a bad triangle was dropped after too many deferrals // Steiner points at which the next trace sample is taken
 };
+
+// Refiner(mesh, kinds, settings).run(); with a maximum angle bound, when that
+// does not converge, once more from the same triangulation with
+// RefinementSettings::maxAngleLenses, kept (ranTwice) only if it converges.
+std::unique_ptr<Refiner> refineWithRetryForMaxAngle(
+  Triangulation& mesh, std::vector<VertexKind>& kinds, const RefinementSettings& settings, bool& ranTwice);
 
 } // namespace ruppert

@@ -553,8 +553,13 @@ void MeshingRun::refine()
   const RefinementSettings settings = refinementSettings();
   refined_ = settings;
   refinedRan_ = true;
-  auto refiner = std::make_unique<Refiner>(mesh_, kinds_, settings);
-  refiner->run();
+  bool ranTwice = false;
+  auto refiner = refineWithRetryForMaxAngle(mesh_, kinds_, settings, ranTwice);
+  if (ranTwice)
+  {
+    out_.warnings.push_back(
+      "refinement ran twice: the maximum angle bound was met with lenses no wider than it (the first run did not)");
+  }
   if (refiner->stoppedAtInternalLimit)
   {
     out_.warnings.push_back("refinement stopped at the internal limit of " +
