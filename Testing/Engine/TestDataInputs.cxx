@@ -218,7 +218,8 @@ static void expectConvergedWithinTheMaxAngle(
 {
   const MeshOutput out = generateMesh(d.mesh, o);
   EXPECT_TRUE(out.stats.converged) << f;
-  const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area);
+  EXPECT_EQ(out.stats.trianglesAboveMaxAngleAtInputAngles, 0u) << f;
+  const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area, !d.closed);
   EXPECT_TRUE(r.ok) << f << ": " << r.summary();
   EXPECT_EQ(r.trianglesAboveMaxAngle, 0u) << f << ": " << r.summary();
   EXPECT_LE(out.stats.maxAngleDegrees, o.maxAngleDegrees + 1e-9) << f;
@@ -226,17 +227,18 @@ static void expectConvergedWithinTheMaxAngle(
 
 // Non-obtuse meshes (issue 23): a maximum angle of 90 degrees, with the
 // default minimum of 20, converges on every Data polygon (closed loops only,
-// every vertex on two segments) but four whose input angles are below 9
+// every vertex on two segments) but two whose input angles are below 11
 // degrees, and no triangle is left above 90. Before: 1 of 56 converged
 // (exact right angles counted as above 90, and circumcenter splits of
 // near-right triangles make near-right triangles again; relocation of free
 // vertices ends that, Refinement.cxx); then 51 (lake-like, 14.75 degrees,
 // cascaded next to a 23.8-degree wedge until the altitude-foot splits of
-// subsegments, SegmentSplitting.cxx).
+// subsegments, SegmentSplitting.cxx); then 52; then 54 (real-caspian-sea
+// and real-indonesia, on the second try with lenses no wider than the
+// bound, refineWithRetryForMaxAngle).
 TEST(DataInputsCorpus, NinetyDegreeBoundConvergesOnPolygons)
 {
-  const std::set<std::string> known = { "real-caspian-sea.poly", "real-chile.poly", "real-indonesia.poly",
-    "real-norway.poly" };
+  const std::set<std::string> known = { "real-chile.poly", "real-norway.poly" };
   int polygons = 0;
   for (const std::string& f : testsupport::dataFileNames())
   {
@@ -256,12 +258,35 @@ TEST(DataInputsCorpus, NinetyDegreeBoundConvergesOnPolygons)
     o.maxSteinerPoints = 100000;
     expectConvergedWithinTheMaxAngle(d, o, f);
   }
-  EXPECT_EQ(polygons, 52);
+  EXPECT_EQ(polygons, 54);
+}
+
+// The PSLGs of Data (dangling segments, isolated points, no closed loop: the
+// convex hull is meshed) at 90 degrees: the five that converge, through the
+// verifier with the hull as boundary. Before the second try with narrow
+// lenses near-duplicate-points ran to the budget (374 137 triangles, 6468
+// above 90); now 46 256, none. The other five do not converge (spokes,
+// spokes-open and real-greece have input angles of 2 degrees;
+// crossing-segments and real-africa-countries, docs/quality.md).
+TEST(DataInputsCorpus, NinetyDegreeBoundConvergesOnPslgsWhereMeasured)
+{
+  for (const char* f : { "dangling-and-isolated.poly", "grid-3x3.poly", "map-enclaves.poly",
+         "near-duplicate-points.poly", "real-benelux.poly" })
+  {
+    const testsupport::DataInput d = testsupport::loadDataInput(f);
+    MeshOptions o;
+    o.maxAngleDegrees = 90.0;
+    o.maxSteinerPoints = 100000;
+    expectConvergedWithinTheMaxAngle(d, o, f);
+  }
 }
 
 // Both bounds together, 30 and 90 degrees (every triangle between the
 // 30-60-90 triangle and the equilateral): the Data polygons that converge
-// (docs/quality.md's table, 29 of 56; 24 before the altitude-foot splits),
+// (docs/quality.md's table, 32 of 56; 24 before the altitude-foot splits, 29
+// before the second try with narrow lenses, which gains
+// curved-glyphs-quality-garamond, curved-glyphs-refinement-liberation-sans and
+// random-pslg-4),
 // checked through the verifier with no triangle above 90 and none below 30
 // outside input angles. The others run to the budget (docs/quality.md).
 TEST(DataInputsCorpus, ThirtyAndNinetyDegreeBoundsConvergeWhereMeasured)
@@ -269,11 +294,12 @@ TEST(DataInputsCorpus, ThirtyAndNinetyDegreeBoundsConvergeWhereMeasured)
   const std::set<std::string> converging = { "comb.poly", "curved-airfoil-naca0012-100.poly",
     "curved-airfoil-naca2412-100-blunt.poly", "curved-blob-s1-h8-64.poly", "curved-gear-z12.poly",
     "curved-glyphs-bobbed-dejavu-sans-bold-coarse.poly", "curved-glyphs-mesh-dejavu-serif.poly",
+    "curved-glyphs-quality-garamond.poly", "curved-glyphs-refinement-liberation-sans.poly",
     "curved-glyphs-ruppert-dejavu-sans.poly", "curved-glyphs-triangle-liberation-serif.poly", "fig24-1deg.poly",
     "fig24-small-angle.poly", "fig3-polygon.poly", "hole-by-point-only.poly", "letter-a.poly", "letter-r.poly",
     "nested-squares-d10.poly", "nested-squares-d100.poly", "nested-squares-d1000.poly",
     "nested-squares-d10000.poly", "nested-squares-d1000000.poly", "nested-squares-filled-d100.poly",
-    "random-pslg-2.poly", "real-glyph-ampersand-garamond.poly", "real-glyph-at.poly", "real-glyph-b-serif.poly",
+    "random-pslg-2.poly", "random-pslg-4.poly", "real-glyph-ampersand-garamond.poly", "real-glyph-at.poly", "real-glyph-b-serif.poly",
     "real-glyph-command.poly", "square-nested-holes.poly", "square-with-holes.poly", "two-surfaces.poly" };
   int meshed = 0;
   for (const std::string& f : testsupport::dataFileNames())
@@ -290,5 +316,5 @@ TEST(DataInputsCorpus, ThirtyAndNinetyDegreeBoundsConvergeWhereMeasured)
     o.maxSteinerPoints = 200000;
     expectConvergedWithinTheMaxAngle(d, o, f);
   }
-  EXPECT_EQ(meshed, 29);
+  EXPECT_EQ(meshed, 32);
 }

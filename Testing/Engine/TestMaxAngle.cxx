@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 using namespace ruppert;
 
@@ -109,4 +110,40 @@ TEST(MaxAngle, ObtuseCornerOverASegmentIsSplitAtTheAltitudeFoot)
   EXPECT_TRUE(r.ok) << r.summary();
   EXPECT_EQ(r.trianglesAboveMaxAngle, 0u) << r.summary();
   EXPECT_LE(out.stats.maxAngleDegrees, 90.0 + 1e-9);
+}
+
+// The second try (refineWithRetryForMaxAngle, Refinement.cxx): at 90 degrees
+// real-caspian-sea's first run leaves a front of near-right triangles 0.063
+// along a segment of its 8-degree apex, down to the resolution limit (51 842
+// triangles, 111 above 90, unconverged); run again with lenses no wider than
+// the bound it converges (25 035 triangles) and says it ran twice. A run
+// that converges the first time (square-with-holes) runs once.
+TEST(MaxAngle, SecondTryWithNarrowLensesConvergesWhereTheFirstDoesNot)
+{
+  auto ranTwice = [](const MeshOutput& out) {
+    for (const std::string& w : out.warnings)
+    {
+      if (w.find("ran twice") != std::string::npos)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  for (const char* file : { "real-caspian-sea.poly", "square-with-holes.poly" })
+  {
+    const testsupport::DataInput d = testsupport::loadDataInput(file);
+    MeshOptions o;
+    o.maxAngleDegrees = 90.0;
+    o.maxSteinerPoints = 100000;
+    const MeshOutput out = generateMesh(d.mesh, o);
+    const bool caspian = std::string(file) == "real-caspian-sea.poly";
+    EXPECT_TRUE(out.stats.converged) << file;
+    EXPECT_EQ(ranTwice(out), caspian) << file;
+    EXPECT_EQ(out.stats.trianglesAboveMaxAngleAtInputAngles, 0u) << file;
+    EXPECT_LT(out.stats.triangles, caspian ? 30000u : 1000u) << file;
+    const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area, !d.closed);
+    EXPECT_TRUE(r.ok) << file << ": " << r.summary();
+    EXPECT_EQ(r.trianglesAboveMaxAngle, 0u) << file << ": " << r.summary();
+  }
 }
