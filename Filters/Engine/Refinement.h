@@ -30,6 +30,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,9 @@ struct RefinementSettings : QualityBounds
   bool offCenters = true;      // skinny triangles split at off-centers (else circumcenters)
   bool locallyOptimal = false; // with offCenters: at the locally optimal point (SteinerPoints.h)
   bool diametralLenses = true; // encroachment by lenses (false: circles, needed for conforming Delaunay)
+  // Lenses no wider than the maximum angle bound (the diametral circle at 90
+  // degrees): MeshingRun::refine's second try when the first did not converge.
+  bool maxAngleLenses = false;
   SegmentSplitting splitting = SegmentSplitting::Allowed; // which subsegments may be split
   // Per input segment id, 1 = never split (MeshInput::protectedSegments); null: none.
   const std::vector<std::uint8_t>* protectedSegments = nullptr;
@@ -145,6 +149,8 @@ private:
   // Split subsegment e at its split point (splitPoint), or at `at` when
   // given (a point strictly between its ends: the altitude foot below).
   bool splitSegment(std::uint32_t e, const double* at = nullptr);
+  // A small apex (smallApexList_) strictly within sqrt(squaredRadius) of p.
+  bool smallApexWithin(const double* p, double squaredRadius) const;
   // Maximum angle bound, for a t above it (isAboveMaxAngle): its longest
   // edge is a subsegment that may be split; the foot of the altitude from the
   // obtuse corner onto it (SegmentSplitting.cxx). False: split t as any other.
@@ -219,7 +225,8 @@ private:
   double tileLast_ = 0.0; // the last tile cell, 2^(bad_.tileGridOrder()) - 1: tileCell's clamp
   std::vector<EncroachedSegment> encroached_;
   std::vector<std::uint32_t> pieceEnds_; // per vertex: the input-like vertices ending its segment piece
-  std::vector<std::uint32_t> smallApexList_; // the vertices smallApex_ marks
+  std::vector<std::uint32_t> smallApexList_; // the vertices smallApex_ marks, by x
+  std::vector<double> smallApexX_;          // their x coordinates, ascending
   std::vector<char> smallApex_;          // per vertex: two subsegments meet there below the minimum angle bound
   std::vector<char> acuteApex_;          // per vertex: two subsegments meet there at less than 90 degrees
   std::uint64_t insertionsSinceProgress_ = 0;
@@ -231,5 +238,11 @@ private:
   std::vector<char> starLinkConstrained_; // and whether each ring edge is a subsegment
     bool needsAudit_ = false; // a bad triangle was dropped after too many deferrals // Steiner points at which the next trace sample is taken
 };
+
+// Refiner(mesh, kinds, settings).run(); with a maximum angle bound, when that
+// does not converge, once more from the same triangulation with
+// RefinementSettings::maxAngleLenses, kept (ranTwice) only if it converges.
+std::unique_ptr<Refiner> refineWithRetryForMaxAngle(
+  Triangulation& mesh, std::vector<VertexKind>& kinds, const RefinementSettings& settings, bool& ranTwice);
 
 } // namespace ruppert
