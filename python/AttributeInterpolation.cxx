@@ -1,9 +1,10 @@
 // AttributeInterpolation.cxx — see the header.
 #include "AttributeInterpolation.h"
 
-#include "PointLocation.h"
+#include "TriangleValueLookup.h"
 
 #include <algorithm>
+#include <memory>
 
 namespace ruppert
 {
@@ -29,34 +30,29 @@ std::vector<double> interpolateAttributes(const double* attributes, std::size_t 
   const double* points, std::size_t meshCount, const CoarseTriangulation& coarse)
 {
   std::vector<double> result(meshCount * k);
-  std::vector<double> queries;
-  std::vector<std::size_t> steiner; // the mesh vertices of the queries, in order
+  // Built only when there is a Steiner point to place (its grid costs about
+  // what the lookups do).
+  std::unique_ptr<TriangleValueLookup> lookup;
   for (std::size_t v = 0; v < meshCount; ++v)
   {
+    double* out = &result[v * k];
     if (first[v] >= 0)
     {
       const double* from = attributes + std::size_t(first[v]) * k;
-      std::copy(from, from + k, result.begin() + v * k);
+      std::copy(from, from + k, out);
       continue;
     }
-    steiner.push_back(v);
-    queries.insert(queries.end(), { points[2 * v], points[2 * v + 1] });
-  }
-  if (steiner.empty())
-  {
-    return result;
-  }
-  const Locations found = locatePoints(coarse.points, coarse.pointCount, coarse.triangles, coarse.triangleCount,
-    queries.data(), steiner.size());
-  for (std::size_t q = 0; q < steiner.size(); ++q)
-  {
-    if (found.triangle[q] < 0)
+    if (!lookup)
+    {
+      lookup = std::make_unique<TriangleValueLookup>(
+        coarse.points, coarse.pointCount, coarse.triangles, coarse.triangleCount, nullptr);
+    }
+    const TriangleValueLookup::Location at = lookup->locate(points[2 * v], points[2 * v + 1]);
+    if (at.triangle < 0)
     {
       continue; // no coarse triangle at all
     }
-    const std::uint32_t* corner = coarse.triangles + 3 * std::size_t(found.triangle[q]);
-    const double* w = &found.barycentric[3 * q];
-    double* out = &result[steiner[q] * k];
+    const std::uint32_t* corner = coarse.triangles + 3 * std::size_t(at.triangle);
     const double* value[3];
     for (int c = 0; c < 3; ++c)
     {
@@ -64,7 +60,7 @@ std::vector<double> interpolateAttributes(const double* attributes, std::size_t 
     }
     for (std::size_t j = 0; j < k; ++j)
     {
-      out[j] = weightedSum(w, value[0][j], value[1][j], value[2][j], k);
+      out[j] = weightedSum(at.weights, value[0][j], value[1][j], value[2][j], k);
     }
   }
   return result;

@@ -14,14 +14,14 @@ namespace python
 
 // The coarse triangulation whose every vertex is an input point: its
 // points, counter-clockwise triangles, and the first input point of each
-// vertex (firstInputPoints, all >= 0).
+// vertex (MeshOutput::InputTriangulation::inputPoint, none kNoVertex).
 struct CoarseTriangulation
 {
   const double* points = nullptr;
   std::size_t pointCount = 0;
   const std::uint32_t* triangles = nullptr;
   std::size_t triangleCount = 0;
-  const std::int64_t* firstInput = nullptr;
+  const std::uint32_t* firstInput = nullptr;
 };
 
 // attributes: k values per input point. first: per mesh vertex the first

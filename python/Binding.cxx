@@ -14,7 +14,6 @@
 // progress callback takes the GIL back briefly to look for a pending signal:
 // Ctrl-C aborts the run and raises KeyboardInterrupt.
 #include "NumpyArrays.h"
-#include "PointLocation.h"
 
 #include "MeshOptionTable.h"
 #include "MeshStatisticTable.h"
@@ -28,6 +27,7 @@
 #include <nanobind/stl/tuple.h>
 #include <nanobind/stl/vector.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -216,7 +216,7 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   const std::string& domain, const std::string& holeRule, bool conforming, const std::string& placement,
   bool refine, int smooth, const std::string& segmentSplitting, int threads, std::int64_t maxMemory,
   double maxAngle, bool relocate, const PointArray& areaPoints, const TripleArray& areaTriangles,
-  const ValueArray& areaBounds, bool withStats)
+  const ValueArray& areaBounds, bool withStats, bool inputTriangulation)
 {
   ruppert::MeshInput input;
   input.points = flatten(points, 2);
@@ -245,6 +245,7 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   options.threads = threads;
   options.maxMemoryBytes = maxMemory;
   options.maxAngleDegrees = maxAngle;
+  options.keepInputTriangulation = inputTriangulation;
   // Per-triangle area bounds of a mesh (Triangle's -ra): the area field is
   // the bound of the triangle of (areaPoints, areaTriangles) holding the
   // point (TriangleValueLookup.h). Built here, queried by the engine's threads without the GIL.
@@ -325,23 +326,48 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   out["input_point_to_vertex"] = toNumpy(std::move(mesh.inputPointToVertex), { inputCount });
   out["warnings"] = mesh.warnings;
   out["stats"] = withStats ? nb::object(statsDict(mesh.stats, options)) : nb::none();
+  out["input_triangulation"] = nb::none();
+  if (!mesh.inputTriangulation.inputPoint.empty()) // asked for, and a serial run made it
+  {
+    ruppert::MeshOutput::InputTriangulation& kept = mesh.inputTriangulation;
+    const std::size_t keptVertices = kept.inputPoint.size(), keptTriangles = kept.triangles.size() / 3;
+    out["input_triangulation"] = nb::make_tuple(toNumpy(std::move(kept.points), { keptVertices, 2 }),
+      toNumpy(std::move(kept.triangles), { keptTriangles, 3 }), toNumpy(std::move(kept.inputPoint), { keptVertices }));
+  }
   return out;
 }
 
 // For each query point, the triangle of (points, triangles) holding it and
-// its barycentric coordinates there (PointLocation.h).
+// its barycentric coordinates there (TriangleValueLookup::locate: the first
+// of its grid cell's triangles holding it, else the one it is least outside of).
 std::tuple<nb::ndarray<nb::numpy, std::int64_t>, nb::ndarray<nb::numpy, double>> locate(
   const PointArray& points, const TripleArray& triangles, const PointArray& queries)
 {
+  for (std::size_t i = 0; i < 3 * triangles.shape(0); ++i)
+  {
+    if (triangles.data()[i] >= points.shape(0))
+    {
+      throw nb::value_error("locate: a vertex index is out of range");
+    }
+  }
   const std::size_t queryCount = queries.shape(0);
-  ruppert::python::Locations found;
+  std::vector<std::int64_t> triangle(queryCount, -1);
+  std::vector<double> barycentric(3 * queryCount, 0.0);
   {
     nb::gil_scoped_release release;
-    found = ruppert::python::locatePoints(points.data(), points.shape(0), triangles.data(),
-      triangles.shape(0), queries.data(), queryCount);
+    const ruppert::TriangleValueLookup lookup(points.data(), points.shape(0), triangles.data(),
+      triangles.shape(0), nullptr);
+    for (std::size_t q = 0; q < queryCount; ++q)
+    {
+      const ruppert::TriangleValueLookup::Location at = lookup.locate(queries.data()[2 * q], queries.data()[2 * q + 1]);
+      triangle[q] = at.triangle;
+      if (at.triangle >= 0)
+      {
+        std::copy(at.weights, at.weights + 3, &barycentric[3 * q]);
+      }
+    }
   }
-  return { toNumpy(std::move(found.triangle), { queryCount }),
-    toNumpy(std::move(found.barycentric), { queryCount, 3 }) };
+  return { toNumpy(std::move(triangle), { queryCount }), toNumpy(std::move(barycentric), { queryCount, 3 }) };
 }
 
 // A Triangle .poly or .node file (TrianglePolyFile.h) as a dict of arrays in
@@ -413,9 +439,12 @@ NB_MODULE(_core, m)
     nb::arg("placement"), nb::arg("refine"), nb::arg("smooth"), nb::arg("segment_splitting"),
     nb::arg("threads"), nb::arg("max_memory"), nb::arg("max_angle"), nb::arg("relocate"),
     nb::arg("area_points"), nb::arg("area_triangles"), nb::arg("area_bounds"), nb::arg("stats") = true,
+    nb::arg("input_triangulation") = false,
     "Mesh a PSLG; a dict of arrays (points, triangles, vertex_kinds, region, segment_edges, "
-    "segment_edge_input, input_point_to_vertex), warnings and stats (None when stats is False). "
-    "ValueError on bad input.");
+    "segment_edge_input, input_point_to_vertex), warnings, stats (None when stats is False) and "
+    "input_triangulation (with input_triangulation and one thread: the input's constrained Delaunay "
+    "triangulation before carving, as (points, triangles, input_point): MeshOutput::inputTriangulation; "
+    "else None). ValueError on bad input.");
   m.def("option_table", &optionTable,
     "MeshOptionTable.h: every option's key, kind, default, range, choices and spelling on every face.");
   m.def("statistic_table", &statisticTable,

@@ -1,7 +1,7 @@
 # python/: the compiled part of the Python package ruppertmesh, the module
 # ruppertmesh._core (Binding.cxx: numpy arrays to MeshInput and back, the GIL
-# released while the engine runs; PointLocation.cxx for the vertex attribute
-# interpolation; TriangleOutput.cxx and TriangleBinding.cxx for triangulate's
+# released while the engine runs; AttributeInterpolation.cxx for the vertex
+# attribute interpolation, located with the engine's TriangleValueLookup; TriangleOutput.cxx and TriangleBinding.cxx for triangulate's
 # dictionary: numbering, edges, segments, markers, neighbours, o2 nodes). Everything else of the package is pure Python in
 # ruppertmesh/. Added by the top-level CMakeLists when RUPPERT_BUILD_PYTHON is
 # ON, which pyproject.toml sets for `pip install .`.
@@ -24,7 +24,6 @@ find_package(nanobind CONFIG REQUIRED)
 nanobind_add_module(_core NB_STATIC NOMINSIZE
   AttributeInterpolation.cxx
   Binding.cxx
-  PointLocation.cxx
   TriangleBinding.cxx
   TriangleOutput.cxx
 )

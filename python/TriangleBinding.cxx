@@ -124,7 +124,7 @@ using FirstArray = nb::ndarray<const std::int64_t, nb::shape<-1>, nb::c_contig, 
 // The mesh vertices' attributes from the input points' (AttributeInterpolation.h).
 nb::ndarray<nb::numpy, double> interpolateAttributesArray(const TableArray& attributes, const FirstArray& first,
   const PointArray& points, const PointArray& coarsePoints, const TripleArray& coarseTriangles,
-  const FirstArray& coarseFirst)
+  const IndexArray& coarseFirst)
 {
   const std::size_t n = attributes.shape(0), k = attributes.shape(1), m = points.shape(0);
   const std::size_t coarseCount = coarsePoints.shape(0);
@@ -135,7 +135,7 @@ nb::ndarray<nb::numpy, double> interpolateAttributesArray(const TableArray& attr
   }
   for (std::size_t v = 0; inRange && v < coarseCount; ++v)
   {
-    inRange = coarseFirst.data()[v] >= 0 && coarseFirst.data()[v] < std::int64_t(n);
+    inRange = coarseFirst.data()[v] < n; // kNoVertex (a crossing) is not
   }
   for (std::size_t i = 0; inRange && i < 3 * coarseTriangles.shape(0); ++i)
   {
@@ -159,6 +159,27 @@ nb::ndarray<nb::numpy, double> interpolateAttributesArray(const TableArray& attr
   return toNumpy(std::move(values), { m, k });
 }
 
+// A mesh's edges, sides' edges, edge uses and neighbours (TriangleOutput.h's meshEdges).
+nb::tuple meshEdgesArrays(const TripleArray& triangles, std::size_t vertexCount)
+{
+  const std::size_t m = triangles.shape(0);
+  if (vertexCount >= 0x80000000u)
+  {
+    throw nb::value_error("mesh_edges: more than 2^31 vertices");
+  }
+  for (std::size_t i = 0; i < 3 * m; ++i)
+  {
+    if (triangles.data()[i] >= vertexCount)
+    {
+      throw nb::value_error("mesh_edges: a vertex index is out of range");
+    }
+  }
+  MeshEdges edges = meshEdges(triangles.data(), m, vertexCount);
+  const std::size_t count = edges.uses.size();
+  return nb::make_tuple(toNumpy(std::move(edges.ends), { count, 2 }), toNumpy(std::move(edges.sideEdge), { m, 3 }),
+    toNumpy(std::move(edges.uses), { count }), toNumpy(std::move(edges.neighbors), { m, 3 }));
+}
+
 } // namespace
 
 void defineTriangleFunctions(nb::module_& m)
@@ -174,7 +195,10 @@ void defineTriangleFunctions(nb::module_& m)
   m.def("interpolate_attributes", &interpolateAttributesArray, nb::arg("attributes"), nb::arg("first"),
     nb::arg("points"), nb::arg("coarse_points"), nb::arg("coarse_triangles"), nb::arg("coarse_first"),
     "The mesh vertices' attributes: an input vertex's own, a Steiner point's interpolated in the coarse "
-    "triangulation (every coarse vertex an input point), float64.");
+    "triangulation (every coarse vertex an input point: coarse_first uint32, none 0xffffffff), float64.");
+  m.def("mesh_edges", &meshEdgesArrays, nb::arg("triangles"), nb::arg("vertex_count"),
+    "A triangle mesh's edge table: (edges (e, 2) int64 as (low, high) in that order, side_edge (m, 3) int64 "
+    "(side i opposite corner i), uses (e,) int64, neighbors (m, 3) int32, -1 at the boundary).");
   m.def("delaunay_triangles", &delaunayTriangles, nb::arg("input_point_to_vertex"), nb::arg("points"),
     nb::arg("triangles"), "generate_mesh's triangles in triangulate's vertex numbering, int32.");
 }

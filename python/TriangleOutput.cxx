@@ -398,6 +398,22 @@ TriangleOutput makeTriangleOutput(const TriangleOutputInput& in)
   return out;
 }
 
+MeshEdges meshEdges(const std::uint32_t* triangles, std::size_t triangleCount, std::size_t vertexCount)
+{
+  const std::vector<std::int32_t> corners(triangles, triangles + 3 * triangleCount);
+  const EdgeTable table = makeEdgeTable(corners, vertexCount);
+  MeshEdges out;
+  out.ends.assign(table.ends.begin(), table.ends.end());
+  out.sideEdge.assign(table.sideEdge.begin(), table.sideEdge.end());
+  out.uses.assign(table.firstSide.size(), 0);
+  for (const std::uint32_t e : table.sideEdge)
+  {
+    ++out.uses[e]; // every side, a third one on an edge too (the table keeps two)
+  }
+  out.neighbors = neighbors(table);
+  return out;
+}
+
 std::vector<std::int64_t> firstInputPoints(const std::uint32_t* inputPointToVertex, std::size_t vertexCount,
   std::size_t meshPointCount)
 {

@@ -73,6 +73,21 @@ TriangleOutput makeTriangleOutput(const TriangleOutputInput& in);
 std::vector<std::int32_t> renumberedTriangles(const std::uint32_t* inputPointToVertex, std::size_t vertexCount,
   std::size_t meshPointCount, const std::uint32_t* meshTriangles, std::size_t triangleCount);
 
+// A triangle mesh's edge table for Python (refine's input checks, voronoi),
+// the one triangulate's output is made with: the edges as (low, high) pairs
+// in that order, for every side (3t + i, opposite corner i) its edge, for
+// every edge the sides on it (1: the boundary; more than 2: triangles
+// overlap), and the triangle across each side (-1: none; with overlapping
+// triangles one of them). Corners below vertexCount, which is below 2^31.
+struct MeshEdges
+{
+  std::vector<std::int64_t> ends;      // 2 per edge
+  std::vector<std::int64_t> sideEdge;  // 3 per triangle
+  std::vector<std::int64_t> uses;      // per edge
+  std::vector<std::int32_t> neighbors; // 3 per triangle
+};
+MeshEdges meshEdges(const std::uint32_t* triangles, std::size_t triangleCount, std::size_t vertexCount);
+
 // For each engine vertex, the first input point that became it; -1 for a
 // Steiner point (ruppertmesh/_attributes.py).
 std::vector<std::int64_t> firstInputPoints(const std::uint32_t* inputPointToVertex, std::size_t vertexCount,

@@ -194,6 +194,7 @@ public:
   void repairAndScale();
   void triangulatePoints();
   void insertSegments();
+  void keepInputTriangulation();
   void carveDomain();
   void refine();
   void smooth();
@@ -415,6 +416,34 @@ void MeshingRun::insertSegments()
   {
     out_.warnings.push_back(std::to_string(stats_.segmentIntersections) +
       " segment crossings were split at their intersection points");
+  }
+}
+
+void MeshingRun::keepInputTriangulation()
+{
+  // The triangles not at the enclosing triangle's corners (0-2), vertex v
+  // numbered v - 3: the input points in their unique order (inputFirst_ is 3
+  // outside box mode, where the box corners come first), then the crossings.
+  MeshOutput::InputTriangulation& kept = out_.inputTriangulation;
+  const std::uint32_t vertices = mesh_.vertexCount() - 3;
+  kept.points.resize(2 * std::size_t(vertices));
+  for (std::size_t i = 0; i < kept.points.size(); ++i)
+  {
+    kept.points[i] = mesh_.xy[6 + i] * unscale_; // exact: scaling by a power of two and back
+  }
+  kept.inputPoint.assign(vertices, kNoVertex);
+  for (std::size_t i = repaired_.inputToUnique.size(); i-- > 0;)
+  {
+    kept.inputPoint[inputFirst_ - 3 + repaired_.inputToUnique[i]] = std::uint32_t(i); // the first one stays
+  }
+  kept.triangles.reserve(3 * std::size_t(mesh_.liveTriangleCount()));
+  for (std::uint32_t t = 0; t < mesh_.triangleSlots(); ++t)
+  {
+    const std::uint32_t* c = &mesh_.corner[3 * std::size_t(t)];
+    if (mesh_.isAlive(t) && c[0] >= 3 && c[1] >= 3 && c[2] >= 3)
+    {
+      kept.triangles.insert(kept.triangles.end(), { c[0] - 3, c[1] - 3, c[2] - 3 });
+    }
   }
 }
 
@@ -919,6 +948,10 @@ MeshOutput generateMeshSerially(const MeshInput& input, const MeshOptions& optio
     run.repairAndScale();
     run.triangulatePoints();
     run.insertSegments();
+    if (options.keepInputTriangulation)
+    {
+      run.keepInputTriangulation();
+    }
     run.carveDomain();
     run.refine();
     run.smooth();

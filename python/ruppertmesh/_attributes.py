@@ -9,12 +9,19 @@ attributes define:
 - an input vertex keeps its attributes (the first input point of merged
   duplicates gives them);
 - the coarse triangulation is the engine's constrained Delaunay
-  triangulation of the input (no refinement) over the convex hull of the
-  points; its vertices are the input points and the crossings of input
-  segments, a crossing taking the value linearly along the first of its
-  segments between that segment's ends;
+  triangulation of the input (no refinement): the one the mesh's own engine
+  call built before carving and refining (raw['input_triangulation'], asked
+  for with _engine.run(input_triangulation=True)), or else a second engine
+  call's over the convex hull of the points (domain 'hull', refine False:
+  the same triangles wherever the mesh is, the same points inserted in the
+  same order and the same segments). Its vertices are the input points and
+  the crossings of input segments, a crossing taking the value linearly
+  along the first of its segments between that segment's ends (the second
+  call's segment edges give that order, so crossings take that path);
 - every other mesh vertex takes the barycentric combination of the corners
-  of the coarse triangle holding it (_core.locate). A vertex on a segment
+  of the coarse triangle holding it (TriangleValueLookup::locate: the first
+  of the triangles of its grid cell holding it, so a vertex on a coarse edge
+  may take either side's triangle; the two differ in the last bits). A vertex on a segment
   lies on a coarse edge, so that is linear along the segment between the
   input points (or crossings) next to it, as in Triangle; inside, Triangle's
   values depend on the insertion order and ours do not (both are linear
@@ -38,14 +45,20 @@ def interpolate_vertex_attributes(input_points, input_segments, attributes, raw,
     if known.all():
         return result
 
+    kept = raw.get("input_triangulation")
+    if kept is not None and (kept[2] != _engine.NO_VERTEX).all():
+        # No crossings: the lookups and sums in one pass in C++ (AttributeInterpolation.h).
+        return _core.interpolate_attributes(np.ascontiguousarray(attributes, dtype=np.float64), first, points,
+                                            kept[0], kept[1], kept[2])
     coarse = _engine.run(input_points, input_segments, None, None, min_angle=0.0, domain="hull",
                          hole_rule="seeds", refine=False, stats=False, arrays_checked=arrays_checked)
     coarse_points = coarse["points"]
     coarse_first = _core.first_input_points(coarse["input_point_to_vertex"], len(coarse_points))
     have = coarse_first >= 0
-    if have.all():  # no crossings: the lookups and sums in one pass in C++ (AttributeInterpolation.h)
+    if have.all():
         return _core.interpolate_attributes(np.ascontiguousarray(attributes, dtype=np.float64), first, points,
-                                            coarse_points, coarse["triangles"], coarse_first)
+                                            coarse_points, coarse["triangles"],
+                                            coarse_first.astype(np.uint32))
     coarse_values = attributes[coarse_first]  # crossings (first -1) are set below
     coarse_values[~have] = 0.0
     # Crossings: linear along an input segment through them.

@@ -165,7 +165,7 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
         placement=default("placement"), refine=default("refine"), smooth=default("smooth"),
         segment_splitting=default("segment_splitting"), threads=default("threads"), max_memory=default("max_memory"),
         max_angle=default("max_angle"), relocate=default("relocate"), area_lookup=None, stats=True,
-        arrays_checked=False):
+        arrays_checked=False, input_triangulation=False):
     """The engine's raw output (a dict, see Binding.cxx) for checked arrays
     and options (MeshOptionTable.h's ranges and names); stats=False leaves
     the statistics out (raw['stats'] is None). arrays_checked: points,
@@ -174,7 +174,10 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
     are not looked at again. area_lookup: None, or
     (points (n, 2), triangles (m, 3), bounds (m,)) of a triangle mesh: the
     engine's area field is the bound of the triangle holding the point
-    (Triangle's -ra; <= 0 or NaN: no bound there)."""
+    (Triangle's -ra; <= 0 or NaN: no bound there). input_triangulation: raw
+    also holds the input's constrained Delaunay triangulation before carving
+    and refinement, (points, triangles, input_point) (MeshOutput::
+    inputTriangulation; None when the engine ran in parts)."""
     if not arrays_checked:
         points = points_array(points, "points", allow_empty=False)
     segments = _NO_PAIRS if segments is None else \
@@ -194,12 +197,13 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
              segment_splitting, threads, max_memory, max_angle, relocate)
     # Positional, in generate_mesh's order (Binding.cxx).
     return _core.generate_mesh(points, segments, holes, regions, *_checked_options(given), area[0], area[1],
-                               area[2], stats)
+                               area[2], stats, input_triangulation)
 
 
 def _checked_options(given):
     """run()'s options in generate_mesh's order, checked: one lookup for a
-    combination seen before (keyed with the values' types, as _once is)."""
+    combination seen before (keyed with the values and their types: 1 and
+    True are equal but are not the same option value)."""
     memo = given + tuple(map(type, given))
     try:
         return _CHECKED_RUNS[memo]
@@ -215,16 +219,18 @@ def _checked_options(given):
 
 def _check_options(min_angle, max_area, max_edge, max_steiner, domain, hole_rule, conforming, placement, refine,
                    smooth, segment_splitting, threads, max_memory, max_angle, relocate):
-    return (_once("min_angle", 0.0 if min_angle is None else min_angle), _once("max_area", max_area),
-            _once("max_edge", max_edge), _once("max_steiner", max_steiner), _once("domain", domain),
-            hole_rule if hole_rule == REGION_SEEDS_ONLY else _once("hole_rule", hole_rule),
-            _once("conforming", conforming), _once("placement", placement), _once("refine", refine),
-            _once("smooth", smooth), _once("segment_splitting", segment_splitting), _once("threads", threads),
-            -1 if max_memory is None else _once("max_memory", max_memory), _once("max_angle", max_angle),
-            _once("relocate", relocate))
+    return (checked("min_angle", 0.0 if min_angle is None else min_angle), checked("max_area", max_area),
+            checked("max_edge", max_edge), checked("max_steiner", max_steiner), checked("domain", domain),
+            hole_rule if hole_rule == REGION_SEEDS_ONLY else checked("hole_rule", hole_rule),
+            checked("conforming", conforming), checked("placement", placement), checked("refine", refine),
+            checked("smooth", smooth), checked("segment_splitting", segment_splitting), checked("threads", threads),
+            -1 if max_memory is None else checked("max_memory", max_memory), checked("max_angle", max_angle),
+            checked("relocate", relocate))
 
 
-# _checked_options' answers (a program passes a few combinations of options).
+# _checked_options' answers (a program passes a few combinations of options,
+# and checking them is most of a small call's Python time). Bad values raise
+# every time (never stored).
 _CHECKED_RUNS = {}
 
 
@@ -236,25 +242,6 @@ _NO_REGIONS = np.zeros((0, 4))
 _NO_VALUES = np.zeros(0)
 for _empty in (_NO_POINTS, _NO_PAIRS, _NO_TRIPLES, _NO_REGIONS, _NO_VALUES):
     _empty.flags.writeable = False
-
-# checked()'s answers by (key, type, value): a program passes the same few
-# values again and again (the defaults above all), and checking is most of
-# a small call's Python time. Bad values raise every time (never stored).
-_CHECKED = {}
-
-
-def _once(key, value):
-    memo = (key, type(value), value)
-    try:
-        return _CHECKED[memo]
-    except KeyError:
-        result = checked(key, value)
-    except TypeError:  # an unhashable value
-        return checked(key, value)
-    if len(_CHECKED) < 4096:
-        _CHECKED[memo] = result
-    return result
-
 
 def regions_array(regions):
     """Region seeds as (n, 4) rows x, y, attribute, max_area (<= 0: none);

@@ -42,7 +42,7 @@ wrong length.
 
 import numpy as np
 
-from . import _core, _edges, _engine
+from . import _core, _engine
 
 
 class MeshInputForEngine:
@@ -124,7 +124,7 @@ def prepare(vertices, triangles, segments=None, triangle_attributes=None, triang
     # most two triangles.
     a = tris[:, [0, 1, 2]].ravel()
     b = tris[:, [1, 2, 0]].ravel()
-    edge_pairs, side_edge, uses = _edges.edge_table(tris, n)
+    edge_pairs, side_edge, uses, across = _core.mesh_edges(tris.astype(np.uint32), n)
     keys = edge_pairs[:, 0] * n + edge_pairs[:, 1]
     inverse = side_edge[:, [2, 0, 1]].ravel()
     if uses.max() > 2:
@@ -143,7 +143,7 @@ def prepare(vertices, triangles, segments=None, triangle_attributes=None, triang
 
     # Interior edges, in edge order: the side of the lower triangle (t1) and
     # the triangle across it (t2).
-    across = _edges.neighbors(side_edge)[:, [2, 0, 1]].ravel().astype(np.int64)
+    across = across[:, [2, 0, 1]].ravel().astype(np.int64)
     own = np.arange(len(across)) // 3
     first_side = np.flatnonzero(across > own)
     first_side = first_side[np.argsort(inverse[first_side])]

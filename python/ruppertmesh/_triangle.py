@@ -42,7 +42,7 @@ import re
 
 import numpy as np
 
-from . import _core, _edges, _engine, _refine
+from . import _core, _engine, _refine
 from ._attributes import interpolate_vertex_attributes
 
 # One switch: its letter and, for q, a, S and o, the number that may follow.
@@ -191,7 +191,8 @@ def _mesh_pslg(tri, sw, vertices):
     refine = sw["q"] is not None or sw["a"] is not None or (regions is not None and (regions[:, 3] > 0).any())
     raw = _engine.run(vertices, segments, holes, regions, min_angle=sw["q"] or 0.0, max_area=sw["a"],
                       max_steiner=sw["S"], domain=domain, hole_rule="seeds", conforming=sw["D"],
-                      refine=refine, segment_splitting=_SPLITTING[sw["Y"]], stats=False, arrays_checked=True)
+                      refine=refine, segment_splitting=_SPLITTING[sw["Y"]], stats=False, arrays_checked=True,
+                      input_triangulation=tri.get("vertex_attributes") is not None)
     return raw, segments, holes, regions
 
 
@@ -254,8 +255,8 @@ def voronoi(points):
     # and the triangles across them, in edge order: an edge joins the
     # circumcenters of its two triangles (the lower first), a hull side
     # gives a ray.
-    _, side_edge, uses = _edges.edge_table(triangles, len(points))
-    across = _edges.neighbors(side_edge).ravel().astype(np.int64)
+    _, side_edge, uses, across = _core.mesh_edges(triangles.astype(np.uint32), len(points))
+    across = across.ravel().astype(np.int64)
     side_edge = side_edge.ravel()
     side_triangle = np.arange(len(side_edge)) // 3
     inner = np.flatnonzero(across > side_triangle)

@@ -124,6 +124,38 @@ def test_random_pslg(seed, opts, check):
         assert areas[ours["triangle_attributes"][:, 0] == 7.0].max() <= 0.2
 
 
+@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("opts", ["pq30", "pq30a0.5", "pcq", "q30"])
+def test_vertex_attributes_on_the_kept_triangulation(seed, opts):
+    """The coarse triangulation the attributes are interpolated on is the
+    mesh's own engine call's (input_triangulation) and, without it, a second
+    call's over the hull: wherever the mesh is they hold the same triangles,
+    so a field that is not linear (where the two would differ if the
+    triangles did) comes out the same but for the last bits of points on
+    coarse edges (either side's triangle)."""
+    from ruppertmesh import _attributes, _engine, _triangle
+
+    tri = random_pslg(seed)
+    values = np.sin(3 * tri["vertices"]) * 10  # two attributes, not linear
+    sw = _triangle.parse_switches(opts)
+    vertices = _engine.points_array(tri["vertices"], "vertices")
+    raw, segments, _, _ = _triangle._mesh_pslg(dict(tri), sw, vertices)
+    assert raw["input_triangulation"] is not None
+    kept = _attributes.interpolate_vertex_attributes(vertices, segments, values, raw, arrays_checked=True)
+    second = _attributes.interpolate_vertex_attributes(
+        vertices, segments, values, {k: v for k, v in raw.items() if k != "input_triangulation"}, arrays_checked=True)
+    assert kept.shape == second.shape == (len(raw["points"]), 2)
+    assert np.allclose(kept, second, rtol=0, atol=1e-12)
+    steiner = _core_first(raw) < 0
+    assert steiner.any() and np.array_equal(kept[~steiner], second[~steiner])
+    assert (kept[steiner] == second[steiner]).mean() > 0.5  # most are inside a coarse triangle
+
+
+def _core_first(raw):
+    from ruppertmesh import _core
+    return _core.first_input_points(raw["input_point_to_vertex"], len(raw["points"]))
+
+
 def test_quadratic_neighbors_edges(check):
     tri = random_pslg(3)
     ours = ruppertmesh.triangulate(dict(tri), "pq30o2en")

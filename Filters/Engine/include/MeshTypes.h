@@ -185,6 +185,10 @@ struct MeshOptions
   HoleRule holes = HoleRule::Nesting; // DomainMode::Interior only
   SegmentMode segmentMode = SegmentMode::Constrained;
   bool refine = true;              // false: stop after the (constrained) Delaunay triangulation
+  // Also hand back MeshOutput::inputTriangulation, the constrained Delaunay
+  // triangulation of the input as it stands before the domain is carved and
+  // refined (ruppertmesh interpolates Triangle's vertex attributes on it).
+  bool keepInputTriangulation = false;
   SteinerPlacement placement = SteinerPlacement::LocallyOptimal; // for skinny triangles
   // Before a skinny triangle is split, move one of its corners instead when
   // that corner is a free Steiner point and every triangle around it then
@@ -347,6 +351,19 @@ struct MeshOutput
   // For every input point, the output vertex it became (merged duplicates map
   // to the same vertex); kNoVertex for points outside the meshed domain.
   std::vector<std::uint32_t> inputPointToVertex;
+  // With MeshOptions::keepInputTriangulation (serial runs: threads 1): the
+  // constrained Delaunay triangulation of the input points and segments,
+  // before carving and refinement. Its vertices are the input points (merged
+  // duplicates once) and the segments' crossing points; its triangles, in
+  // the engine's order, counter-clockwise, cover the domain and, in
+  // DomainMode::ConvexHull and without a closed loop, the convex hull
+  // (elsewhere the hull's pockets may be missing: they lie outside the domain).
+  struct InputTriangulation
+  {
+    std::vector<double> points;           // x, y per vertex (input points bit for bit)
+    std::vector<std::uint32_t> triangles; // 3 vertex ids each
+    std::vector<std::uint32_t> inputPoint; // per vertex: the first input point at it; kNoVertex: a crossing
+  } inputTriangulation;
   std::vector<std::string> warnings;
   MeshStats stats;
 };
