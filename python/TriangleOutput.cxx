@@ -96,18 +96,24 @@ void sortSmall(std::uint64_t* begin, std::uint64_t* end)
 EdgeTable makeEdgeTable(const std::vector<std::int32_t>& triangles, std::size_t vertexCount)
 {
   const std::size_t sides = triangles.size();
+  // Each side's ends once, as high << 32 | low (side 3t + i joins the
+  // corners other than i).
+  std::vector<std::uint64_t> ends(sides);
+  for (std::size_t t = 0; t < sides; t += 3)
+  {
+    const auto c0 = static_cast<std::uint32_t>(triangles[t]), c1 = static_cast<std::uint32_t>(triangles[t + 1]),
+               c2 = static_cast<std::uint32_t>(triangles[t + 2]);
+    auto pack = [](std::uint32_t a, std::uint32_t b) {
+      return a < b ? std::uint64_t(b) << 32 | a : std::uint64_t(a) << 32 | b;
+    };
+    ends[t] = pack(c1, c2);
+    ends[t + 1] = pack(c2, c0);
+    ends[t + 2] = pack(c0, c1);
+  }
   std::vector<std::uint32_t> bucket(vertexCount + 2, 0);
-  auto low = [&](std::size_t s) {
-    const std::size_t t = s / 3, i = s % 3;
-    return static_cast<std::uint32_t>(std::min(triangles[3 * t + (i + 1) % 3], triangles[3 * t + (i + 2) % 3]));
-  };
-  auto high = [&](std::size_t s) {
-    const std::size_t t = s / 3, i = s % 3;
-    return static_cast<std::uint64_t>(std::max(triangles[3 * t + (i + 1) % 3], triangles[3 * t + (i + 2) % 3]));
-  };
   for (std::size_t s = 0; s < sides; ++s)
   {
-    ++bucket[low(s) + 2];
+    ++bucket[static_cast<std::uint32_t>(ends[s]) + 2];
   }
   for (std::size_t v = 2; v < bucket.size(); ++v)
   {
@@ -116,7 +122,7 @@ EdgeTable makeEdgeTable(const std::vector<std::int32_t>& triangles, std::size_t 
   std::vector<std::uint64_t> entries(sides); // high << 32 | side
   for (std::size_t s = 0; s < sides; ++s)
   {
-    entries[bucket[low(s) + 1]++] = high(s) << 32 | s;
+    entries[bucket[static_cast<std::uint32_t>(ends[s]) + 1]++] = (ends[s] & ~std::uint64_t(0xffffffffu)) | s;
   }
 
   EdgeTable table;
