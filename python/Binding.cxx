@@ -211,6 +211,41 @@ std::vector<std::string> vertexKinds()
   return names;
 }
 
+// generate_mesh's dict: the engine's vectors handed to numpy without copies.
+nb::dict meshDict(ruppert::MeshOutput& mesh, const ruppert::MeshOptions& options, bool withStats)
+{
+  const std::size_t vertexCount = mesh.points.size() / 2;
+  const std::size_t triangleCount = mesh.triangles.size() / 3;
+  const std::size_t edgeCount = mesh.segmentEdges.size() / 2;
+  const std::size_t inputCount = mesh.inputPointToVertex.size();
+  std::vector<std::uint8_t> kinds(mesh.vertexKinds.size());
+  for (std::size_t v = 0; v < kinds.size(); ++v)
+  {
+    kinds[v] = static_cast<std::uint8_t>(mesh.vertexKinds[v]);
+  }
+  mesh.triangleRegion.resize(triangleCount, 0.0);
+
+  nb::dict out;
+  out["points"] = toNumpy(std::move(mesh.points), { vertexCount, 2 });
+  out["triangles"] = toNumpy(std::move(mesh.triangles), { triangleCount, 3 });
+  out["vertex_kinds"] = toNumpy(std::move(kinds), { vertexCount });
+  out["region"] = toNumpy(std::move(mesh.triangleRegion), { triangleCount });
+  out["segment_edges"] = toNumpy(std::move(mesh.segmentEdges), { edgeCount, 2 });
+  out["segment_edge_input"] = toNumpy(std::move(mesh.segmentEdgeInputSegment), { edgeCount });
+  out["input_point_to_vertex"] = toNumpy(std::move(mesh.inputPointToVertex), { inputCount });
+  out["warnings"] = mesh.warnings;
+  out["stats"] = withStats ? nb::object(statsDict(mesh.stats, options)) : nb::none();
+  out["input_triangulation"] = nb::none();
+  if (!mesh.inputTriangulation.inputPoint.empty()) // asked for, and a serial run made it
+  {
+    ruppert::MeshOutput::InputTriangulation& kept = mesh.inputTriangulation;
+    const std::size_t keptVertices = kept.inputPoint.size(), keptTriangles = kept.triangles.size() / 3;
+    out["input_triangulation"] = nb::make_tuple(toNumpy(std::move(kept.points), { keptVertices, 2 }),
+      toNumpy(std::move(kept.triangles), { keptTriangles, 3 }), toNumpy(std::move(kept.inputPoint), { keptVertices }));
+  }
+  return out;
+}
+
 nb::dict generateMesh(const PointArray& points, const PairArray& segments, const PointArray& holes,
   const RegionArray& regions, double minAngle, double maxArea, double maxEdge, std::int64_t maxSteiner,
   const std::string& domain, const std::string& holeRule, bool conforming, const std::string& placement,
@@ -305,36 +340,7 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
     throw nb::value_error(inputError.c_str());
   }
 
-  const std::size_t vertexCount = mesh.points.size() / 2;
-  const std::size_t triangleCount = mesh.triangles.size() / 3;
-  const std::size_t edgeCount = mesh.segmentEdges.size() / 2;
-  const std::size_t inputCount = mesh.inputPointToVertex.size();
-  std::vector<std::uint8_t> kinds(mesh.vertexKinds.size());
-  for (std::size_t v = 0; v < kinds.size(); ++v)
-  {
-    kinds[v] = static_cast<std::uint8_t>(mesh.vertexKinds[v]);
-  }
-  mesh.triangleRegion.resize(triangleCount, 0.0);
-
-  nb::dict out;
-  out["points"] = toNumpy(std::move(mesh.points), { vertexCount, 2 });
-  out["triangles"] = toNumpy(std::move(mesh.triangles), { triangleCount, 3 });
-  out["vertex_kinds"] = toNumpy(std::move(kinds), { vertexCount });
-  out["region"] = toNumpy(std::move(mesh.triangleRegion), { triangleCount });
-  out["segment_edges"] = toNumpy(std::move(mesh.segmentEdges), { edgeCount, 2 });
-  out["segment_edge_input"] = toNumpy(std::move(mesh.segmentEdgeInputSegment), { edgeCount });
-  out["input_point_to_vertex"] = toNumpy(std::move(mesh.inputPointToVertex), { inputCount });
-  out["warnings"] = mesh.warnings;
-  out["stats"] = withStats ? nb::object(statsDict(mesh.stats, options)) : nb::none();
-  out["input_triangulation"] = nb::none();
-  if (!mesh.inputTriangulation.inputPoint.empty()) // asked for, and a serial run made it
-  {
-    ruppert::MeshOutput::InputTriangulation& kept = mesh.inputTriangulation;
-    const std::size_t keptVertices = kept.inputPoint.size(), keptTriangles = kept.triangles.size() / 3;
-    out["input_triangulation"] = nb::make_tuple(toNumpy(std::move(kept.points), { keptVertices, 2 }),
-      toNumpy(std::move(kept.triangles), { keptTriangles, 3 }), toNumpy(std::move(kept.inputPoint), { keptVertices }));
-  }
-  return out;
+  return meshDict(mesh, options, withStats);
 }
 
 // For each query point, the triangle of (points, triangles) holding it and
