@@ -153,3 +153,46 @@ TEST(Domains, DanglingSegmentsAndIsolatedPointsInsideAreMeshEdgesAndVertices)
   const meshcheck::Report r = testsupport::verify(out, in, o, 100.0);
   EXPECT_TRUE(r.ok) << r.summary();
 }
+
+TEST(Domains, KeptInputTriangulationIsTheCdtOfTheInputBeforeCarving)
+{
+  MeshInput in = nestedSquares();
+  in.points.insert(in.points.end(), { 2.0, 2.0 }); // a duplicate of point 4: one vertex, input point 4's
+  MeshOptions o;
+  o.minAngleDegrees = 30.0;
+  o.maxArea = 0.5;
+  const MeshOutput plain = generateMesh(in, o);
+  EXPECT_TRUE(plain.inputTriangulation.inputPoint.empty()); // only when asked for
+  o.keepInputTriangulation = true;
+  const MeshOutput out = generateMesh(in, o);
+  EXPECT_EQ(out.triangles, plain.triangles); // asking changes nothing else
+  EXPECT_EQ(out.points, plain.points);
+
+  const MeshOutput::InputTriangulation& kept = out.inputTriangulation;
+  ASSERT_EQ(kept.inputPoint.size(), 12u); // the twelve distinct input points, no crossings
+  for (std::uint32_t v = 0; v < 12; ++v)
+  {
+    const std::uint32_t i = kept.inputPoint[v];
+    ASSERT_LT(i, 12u); // the first input point at each vertex, never the duplicate (12)
+    EXPECT_EQ(kept.points[2 * v], in.points[2 * i]);
+    EXPECT_EQ(kept.points[2 * v + 1], in.points[2 * i + 1]);
+  }
+  // Its triangles cover the convex hull (the outer square) as the unrefined
+  // hull triangulation does, counter-clockwise and just as many.
+  MeshOptions hull;
+  hull.domain = DomainMode::ConvexHull;
+  hull.refine = false;
+  const MeshOutput coarse = generateMesh(in, hull);
+  ASSERT_EQ(kept.triangles.size(), coarse.triangles.size());
+  double area = 0.0;
+  for (std::size_t t = 0; t < kept.triangles.size() / 3; ++t)
+  {
+    const double* a = &kept.points[2 * kept.triangles[3 * t]];
+    const double* b = &kept.points[2 * kept.triangles[3 * t + 1]];
+    const double* c = &kept.points[2 * kept.triangles[3 * t + 2]];
+    const double twice = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    EXPECT_GT(twice, 0.0);
+    area += 0.5 * twice;
+  }
+  EXPECT_DOUBLE_EQ(area, 100.0);
+}
