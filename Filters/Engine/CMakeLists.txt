@@ -19,6 +19,7 @@ add_library(RuppertEngine STATIC
   SteinerPoints.cxx
   MeshEstimate.cxx
   Smoothing.cxx
+  MeshOutputAssembly.cxx
   RuppertMesher.cxx
   MeshStatisticTable.cxx
   ParallelMesher.cxx

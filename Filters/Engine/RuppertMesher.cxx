@@ -1,5 +1,6 @@
 // RuppertMesher.cxx — the pipeline: repair and scale, triangulate the points,
-// insert the segments, carve the domain, refine, write the output.
+// insert the segments, carve the domain, refine, smooth (MeshingRun.h); the
+// output's assembly is MeshOutputAssembly.cxx.
 #include "RuppertMesher.h"
 
 #include "Constraints.h"
@@ -9,6 +10,7 @@
 #include "InputRepair.h"
 #include "MeshEstimate.h"
 #include "MeshOptionTable.h"
+#include "MeshingRun.h"
 #include "Predicates.h"
 #include "Refinement.h"
 #include "Smoothing.h"
@@ -140,24 +142,6 @@ void checkOptions(const MeshOptions& o)
   }
 }
 
-void triangleAngles(const double* a, const double* b, const double* c, double& minAngle, double& maxAngle)
-{
-  // Angles from the three edge vectors with atan2 (accurate for tiny angles).
-  const double* p[3] = { a, b, c };
-  minAngle = 180.0;
-  maxAngle = 0.0;
-  for (int i = 0; i < 3; ++i)
-  {
-    const double* o = p[i];
-    const double* u = p[(i + 1) % 3];
-    const double* v = p[(i + 2) % 3];
-    const double ux = u[0] - o[0], uy = u[1] - o[1], vx = v[0] - o[0], vy = v[1] - o[1];
-    const double angle = std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / kPi;
-    minAngle = std::min(minAngle, angle);
-    maxAngle = std::max(maxAngle, angle);
-  }
-}
-
 class Clock
 {
 public:
@@ -172,96 +156,7 @@ private:
 
 } // namespace
 
-namespace
-{
 
-// One meshing run, stage by stage. Coordinates inside are scaled by a power
-// of two (exact) so the largest is of order 1: the predicates' error bounds
-// then hold for inputs at 1e-150 or 1e150, and unscaling gives the input
-// coordinates back bit for bit.
-class MeshingRun
-{
-public:
-  MeshingRun(const MeshInput& input, const MeshOptions& options, MeshOutput& out)
-    : input_(input)
-    , options_(options)
-    , out_(out)
-    , stats_(out.stats)
-    , constraints_(mesh_, kinds_)
-  {
-  }
-
-  void repairAndScale();
-  void triangulatePoints();
-  void insertSegments();
-  void keepInputTriangulation();
-  void carveDomain();
-  void refine();
-  void smooth();
-  // converged, and the warnings about refused splits and triangles left below
-  // the bounds, from the refinement's final state.
-  void reportWhatIsLeft(const Refiner& refiner);
-  void writeOutput();
-  // Triangles in the mesh so far (the output's once it is being written).
-  std::size_t trianglesSoFar() const
-  {
-    return outputTriangles_ > 0 ? outputTriangles_ : mesh_.liveTriangleCount();
-  }
-  // Frees the triangulation (after memory ran out).
-  void releaseMemory()
-  {
-    mesh_ = Triangulation();
-    std::vector<VertexKind>().swap(kinds_);
-    repaired_ = RepairedInput();
-  }
-
-private:
-  void progress(double fraction, const char* phase) const
-  {
-    if (options_.progress && !options_.progress(fraction, phase))
-    {
-      throw Aborted(std::string("meshing aborted during ") + phase);
-    }
-  }
-  // c * 2^scaleExponent_: one multiplication by the power of two (correctly
-  // rounded, as ldexp is) where that power is a normal double, else ldexp.
-  double scaled(double c) const { return scale_ > 0.0 ? c * scale_ : std::ldexp(c, scaleExponent_); }
-  void constrainConvexHull();
-  RefinementSettings refinementSettings();
-  // writeOutput()'s steps, each releasing what it was the last to read:
-  // the output numbers of the live triangles' vertices (in creation order)
-  // and the input points' vertices; the edges on input segments; the
-  // triangles, their regions and the angle statistics; the points and kinds.
-  std::vector<std::uint32_t> numberOutputVertices(std::uint32_t& outputVertices);
-  void writeSegmentEdges(const std::vector<std::uint32_t>& outputId);
-  void writeTrianglesAndAngles(const std::vector<std::uint32_t>& outputId);
-  void writePoints(const std::vector<std::uint32_t>& outputId, std::uint32_t outputVertices);
-
-  const MeshInput& input_;
-  const MeshOptions& options_;
-  MeshOutput& out_;
-  MeshStats& stats_;
-  RepairedInput repaired_;
-  int scaleExponent_ = 0;
-  double unscale_ = 1.0;
-  double scale_ = 1.0; // 2^scaleExponent_, 0 when that is not a normal double
-  double center_[2] = { 0.0, 0.0 };
-  double span_ = 0.0;
-  // Vertices: 0-2 the enclosing triangle, then the box corners (box mode),
-  // then the unique input points, then everything inserted later.
-  Triangulation mesh_;
-  std::vector<VertexKind> kinds_;
-  std::uint32_t boxFirst_ = kNone;
-  std::uint32_t inputFirst_ = 0;
-  ConstraintInserter constraints_;
-  DomainResult domain_;
-  RefinementSettings refined_; // what refine() ran with (smooth() keeps its bounds)
-  // A refinement that left triangles below the bounds, kept for smooth() to
-  // check again after smoothing (null otherwise).
-  std::unique_ptr<Refiner> unfinished_;
-  bool refinedRan_ = false;
-  std::size_t outputTriangles_ = 0; // set when writeOutput starts
-};
 
 void MeshingRun::repairAndScale()
 {
@@ -706,222 +601,6 @@ void MeshingRun::smooth()
   }
 }
 
-template <typename T>
-void release(std::vector<T>& v)
-{
-  std::vector<T>().swap(v);
-}
-
-void MeshingRun::writeOutput()
-{
-  // The triangulation is not needed after this stage: each of its arrays is
-  // released as soon as the output no longer reads it, so that the output
-  // does not come on top of the whole triangulation (at 10 M triangles the
-  // triangulation is ~50 bytes per triangle and the output ~30).
-  outputTriangles_ = mesh_.liveTriangleCount();
-  std::uint32_t outputVertices = 0;
-  const std::vector<std::uint32_t> outputId = numberOutputVertices(outputVertices);
-  writeSegmentEdges(outputId);
-  writeTrianglesAndAngles(outputId);
-  writePoints(outputId, outputVertices);
-}
-
-std::vector<std::uint32_t> MeshingRun::numberOutputVertices(std::uint32_t& outputVertices)
-{
-  MeshOutput& out = out_;
-  const Triangulation& mesh = mesh_;
-  const RepairedInput& repaired = repaired_;
-  const std::uint32_t inputFirst = inputFirst_;
-  const std::uint32_t slots = mesh.triangleSlots();
-
-  // Output: live triangles, their vertices renumbered in creation order.
-  std::vector<std::uint32_t> outputId(mesh.vertexCount(), kNoVertex);
-  for (std::uint32_t t = 0; t < slots; ++t)
-  {
-    if (mesh.isAlive(t))
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        outputId[mesh.corner[3 * t + i]] = 0;
-      }
-    }
-  }
-  for (std::uint32_t v = 0; v < mesh.vertexCount(); ++v)
-  {
-    if (outputId[v] != kNoVertex)
-    {
-      outputId[v] = outputVertices++;
-    }
-  }
-  // Input points keep their coordinates bit for bit: scaling by a power of two and back is exact.
-  out.inputPointToVertex.resize(repaired.inputToUnique.size());
-  for (std::size_t i = 0; i < repaired.inputToUnique.size(); ++i)
-  {
-    out.inputPointToVertex[i] = outputId[inputFirst + repaired.inputToUnique[i]];
-  }
-  return outputId;
-}
-
-void MeshingRun::writeSegmentEdges(const std::vector<std::uint32_t>& outputId)
-{
-  MeshOutput& out = out_;
-  Triangulation& mesh = mesh_;
-  const std::uint32_t slots = mesh.triangleSlots();
-
-  // Mesh edges on input segments, once each (from the half-edge with the
-  // larger id, or the only one).
-  for (std::uint32_t t = 0; t < slots; ++t)
-  {
-    if (!mesh.isAlive(t))
-    {
-      continue;
-    }
-    for (std::uint32_t i = 0; i < 3; ++i)
-    {
-      const std::uint32_t e = 3 * t + i;
-      const std::uint32_t s = mesh.segment[e];
-      const std::uint32_t f = mesh.twin[e];
-      if (s == kNone || s == kBoundarySegment || (f != kNone && f < e))
-      {
-        continue;
-      }
-      out.segmentEdges.push_back(outputId[mesh.origin(e)]);
-      out.segmentEdges.push_back(outputId[mesh.destination(e)]);
-      out.segmentEdgeInputSegment.push_back(s);
-    }
-  }
-  release(mesh.twin);
-  release(mesh.segment);
-  release(mesh.vertexEdge);
-  release(mesh.freeTriangles);
-}
-
-void MeshingRun::writeTrianglesAndAngles(const std::vector<std::uint32_t>& outputId)
-{
-  MeshOutput& out = out_;
-  MeshStats& stats = stats_;
-  Triangulation& mesh = mesh_;
-  const DomainResult& domain = domain_;
-  const MeshOptions& options = options_;
-  const std::uint32_t slots = mesh.triangleSlots();
-  const std::size_t triangleCount = outputTriangles_;
-
-  // Angle statistics without trigonometry per triangle: the smallest angle
-  // is opposite the shortest edge and sin^2 of it, lmin^2 cross^2 / (l0 l1 l2),
-  // grows with it up to 60 degrees; the largest is opposite the longest edge
-  // and its cosine, (la + lb - lc) / (2 sqrt(la lb)), falls as it grows. Only
-  // the two extreme triangles get their angles measured.
-  const double minAngleBound = options.refine ? options.minAngleDegrees : 0.0;
-  const double sinBound = std::sin(minAngleBound * kPi / 180.0);
-  const double sin2Bound = sinBound * sinBound;
-  const double cosMaxBound = options.refine ? maxAngleBoundCos(options.maxAngleDegrees) : -2.0;
-  double smallestSin2 = HUGE_VAL, largestCos = HUGE_VAL;
-  std::uint32_t smallestAt = kNone, largestAt = kNone;
-  out.triangles.resize(3 * triangleCount);
-  out.triangleRegion.resize(triangleCount);
-  std::size_t k = 0;
-  for (std::uint32_t t = 0; t < slots; ++t)
-  {
-    if (!mesh.isAlive(t))
-    {
-      continue;
-    }
-    const std::uint32_t* c = &mesh.corner[3 * t];
-    out.triangles[3 * k] = outputId[c[0]];
-    out.triangles[3 * k + 1] = outputId[c[1]];
-    out.triangles[3 * k + 2] = outputId[c[2]];
-    out.triangleRegion[k] = domain.regions[mesh.region[t]].attribute;
-    ++k;
-    const double* p0 = mesh.point(c[0]);
-    const double* p1 = mesh.point(c[1]);
-    const double* p2 = mesh.point(c[2]);
-    const double l[3] = { (p0[0] - p1[0]) * (p0[0] - p1[0]) + (p0[1] - p1[1]) * (p0[1] - p1[1]),
-      (p1[0] - p2[0]) * (p1[0] - p2[0]) + (p1[1] - p2[1]) * (p1[1] - p2[1]),
-      (p2[0] - p0[0]) * (p2[0] - p0[0]) + (p2[1] - p0[1]) * (p2[1] - p0[1]) };
-    const double cross = signedArea2(p0, p1, p2);
-    double lmin, lmid, lmax;
-    sortSquaredEdges(l, lmin, lmid, lmax);
-    // lmin cross^2 / (l0 l1 l2), without the triple product that
-    // underflows for features 1e-100 of the input's size.
-    const double sin2 = cross * cross / (lmid * lmax);
-    // The refinement's own formula (Predicates.h): the count above the bound
-    // is of the triangles the refinement saw above it.
-    const double cosLargest = largestAngleCosOfSquaredEdges(l);
-    if (sin2 < smallestSin2 || smallestAt == kNone)
-    {
-      smallestSin2 = sin2;
-      smallestAt = t;
-    }
-    if (cosLargest < largestCos || largestAt == kNone)
-    {
-      largestCos = cosLargest;
-      largestAt = t;
-    }
-    if (cosLargest < cosMaxBound)
-    {
-      ++stats.trianglesAboveMaxAngleAtInputAngles;
-    }
-    if (sin2 < sin2Bound)
-    {
-      ++stats.trianglesBelowBoundAtSmallInputAngles;
-    }
-  }
-  {
-    double lo = 0.0, hi = 0.0;
-    const std::uint32_t* c = &mesh.corner[3 * std::size_t(smallestAt)];
-    triangleAngles(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]), lo, hi);
-    stats.minAngleDegrees = lo;
-    c = &mesh.corner[3 * std::size_t(largestAt)];
-    triangleAngles(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2]), lo, hi);
-    stats.maxAngleDegrees = hi;
-  }
-  release(mesh.corner);
-  release(mesh.region);
-}
-
-void MeshingRun::writePoints(const std::vector<std::uint32_t>& outputId, std::uint32_t outputVertices)
-{
-  MeshOutput& out = out_;
-  MeshStats& stats = stats_;
-  Triangulation& mesh = mesh_;
-  const std::vector<VertexKind>& kinds = kinds_;
-  const double unscale = unscale_;
-  const std::size_t triangleCount = outputTriangles_;
-
-  out.points.resize(2 * std::size_t(outputVertices));
-  out.vertexKinds.resize(outputVertices);
-  for (std::uint32_t v = 0; v < mesh.vertexCount(); ++v)
-  {
-    const std::uint32_t id = outputId[v];
-    if (id == kNoVertex)
-    {
-      continue;
-    }
-    out.points[2 * std::size_t(id)] = mesh.xy[2 * std::size_t(v)] * unscale;
-    out.points[2 * std::size_t(id) + 1] = mesh.xy[2 * std::size_t(v) + 1] * unscale;
-    out.vertexKinds[id] = kinds[v];
-    switch (kinds[v])
-    {
-      case VertexKind::SegmentSplit:
-        ++stats.segmentSplitVertices;
-        break;
-      case VertexKind::TriangleSplit:
-        ++stats.triangleSplitVertices;
-        break;
-      case VertexKind::SegmentIntersection:
-        ++stats.intersectionVertices;
-        break;
-      default:
-        break;
-    }
-  }
-  release(mesh.xy);
-  stats.outputVertices = outputVertices;
-  stats.triangles = std::uint32_t(triangleCount);
-  stats.steinerPoints = stats.segmentSplitVertices + stats.triangleSplitVertices;
-}
-
-} // namespace
 
 MeshOutput generateMesh(const MeshInput& input, const MeshOptions& options)
 {
