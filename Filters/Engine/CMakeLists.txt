@@ -16,6 +16,8 @@ add_library(RuppertEngine STATIC
   TriangleCriteria.cxx
   ResolutionLimit.cxx
   Relocation.cxx
+  VertexRemoval.cxx
+  EdgeContraction.cxx
   SteinerPoints.cxx
   MeshEstimate.cxx
   Smoothing.cxx

@@ -72,6 +72,7 @@ void PartJoiner::startFromCoarseStatistics()
   out_.stats.trianglesBelowBoundAtSmallInputAngles = 0;
   out_.stats.pointsRefusedAtProtectedSegments = 0;
   out_.stats.relocations = 0;
+  out_.stats.removedSteinerPoints = 0;
 }
 
 // Vertices. The first part's mesh is the start of the union as it is
@@ -223,6 +224,7 @@ void PartJoiner::addSegmentEdgesAndPartStatistics()
     out.stats.trianglesBelowBoundAtSmallInputAngles += m.stats.trianglesBelowBoundAtSmallInputAngles;
     out.stats.pointsRefusedAtProtectedSegments += m.stats.pointsRefusedAtProtectedSegments;
     out.stats.relocations += m.stats.relocations;
+    out.stats.removedSteinerPoints += m.stats.removedSteinerPoints;
     out.stats.smoothingMoves += m.stats.smoothingMoves;
     out.stats.smoothedVertices += m.stats.smoothedVertices;
     out.stats.smoothingFreeVertices += m.stats.smoothingFreeVertices;

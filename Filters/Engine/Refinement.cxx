@@ -15,6 +15,11 @@
 namespace ruppert
 {
 
+namespace
+{
+constexpr int kCoarseningRounds = 4;
+} // namespace
+
 Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const RefinementSettings& settings)
   : mesh_(mesh)
   , kinds_(kinds)
@@ -129,17 +134,48 @@ void Refiner::run()
     }
   }
 
+  // With relocation, refinement is followed by coarsening rounds: the
+  // Steiner points that later ones made redundant go (VertexRemoval.cxx),
+  // pairs of free points become one (EdgeContraction.cxx), and what the
+  // contractions' flips left bad is refined again.
+  for (int round = 0; serveQueues(); ++round)
+  {
+    if (!settings_.relocateFreeVertices || !settings_.splitTriangles || round >= kCoarseningRounds)
+    {
+      break;
+    }
+    removeRedundantVertices();
+    if (!contractEdges())
+    {
+      break;
+    }
+  }
+  // The mesh as refinement leaves it: relocations after the last insertion
+  // change the smallest angle without adding a point.
+  traceSample(true);
+  if (converged && settings_.splitTriangles && (needsAudit_ || refusals() > 0 || refusedNextToProtected > 0))
+  {
+    // Some splits were refused or dropped: the bounds are met only where no
+    // bad triangle is left. "Converged" promises that, except where the
+    // input's own angles make it impossible.
+    auditBadTriangles();
+    converged = badTrianglesLeft == 0;
+  }
+}
+
+bool Refiner::serveQueues()
+{
   for (;;)
   {
     if (encroached_.empty() && bad_.empty())
     {
-      break;
+      return true;
     }
     if (budgetReached())
     {
       converged = false;
       stoppedAtBudget = !stoppedAtInternalLimit;
-      break;
+      return false;
     }
     reportProgress();
     if (!encroached_.empty())
@@ -204,17 +240,6 @@ void Refiner::run()
         needsAudit_ = true; // the refusals behind it were counted where they happened
       }
     }
-  }
-  // The mesh as refinement leaves it: relocations after the last insertion
-  // change the smallest angle without adding a point.
-  traceSample(true);
-  if (converged && settings_.splitTriangles && (needsAudit_ || refusals() > 0 || refusedNextToProtected > 0))
-  {
-    // Some splits were refused or dropped: the bounds are met only where no
-    // bad triangle is left. "Converged" promises that, except where the
-    // input's own angles make it impossible.
-    auditBadTriangles();
-    converged = badTrianglesLeft == 0;
   }
 }
 

@@ -576,6 +576,7 @@ void MeshingRun::refine()
   }
   stats_.pointsRefusedAtProtectedSegments = refiner->refusedNextToProtected;
   stats_.relocations = refiner->relocations;
+  stats_.removedSteinerPoints = refiner->removedVertices;
   stats_.refusedAtResolutionLimit = refiner->refusedAtResolutionLimit;
   stats_.refusedThinFan = refiner->refusedThinFan;
   stats_.refusedBoundaryRounding = refiner->refusedBoundaryRounding;

@@ -572,6 +572,97 @@ void Triangulation::constrain(std::uint32_t e, std::uint32_t s)
   }
 }
 
+void Triangulation::replaceStar(
+  std::uint32_t v, std::uint32_t fromV, const std::uint32_t* triangles, std::uint32_t count)
+{
+  std::vector<std::uint32_t>& star = replacedScratch_;
+  star.clear();
+  std::uint32_t e = fromV;
+  do
+  {
+    star.push_back(triangleOf(e));
+    e = twin[prevEdge(e)];
+  } while (e != fromV);
+  vertexEdge[v] = kNone;
+  replaceTriangles(star, triangles, count);
+}
+
+void Triangulation::replaceTriangles(
+  const std::vector<std::uint32_t>& old, const std::uint32_t* triangles, std::uint32_t count)
+{
+  // The edges on the region's boundary (whose twin is outside it) and what
+  // lies beyond them, read before the old slots are freed (and reused below).
+  // A region has at most a few dozen triangles: searches in it cost less
+  // than a map.
+  boundaryScratch_.clear();
+  const std::uint32_t oldRegion = region[old.front()];
+  for (const std::uint32_t t : old)
+  {
+    for (std::uint32_t h = 3 * t; h < 3 * t + 3; ++h)
+    {
+      if (twin[h] == kNone || std::find(old.begin(), old.end(), triangleOf(twin[h])) == old.end())
+      {
+        boundaryScratch_.push_back({ corner[h], corner[nextEdge(h)], twin[h], segment[h], oldRegion });
+      }
+    }
+  }
+  for (const std::uint32_t t : old)
+  {
+    corner[3 * std::size_t(t)] = kNone;
+    freeTriangles.push_back(t);
+  }
+  newTriangles.clear();
+  for (std::uint32_t i = 0; i < count; ++i)
+  {
+    const std::uint32_t t = allocateTriangle();
+    setTriangle(t, triangles[3 * i], triangles[3 * i + 1], triangles[3 * i + 2]);
+    region[t] = oldRegion;
+    newTriangles.push_back(t);
+  }
+  // Each new half-edge x -> y is a boundary edge (joined to the triangle
+  // beyond it, with its segment id) or a diagonal (joined to the new
+  // half-edge y -> x).
+  for (const std::uint32_t t : newTriangles)
+  {
+    for (std::uint32_t h = 3 * t; h < 3 * t + 3; ++h)
+    {
+      const std::uint32_t x = corner[h], y = corner[nextEdge(h)];
+      segment[h] = kNone;
+      twin[h] = kNone;
+      for (const BoundaryEdge& b : boundaryScratch_)
+      {
+        if (b.from == x && b.to == y)
+        {
+          link(h, b.outside);
+          segment[h] = b.segment;
+          break;
+        }
+      }
+    }
+  }
+  for (const std::uint32_t t : newTriangles)
+  {
+    for (std::uint32_t h = 3 * t; h < 3 * t + 3; ++h)
+    {
+      if (twin[h] != kNone || segment[h] != kNone)
+      {
+        continue;
+      }
+      const std::uint32_t x = corner[h], y = corner[nextEdge(h)];
+      for (const std::uint32_t u : newTriangles)
+      {
+        for (std::uint32_t g = 3 * u; g < 3 * u + 3; ++g)
+        {
+          if (corner[g] == y && corner[nextEdge(g)] == x)
+          {
+            link(h, g);
+          }
+        }
+      }
+    }
+  }
+}
+
 void Triangulation::deleteTriangle(std::uint32_t t)
 {
   for (std::uint32_t i = 0; i < 3; ++i)

@@ -12,6 +12,7 @@ add_executable(TestEngine
   TestOptionCombinations.cxx
   TestRefinement.cxx
   TestMaxAngle.cxx
+  TestCoarsening.cxx
   TestDataInputs.cxx
   TestGrading.cxx
   TestSmoothing.cxx
