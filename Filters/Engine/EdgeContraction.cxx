@@ -39,6 +39,7 @@ namespace ruppert
 namespace
 {
 constexpr std::size_t kLargestUnion = 18;
+constexpr std::size_t kCandidates = 9; // v, w, m, and three steps toward each of two points
 
 // The ring around the origin of half-edge fromV, counter-clockwise, starting
 // with fromV's destination; per ring vertex whether the ring edge after it
@@ -122,33 +123,31 @@ bool Refiner::contractEdge(std::uint32_t e)
   {
     return false;
   }
-  const double candidates[7][2] = { { m[0], m[1] }, { pv[0], pv[1] }, { pw[0], pw[1] },
-    { m[0] + directions[0][0], m[1] + directions[0][1] },
-    { m[0] + 0.5 * directions[0][0], m[1] + 0.5 * directions[0][1] },
-    { m[0] + directions[1][0], m[1] + directions[1][1] },
-    { m[0] + 0.5 * directions[1][0], m[1] + 0.5 * directions[1][1] } };
-  double bestSmallest = -1.0;
-  const double* best = nullptr;
-  for (const auto& q : candidates)
+  double candidates[kCandidates][2] = { { m[0], m[1] }, { pv[0], pv[1] }, { pw[0], pw[1] } };
+  std::size_t count = 3;
+  for (const auto& d : directions)
   {
-    double smallest = HUGE_VAL;
-    bool admissible = std::isfinite(q[0]) && std::isfinite(q[1]);
-    for (std::size_t i = 0; i < n && admissible; ++i)
+    for (const double step : { 1.0, 0.5, 0.25 })
     {
-      const double* a = mesh_.point(removalRing_[i]);
-      const double* b = mesh_.point(removalRing_[(i + 1) % n]);
-      const double sin2 = smallestAngleSin2(q, a, b);
-      smallest = std::min(smallest, sin2);
-      admissible = sin2 >= relocationGuardSin2_ && orientation(q, a, b) > 0 && meetsAllBounds(q, a, b, region) &&
-        !(removalLinkConstrained_[i] && encroaches(a, b, q));
-    }
-    if (admissible && smallest > bestSmallest)
-    {
-      bestSmallest = smallest;
-      best = q;
+      candidates[count][0] = m[0] + step * d[0];
+      candidates[count][1] = m[1] + step * d[1];
+      ++count;
     }
   }
-  if (best == nullptr)
+  double bestSmallest = -1.0;
+  double best[2] = { 0.0, 0.0 };
+  for (std::size_t c = 0; c < kCandidates; ++c)
+  {
+    const double* q = candidates[c];
+    double smallest = HUGE_VAL;
+    if (admitsContraction(q, region, smallest) && smallest > bestSmallest)
+    {
+      bestSmallest = smallest;
+      best[0] = q[0];
+      best[1] = q[1];
+    }
+  }
+  if (!(bestSmallest >= 0.0))
   {
     return false;
   }
@@ -168,6 +167,30 @@ bool Refiner::contractEdge(std::uint32_t e)
     assessTriangle(u);
   }
   ++removedVertices;
+  return true;
+}
+
+bool Refiner::admitsContraction(const double* q, std::uint32_t region, double& smallest) const
+{
+  // The fan from q over removalRing_: counter-clockwise, every bound met,
+  // no subsegment of the ring encroached.
+  if (!std::isfinite(q[0]) || !std::isfinite(q[1]))
+  {
+    return false;
+  }
+  const std::size_t n = removalRing_.size();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double* a = mesh_.point(removalRing_[i]);
+    const double* b = mesh_.point(removalRing_[(i + 1) % n]);
+    const double sin2 = smallestAngleSin2(q, a, b);
+    smallest = std::min(smallest, sin2);
+    if (sin2 < relocationGuardSin2_ || orientation(q, a, b) <= 0 || !meetsAllBounds(q, a, b, region) ||
+      (removalLinkConstrained_[i] && encroaches(a, b, q)))
+    {
+      return false;
+    }
+  }
   return true;
 }
 

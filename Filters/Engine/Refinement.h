@@ -209,6 +209,7 @@ private:
   // replaced by one, placed where the fan over both stars' ring meets every
   // bound; contractEdges: a sweep over the free points (true when any went).
   bool contractEdge(std::uint32_t e);
+  bool admitsContraction(const double* q, std::uint32_t region, double& smallest) const;
   bool contractEdges();
   // Refinement.cxx: serve the queues until they are empty (true) or the
   // budget or the internal limit stops refinement (false).

@@ -310,7 +310,9 @@ class Ours:
 def triangle_data(case):
     import numpy as np
     p = case.poly
-    data = {"vertices": np.array(p.vertices, dtype=float), "segments": np.array(p.segments, dtype=np.int32)}
+    data = {"vertices": np.array(p.vertices, dtype=float)}
+    if p.segments:  # Triangle's wrapper fails on an empty segment array (near-duplicate-points: none)
+        data["segments"] = np.array(p.segments, dtype=np.int32)
     if p.holes:
         data["holes"] = np.array(p.holes, dtype=float)
     return data

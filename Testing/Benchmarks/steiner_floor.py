@@ -64,12 +64,8 @@ def main():
     for case in cases:
         if not case.clean:
             continue
-        try:
-            qvp.measure_input_angle(case)
-            tri = qvp.run_triangle(case, args.angle)
-        except IndexError:  # Triangle's wrapper on an input without segments
-            print(f"- {case.name}: Triangle's wrapper failed, left out")
-            continue
+        qvp.measure_input_angle(case)
+        tri = qvp.run_triangle(case, args.angle)
         mine = ours.run(case, args.angle, None)
         if mine.get("status") != "ok":
             continue
