@@ -16,7 +16,6 @@ add_library(RuppertEngine STATIC
   TriangleCriteria.cxx
   ResolutionLimit.cxx
   Relocation.cxx
-  VertexRemoval.cxx
   EdgeContraction.cxx
   SteinerPoints.cxx
   MeshEstimate.cxx

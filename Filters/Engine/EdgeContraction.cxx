@@ -1,23 +1,24 @@
 // EdgeContraction.cxx — two free Steiner points replaced by one (issue 23).
 //
-// Removing a point with its neighbours fixed (VertexRemoval.cxx) rarely
-// keeps the bounds: the hole's constrained Delaunay triangulation is the
-// best triangulation of it, and refinement put the point there because the
-// neighbourhood needed one. Two neighbouring points often do the work one
+// Removing a point with its neighbours fixed rarely keeps the bounds: the
+// hole's constrained Delaunay triangulation is its best triangulation (it
+// maximizes the smallest angle), and refinement put the point there because
+// the neighbourhood needed one (measured, docs/quality.md: 6 of 1279 free
+// points of lake-like at 20 degrees could go; over Data 0.2% fewer
+// triangles, for 70% more instructions on the square at 100 k; not kept). Two neighbouring points often do the work one
 // would, if that one were placed anew: contracting the edge vw between two
 // free Steiner points (VertexKind::TriangleSplit, closed rings with no
 // subsegment at either) replaces the two stars, n + 2 triangles, by a fan of
 // n triangles from one point q over the union's ring of n vertices: one
 // point and two triangles fewer.
 //
-// q is chosen among v, w, the midpoint m of vw, and the full and half moves
-// from m toward the ODT point of the fan and the ring's centroid
-// (StarDirections.h), as relocation chooses; admissible when every fan
-// triangle is counter-clockwise (q in the ring's kernel) and meets every
-// bound (VertexRemoval.cxx's meetsAllBounds: angles with relocation's
-// margin, area, edge, size field) and no subsegment of the ring is
-// encroached. Of the admissible positions, the one with the largest smallest
-// angle wins. Then w moves to q, v leaves the mesh, and Lawson flips make
+// q is the ODT point of the fan from the midpoint m of vw (StarDirections.h,
+// as relocation moves), m itself or the ring's centroid, the first that is
+// admissible: every fan triangle counter-clockwise (q in the ring's kernel)
+// and meeting every bound refinement ran with (meetsAllBounds: the minimum
+// angle with relocation's hair of margin, the maximum angle, the area bound
+// of the region and the area field, the edge length and the size field),
+// and no subsegment of the ring encroached. Then w moves to q, v leaves the mesh, and Lawson flips make
 // the triangulation constrained Delaunay again (a flip raises the smaller
 // of its two triangles' smallest angles); the triangles they make are
 // assessed again like a relocation's, so a flip that broke a size bound is
@@ -39,7 +40,7 @@ namespace ruppert
 namespace
 {
 constexpr std::size_t kLargestUnion = 18;
-constexpr std::size_t kCandidates = 9; // v, w, m, and three steps toward each of two points
+constexpr std::size_t kCandidates = 3;
 
 // The ring around the origin of half-edge fromV, counter-clockwise, starting
 // with fromV's destination; per ring vertex whether the ring edge after it
@@ -123,31 +124,23 @@ bool Refiner::contractEdge(std::uint32_t e)
   {
     return false;
   }
-  double candidates[kCandidates][2] = { { m[0], m[1] }, { pv[0], pv[1] }, { pw[0], pw[1] } };
-  std::size_t count = 3;
-  for (const auto& d : directions)
+  // The ODT point (where the fan's triangles are closest to the best
+  // shape), then the midpoint and the ring's centroid; the first admissible
+  // one is taken. (Nine positions, the best of them taken, with the half and
+  // quarter moves and the two ends: 88 829 triangles against 90 477 on the
+  // square at 100 k, for 3.4x the coarsening's instructions.)
+  const double candidates[kCandidates][2] = { { m[0] + directions[0][0], m[1] + directions[0][1] },
+    { m[0], m[1] }, { m[0] + directions[1][0], m[1] + directions[1][1] } };
+  const double* best = nullptr;
+  std::size_t witness = 0;
+  for (std::size_t c = 0; c < kCandidates && best == nullptr; ++c)
   {
-    for (const double step : { 1.0, 0.5, 0.25 })
+    if (admitsContraction(candidates[c], region, witness))
     {
-      candidates[count][0] = m[0] + step * d[0];
-      candidates[count][1] = m[1] + step * d[1];
-      ++count;
+      best = candidates[c];
     }
   }
-  double bestSmallest = -1.0;
-  double best[2] = { 0.0, 0.0 };
-  for (std::size_t c = 0; c < kCandidates; ++c)
-  {
-    const double* q = candidates[c];
-    double smallest = HUGE_VAL;
-    if (admitsContraction(q, region, smallest) && smallest > bestSmallest)
-    {
-      bestSmallest = smallest;
-      best[0] = q[0];
-      best[1] = q[1];
-    }
-  }
-  if (!(bestSmallest >= 0.0))
+  if (best == nullptr)
   {
     return false;
   }
@@ -170,24 +163,62 @@ bool Refiner::contractEdge(std::uint32_t e)
   return true;
 }
 
-bool Refiner::admitsContraction(const double* q, std::uint32_t region, double& smallest) const
+bool Refiner::meetsAllBounds(const double* a, const double* b, const double* c, std::uint32_t region) const
+{
+  if (skinnyRatio_ > 0.0 && smallestAngleSin2(a, b, c) < relocationGuardSin2_)
+  {
+    return false;
+  }
+  int corner = 0;
+  if (maxAngleCos_ > -2.0 && largestAngleCos(a, b, c, corner) < maxAngleCos_)
+  {
+    return false;
+  }
+  const double longest = std::max({ squaredDistance(a, b), squaredDistance(b, c), squaredDistance(c, a) });
+  const double centroid[2] = { (a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0 };
+  // The area bound as assessTriangle() reads it (the area field at the
+  // centroid computed the same way).
+  const double maxArea =
+    settings_.areaField ? settings_.areaBoundAt(region, centroid[0], centroid[1]) : settings_.areaBoundIn(region);
+  if (maxArea > 0.0 && 0.5 * signedArea2(a, b, c) > maxArea)
+  {
+    return false;
+  }
+  if (settings_.maxEdgeLength > 0.0 && longest > settings_.maxEdgeLength * settings_.maxEdgeLength)
+  {
+    return false;
+  }
+  if (settings_.sizeField)
+  {
+    const double wanted = settings_.sizeField(
+      (a[0] + b[0] + c[0]) * (1.0 / 3.0), (a[1] + b[1] + c[1]) * (1.0 / 3.0));
+    if (wanted > 0.0 && longest > wanted * wanted)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool Refiner::admitsContraction(const double* q, std::uint32_t region, std::size_t& witness) const
 {
   // The fan from q over removalRing_: counter-clockwise, every bound met,
-  // no subsegment of the ring encroached.
+  // no subsegment of the ring encroached. The triangle that turned the last
+  // candidate away is tried first: neighbouring candidates mostly fail on it.
   if (!std::isfinite(q[0]) || !std::isfinite(q[1]))
   {
     return false;
   }
   const std::size_t n = removalRing_.size();
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t tried = 0; tried < n; ++tried)
   {
+    const std::size_t i = (witness + tried) % n;
     const double* a = mesh_.point(removalRing_[i]);
     const double* b = mesh_.point(removalRing_[(i + 1) % n]);
-    const double sin2 = smallestAngleSin2(q, a, b);
-    smallest = std::min(smallest, sin2);
-    if (sin2 < relocationGuardSin2_ || orientation(q, a, b) <= 0 || !meetsAllBounds(q, a, b, region) ||
+    if (orientation(q, a, b) <= 0 || !meetsAllBounds(q, a, b, region) ||
       (removalLinkConstrained_[i] && encroaches(a, b, q)))
     {
+      witness = i;
       return false;
     }
   }
@@ -196,8 +227,10 @@ bool Refiner::admitsContraction(const double* q, std::uint32_t region, double& s
 
 bool Refiner::contractEdges()
 {
-  // Each free point with a free neighbour: its spokes, shortest first, until
-  // one contracts.
+  // Each free point with a free neighbour, in creation order: its shortest
+  // spoke to one. (All its spokes, shortest first until one contracts:
+  // 88 937 triangles against 90 569 on the square at 100 k, for 1.6x the
+  // time.)
   const std::uint64_t before = removedVertices;
   const std::uint32_t count = mesh_.vertexCount();
   for (std::uint32_t v = 0; v < count; ++v)
@@ -225,13 +258,9 @@ bool Refiner::contractEdges()
     {
       continue;
     }
-    std::sort(contractSpokes_.begin(), contractSpokes_.end());
-    for (const auto& spoke : contractSpokes_)
+    if (!contractSpokes_.empty())
     {
-      if (contractEdge(spoke.second))
-      {
-        break;
-      }
+      contractEdge(std::min_element(contractSpokes_.begin(), contractSpokes_.end())->second);
     }
   }
   return removedVertices != before;

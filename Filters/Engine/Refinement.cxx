@@ -17,7 +17,10 @@ namespace ruppert
 
 namespace
 {
-constexpr int kCoarseningRounds = 4;
+// Measured on the square with a hole at 100 k triangles (30 degrees, area
+// bound): 1 round 90 477 triangles for +82% instructions, 2 rounds with 2
+// spokes and 9 positions 87 967 for +327%; 101 817 without.
+constexpr int kCoarseningRounds = 1;
 } // namespace
 
 Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const RefinementSettings& settings)
@@ -134,18 +137,14 @@ void Refiner::run()
     }
   }
 
-  // With relocation, refinement is followed by coarsening rounds: the
-  // Steiner points that later ones made redundant go (VertexRemoval.cxx),
-  // pairs of free points become one (EdgeContraction.cxx), and what the
-  // contractions' flips left bad is refined again.
+  // With relocation, refinement is followed by a coarsening round: pairs of
+  // free Steiner points become one where the bounds allow
+  // (EdgeContraction.cxx), and what the contractions' flips left bad is
+  // refined again.
   for (int round = 0; serveQueues(); ++round)
   {
-    if (!settings_.relocateFreeVertices || !settings_.splitTriangles || round >= kCoarseningRounds)
-    {
-      break;
-    }
-    removeRedundantVertices();
-    if (!contractEdges())
+    if (!settings_.relocateFreeVertices || !settings_.splitTriangles || round >= kCoarseningRounds ||
+      !contractEdges())
     {
       break;
     }

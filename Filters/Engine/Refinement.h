@@ -79,7 +79,7 @@ public:
   std::uint64_t segmentSplits = 0;
   std::uint64_t triangleSplits = 0;
   std::uint64_t relocations = 0; // free vertices moved instead of a point inserted (Relocation.cxx)
-  std::uint64_t removedVertices = 0; // free Steiner points removed after refinement (VertexRemoval.cxx)
+  std::uint64_t removedVertices = 0; // free Steiner points removed after refinement (EdgeContraction.cxx)
   // Splits refused, by cause (RefusalCause), and where the first
   // MeshStats::kRecordedRefusals were (in the triangulation's units).
   std::uint64_t refusedAtResolutionLimit = 0;
@@ -191,25 +191,14 @@ private:
   bool relocationDirections(const double* p, double directions[2][2], double& smallestNow) const;
   bool admitsRelocation(
     const double* q, double maxArea, double maxEdge2, std::size_t& witness, double& smallest) const;
-  // VertexRemoval.cxx: after the queues are empty, every free Steiner point
-  // whose star can be triangulated without it, every new triangle meeting
-  // every bound and the triangulation staying constrained Delaunay, is
-  // removed (a few sweeps, while any goes). removeFreeVertex: one attempt;
-  // triangulateHole: the ears of the ring around p (removalRing_), each
-  // checked against the bounds as it is cut, into removalTriangles_ (false
-  // at the first that fails); meetsAllBounds: triangle abc in `region` meets
-  // every bound; holeIsDelaunay: every diagonal of the new triangles is
-  // locally Delaunay (exact in-circle).
-  void removeRedundantVertices();
-  bool removeFreeVertex(std::uint32_t v);
-  bool triangulateHole(const double* p, std::uint32_t region);
+  // EdgeContraction.cxx: triangle abc in `region` meets every bound
+  // refinement runs with (the minimum angle with relocation's margin).
   bool meetsAllBounds(const double* a, const double* b, const double* c, std::uint32_t region) const;
-  bool holeIsDelaunay() const;
   // EdgeContraction.cxx: two free Steiner points joined by half-edge e
   // replaced by one, placed where the fan over both stars' ring meets every
   // bound; contractEdges: a sweep over the free points (true when any went).
   bool contractEdge(std::uint32_t e);
-  bool admitsContraction(const double* q, std::uint32_t region, double& smallest) const;
+  bool admitsContraction(const double* q, std::uint32_t region, std::size_t& witness) const;
   bool contractEdges();
   // Refinement.cxx: serve the queues until they are empty (true) or the
   // budget or the internal limit stops refinement (false).
@@ -253,10 +242,9 @@ private:
   double relocationWedgeCos_ = 1.0;  // cos(2 alpha): a ring's interior angles must be wider (Relocation.cxx)
   std::vector<std::uint32_t> starRing_;   // bestRelocation(): the ring around the vertex
   std::vector<char> starLinkConstrained_; // and whether each ring edge is a subsegment
-  std::vector<std::uint32_t> removalRing_;      // removeFreeVertex(): the ring around the vertex
-  std::vector<char> removalLinkConstrained_;    // and whether each ring edge is a subsegment
-  std::vector<std::uint32_t> removalTriangles_; // triangulateHole(): 3 ring positions per triangle
-  std::vector<std::uint32_t> removalCorners_;   // the same triangles as vertex ids
+  std::vector<std::uint32_t> removalRing_;   // contractEdge(): the ring around both stars
+  std::vector<char> removalLinkConstrained_; // and whether each ring edge is a subsegment
+  std::vector<std::uint32_t> removalCorners_; // the fan that replaces them, 3 vertex ids per triangle
   std::vector<std::uint32_t> contractRingV_, contractRingW_, contractOld_, contractOldW_; // contractEdge()
   std::vector<char> contractLinkV_, contractLinkW_;
   std::vector<std::pair<double, std::uint32_t>> contractSpokes_; // contractEdges(): a point's spokes by length

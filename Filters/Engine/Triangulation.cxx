@@ -572,21 +572,6 @@ void Triangulation::constrain(std::uint32_t e, std::uint32_t s)
   }
 }
 
-void Triangulation::replaceStar(
-  std::uint32_t v, std::uint32_t fromV, const std::uint32_t* triangles, std::uint32_t count)
-{
-  std::vector<std::uint32_t>& star = replacedScratch_;
-  star.clear();
-  std::uint32_t e = fromV;
-  do
-  {
-    star.push_back(triangleOf(e));
-    e = twin[prevEdge(e)];
-  } while (e != fromV);
-  vertexEdge[v] = kNone;
-  replaceTriangles(star, triangles, count);
-}
-
 void Triangulation::replaceTriangles(
   const std::vector<std::uint32_t>& old, const std::uint32_t* triangles, std::uint32_t count)
 {

@@ -185,17 +185,13 @@ public:
   void constrain(std::uint32_t e, std::uint32_t s);
   // Delete triangle t (neighbours' twins become kNone).
   void deleteTriangle(std::uint32_t t);
-  // Remove vertex v, whose star is a closed ring (fromV: a half-edge leaving
-  // it): its triangles are replaced by the `count` triangles of `triangles`
-  // (counter-clockwise triples of ring vertices that tile the star: each ring
-  // edge once, each diagonal once in either direction). The ring edges keep
-  // their neighbours and segment ids, the new triangles the star's region;
-  // they are listed in newTriangles. v is then in no triangle (vertexEdge
-  // kNone), and the output leaves it out.
-  void replaceStar(std::uint32_t v, std::uint32_t fromV, const std::uint32_t* triangles, std::uint32_t count);
-  // The same for any set of triangles `old` in one region whose union is a
-  // polygon (an edge contraction: the stars of both ends): replaced by the
-  // `count` triangles of `triangles`, which tile it.
+  // Replace the triangles `old` (one region; their union a polygon, the
+  // stars of both ends of an edge being contracted) by the `count` triangles
+  // of `triangles` (counter-clockwise vertex triples that tile it: each
+  // boundary edge once, each diagonal once in either direction). Boundary
+  // edges keep their neighbours and segment ids, the new triangles the old
+  // ones' region; they are listed in newTriangles. A vertex left in no
+  // triangle must have its vertexEdge set to kNone by the caller.
   void replaceTriangles(const std::vector<std::uint32_t>& old, const std::uint32_t* triangles, std::uint32_t count);
 
 private:
@@ -240,7 +236,6 @@ private:
     std::uint32_t from, to, outside, segment, region;
   };
   std::vector<BoundaryEdge> boundaryScratch_; // commitCavity(): the boundary before its slots are reused
-  std::vector<std::uint32_t> replacedScratch_; // replaceStar(): the star's triangles
 };
 
 } // namespace ruppert

@@ -1,10 +1,8 @@
 // TestCoarsening.cxx — Steiner points removed after refinement (issue 23):
-// free points whose star meets every bound without them
-// (VertexRemoval.cxx) and pairs of free points replaced by one
-// (EdgeContraction.cxx). The removals must happen (the count says so, and
-// the mesh has fewer triangles than insertion alone would leave only if they
-// did), and every mesh goes through the independent verifier with the
-// bounds: minimum angle, maximum angle, area, segments as chains of edges.
+// pairs of free points replaced by one (EdgeContraction.cxx). The removals
+// must happen (the count says so), and every mesh goes through the
+// independent verifier with the bounds: minimum angle, maximum angle, area,
+// segments as chains of edges.
 #include "EngineTestSupport.h"
 
 #include <gtest/gtest.h>

@@ -300,8 +300,8 @@ struct MeshStats
   // MeshOptions::relocateSteinerPoints: Steiner points moved instead of a
   // point inserted (counts moves; a point can move more than once).
   std::uint64_t relocations = 0;
-  // With relocation: free Steiner points removed after refinement, their
-  // stars triangulated without them within every bound (VertexRemoval.cxx).
+  // With relocation: free Steiner points removed after refinement, a pair of
+  // them replaced by one where every bound still holds (EdgeContraction.cxx).
   std::uint64_t removedSteinerPoints = 0;
   // Triangles left above MeshOptions::maxAngleDegrees (0 without a maximum
   // angle bound). In a converged run only skinny ones at input angles below
