@@ -250,7 +250,10 @@ TEST(RefinementOptions, TraceFileIsTheDocumentedCsv)
   const std::vector<std::vector<double>> rows = readTrace(path);
   // Once the engine samples: whole counts, Steiner points growing up to the
   // mesh's, angles of a triangle.
-  const double steinerPoints = fieldValue(filter->GetOutput(), "SteinerPoints");
+  // The trace counts points inserted; coarsening after refinement removes
+  // some (RemovedSteinerPoints) from the mesh the output has.
+  const double steinerPoints = fieldValue(filter->GetOutput(), "SteinerPoints") +
+    fieldValue(filter->GetOutput(), "RemovedSteinerPoints");
   double previous = 0.0;
   for (const std::vector<double>& row : rows)
   {
