@@ -402,8 +402,10 @@
           when that corner is a Steiner point inside the domain and every
           triangle around it then meets the bounds. Fewer triangles at every
           angle bound and convergence up to 40 degrees. Off: insertion only
-          (Ruppert's algorithm with the Steiner Placement chosen). The moves
-          made are the field array Relocations.
+          (Ruppert's algorithm with the Steiner Placement chosen). After
+          refinement, pairs of free Steiner points are merged into one where
+          every bound still holds. The moves made are the field array
+          Relocations, the points merged away RemovedSteinerPoints.
         </Documentation>
       </IntVectorProperty>
 

@@ -109,7 +109,9 @@ def mesh(points, segments=None, holes=None, regions=None, min_angle=default("min
     max_angle   largest angle wanted, degrees (above 60; None: no bound)
     relocate    before splitting a skinny triangle, move one of its corners
                 instead when that is a Steiner point and every triangle
-                around it then meets the bounds (False: insertion only)
+                around it then meets the bounds, and after refinement merge
+                pairs of free Steiner points where the bounds still hold
+                (stats removed_steiner_points; False: insertion only)
 
     The defaults, ranges and names are MeshOptionTable.h's, the same as
     the tool's, the filter's and the plugin's (ruppertmesh.OPTIONS lists
