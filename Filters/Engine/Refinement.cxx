@@ -18,7 +18,7 @@ namespace ruppert
 namespace
 {
 // Measured on the square with a hole at 100 k triangles (30 degrees, area
-// bound): 1 round 90 477 triangles for +82% instructions, 2 rounds with 2
+// bound): 1 round 90 477 triangles for +79% instructions, 2 rounds with 2
 // spokes and 9 positions 87 967 for +327%; 101 817 without.
 constexpr int kCoarseningRounds = 1;
 } // namespace
