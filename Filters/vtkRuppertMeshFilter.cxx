@@ -229,6 +229,7 @@ ruppert::MeshOptions engineOptions(vtkRuppertMeshFilter* filter, vtkPolyData* in
   options.threads = filter->GetNumberOfThreads();
   options.placement = static_cast<ruppert::SteinerPlacement>(filter->GetAppliedSteinerPlacement());
   options.relocateSteinerPoints = filter->GetRelocateSteinerPoints();
+  options.coarsen = filter->GetCoarsen();
   options.maxAngleDegrees = filter->GetMaximumAngle(); // the engine refuses (0, 60] with one line
   options.splitting = static_cast<ruppert::SegmentSplitting>(filter->GetSegmentSplitting());
   // MaximumMemory in MB; the check counts what the whole filter holds at its
@@ -507,6 +508,7 @@ vtkRuppertMeshFilter::vtkRuppertMeshFilter()
   this->MaximumMemory = static_cast<double>(option::MaxMemory.defaultValue);
   this->ConformingSegments = option::Conforming.defaultValue != 0.0;
   this->RelocateSteinerPoints = option::Relocate.defaultValue != 0.0;
+  this->Coarsen = option::Coarsen.defaultValue != 0.0;
   this->OffCenters = option::OffCenters.defaultValue != 0.0;
   this->QuadraticTriangles = option::Quadratic.defaultValue != 0.0;
   this->Refine = option::Refine.defaultValue != 0.0;
@@ -1035,6 +1037,7 @@ void vtkRuppertMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConformingSegments: " << (this->ConformingSegments ? "On" : "Off") << "\n";
   os << indent << "SteinerPlacement: " << this->GetSteinerPlacementAsString() << "\n";
   os << indent << "RelocateSteinerPoints: " << (this->RelocateSteinerPoints ? "On" : "Off") << "\n";
+  os << indent << "Coarsen: " << (this->Coarsen ? "On" : "Off") << "\n";
   os << indent << "OffCenters: " << (this->OffCenters ? "On" : "Off") << "\n";
   os << indent << "MaximumAngle: " << this->MaximumAngle << "\n";
   os << indent << "TraceFile: " << (this->TraceFile && *this->TraceFile ? this->TraceFile : "(none)") << "\n";

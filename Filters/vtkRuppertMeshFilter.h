@@ -108,6 +108,7 @@
 //     `TrianglesBelowBoundAtSmallInputAngles`,
 //     `PointsRefusedAtProtectedSegments`, `Relocations` (Steiner points moved
 //     instead of a point inserted, RelocateSteinerPoints),
+//     `RemovedSteinerPoints` (free Steiner points merged away, Coarsen),
 //     `TrianglesAboveMaxAngleAtInputAngles`, the splits refinement refused
 //     by cause, `RefusedAtResolutionLimit`, `RefusedThinFan`,
 //     `RefusedBoundaryRounding`, and where the first few happened:
@@ -355,6 +356,21 @@ public:
   vtkSetMacro(RelocateSteinerPoints, bool);
   vtkGetMacro(RelocateSteinerPoints, bool);
   vtkBooleanMacro(RelocateSteinerPoints, bool);
+  ///@}
+
+  ///@{
+  /**
+   * After refinement, merge pairs of free Steiner points into one where
+   * every bound still holds (default Off; independent of
+   * RelocateSteinerPoints). Fewer triangles at a price: on a square with a
+   * hole at 30 degrees (100 k and 1 M triangles) 1-2% fewer where the angle
+   * bound sets the count, ~11% fewer where an area bound does, for +79%
+   * instructions. The points merged away are the field data
+   * RemovedSteinerPoints.
+   */
+  vtkSetMacro(Coarsen, bool);
+  vtkGetMacro(Coarsen, bool);
+  vtkBooleanMacro(Coarsen, bool);
   ///@}
 
   ///@{
@@ -615,6 +631,7 @@ protected:
   bool ConformingSegments; // MeshOptionTable.h's default (the constructor)
   int SteinerPlacement; // MeshOptionTable.h's default (the constructor)
   bool RelocateSteinerPoints; // MeshOptionTable.h's default (the constructor)
+  bool Coarsen; // MeshOptionTable.h's default (the constructor)
   bool OffCenters; // MeshOptionTable.h's default (the constructor)
   double MaximumAngle; // MeshOptionTable.h's default (the constructor)
   char* TraceFile = nullptr;

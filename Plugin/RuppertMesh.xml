@@ -402,10 +402,26 @@
           when that corner is a Steiner point inside the domain and every
           triangle around it then meets the bounds. Fewer triangles at every
           angle bound and convergence up to 40 degrees. Off: insertion only
-          (Ruppert's algorithm with the Steiner Placement chosen). After
-          refinement, pairs of free Steiner points are merged into one where
-          every bound still holds. The moves made are the field array
-          Relocations, the points merged away RemovedSteinerPoints.
+          (Ruppert's algorithm with the Steiner Placement chosen). The moves
+          made are the field array Relocations.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Coarsen"
+                         label="Coarsen"
+                         command="SetCoarsen"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          After refinement, merge pairs of free Steiner points into one where
+          every bound still holds (with or without Relocate Steiner Points).
+          Fewer triangles for more time: on a square with a hole at 30
+          degrees (100 k and 1 M triangles) 1-2% fewer triangles where the
+          angle bound sets the count, about 11% fewer where an area bound
+          does, for 79% more instructions. Off by default. The points merged
+          away are the field array RemovedSteinerPoints.
         </Documentation>
       </IntVectorProperty>
 

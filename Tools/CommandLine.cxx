@@ -466,6 +466,7 @@ void declareOptions(OptionTable& table, Options& options)
   flip(option::Conforming, options.conforming);
   choice(option::Placement, options.placement);
   flip(option::Relocate, options.relocate);
+  flip(option::Coarsen, options.coarsen);
   flip(option::Refine, options.refine);
   count(option::Smooth, options.smooth);
   choice(option::SegmentSplitting, options.segmentSplitting);

@@ -32,6 +32,7 @@ struct Options
   bool conforming = ruppert::option::Conforming.defaultValue != 0.0;
   int placement = static_cast<int>(ruppert::option::Placement.defaultValue); // vtkRuppertMeshFilter::SteinerPlacements
   bool relocate = ruppert::option::Relocate.defaultValue != 0.0;
+  bool coarsen = ruppert::option::Coarsen.defaultValue != 0.0;
   int segmentSplitting = static_cast<int>(ruppert::option::SegmentSplitting.defaultValue);
   bool refine = ruppert::option::Refine.defaultValue != 0.0;
   int smooth = static_cast<int>(ruppert::option::Smooth.defaultValue);

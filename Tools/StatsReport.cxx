@@ -115,6 +115,7 @@ Json optionsJson(const Options& options)
   json[option::Conforming.key] = options.conforming;
   json[option::Placement.key] = placementName(options.placement);
   json[option::Relocate.key] = options.relocate;
+  json[option::Coarsen.key] = options.coarsen;
   json[option::Refine.key] = options.refine;
   json[option::Smooth.key] = options.smooth;
   json[option::SegmentSplitting.key] = segmentSplittingName(options.segmentSplitting);

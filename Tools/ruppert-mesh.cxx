@@ -51,6 +51,7 @@ void configure(vtkRuppertMeshFilter* mesher, const Options& options)
   mesher->SetConformingSegments(options.conforming);
   mesher->SetSteinerPlacement(options.placement); // OffCenters stays on: the placement alone decides
   mesher->SetRelocateSteinerPoints(options.relocate);
+  mesher->SetCoarsen(options.coarsen);
   mesher->SetSegmentSplitting(options.segmentSplitting);
   mesher->SetRefine(options.refine);
   mesher->SetSmoothingIterations(options.smooth);

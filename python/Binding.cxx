@@ -215,7 +215,7 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   const RegionArray& regions, double minAngle, double maxArea, double maxEdge, std::int64_t maxSteiner,
   const std::string& domain, const std::string& holeRule, bool conforming, const std::string& placement,
   bool refine, int smooth, const std::string& segmentSplitting, int threads, std::int64_t maxMemory,
-  double maxAngle, bool relocate, const PointArray& areaPoints, const TripleArray& areaTriangles,
+  double maxAngle, bool relocate, bool coarsen, const PointArray& areaPoints, const TripleArray& areaTriangles,
   const ValueArray& areaBounds, bool withStats)
 {
   ruppert::MeshInput input;
@@ -238,6 +238,7 @@ nb::dict generateMesh(const PointArray& points, const PairArray& segments, const
   options.segmentMode = conforming ? ruppert::SegmentMode::Conforming : ruppert::SegmentMode::Constrained;
   options.placement = static_cast<ruppert::SteinerPlacement>(choiceValue(ruppert::option::Placement, placement));
   options.relocateSteinerPoints = relocate;
+  options.coarsen = coarsen;
   options.refine = refine;
   options.smoothingIterations = smooth;
   options.splitting =
@@ -412,7 +413,8 @@ NB_MODULE(_core, m)
     nb::arg("max_steiner"), nb::arg("domain"), nb::arg("hole_rule"), nb::arg("conforming"),
     nb::arg("placement"), nb::arg("refine"), nb::arg("smooth"), nb::arg("segment_splitting"),
     nb::arg("threads"), nb::arg("max_memory"), nb::arg("max_angle"), nb::arg("relocate"),
-    nb::arg("area_points"), nb::arg("area_triangles"), nb::arg("area_bounds"), nb::arg("stats") = true,
+    nb::arg("coarsen"), nb::arg("area_points"), nb::arg("area_triangles"), nb::arg("area_bounds"),
+    nb::arg("stats") = true,
     "Mesh a PSLG; a dict of arrays (points, triangles, vertex_kinds, region, segment_edges, "
     "segment_edge_input, input_point_to_vertex), warnings and stats (None when stats is False). "
     "ValueError on bad input.");

@@ -90,7 +90,8 @@ const StatisticSpec kRows[] = {
   { "relocations", "Relocations", K::Count, false, "Steiner points moved instead of a point inserted",
     [](S s, O) { return number(static_cast<double>(s.relocations)); } },
   { "removed_steiner_points", "RemovedSteinerPoints", K::Count, false,
-    "free Steiner points removed after refinement (two free points merged into one within the bounds)",
+    "free Steiner points removed after refinement with coarsen (two free points merged into one within the "
+    "bounds; 0 without)",
     [](S s, O) { return number(static_cast<double>(s.removedSteinerPoints)); } },
   { "triangles_above_max_angle_at_input_angles", "TrianglesAboveMaxAngleAtInputAngles", K::Count, false,
     "triangles left above the maximum angle (converged: only at input angles below the minimum angle bound)",

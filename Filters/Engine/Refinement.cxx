@@ -137,13 +137,13 @@ void Refiner::run()
     }
   }
 
-  // With relocation, refinement is followed by a coarsening round: pairs of
+  // With coarsening, refinement is followed by a coarsening round: pairs of
   // free Steiner points become one where the bounds allow
   // (EdgeContraction.cxx), and what the contractions' flips left bad is
   // refined again.
   for (int round = 0; serveQueues(); ++round)
   {
-    if (!settings_.relocateFreeVertices || !settings_.splitTriangles || round >= kCoarseningRounds ||
+    if (!settings_.coarsen || !settings_.splitTriangles || round >= kCoarseningRounds ||
       !contractEdges())
     {
       break;

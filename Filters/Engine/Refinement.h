@@ -51,6 +51,9 @@ struct RefinementSettings : QualityBounds
   // their free corners moves where its whole star meets the bound, instead of
   // a new point being inserted.
   bool relocateFreeVertices = true;
+  // After refinement, coarsening: pairs of free Steiner points merged into
+  // one where every bound holds (EdgeContraction.cxx; MeshOptions::coarsen).
+  bool coarsen = false;
   bool offCenters = true;      // skinny triangles split at off-centers (else circumcenters)
   bool locallyOptimal = false; // with offCenters: at the locally optimal point (SteinerPoints.h)
   bool diametralLenses = true; // encroachment by lenses (false: circles, needed for conforming Delaunay)

@@ -456,6 +456,7 @@ RefinementSettings MeshingRun::refinementSettings()
   settings.offCenters = options_.placement != SteinerPlacement::Circumcenter;
   settings.locallyOptimal = options_.placement == SteinerPlacement::LocallyOptimal;
   settings.relocateFreeVertices = options_.relocateSteinerPoints;
+  settings.coarsen = options_.coarsen;
   settings.diametralLenses = options_.segmentMode == SegmentMode::Constrained;
   settings.splitting = options_.splitting;
   settings.protectedSegments = input_.protectedSegments.empty() ? nullptr : &input_.protectedSegments;

@@ -82,6 +82,7 @@ struct Case
   // --placement: SteinerPlacement (ours, ours-vtk); the engine's default unless given.
   ruppert::SteinerPlacement placement = ruppert::MeshOptions().placement;
   bool relocate = true; // --no-relocation: MeshOptions::relocateSteinerPoints off (ours, ours-vtk)
+  bool coarsen = false;  // --coarsen: MeshOptions::coarsen on (ours, ours-vtk)
   // --repeat N (ours, ours-vtk): mesh N times in this process; seconds is the best call,
   // first_seconds the first (a fresh process's: cold caches, page faults), as
   // a Python caller timing its best of N calls (faces_bench.py's triangle) sees.
@@ -159,6 +160,7 @@ Result runOurs(const ruppert::MeshInput& input, const Case& c)
   options.threads = c.threads;
   options.placement = c.placement;
   options.relocateSteinerPoints = c.relocate;
+  options.coarsen = c.coarsen;
   Result r;
   ruppert::MeshOutput out;
   for (int call = 0; call < std::max(1, c.repeat); ++call)
@@ -277,6 +279,7 @@ Result runOursVtk(const ruppert::MeshInput& input, const Case& c)
   filter->SetNumberOfThreads(c.threads);
   filter->SetSteinerPlacement(int(c.placement));
   filter->SetRelocateSteinerPoints(c.relocate);
+  filter->SetCoarsen(c.coarsen);
   filter->SetMinimumAngle(c.angle);
   filter->SetMaximumArea(c.maxArea);
   filter->SetMaximumEdgeLength(c.maxEdge);
@@ -316,7 +319,7 @@ Result runOursVtk(const ruppert::MeshInput& input, const Case& c)
   std::fprintf(problem.empty() ? stdout : stderr,
     "usage: ruppert-bench --mesher ours|cgal|ours-vtk --input square-hole|FILE.poly [-q DEG] [-a AREA] "
     "[--max-edge S] [-j THREADS] [--placement off-center|circumcenter|locally-optimal] [--no-relocation] "
-    "[--repeat N]\n"
+    "[--coarsen] [--repeat N]\n"
     "       ruppert-bench --input square-hole|FILE.poly --write-poly OUT.poly\n");
   std::exit(problem.empty() ? 0 : 2);
 }
@@ -345,6 +348,11 @@ Case parseArguments(int argc, char** argv)
     if (arg == "--no-relocation")
     {
       c.relocate = false;
+      continue;
+    }
+    if (arg == "--coarsen")
+    {
+      c.coarsen = true;
       continue;
     }
     if (i + 1 >= argc)

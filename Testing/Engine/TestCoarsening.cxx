@@ -1,8 +1,9 @@
 // TestCoarsening.cxx — Steiner points removed after refinement (issue 23):
-// pairs of free points replaced by one (EdgeContraction.cxx). The removals
-// must happen (the count says so), and every mesh goes through the
-// independent verifier with the bounds: minimum angle, maximum angle, area,
-// segments as chains of edges.
+// pairs of free points replaced by one (EdgeContraction.cxx), with
+// MeshOptions::coarsen (off by default). The removals must happen (the
+// count says so), and every mesh goes through the independent verifier with
+// the bounds: minimum angle, maximum angle, area, segments as chains of
+// edges.
 #include "EngineTestSupport.h"
 
 #include <gtest/gtest.h>
@@ -31,6 +32,7 @@ TEST(Coarsening, RemovedPointsKeepEveryBound)
     for (const Bounds& b : bounds)
     {
       MeshOptions o;
+      o.coarsen = true;
       o.minAngleDegrees = b.minAngle;
       o.maxAngleDegrees = b.maxAngle;
       o.maxArea = b.maxAreaFraction * d.area;
@@ -55,23 +57,29 @@ TEST(Coarsening, RemovedPointsKeepEveryBound)
   }
 }
 
-// Without relocation refinement is insertion only, as before: nothing is
-// removed. With it, the same input has fewer triangles.
-TEST(Coarsening, OnlyWithRelocationAndItSaves)
+// Off by default: nothing is removed. On, with or without relocation, the
+// same input has fewer triangles than without it (measured at 30 degrees:
+// 836 -> 822 with relocation, 968 -> 912 with insertion only).
+TEST(Coarsening, OnlyWhenAskedWithOrWithoutRelocation)
 {
   const testsupport::DataInput d = testsupport::loadDataInput("curved-blob-s1-h8-256.poly");
-  MeshOptions o;
-  o.minAngleDegrees = 30.0;
-  o.relocateSteinerPoints = false;
-  const MeshOutput plain = generateMesh(d.mesh, o);
-  EXPECT_EQ(plain.stats.removedSteinerPoints, 0u);
-  o.relocateSteinerPoints = true;
-  const MeshOutput coarse = generateMesh(d.mesh, o);
-  EXPECT_GT(coarse.stats.removedSteinerPoints, 0u);
-  EXPECT_LT(coarse.stats.triangles, plain.stats.triangles);
-  for (const MeshOutput* out : { &plain, &coarse })
+  for (const bool relocate : { true, false })
   {
-    const meshcheck::Report r = testsupport::verify(*out, d.mesh, o, d.area, !d.closed);
-    EXPECT_TRUE(r.ok) << r.summary();
+    MeshOptions o;
+    o.minAngleDegrees = 30.0;
+    o.relocateSteinerPoints = relocate;
+    EXPECT_FALSE(o.coarsen);
+    const MeshOutput plain = generateMesh(d.mesh, o);
+    EXPECT_EQ(plain.stats.removedSteinerPoints, 0u) << "relocate " << relocate;
+    o.coarsen = true;
+    const MeshOutput coarse = generateMesh(d.mesh, o);
+    EXPECT_GT(coarse.stats.removedSteinerPoints, 0u) << "relocate " << relocate;
+    EXPECT_LT(coarse.stats.triangles, plain.stats.triangles) << "relocate " << relocate;
+    for (const MeshOutput* out : { &plain, &coarse })
+    {
+      EXPECT_TRUE(out->stats.converged) << "relocate " << relocate;
+      const meshcheck::Report r = testsupport::verify(*out, d.mesh, o, d.area, !d.closed);
+      EXPECT_TRUE(r.ok) << "relocate " << relocate << ": " << r.summary();
+    }
   }
 }

@@ -29,7 +29,8 @@ vtk_module_autoinit(TARGETS ruppert-parity-filter MODULES
 # that directory is not seen here.
 set(ruppert_parity_venv "${CMAKE_BINARY_DIR}/python-venv")
 set(ruppert_parity_all_sets
-  q20 q30-area off-center hull box max-angle-110 no-relocation smooth-5 nesting no-boundary-steiner conforming)
+  q20 q30-area off-center hull box max-angle-110 no-relocation coarsen smooth-5 nesting no-boundary-steiner
+  conforming)
 string(JOIN "," ruppert_parity_sets ${ruppert_parity_all_sets})
 foreach(test Defaults Options)
   if(test STREQUAL "Defaults")

@@ -11,7 +11,7 @@
 // module would) or a .vtp file (vtkXMLPolyDataReader). Each Property is one
 // of the filter's setters without "Set" (MinimumAngle, MaximumArea,
 // MaximumAngle, MaximumEdgeLength, Domain, HoleDetection, SteinerPlacement,
-// RelocateSteinerPoints, SmoothingIterations, ConformingSegments,
+// RelocateSteinerPoints, Coarsen, SmoothingIterations, ConformingSegments,
 // SegmentSplitting), with a number; a property not given keeps the filter's
 // default, which is the point of the defaults case. OUTPUT gets the filter's
 // output as a binary legacy .vtk file (vtkUnstructuredGridWriter, the writer
@@ -60,6 +60,7 @@ const std::map<std::string, Setter>& setters()
       [](vtkRuppertMeshFilter* f, double v) { f->SetSteinerPlacement(static_cast<int>(v)); } },
     { "RelocateSteinerPoints",
       [](vtkRuppertMeshFilter* f, double v) { f->SetRelocateSteinerPoints(v != 0.0); } },
+    { "Coarsen", [](vtkRuppertMeshFilter* f, double v) { f->SetCoarsen(v != 0.0); } },
     { "SmoothingIterations",
       [](vtkRuppertMeshFilter* f, double v) { f->SetSmoothingIterations(static_cast<int>(v)); } },
     { "ConformingSegments", [](vtkRuppertMeshFilter* f, double v) { f->SetConformingSegments(v != 0.0); } },

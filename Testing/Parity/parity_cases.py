@@ -13,7 +13,7 @@ by their Python names). Each face gets it in its own spelling:
   mesh         ruppertmesh.mesh() keywords
   triangulate  a switch string of PyPI triangle's interface, or None where
                Triangle's switches cannot say it (placement, relocation,
-               smoothing, a maximum angle, the nesting rule)
+               coarsening, smoothing, a maximum angle, the nesting rule)
   vtk          ruppertmesh.vtk.mesh() keywords (those of mesh())
 
 An option not in the set is not given at all, so each face uses its own
@@ -64,6 +64,7 @@ OPTION_SETS = {
     "box": {"min_angle": 20.0, "domain": "box"},
     "max-angle-110": {"min_angle": 20.0, "max_angle": 110.0},
     "no-relocation": {"min_angle": 30.0, "relocate": False},
+    "coarsen": {"min_angle": 30.0, "coarsen": True},
     "smooth-5": {"min_angle": 25.0, "smooth": 5},
     "nesting": {"min_angle": 20.0, "hole_rule": "nesting"},
     "no-boundary-steiner": {"min_angle": 20.0, "split_segments": "no-boundary"},
@@ -110,6 +111,8 @@ def tool_args(options):
             args += ["--holes", value]
         elif key == "relocate":
             args += [] if value else ["--no-relocation"]
+        elif key == "coarsen":
+            args += ["--coarsen"] if value else []
         elif key == "smooth":
             args += ["--smooth", str(value)]
         elif key == "conforming":
@@ -139,6 +142,8 @@ def filter_properties(options):
             props["HoleDetection"] = _HOLE_RULES[value]
         elif key == "relocate":
             props["RelocateSteinerPoints"] = int(bool(value))
+        elif key == "coarsen":
+            props["Coarsen"] = int(bool(value))
         elif key == "smooth":
             props["SmoothingIterations"] = int(value)
         elif key == "conforming":

@@ -36,7 +36,7 @@ failures.check(menu is not None and menu.GetAttribute("category") == "Mesh Gener
 
 properties = ["MinimumAngle", "MaximumArea", "MaximumEdgeLength", "MaximumSteinerPoints",
               "Domain", "HoleDetection", "ConformingSegments", "SteinerPlacement", "OffCenters",
-              "RelocateSteinerPoints",
+              "RelocateSteinerPoints", "Coarsen",
               "MaximumAngle", "TraceFile", "SegmentSplitting", "Refine",
               "QuadraticTriangles", "SmoothingIterations", "NumberOfThreads", "SizeArrayName", "Plane",
               "PlanarityTolerance", "MaximumMemory", "MeshInput", "RegionArrayName", "AreaArrayName"]
@@ -110,7 +110,7 @@ def vtk_settings():
 values = {"MinimumAngle": (27.5, "27.5"), "MaximumArea": (0.25, "0.25"),
           "MaximumEdgeLength": (0.75, "0.75"), "MaximumSteinerPoints": (123, "123"),
           "Domain": (2, "box"), "ConformingSegments": (1, "On"), "OffCenters": (0, "Off"),
-          "SteinerPlacement": (0, "off-center"), "MaximumAngle": (120, "120"),
+          "SteinerPlacement": (0, "off-center"), "Coarsen": (1, "On"), "MaximumAngle": (120, "120"),
           "TraceFile": ("trace.csv", "trace.csv"),
           "SegmentSplitting": (1, "NoBoundary"), "Refine": (0, "Off"),
           "QuadraticTriangles": (1, "On"), "SmoothingIterations": (7, "7"), "SizeArrayName": ("size", "size"),
@@ -130,7 +130,8 @@ for name in values:
 proxy.UpdateVTKObjects()
 documented = {"MinimumAngle": "20", "MaximumArea": "0", "MaximumEdgeLength": "0",
               "MaximumSteinerPoints": "-1", "Domain": "interior", "ConformingSegments": "Off",
-              "OffCenters": "On", "SteinerPlacement": "locally-optimal", "MaximumAngle": "0", "TraceFile": "(none)",
+              "OffCenters": "On", "SteinerPlacement": "locally-optimal", "Coarsen": "Off", "MaximumAngle": "0",
+              "TraceFile": "(none)",
               "SegmentSplitting": "Allowed", "Refine": "On", "QuadraticTriangles": "Off",
               "SmoothingIterations": "0", "SizeArrayName": "(none)",
               "Plane": "Auto", "PlanarityTolerance": "1e-06", "MaximumMemory": "0 (the available memory)",
@@ -140,7 +141,7 @@ failures.check(reset == documented,
                "the XML defaults are the documented VTK defaults %s (got %s)" % (documented, reset))
 defaults = {"MinimumAngle": 20.0, "MaximumArea": 0.0, "MaximumEdgeLength": 0.0,
             "MaximumSteinerPoints": -1, "Domain": "Interior", "ConformingSegments": 0,
-            "OffCenters": 1, "SteinerPlacement": "Locally optimal", "RelocateSteinerPoints": 1,
+            "OffCenters": 1, "SteinerPlacement": "Locally optimal", "RelocateSteinerPoints": 1, "Coarsen": 0,
             "MaximumAngle": 0.0, "TraceFile": "",
             "SegmentSplitting": "Allowed", "Refine": 1, "QuadraticTriangles": 0,
             "SmoothingIterations": 0}
@@ -283,6 +284,21 @@ failures.check(support.field_value(mesh_moved, "Relocations") > 0 and
                "RelocateSteinerPoints: Relocations %s with it, %s without; %d and %d triangles" %
                (support.field_value(mesh_moved, "Relocations"), support.field_value(mesh_inserted, "Relocations"),
                 mesh_moved.GetNumberOfCells(), mesh_inserted.GetNumberOfCells()))
+# Coarsen reaches the mesher: at 30 degrees with an area bound free Steiner
+# points of letter-a are merged away (field data RemovedSteinerPoints; the
+# tool measured 958 -> 894 triangles, 35 removed); off by default, none.
+mesh_plain, _ = mesh_with(MinimumAngle=30, MaximumArea=0.05)
+mesh_coarse, geometry_coarse = mesh_with(MinimumAngle=30, MaximumArea=0.05, Coarsen=1)
+failures.check(support.field_value(mesh_coarse, "RemovedSteinerPoints") > 0 and
+               support.field_value(mesh_plain, "RemovedSteinerPoints") == 0 and
+               mesh_coarse.GetNumberOfCells() < mesh_plain.GetNumberOfCells() and
+               min(min(angles) for _, angles in geometry_coarse) >= 30 - 1e-9 and
+               max(area for area, _ in geometry_coarse) <= 0.05 * (1 + 1e-9) and
+               abs(total_area(geometry_coarse) - domain_area) <= 1e-9 * domain_area,
+               "Coarsen: RemovedSteinerPoints %s with it, %s without; %d and %d triangles" %
+               (support.field_value(mesh_coarse, "RemovedSteinerPoints"),
+                support.field_value(mesh_plain, "RemovedSteinerPoints"),
+                mesh_coarse.GetNumberOfCells(), mesh_plain.GetNumberOfCells()))
 mesh_old, _ = mesh_with(SteinerPlacement="Locally optimal", OffCenters=0, MinimumAngle=30)
 failures.check(support.field_string(mesh_old, "SteinerPlacement") == "circumcenter" and
                mesh_old.GetNumberOfCells() == mesh_circ.GetNumberOfCells(),

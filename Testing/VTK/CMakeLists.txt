@@ -74,6 +74,7 @@ set(ruppert_cli_cases
   trace                 # --trace: the CSV header and rows; an unwritable file (exit 1)
   refusals              # refused_* counts, first_refusals and the summary agree
   smooth                # --smooth 5 against no smoothing on lake-like at 30 degrees
+  coarsen               # --coarsen: removed_steiner_points > 0 and fewer triangles; 0 without it
   no-boundary-steiner   # --no-boundary-steiner: the boundary keeps the input vertices
   size-array            # --size-array: a size field from a vertex attribute
   size-field            # --size-field: the size array from a background image

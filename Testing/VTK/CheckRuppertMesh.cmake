@@ -315,6 +315,40 @@ elseif(CASE STREQUAL "smooth")
   run("${lake}" bad.vtu --smooth 101)
   expect_one_line_failure("--smooth: 101 is out of range")
 
+elseif(CASE STREQUAL "coarsen")
+  # --coarsen reaches the engine: off by default (nothing removed, the stats'
+  # options.coarsen false); with it free Steiner points are merged away
+  # (removed_steiner_points > 0), fewer triangles, the same angle bound. With
+  # --no-relocation too: coarsening does not need relocation. (Measured at 30
+  # degrees on curved-blob-s1-h8-256: 836 -> 822 triangles, 7 removed; with
+  # --no-relocation 968 -> 912, 28 removed.)
+  set(blob "${DATA_DIR}/curved-blob-s1-h8-256.poly")
+  foreach(mode relocate no-relocation)
+    set(extra "")
+    if(mode STREQUAL "no-relocation")
+      set(extra --no-relocation)
+    endif()
+    run("${blob}" plain.vtu -q 30 ${extra} --stats plain.json --quiet)
+    expect_success(TRUE)
+    read_stats("${WORK_DIR}/plain.json")
+    set(plain_triangles ${json_triangles})
+    string(JSON plain_removed GET "${stats_text}" removed_steiner_points)
+    string(JSON plain_option GET "${stats_text}" options coarsen)
+    run("${blob}" coarse.vtu -q 30 ${extra} --coarsen --stats coarse.json --quiet)
+    expect_success(TRUE)
+    read_stats("${WORK_DIR}/coarse.json")
+    expect_min_angle(30)
+    expect_vtu("${WORK_DIR}/coarse.vtu")
+    string(JSON removed GET "${stats_text}" removed_steiner_points)
+    string(JSON option GET "${stats_text}" options coarsen)
+    if(NOT plain_removed EQUAL 0 OR plain_option OR NOT removed GREATER 0 OR NOT option
+        OR NOT json_triangles LESS plain_triangles OR NOT json_converged)
+      fail("${mode}: without --coarsen removed_steiner_points ${plain_removed} (0), options.coarsen ${plain_option} "
+        "(false), ${plain_triangles} triangles; with it ${removed} (> 0), ${option} (true), ${json_triangles} "
+        "triangles (fewer), converged ${json_converged}")
+    endif()
+  endforeach()
+
 elseif(CASE STREQUAL "no-boundary-steiner")
   # --no-boundary-steiner: letter-a's boundary keeps its 19 input vertices;
   # the inside is still refined (with off-centers: the one interior point the

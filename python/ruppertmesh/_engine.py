@@ -164,8 +164,8 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
         domain=default("domain"), hole_rule=default("hole_rule"), conforming=default("conforming"),
         placement=default("placement"), refine=default("refine"), smooth=default("smooth"),
         segment_splitting=default("segment_splitting"), threads=default("threads"), max_memory=default("max_memory"),
-        max_angle=default("max_angle"), relocate=default("relocate"), area_lookup=None, stats=True,
-        arrays_checked=False):
+        max_angle=default("max_angle"), relocate=default("relocate"), coarsen=default("coarsen"), area_lookup=None,
+        stats=True, arrays_checked=False):
     """The engine's raw output (a dict, see Binding.cxx) for checked arrays
     and options (MeshOptionTable.h's ranges and names); stats=False leaves
     the statistics out (raw['stats'] is None). arrays_checked: points,
@@ -191,7 +191,7 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
             raise ValueError("area_lookup: %d bounds for %d triangles" % (len(area_bounds), len(area_triangles)))
         area = (area_points, area_triangles, area_bounds)
     given = (min_angle, max_area, max_edge, max_steiner, domain, hole_rule, conforming, placement, refine, smooth,
-             segment_splitting, threads, max_memory, max_angle, relocate)
+             segment_splitting, threads, max_memory, max_angle, relocate, coarsen)
     # Positional, in generate_mesh's order (Binding.cxx).
     return _core.generate_mesh(points, segments, holes, regions, *_checked_options(given), area[0], area[1],
                                area[2], stats)
@@ -214,14 +214,14 @@ def _checked_options(given):
 
 
 def _check_options(min_angle, max_area, max_edge, max_steiner, domain, hole_rule, conforming, placement, refine,
-                   smooth, segment_splitting, threads, max_memory, max_angle, relocate):
+                   smooth, segment_splitting, threads, max_memory, max_angle, relocate, coarsen):
     return (_once("min_angle", 0.0 if min_angle is None else min_angle), _once("max_area", max_area),
             _once("max_edge", max_edge), _once("max_steiner", max_steiner), _once("domain", domain),
             hole_rule if hole_rule == REGION_SEEDS_ONLY else _once("hole_rule", hole_rule),
             _once("conforming", conforming), _once("placement", placement), _once("refine", refine),
             _once("smooth", smooth), _once("segment_splitting", segment_splitting), _once("threads", threads),
             -1 if max_memory is None else _once("max_memory", max_memory), _once("max_angle", max_angle),
-            _once("relocate", relocate))
+            _once("relocate", relocate), _once("coarsen", coarsen))
 
 
 # _checked_options' answers (a program passes a few combinations of options).

@@ -72,7 +72,7 @@ def mesh(points, segments=None, holes=None, regions=None, min_angle=default("min
          placement=default("placement"), refine=default("refine"), smooth=default("smooth"),
          segment_splitting=default("segment_splitting"), threads=default("threads"),
          max_memory=default("max_memory"), max_angle=default("max_angle"), relocate=default("relocate"),
-         steiner=None, split_segments=None):
+         coarsen=default("coarsen"), steiner=None, split_segments=None):
     """Mesh a planar straight-line graph with Ruppert's Delaunay refinement.
 
     points      (n, 2) coordinates
@@ -109,9 +109,11 @@ def mesh(points, segments=None, holes=None, regions=None, min_angle=default("min
     max_angle   largest angle wanted, degrees (above 60; None: no bound)
     relocate    before splitting a skinny triangle, move one of its corners
                 instead when that is a Steiner point and every triangle
-                around it then meets the bounds, and after refinement merge
-                pairs of free Steiner points where the bounds still hold
-                (stats removed_steiner_points; False: insertion only)
+                around it then meets the bounds (False: insertion only)
+    coarsen     after refinement, merge pairs of free Steiner points into
+                one where every bound still holds (default False; stats
+                removed_steiner_points): 1-2% fewer triangles under an angle
+                bound, ~11% under an area bound, for ~1.8x the time
 
     The defaults, ranges and names are MeshOptionTable.h's, the same as
     the tool's, the filter's and the plugin's (ruppertmesh.OPTIONS lists
@@ -127,7 +129,7 @@ def mesh(points, segments=None, holes=None, regions=None, min_angle=default("min
                       max_edge=max_edge, max_steiner=max_steiner, domain=domain, hole_rule=hole_rule,
                       conforming=conforming, placement=placement, refine=refine, smooth=smooth,
                       segment_splitting=segment_splitting, threads=threads, max_memory=max_memory,
-                      max_angle=max_angle, relocate=relocate)
+                      max_angle=max_angle, relocate=relocate, coarsen=coarsen)
     return MeshResult(raw)
 
 
@@ -136,7 +138,7 @@ def refine(points, triangles, min_angle=default("min_angle"), max_area=default("
            max_steiner=default("max_steiner"), conforming=default("conforming"), placement=default("placement"),
            refine=default("refine"), smooth=default("smooth"), segment_splitting=default("segment_splitting"),
            threads=default("threads"), max_memory=default("max_memory"), max_angle=default("max_angle"),
-           relocate=default("relocate"), steiner=None, split_segments=None):
+           relocate=default("relocate"), coarsen=default("coarsen"), steiner=None, split_segments=None):
     """Refine a triangle mesh to the bounds (Triangle's -r).
 
     points      (n, 2) the mesh's vertices
@@ -177,7 +179,7 @@ def refine(points, triangles, min_angle=default("min_angle"), max_area=default("
     raw = _refine.run(vertices, prepared, min_angle=min_angle, max_area=max_area, max_edge=max_edge,
                       max_steiner=max_steiner, conforming=conforming, placement=placement, refine=refine,
                       smooth=smooth, segment_splitting=segment_splitting, threads=threads,
-                      max_memory=max_memory, max_angle=max_angle, relocate=relocate)
+                      max_memory=max_memory, max_angle=max_angle, relocate=relocate, coarsen=coarsen)
     edge_input = raw["segment_edge_input"].astype(np.int64)
     raw["segment_edge_input"] = np.where(edge_input < prepared.segment_count, edge_input,
                                          _engine.NO_VERTEX).astype(np.uint32)

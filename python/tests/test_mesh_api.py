@@ -50,6 +50,23 @@ def test_mesh_options(check):
     check(conforming.points, conforming.triangles, SQUARE, LOOPS, expected_area=0.75)
 
 
+def test_coarsen_reaches_the_engine(check):
+    """coarsen=True (off by default) merges free Steiner points after
+    refinement (stats removed_steiner_points), with or without relocation:
+    fewer triangles, the same bounds. (Measured at 30 degrees: 836 -> 822
+    triangles with relocation, 968 -> 912 without; SQUARE's regular mesh
+    has no pair to merge.)"""
+    tri, header = read_poly("curved-blob-s1-h8-256.poly")
+    points, segments = tri["vertices"], tri["segments"]
+    for relocate in (True, False):
+        plain = ruppertmesh.mesh(points, segments, min_angle=30, relocate=relocate)
+        coarse = ruppertmesh.mesh(points, segments, min_angle=30, relocate=relocate, coarsen=True)
+        assert plain.stats["removed_steiner_points"] == 0
+        assert coarse.stats["removed_steiner_points"] > 0 and coarse.stats["converged"]
+        assert len(coarse.triangles) < len(plain.triangles)
+        check(coarse.points, coarse.triangles, points, segments, min_angle=30, expected_area=float(header["area"]))
+
+
 @pytest.mark.parametrize("exponent", [150, -150])
 def test_extreme_coordinates(exponent, check):
     """Triangle's wrapper crashes on coordinates near 1e+-150 (squared

@@ -174,6 +174,10 @@ inline constexpr OptionSpec Relocate{ "relocate", OptionKind::Flag, 1.0, 0.0, 1.
   "--no-relocation", "RelocateSteinerPoints", "", nullptr, 0,
   "relocation: a skinny triangle's free Steiner corner is moved instead of a point inserted where that makes "
   "every triangle around it good (fewer triangles, convergence up to 40 degrees)" };
+inline constexpr OptionSpec Coarsen{ "coarsen", OptionKind::Flag, 0.0, 0.0, 1.0,
+  "--coarsen", "Coarsen", "", nullptr, 0,
+  "coarsening after refinement: pairs of free Steiner points merged into one where every bound still holds "
+  "(1-2% fewer triangles under an angle bound, ~11% under an area bound, for ~1.8x the instructions)" };
 inline constexpr OptionSpec Refine{ "refine", OptionKind::Flag, 1.0, 0.0, 1.0,
   "--no-refine", "Refine", "", nullptr, 0,
   "refinement to the bounds (off: the constrained Delaunay triangulation only)" };
@@ -223,8 +227,9 @@ inline constexpr OptionSpec AreaArray{ "area_array", OptionKind::Text, 0.0, 0.0,
 
 // Every option, in the order the faces document them.
 inline constexpr const OptionSpec* kAll[] = { &MinAngle, &MaxAngle, &MaxArea, &MaxEdge, &MaxSteiner, &Domain,
-  &HoleRule, &Conforming, &Placement, &Relocate, &Refine, &Smooth, &SegmentSplitting, &Threads, &MaxMemory,
-  &Quadratic, &SizeArray, &Trace, &Plane, &PlanarityTolerance, &OffCenters, &MeshInput, &RegionArray, &AreaArray };
+  &HoleRule, &Conforming, &Placement, &Relocate, &Coarsen, &Refine, &Smooth, &SegmentSplitting, &Threads,
+  &MaxMemory, &Quadratic, &SizeArray, &Trace, &Plane, &PlanarityTolerance, &OffCenters, &MeshInput, &RegionArray,
+  &AreaArray };
 
 // The choice of `spec` named `name` (or its alias); nullptr if none.
 inline const OptionChoice* choiceNamed(const OptionSpec& spec, const char* name)

@@ -192,6 +192,12 @@ struct MeshOptions
   // 30 degrees on Data/, 0.69x at 38) and convergence at 40 degrees; false
   // gives plain insertion (Ruppert's algorithm with the chosen placement).
   bool relocateSteinerPoints = true;
+  // After refinement, pairs of free Steiner points merged into one where
+  // every bound still holds (EdgeContraction.cxx), with or without
+  // relocation. Off by default: on the square with a hole at 30 degrees
+  // (100 k and 1 M triangles) 1-2% fewer triangles where the angle bound
+  // sets the count, ~11% where an area bound does, for +79% instructions.
+  bool coarsen = false;
   // Sweeps of smoothing after refinement (0: off). Only free Steiner points
   // (VertexKind::TriangleSplit, no constrained edge at them) move, toward
   // their optimal-Delaunay (ODT) position or their neighbours' centroid, and
@@ -300,8 +306,9 @@ struct MeshStats
   // MeshOptions::relocateSteinerPoints: Steiner points moved instead of a
   // point inserted (counts moves; a point can move more than once).
   std::uint64_t relocations = 0;
-  // With relocation: free Steiner points removed after refinement, a pair of
-  // them replaced by one where every bound still holds (EdgeContraction.cxx).
+  // MeshOptions::coarsen: free Steiner points removed after refinement, a
+  // pair of them replaced by one where every bound still holds
+  // (EdgeContraction.cxx).
   std::uint64_t removedSteinerPoints = 0;
   // Triangles left above MeshOptions::maxAngleDegrees (0 without a maximum
   // angle bound). In a converged run only skinny ones at input angles below
