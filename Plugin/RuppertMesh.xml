@@ -407,6 +407,24 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="Coarsen"
+                         label="Coarsen"
+                         command="SetCoarsen"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          After refinement, merge pairs of free Steiner points into one where
+          every bound still holds (with or without Relocate Steiner Points).
+          Fewer triangles for more time: on a square with a hole at 30
+          degrees (100 k and 1 M triangles) 1-2% fewer triangles where the
+          angle bound sets the count, about 11% fewer where an area bound
+          does, for 79% more instructions. Off by default. The points merged
+          away are the field array RemovedSteinerPoints.
+        </Documentation>
+      </IntVectorProperty>
+
       <!-- The older checkbox, kept (hidden) for scripts and state files
            written before SteinerPlacement; see the VTK class. -->
       <IntVectorProperty name="OffCenters"

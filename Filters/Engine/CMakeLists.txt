@@ -16,6 +16,7 @@ add_library(RuppertEngine STATIC
   TriangleCriteria.cxx
   ResolutionLimit.cxx
   Relocation.cxx
+  EdgeContraction.cxx
   SteinerPoints.cxx
   MeshEstimate.cxx
   Smoothing.cxx

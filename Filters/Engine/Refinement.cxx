@@ -15,6 +15,14 @@
 namespace ruppert
 {
 
+namespace
+{
+// Measured on the square with a hole at 100 k triangles (30 degrees, area
+// bound): 1 round 90 477 triangles for +79% instructions, 2 rounds with 2
+// spokes and 9 positions 87 967 for +327%; 101 817 without.
+constexpr int kCoarseningRounds = 1;
+} // namespace
+
 Refiner::Refiner(Triangulation& mesh, std::vector<VertexKind>& kinds, const RefinementSettings& settings)
   : mesh_(mesh)
   , kinds_(kinds)
@@ -137,17 +145,44 @@ void Refiner::run()
     }
   }
 
+  // With coarsening, refinement is followed by a coarsening round: pairs of
+  // free Steiner points become one where the bounds allow
+  // (EdgeContraction.cxx), and what the contractions' flips left bad is
+  // refined again.
+  for (int round = 0; serveQueues(); ++round)
+  {
+    if (!settings_.coarsen || !settings_.splitTriangles || round >= kCoarseningRounds ||
+      !contractEdges())
+    {
+      break;
+    }
+  }
+  // The mesh as refinement leaves it: relocations after the last insertion
+  // change the smallest angle without adding a point.
+  traceSample(true);
+  if (converged && settings_.splitTriangles && (needsAudit_ || refusals() > 0 || refusedNextToProtected > 0))
+  {
+    // Some splits were refused or dropped: the bounds are met only where no
+    // bad triangle is left. "Converged" promises that, except where the
+    // input's own angles make it impossible.
+    auditBadTriangles();
+    converged = badTrianglesLeft == 0;
+  }
+}
+
+bool Refiner::serveQueues()
+{
   for (;;)
   {
     if (encroached_.empty() && bad_.empty())
     {
-      break;
+      return true;
     }
     if (budgetReached())
     {
       converged = false;
       stoppedAtBudget = !stoppedAtInternalLimit;
-      break;
+      return false;
     }
     reportProgress();
     if (!encroached_.empty())
@@ -212,17 +247,6 @@ void Refiner::run()
         needsAudit_ = true; // the refusals behind it were counted where they happened
       }
     }
-  }
-  // The mesh as refinement leaves it: relocations after the last insertion
-  // change the smallest angle without adding a point.
-  traceSample(true);
-  if (converged && settings_.splitTriangles && (needsAudit_ || refusals() > 0 || refusedNextToProtected > 0))
-  {
-    // Some splits were refused or dropped: the bounds are met only where no
-    // bad triangle is left. "Converged" promises that, except where the
-    // input's own angles make it impossible.
-    auditBadTriangles();
-    converged = badTrianglesLeft == 0;
   }
 }
 

@@ -52,6 +52,9 @@ struct RefinementSettings : QualityBounds
   // their free corners moves where its whole star meets the bound, instead of
   // a new point being inserted.
   bool relocateFreeVertices = true;
+  // After refinement, coarsening: pairs of free Steiner points merged into
+  // one where every bound holds (EdgeContraction.cxx; MeshOptions::coarsen).
+  bool coarsen = false;
   bool offCenters = true;      // skinny triangles split at off-centers (else circumcenters)
   bool locallyOptimal = false; // with offCenters: at the locally optimal point (SteinerPoints.h)
   bool diametralLenses = true; // encroachment by lenses (false: circles, needed for conforming Delaunay)
@@ -83,6 +86,7 @@ public:
   std::uint64_t segmentSplits = 0;
   std::uint64_t triangleSplits = 0;
   std::uint64_t relocations = 0; // free vertices moved instead of a point inserted (Relocation.cxx)
+  std::uint64_t removedVertices = 0; // free Steiner points removed after refinement (EdgeContraction.cxx)
   // Splits refused, by cause (RefusalCause), and where the first
   // MeshStats::kRecordedRefusals were (in the triangulation's units).
   std::uint64_t refusedAtResolutionLimit = 0;
@@ -196,6 +200,18 @@ private:
   bool relocationDirections(const double* p, double directions[2][2], double& smallestNow) const;
   bool admitsRelocation(
     const double* q, double maxArea, double maxEdge2, std::size_t& witness, double& smallest) const;
+  // EdgeContraction.cxx: triangle abc in `region` meets every bound
+  // refinement runs with (the minimum angle with relocation's margin).
+  bool meetsAllBounds(const double* a, const double* b, const double* c, std::uint32_t region) const;
+  // EdgeContraction.cxx: two free Steiner points joined by half-edge e
+  // replaced by one, placed where the fan over both stars' ring meets every
+  // bound; contractEdges: a sweep over the free points (true when any went).
+  bool contractEdge(std::uint32_t e);
+  bool admitsContraction(const double* q, std::uint32_t region, std::size_t& witness) const;
+  bool contractEdges();
+  // Refinement.cxx: serve the queues until they are empty (true) or the
+  // budget or the internal limit stops refinement (false).
+  bool serveQueues();
   bool budgetReached();
   void reportProgress();
 
@@ -236,6 +252,12 @@ private:
   double relocationWedgeCos_ = 1.0;  // cos(2 alpha): a ring's interior angles must be wider (Relocation.cxx)
   std::vector<std::uint32_t> starRing_;   // bestRelocation(): the ring around the vertex
   std::vector<char> starLinkConstrained_; // and whether each ring edge is a subsegment
+  std::vector<std::uint32_t> removalRing_;   // contractEdge(): the ring around both stars
+  std::vector<char> removalLinkConstrained_; // and whether each ring edge is a subsegment
+  std::vector<std::uint32_t> removalCorners_; // the fan that replaces them, 3 vertex ids per triangle
+  std::vector<std::uint32_t> contractRingV_, contractRingW_, contractOld_, contractOldW_; // contractEdge()
+  std::vector<char> contractLinkV_, contractLinkW_;
+  std::vector<std::pair<double, std::uint32_t>> contractSpokes_; // contractEdges(): a point's spokes by length
     bool needsAudit_ = false; // a bad triangle was dropped after too many deferrals // Steiner points at which the next trace sample is taken
 };
 

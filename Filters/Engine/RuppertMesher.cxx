@@ -380,6 +380,7 @@ RefinementSettings MeshingRun::refinementSettings()
   settings.offCenters = options_.placement != SteinerPlacement::Circumcenter;
   settings.locallyOptimal = options_.placement == SteinerPlacement::LocallyOptimal;
   settings.relocateFreeVertices = options_.relocateSteinerPoints;
+  settings.coarsen = options_.coarsen;
   settings.diametralLenses = options_.segmentMode == SegmentMode::Constrained;
   settings.splitting = options_.splitting;
   settings.protectedSegments = input_.protectedSegments.empty() ? nullptr : &input_.protectedSegments;
@@ -505,6 +506,7 @@ void MeshingRun::refine()
   }
   stats_.pointsRefusedAtProtectedSegments = refiner->refusedNextToProtected;
   stats_.relocations = refiner->relocations;
+  stats_.removedSteinerPoints = refiner->removedVertices;
   stats_.refusedAtResolutionLimit = refiner->refusedAtResolutionLimit;
   stats_.refusedThinFan = refiner->refusedThinFan;
   stats_.refusedBoundaryRounding = refiner->refusedBoundaryRounding;

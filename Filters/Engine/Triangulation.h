@@ -185,6 +185,14 @@ public:
   void constrain(std::uint32_t e, std::uint32_t s);
   // Delete triangle t (neighbours' twins become kNone).
   void deleteTriangle(std::uint32_t t);
+  // Replace the triangles `old` (one region; their union a polygon, the
+  // stars of both ends of an edge being contracted) by the `count` triangles
+  // of `triangles` (counter-clockwise vertex triples that tile it: each
+  // boundary edge once, each diagonal once in either direction). Boundary
+  // edges keep their neighbours and segment ids, the new triangles the old
+  // ones' region; they are listed in newTriangles. A vertex left in no
+  // triangle must have its vertexEdge set to kNone by the caller.
+  void replaceTriangles(const std::vector<std::uint32_t>& old, const std::uint32_t* triangles, std::uint32_t count);
 
 private:
   // A free slot (the free list's last), else a new one. Inline: commitCavity

@@ -164,8 +164,8 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
         domain=default("domain"), hole_rule=default("hole_rule"), conforming=default("conforming"),
         placement=default("placement"), refine=default("refine"), smooth=default("smooth"),
         segment_splitting=default("segment_splitting"), threads=default("threads"), max_memory=default("max_memory"),
-        max_angle=default("max_angle"), relocate=default("relocate"), area_lookup=None, stats=True,
-        arrays_checked=False, input_triangulation=False):
+        max_angle=default("max_angle"), relocate=default("relocate"), coarsen=default("coarsen"), area_lookup=None,
+        stats=True, arrays_checked=False, input_triangulation=False):
     """The engine's raw output (a dict, see Binding.cxx) for checked arrays
     and options (MeshOptionTable.h's ranges and names); stats=False leaves
     the statistics out (raw['stats'] is None). arrays_checked: points,
@@ -194,7 +194,7 @@ def run(points, segments=None, holes=None, regions=None, min_angle=default("min_
             raise ValueError("area_lookup: %d bounds for %d triangles" % (len(area_bounds), len(area_triangles)))
         area = (area_points, area_triangles, area_bounds)
     given = (min_angle, max_area, max_edge, max_steiner, domain, hole_rule, conforming, placement, refine, smooth,
-             segment_splitting, threads, max_memory, max_angle, relocate)
+             segment_splitting, threads, max_memory, max_angle, relocate, coarsen)
     # Positional, in generate_mesh's order (Binding.cxx).
     return _core.generate_mesh(points, segments, holes, regions, *_checked_options(given), area[0], area[1],
                                area[2], stats, input_triangulation)
@@ -218,14 +218,14 @@ def _checked_options(given):
 
 
 def _check_options(min_angle, max_area, max_edge, max_steiner, domain, hole_rule, conforming, placement, refine,
-                   smooth, segment_splitting, threads, max_memory, max_angle, relocate):
+                   smooth, segment_splitting, threads, max_memory, max_angle, relocate, coarsen):
     return (checked("min_angle", 0.0 if min_angle is None else min_angle), checked("max_area", max_area),
             checked("max_edge", max_edge), checked("max_steiner", max_steiner), checked("domain", domain),
             hole_rule if hole_rule == REGION_SEEDS_ONLY else checked("hole_rule", hole_rule),
             checked("conforming", conforming), checked("placement", placement), checked("refine", refine),
             checked("smooth", smooth), checked("segment_splitting", segment_splitting), checked("threads", threads),
             -1 if max_memory is None else checked("max_memory", max_memory), checked("max_angle", max_angle),
-            checked("relocate", relocate))
+            checked("relocate", relocate), checked("coarsen", coarsen))
 
 
 # _checked_options' answers (a program passes a few combinations of options,
