@@ -71,10 +71,11 @@ public:
     , fineTiles_(1 << (2 * tileGridOrder_))
     , coarseTiles_(1 << (2 * coarseGridOrder_))
     , firstSkinny_((fineTiles_ + coarseTiles_) * kTiledSizeLevels)
-    , listOf_(std::size_t(firstSkinny_) + kSkinnyLevels, kNoList)
-    , nonEmpty_((listOf_.size() + 63) / 64, 0)
+    , headOf_(std::size_t(firstSkinny_) + kSkinnyLevels, kNoNode)
+    , nonEmpty_((headOf_.size() + 63) / 64, 0)
     , nonEmptyWords_((nonEmpty_.size() + 63) / 64, 0)
   {
+    pool_.reserve(64); // a small mesh's whole queue in one allocation
   }
 
   int tileGridOrder() const { return tileGridOrder_; }
@@ -129,21 +130,29 @@ public:
 
   void push(int bucket, const BadTriangle& t)
   {
-    std::uint32_t& list = listOf_[bucket];
-    if (list == kNoList)
-    {
-      list = std::uint32_t(lists_.size());
-      lists_.emplace_back();
-    }
-    std::vector<BadTriangle>& entries = lists_[list];
-    if (entries.empty())
+    // The entry goes into a node of the one pool (a freed node first), at
+    // the head of its bucket's chain: no allocation per bucket.
+    std::uint32_t& head = headOf_[bucket];
+    if (head == kNoNode)
     {
       const std::size_t word = std::size_t(bucket) / 64;
       nonEmpty_[word] |= std::uint64_t(1) << (bucket % 64);
       nonEmptyWords_[word / 64] |= std::uint64_t(1) << (word % 64);
       topSummary_ = std::max(topSummary_, word / 64);
     }
-    entries.push_back(t);
+    std::uint32_t node = freeNode_;
+    if (node != kNoNode)
+    {
+      freeNode_ = pool_[node].next;
+    }
+    else
+    {
+      node = std::uint32_t(pool_.size());
+      pool_.emplace_back();
+    }
+    pool_[node].entry = t;
+    pool_[node].next = head;
+    head = node;
     ++size_;
   }
 
@@ -165,30 +174,24 @@ public:
     const std::size_t word = topSummary_ * 64 + highestBit(nonEmptyWords_[topSummary_]);
     bucket = int(word * 64 + highestBit(nonEmpty_[word]));
     --size_;
-    std::vector<BadTriangle>& entries = lists_[listOf_[bucket]];
-    const BadTriangle t = entries.back();
-    entries.pop_back();
-    if (entries.empty())
+    std::uint32_t& head = headOf_[bucket];
+    const std::uint32_t node = head;
+    const BadTriangle t = pool_[node].entry;
+    head = pool_[node].next;
+    pool_[node].next = freeNode_;
+    freeNode_ = node;
+    if (head == kNoNode)
     {
       nonEmpty_[word] &= ~(std::uint64_t(1) << (bucket % 64));
       if (nonEmpty_[word] == 0)
       {
         nonEmptyWords_[word / 64] &= ~(std::uint64_t(1) << (word % 64));
       }
-      if (entries.capacity() > kKeptCapacity)
-      {
-        // Thousands of tile buckets each fill up and drain once: without
-        // this their high-water capacities add up (~35 bytes per output
-        // triangle at 10 M, several times the queue's largest size).
-        std::vector<BadTriangle>().swap(entries);
-      }
     }
     return t;
   }
 
 private:
-  static constexpr std::size_t kKeptCapacity = 16; // entries an empty bucket may keep
-
   static std::size_t highestBit(std::uint64_t bits) // bits != 0
   {
 #if defined(__GNUC__) || defined(__clang__)
@@ -208,13 +211,21 @@ private:
   int fineTiles_;
   int coarseTiles_;
   int firstSkinny_; // buckets below are size buckets
-  // A bucket's entries are lists_[listOf_[bucket]], the list made at its first
-  // push (kNoList before): of the thousands of buckets a run uses a few, and
-  // a vector header each (24 bytes, 44 kB at one tile) was most of a small
-  // mesh's memory, each page of it a page fault in a fresh process.
-  static constexpr std::uint32_t kNoList = 0xffffffffu;
-  std::vector<std::uint32_t> listOf_;
-  std::vector<std::vector<BadTriangle>> lists_;
+  // A bucket's entries are a chain of nodes of one pool, newest first
+  // (headOf_[bucket], kNoNode when empty); popped nodes are reused, so the
+  // pool holds at most the queue's largest size. One vector per bucket (they
+  // were, made at a bucket's first push) cost a small mesh ~75 allocations
+  // per run, and thousands of tile buckets that fill up and drain once each
+  // kept their high-water capacity.
+  struct Node
+  {
+    BadTriangle entry;
+    std::uint32_t next;
+  };
+  static constexpr std::uint32_t kNoNode = 0xffffffffu;
+  std::vector<std::uint32_t> headOf_;
+  std::vector<Node> pool_;
+  std::uint32_t freeNode_ = kNoNode;
   std::vector<std::uint64_t> nonEmpty_;      // bit b % 64 of word b / 64: bucket b has entries
   std::vector<std::uint64_t> nonEmptyWords_; // bit w % 64 of word w / 64: nonEmpty_[w] != 0
   std::size_t topSummary_ = 0;               // no nonEmptyWords_ word above this is non-zero

@@ -28,9 +28,12 @@ void Refiner::findAcuteApexes()
     double angle;
   };
   std::vector<Direction> directions;
-  for (std::uint32_t e = 0; e < mesh_.corner.size(); ++e)
+  directions.reserve(2 * std::size_t(mesh_.vertexCount()));
+  // The triangles' slots in use (corner has room for more, all dead).
+  const std::uint32_t halfEdges = 3 * mesh_.triangleSlots();
+  for (std::uint32_t e = 0; e < halfEdges; ++e)
   {
-    if (!mesh_.isAlive(triangleOf(e)) || !mesh_.isConstrained(e))
+    if (!mesh_.isConstrained(e) || !mesh_.isAlive(triangleOf(e)))
     {
       continue;
     }

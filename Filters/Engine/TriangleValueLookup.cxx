@@ -64,41 +64,40 @@ TriangleValueLookup::TriangleValueLookup(const double* points, std::size_t /*poi
     cells_[d] = std::size_t(std::min(std::max(n, 1.0), 4096.0));
     inverse_[d] = extent > 0.0 ? double(cells_[d]) / extent : 0.0;
   }
-  // Two passes: count, then fill (a counting sort by cell).
+  // Two passes: count, then fill (a counting sort by cell); each triangle's
+  // range of cells (its bounding box's) found once, in the first.
   cellStart_.assign(cells_[0] * cells_[1] + 1, 0);
-  for (int pass = 0; pass < 2; ++pass)
+  std::vector<std::uint32_t> ranges(4 * triangleCount); // x0, x1, y0, y1
+  for (std::size_t t = 0; t < triangleCount; ++t)
   {
-    std::vector<std::uint32_t> fill;
-    if (pass == 1)
+    const double* c = &corners_[6 * t];
+    std::uint32_t* r = &ranges[4 * t];
+    r[0] = std::uint32_t(cellOf(std::min({ c[0], c[2], c[4] }), low_[0], inverse_[0], cells_[0]));
+    r[1] = std::uint32_t(cellOf(std::max({ c[0], c[2], c[4] }), low_[0], inverse_[0], cells_[0]));
+    r[2] = std::uint32_t(cellOf(std::min({ c[1], c[3], c[5] }), low_[1], inverse_[1], cells_[1]));
+    r[3] = std::uint32_t(cellOf(std::max({ c[1], c[3], c[5] }), low_[1], inverse_[1], cells_[1]));
+    for (std::size_t y = r[2]; y <= r[3]; ++y)
     {
-      for (std::size_t c = 1; c < cellStart_.size(); ++c)
+      for (std::size_t x = r[0]; x <= r[1]; ++x)
       {
-        cellStart_[c] += cellStart_[c - 1];
+        ++cellStart_[y * cells_[0] + x + 1];
       }
-      cellTriangles_.resize(cellStart_.back());
-      fill.assign(cellStart_.begin(), cellStart_.end() - 1);
     }
-    for (std::size_t t = 0; t < triangleCount; ++t)
+  }
+  for (std::size_t c = 1; c < cellStart_.size(); ++c)
+  {
+    cellStart_[c] += cellStart_[c - 1];
+  }
+  cellTriangles_.resize(cellStart_.back());
+  std::vector<std::uint32_t> fill(cellStart_.begin(), cellStart_.end() - 1);
+  for (std::size_t t = 0; t < triangleCount; ++t)
+  {
+    const std::uint32_t* r = &ranges[4 * t];
+    for (std::size_t y = r[2]; y <= r[3]; ++y)
     {
-      const double* c = &corners_[6 * t];
-      const std::size_t x0 = cellOf(std::min({ c[0], c[2], c[4] }), low_[0], inverse_[0], cells_[0]);
-      const std::size_t x1 = cellOf(std::max({ c[0], c[2], c[4] }), low_[0], inverse_[0], cells_[0]);
-      const std::size_t y0 = cellOf(std::min({ c[1], c[3], c[5] }), low_[1], inverse_[1], cells_[1]);
-      const std::size_t y1 = cellOf(std::max({ c[1], c[3], c[5] }), low_[1], inverse_[1], cells_[1]);
-      for (std::size_t y = y0; y <= y1; ++y)
+      for (std::size_t x = r[0]; x <= r[1]; ++x)
       {
-        for (std::size_t x = x0; x <= x1; ++x)
-        {
-          const std::size_t cell = y * cells_[0] + x;
-          if (pass == 0)
-          {
-            ++cellStart_[cell + 1];
-          }
-          else
-          {
-            cellTriangles_[fill[cell]++] = static_cast<std::uint32_t>(t);
-          }
-        }
+        cellTriangles_[fill[y * cells_[0] + x]++] = static_cast<std::uint32_t>(t);
       }
     }
   }
