@@ -28,6 +28,7 @@ Numbering numberVertices(const std::uint32_t* inputPointToVertex, std::size_t ve
 {
   Numbering out;
   out.number.assign(meshPointCount, kNone);
+  out.steiner.reserve(meshPointCount > vertexCount ? meshPointCount - vertexCount : 0); // about: merged points
   for (std::size_t i = 0; i < vertexCount; ++i)
   {
     const std::uint32_t v = inputPointToVertex[i];
@@ -374,6 +375,8 @@ TriangleOutput makeTriangleOutput(const TriangleOutputInput& in)
     piece.edge = edges.find(piece.a, piece.b);
   }
   const std::vector<Piece> hull = in.hullSegments ? hullPieces(edges, pieces) : std::vector<Piece>();
+  out.segments.reserve(2 * (pieces.size() + hull.size()));
+  out.segmentMarkers.reserve(pieces.size() + hull.size());
   for (const std::vector<Piece>* list : { &std::as_const(pieces), &hull })
   {
     for (const Piece& piece : *list)

@@ -99,7 +99,9 @@ void MeshingRun::writeSegmentEdges(const std::vector<std::uint32_t>& outputId)
   const std::uint32_t slots = mesh.triangleSlots();
 
   // Mesh edges on input segments, once each (from the half-edge with the
-  // larger id, or the only one).
+  // larger id, or the only one). A small mesh's in one allocation each.
+  out.segmentEdges.reserve(256);
+  out.segmentEdgeInputSegment.reserve(128);
   for (std::uint32_t t = 0; t < slots; ++t)
   {
     if (!mesh.isAlive(t))

@@ -27,6 +27,12 @@ void Triangulation::reserve(std::size_t vertices)
   twin.reserve(6 * vertices);
   segment.reserve(6 * vertices);
   region.reserve(2 * vertices);
+  // The insertion's work lists: a cavity's few dozen entries (growing them
+  // from empty was ~20 allocations in a small run).
+  cavityTriangles.reserve(32);
+  cavityBoundary.reserve(64);
+  newTriangles.reserve(64);
+  freeTriangles.reserve(64);
 }
 
 std::uint32_t Triangulation::appendTriangleSlot()
