@@ -41,9 +41,8 @@ def interpolate_vertex_attributes(input_points, input_segments, attributes, raw,
     points = raw["points"]
     first = _core.first_input_points(raw["input_point_to_vertex"], len(points))
     known = first >= 0
-    result = attributes[first]  # the rows of Steiner points (first -1) are set below
     if known.all():
-        return result
+        return attributes[first]
 
     kept = raw.get("input_triangulation")
     if kept is not None and (kept[2] != _engine.NO_VERTEX).all():
@@ -75,6 +74,7 @@ def interpolate_vertex_attributes(input_points, input_segments, attributes, raw,
         t = min(max(t, 0.0), 1.0)
         coarse_values[v] = (1.0 - t) * attributes[a] + t * attributes[b]
 
+    result = attributes[first]  # the rows of Steiner points (first -1) are set here
     queries = np.ascontiguousarray(points[~known])
     triangle, weights = _core.locate(coarse_points, coarse["triangles"], queries)
     corners = coarse["triangles"][triangle]
