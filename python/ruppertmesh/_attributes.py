@@ -40,12 +40,13 @@ def interpolate_vertex_attributes(input_points, input_segments, attributes, raw,
     index_array made of them (triangulate's), not to be checked again."""
     points = raw["points"]
     first = _core.first_input_points(raw["input_point_to_vertex"], len(points))
-    known = first >= 0
-    if known.all():
+    if not first.size or first.min() >= 0:  # one reduction: no Steiner point
         return attributes[first]
+    known = first >= 0
 
     kept = raw.get("input_triangulation")
-    if kept is not None and (kept[2] != _engine.NO_VERTEX).all():
+    # kNoVertex is uint32's largest value: below it everywhere when the largest is.
+    if kept is not None and (not kept[2].size or kept[2].max() != _engine.NO_VERTEX):
         # No crossings: the lookups and sums in one pass in C++ (AttributeInterpolation.h).
         return _core.interpolate_attributes(np.ascontiguousarray(attributes, dtype=np.float64), first, points,
                                             kept[0], kept[1], kept[2])

@@ -120,6 +120,9 @@ def index_array(value, name, point_count, columns=2):
             raise ValueError("%s: indices must be integers" % name)
     elif array.dtype.kind not in "iub":
         raise ValueError("%s: indices must be integers, got dtype %s" % (name, array.dtype))
+    if array.dtype == np.int32 and point_count <= 2**31 and \
+            np.maximum.reduce(array.view(np.uint32), axis=None) < point_count:
+        return array.astype(np.uint32, order="C")  # the usual int32 indices: no int64 copy
     wide = array.astype(np.int64)
     # One reduction: as unsigned, a negative index is above every count.
     if np.maximum.reduce(wide.view(np.uint64), axis=None) >= point_count:
