@@ -40,13 +40,13 @@ def interpolate_vertex_attributes(input_points, input_segments, attributes, raw,
     index_array made of them (triangulate's), not to be checked again."""
     points = raw["points"]
     first = _core.first_input_points(raw["input_point_to_vertex"], len(points))
+    if not first.size or first.min() >= 0:  # one reduction: no Steiner point
+        return attributes[first]
     known = first >= 0
-    result = attributes[first]  # the rows of Steiner points (first -1) are set below
-    if known.all():
-        return result
 
     kept = raw.get("input_triangulation")
-    if kept is not None and (kept[2] != _engine.NO_VERTEX).all():
+    # kNoVertex is uint32's largest value: below it everywhere when the largest is.
+    if kept is not None and (not kept[2].size or kept[2].max() != _engine.NO_VERTEX):
         # No crossings: the lookups and sums in one pass in C++ (AttributeInterpolation.h).
         return _core.interpolate_attributes(np.ascontiguousarray(attributes, dtype=np.float64), first, points,
                                             kept[0], kept[1], kept[2])
@@ -75,6 +75,7 @@ def interpolate_vertex_attributes(input_points, input_segments, attributes, raw,
         t = min(max(t, 0.0), 1.0)
         coarse_values[v] = (1.0 - t) * attributes[a] + t * attributes[b]
 
+    result = attributes[first]  # the rows of Steiner points (first -1) are set here
     queries = np.ascontiguousarray(points[~known])
     triangle, weights = _core.locate(coarse_points, coarse["triangles"], queries)
     corners = coarse["triangles"][triangle]
