@@ -291,7 +291,12 @@ void printSummary(const Options& options, vtkUnstructuredGrid* mesh)
        << stats.count("output_vertices") << " vertices (" << stats.count("steiner_points")
        << " Steiner points: " << stats.count("segment_split_vertices") << " on segments, "
        << stats.count("triangle_split_vertices") << triangleSplits << stats.count("intersection_vertices")
-       << " at segment crossings). ";
+       << " at segment crossings";
+  if (stats.count("removed_steiner_points") > 0)
+  {
+    text << "; " << stats.count("removed_steiner_points") << " more merged away by coarsening";
+  }
+  text << "). ";
   text.setf(std::ios::fixed);
   text.precision(2);
   const double maxAngleBound = stats.real("max_angle_bound");
