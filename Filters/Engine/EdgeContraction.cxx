@@ -42,30 +42,15 @@ namespace
 constexpr std::size_t kLargestUnion = 18;
 constexpr std::size_t kCandidates = 3;
 
-// The ring around the origin of half-edge fromV, counter-clockwise, starting
-// with fromV's destination; per ring vertex whether the ring edge after it
-// is a subsegment; the star's triangles. False when the origin is not free
-// (a subsegment or the boundary at it) or its star is larger than `largest`.
-bool collectFreeRing(const Triangulation& mesh, std::uint32_t fromV, std::size_t largest,
-  std::vector<std::uint32_t>& ring, std::vector<char>& linkConstrained, std::vector<std::uint32_t>& triangles)
+// A star's ring and triangles (collectFreeRing), out of line: inlined into
+// contractEdge the walk pushes contractEdge's own vector calls out of line
+// (callgrind, --coarsen at 13 k triangles: +3.4% instructions).
+[[gnu::noinline]] bool collectStar(const Triangulation& mesh, std::uint32_t fromV, std::vector<std::uint32_t>& ring,
+  std::vector<char>& linkConstrained, std::vector<std::uint32_t>& triangles)
 {
-  ring.clear();
-  linkConstrained.clear();
-  triangles.clear();
-  std::uint32_t e = fromV;
-  do
-  {
-    if (mesh.isConstrained(e) || mesh.twin[e] == kNone)
-    {
-      return false;
-    }
-    ring.push_back(mesh.destination(e));
-    linkConstrained.push_back(mesh.isConstrained(nextEdge(e)));
-    triangles.push_back(triangleOf(e));
-    e = mesh.twin[prevEdge(e)];
-  } while (e != kNone && e != fromV && ring.size() <= largest);
-  return e == fromV && ring.size() >= 3;
+  return collectFreeRing(mesh, fromV, kLargestUnion, ring, linkConstrained, &triangles);
 }
+
 } // namespace
 
 bool Refiner::contractEdge(std::uint32_t e)
@@ -73,8 +58,8 @@ bool Refiner::contractEdge(std::uint32_t e)
   const std::uint32_t v = mesh_.origin(e), w = mesh_.destination(e);
   const std::uint32_t f = mesh_.twin[e];
   if (f == kNone || kinds_[w] != VertexKind::TriangleSplit ||
-    !collectFreeRing(mesh_, e, kLargestUnion, contractRingV_, contractLinkV_, contractOld_) ||
-    !collectFreeRing(mesh_, f, kLargestUnion, contractRingW_, contractLinkW_, contractOldW_))
+    !collectStar(mesh_, e, contractRingV_, contractLinkV_, contractOld_) ||
+    !collectStar(mesh_, f, contractRingW_, contractLinkW_, contractOldW_))
   {
     return false;
   }
@@ -87,18 +72,18 @@ bool Refiner::contractEdge(std::uint32_t e)
   {
     return false;
   }
-  removalRing_.assign(contractRingV_.begin() + 1, contractRingV_.end());
-  removalLinkConstrained_.assign(contractLinkV_.begin() + 1, contractLinkV_.end() - 1);
-  removalLinkConstrained_.push_back(contractLinkW_[1]);
+  contractUnionRing_.assign(contractRingV_.begin() + 1, contractRingV_.end());
+  contractUnionLink_.assign(contractLinkV_.begin() + 1, contractLinkV_.end() - 1);
+  contractUnionLink_.push_back(contractLinkW_[1]);
   for (std::size_t j = 2; j + 1 < kw; ++j)
   {
-    removalRing_.push_back(contractRingW_[j]);
-    removalLinkConstrained_.push_back(contractLinkW_[j]);
+    contractUnionRing_.push_back(contractRingW_[j]);
+    contractUnionLink_.push_back(contractLinkW_[j]);
   }
   for (std::size_t i = 0; i < n; ++i)
   {
-    if (std::find(removalRing_.begin() + std::ptrdiff_t(i) + 1, removalRing_.end(), removalRing_[i]) !=
-      removalRing_.end())
+    if (std::find(contractUnionRing_.begin() + std::ptrdiff_t(i) + 1, contractUnionRing_.end(), contractUnionRing_[i]) !=
+      contractUnionRing_.end())
     {
       return false; // a vertex joined to both v and w by more than the two triangles on vw
     }
@@ -113,8 +98,8 @@ bool Refiner::contractEdge(std::uint32_t e)
   double area2 = 0.0;
   for (std::size_t i = 0; i < n; ++i)
   {
-    const double* a = mesh_.point(removalRing_[i]);
-    const double* b = mesh_.point(removalRing_[(i + 1) % n]);
+    const double* a = mesh_.point(contractUnionRing_[i]);
+    const double* b = mesh_.point(contractUnionRing_[(i + 1) % n]);
     toward.add(a[0] - m[0], a[1] - m[1], b[0] - m[0], b[1] - m[1], double(n));
     area2 += signedArea2(m, a, b);
   }
@@ -144,15 +129,15 @@ bool Refiner::contractEdge(std::uint32_t e)
   {
     return false;
   }
-  removalCorners_.clear();
+  contractFan_.clear();
   for (std::size_t i = 0; i < n; ++i)
   {
-    removalCorners_.insert(removalCorners_.end(), { w, removalRing_[i], removalRing_[(i + 1) % n] });
+    contractFan_.insert(contractFan_.end(), { w, contractUnionRing_[i], contractUnionRing_[(i + 1) % n] });
   }
   mesh_.xy[2 * std::size_t(w)] = best[0];
   mesh_.xy[2 * std::size_t(w) + 1] = best[1];
   mesh_.vertexEdge[v] = kNone;
-  mesh_.replaceTriangles(contractOld_, removalCorners_.data(), std::uint32_t(n));
+  mesh_.replaceTriangles(contractOld_, contractFan_.data(), std::uint32_t(n));
   mesh_.restoreDelaunayAround(w, 3 * mesh_.newTriangles.front());
   for (const std::uint32_t u : mesh_.newTriangles)
   {
@@ -202,21 +187,21 @@ bool Refiner::meetsAllBounds(const double* a, const double* b, const double* c, 
 
 bool Refiner::admitsContraction(const double* q, std::uint32_t region, std::size_t& witness) const
 {
-  // The fan from q over removalRing_: counter-clockwise, every bound met,
+  // The fan from q over contractUnionRing_: counter-clockwise, every bound met,
   // no subsegment of the ring encroached. The triangle that turned the last
   // candidate away is tried first: neighbouring candidates mostly fail on it.
   if (!std::isfinite(q[0]) || !std::isfinite(q[1]))
   {
     return false;
   }
-  const std::size_t n = removalRing_.size();
+  const std::size_t n = contractUnionRing_.size();
   for (std::size_t tried = 0; tried < n; ++tried)
   {
     const std::size_t i = (witness + tried) % n;
-    const double* a = mesh_.point(removalRing_[i]);
-    const double* b = mesh_.point(removalRing_[(i + 1) % n]);
+    const double* a = mesh_.point(contractUnionRing_[i]);
+    const double* b = mesh_.point(contractUnionRing_[(i + 1) % n]);
     if (orientation(q, a, b) <= 0 || !meetsAllBounds(q, a, b, region) ||
-      (removalLinkConstrained_[i] && encroaches(a, b, q)))
+      (contractUnionLink_[i] && encroaches(a, b, q)))
     {
       witness = i;
       return false;

@@ -252,9 +252,9 @@ private:
   double relocationWedgeCos_ = 1.0;  // cos(2 alpha): a ring's interior angles must be wider (Relocation.cxx)
   std::vector<std::uint32_t> starRing_;   // bestRelocation(): the ring around the vertex
   std::vector<char> starLinkConstrained_; // and whether each ring edge is a subsegment
-  std::vector<std::uint32_t> removalRing_;   // contractEdge(): the ring around both stars
-  std::vector<char> removalLinkConstrained_; // and whether each ring edge is a subsegment
-  std::vector<std::uint32_t> removalCorners_; // the fan that replaces them, 3 vertex ids per triangle
+  std::vector<std::uint32_t> contractUnionRing_;   // contractEdge(): the ring around both stars
+  std::vector<char> contractUnionLink_; // and whether each ring edge is a subsegment
+  std::vector<std::uint32_t> contractFan_; // the fan that replaces them, 3 vertex ids per triangle
   std::vector<std::uint32_t> contractRingV_, contractRingW_, contractOld_, contractOldW_; // contractEdge()
   std::vector<char> contractLinkV_, contractLinkW_;
   std::vector<std::pair<double, std::uint32_t>> contractSpokes_; // contractEdges(): a point's spokes by length

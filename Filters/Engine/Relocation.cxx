@@ -127,23 +127,14 @@ bool Refiner::bestRelocation(std::uint32_t v, std::uint32_t fromV, double* to, d
 {
   // The ring around v, counter-clockwise; v is free when the rotation closes
   // without meeting a constrained or boundary edge at v.
-  starRing_.clear();
-  starLinkConstrained_.clear();
-  std::uint32_t e = fromV;
-  do
+  if (!collectFreeRing(mesh_, fromV, kLargestStar, starRing_, starLinkConstrained_, nullptr))
   {
-    if (mesh_.isConstrained(e) || mesh_.twin[e] == kNone)
-    {
-      return false;
-    }
-    starRing_.push_back(mesh_.destination(e));
-    starLinkConstrained_.push_back(mesh_.isConstrained(nextEdge(e))); // the ring edge opposite v
-    e = mesh_.twin[prevEdge(e)];
-  } while (e != kNone && e != fromV && starRing_.size() <= kLargestStar);
+    return false;
+  }
   const std::size_t k = starRing_.size();
   // The k angles at v add up to 360 degrees and each must reach the bound:
   // a ring of more than 360 / alpha cannot meet it wherever v goes.
-  if (e != fromV || k < 3 || double(k) * settings_.minAngleDegrees > 360.0)
+  if (double(k) * settings_.minAngleDegrees > 360.0)
   {
     return false;
   }

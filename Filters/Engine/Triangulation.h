@@ -238,4 +238,39 @@ private:
   std::vector<BoundaryEdge> boundaryScratch_; // commitCavity(): the boundary before its slots are reused
 };
 
+// The ring of the vertex v at the origin of half-edge fromV, counter-clockwise
+// from fromV's destination, with per ring vertex whether the ring edge after
+// it (the edge opposite v) is constrained, and (when `triangles` is given) the
+// star's triangles in the same order. False when v is not free (a constrained
+// or boundary edge at it), when the rotation has not closed after `largest`
+// + 1 ring vertices, or when the ring has fewer than 3. Relocation and edge
+// contraction both walk their stars with it, once per candidate point.
+[[gnu::always_inline]] inline bool collectFreeRing(const Triangulation& mesh, std::uint32_t fromV,
+  std::size_t largest, std::vector<std::uint32_t>& ring, std::vector<char>& linkConstrained,
+  std::vector<std::uint32_t>* triangles)
+{
+  ring.clear();
+  linkConstrained.clear();
+  if (triangles)
+  {
+    triangles->clear();
+  }
+  std::uint32_t e = fromV;
+  do
+  {
+    if (mesh.isConstrained(e) || mesh.twin[e] == kNone)
+    {
+      return false;
+    }
+    ring.push_back(mesh.destination(e));
+    linkConstrained.push_back(mesh.isConstrained(nextEdge(e)));
+    if (triangles)
+    {
+      triangles->push_back(triangleOf(e));
+    }
+    e = mesh.twin[prevEdge(e)];
+  } while (e != kNone && e != fromV && ring.size() <= largest);
+  return e == fromV && ring.size() >= 3;
+}
+
 } // namespace ruppert

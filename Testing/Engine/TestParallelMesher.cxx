@@ -157,13 +157,21 @@ TEST(InParts, MaximumAngleBoundHoldsAcrossInterfaces)
   }
 }
 
-TEST(InParts, SameMeshOnEveryRun)
+// lake-like at 30 degrees with an area bound that makes it large enough to be
+// meshed in two parts on two threads (over 40 000 triangles).
+static MeshOptions lakeLikeOnTwoThreads(const testsupport::DataInput& d)
 {
-  const testsupport::DataInput d = testsupport::loadDataInput("lake-like.poly");
   MeshOptions o;
   o.minAngleDegrees = 30;
   o.maxArea = d.area / 60000.0;
   o.threads = 2;
+  return o;
+}
+
+TEST(InParts, SameMeshOnEveryRun)
+{
+  const testsupport::DataInput d = testsupport::loadDataInput("lake-like.poly");
+  const MeshOptions o = lakeLikeOnTwoThreads(d);
   const MeshOutput first = generateMesh(d.mesh, o);
   const MeshOutput second = generateMesh(d.mesh, o);
   EXPECT_EQ(first.points, second.points);
@@ -178,10 +186,7 @@ TEST(InParts, SameMeshOnEveryRun)
 TEST(InParts, UnionInPlaceAndStepTimes)
 {
   const testsupport::DataInput d = testsupport::loadDataInput("lake-like.poly");
-  MeshOptions o;
-  o.minAngleDegrees = 30;
-  o.maxArea = d.area / 60000.0;
-  o.threads = 2;
+  MeshOptions o = lakeLikeOnTwoThreads(d);
   const MeshOutput out = generateMesh(d.mesh, o);
   const meshcheck::Report r = testsupport::verify(out, d.mesh, o, d.area);
   EXPECT_TRUE(r.ok) << r.summary();
